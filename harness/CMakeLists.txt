@@ -1,0 +1,2 @@
+# harness/: CPU references (reference/) and the GPU conformance harness.
+add_subdirectory(reference)

@@ -1,0 +1,1 @@
+# Tests of harness/reference/: the CPU mirrors of glsl/shadebook/.

@@ -1,0 +1,68 @@
+#include "shadebook/io/atomic_file.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace shadebook::io {
+namespace {
+
+std::string parent_of(const std::string& path) {
+  auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+bool write_all(int fd, std::string_view data) {
+  while (!data.empty()) {
+    ssize_t n = ::write(fd, data.data(), data.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string atomic_write(const std::string& path, std::string_view data) {
+  if (path == "-") {
+    if (std::fwrite(data.data(), 1, data.size(), stdout) != data.size() || std::fflush(stdout) != 0)
+      return "cannot write to standard output: " + std::string(std::strerror(errno));
+    return {};
+  }
+  const std::string dir = parent_of(path);
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0) return "cannot write '" + path + "': folder '" + dir + "' does not exist";
+  if (!S_ISDIR(st.st_mode)) return "cannot write '" + path + "': '" + dir + "' is not a folder";
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    return "cannot write '" + path + "': it is a folder";
+
+  std::string tmp = dir + "/." + path.substr(path.find_last_of('/') + 1) + ".tmp.XXXXXX";
+  int fd = ::mkstemp(tmp.data());
+  if (fd < 0) return "cannot write '" + path + "': " + std::strerror(errno);
+  const bool written = write_all(fd, data);
+  const int write_errno = errno;
+  // Keep the mode an ordinary new file would get (mkstemp makes 0600).
+  mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  if (!written || ::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    return "cannot write '" + path + "': " + std::strerror(written ? errno : write_errno);
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    return "cannot write '" + path + "': " + std::strerror(e);
+  }
+  return {};
+}
+
+}  // namespace shadebook::io
