@@ -1,2 +1,4 @@
 # tools/: the libraries behind the shadebook program, and the program itself.
 add_subdirectory(io)
+add_subdirectory(preprocess)
+add_subdirectory(cli)

@@ -157,13 +157,16 @@ struct Source {
 
 class SourceMap {
  public:
-  std::vector<Source> sources;   // numbered as in "#line N S"; 0 is the root file
+  // Numbered as in "#line N S": 0 is the flattened text itself (the lines the preprocessor
+  // generates before the first #line: #version, defines, precision), 1 is the root file, then
+  // one number per inclusion. sources[0] describes the output.
+  std::vector<Source> sources;
   std::vector<Origin> lines;     // per output line (index 0 = output line 1)
   LineMode mode = LineMode::numeric;
 
   // Map a location the compiler reported. For numeric mode, `source` is the source-string number
-  // the compiler printed; for google mode pass the name through map_named(); for none mode the
-  // compiler reports output lines in source 0.
+  // the compiler printed (0 means a line of the output itself, as in none mode); for google
+  // mode pass the name through map_named().
   std::optional<Origin> map(int source, int line) const;
   std::optional<Origin> map_named(std::string_view name, int line) const;
   std::optional<Origin> map_output_line(int output_line) const;
@@ -205,8 +208,9 @@ class Preprocessor {
 
   const Options& options() const;
 
+  struct Impl;  // implementation detail
+
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
