@@ -1,0 +1,114 @@
+// shadebook/validate/validate.hpp: check GLSL files for every target they claim, in-process.
+//
+// Each file is flattened by shadebook::pp (so what is checked is what users get), compiled by
+// glslang linked into this process (GL targets as an OpenGL driver would: no setEnv*; ES with the
+// ES profile; vk450 to SPIR-V and through the SPIRV-Tools validator), and linted. Every diagnostic
+// names the file and line the user wrote, with the include chain.
+//
+//   shadebook::validate::Options o;
+//   o.targets = shadebook::validate::TargetMode::automatic;
+//   shadebook::validate::Report r = shadebook::validate::run({"glsl/shadebook/lighting/phong.glsl"}, o);
+//   std::fputs(shadebook::validate::format_text(r).c_str(), stderr);
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "shadebook/preprocess/preprocess.hpp"
+
+namespace shadebook::validate {
+
+enum class Stage { automatic, vert, frag, comp, geom, tesc, tese, lib };
+std::string_view stage_name(Stage s);
+std::optional<Stage> parse_stage(std::string_view s);
+
+enum class TargetMode { automatic, all, list };
+
+struct Options {
+  std::vector<std::string> include_dirs;                     // -I, before the library's glsl/
+  std::vector<std::pair<std::string, std::string>> defines;  // -D
+  TargetMode targets = TargetMode::automatic;
+  std::vector<pp::Target> target_list;  // for TargetMode::list
+  Stage stage = Stage::automatic;
+  bool werror = false;  // lint warnings become errors
+  bool lint = true;
+  // The portability matrix: every target is listed; those a file does not claim are marked so,
+  // not compiled, and not failures.
+  bool matrix = false;
+  unsigned jobs = 0;    // 0: the number of cores
+  std::size_t max_file_size = 16u << 20;
+  // The library root (glsl/): files under <root>/shadebook/ get the library lint rules.
+  std::string library_dir = pp::library_glsl_dir();
+};
+
+// One file checked for one target (a JUnit test case; a cell of the portability matrix).
+struct Check {
+  std::string target;        // "gl330"; for a full shader's own #version with no such target, "gl460"
+  bool claimed = true;       // false: the file does not claim it (not compiled)
+  bool compiled = false;     // glslang accepted it (and, for vk450, the SPIR-V validator)
+  bool passed = false;       // compiled and no errors (lint errors with --werror included)
+  double seconds = 0;
+  std::vector<pp::Diagnostic> diagnostics;  // mapped to the user's files
+};
+
+struct FileReport {
+  std::string path;   // as given (folders expanded)
+  Stage stage = Stage::automatic;  // resolved
+  std::vector<Check> checks;
+  std::vector<pp::Diagnostic> diagnostics;  // about the whole file: input errors, lint
+  bool passed = false;
+};
+
+struct Report {
+  std::vector<FileReport> files;  // in the order of the inputs, folders sorted
+  int errors = 0;
+  int warnings = 0;
+  bool passed() const { return errors == 0; }
+};
+
+// Expands folders (recursively, sorted; .glsl .vert .frag .comp .geom .tesc .tese). Problems (no
+// such path, a folder with no shader files) are appended to `errors` as diagnostics.
+std::vector<std::string> collect(const std::vector<std::string>& paths, std::vector<pp::Diagnostic>& errors);
+
+// Validates the files (not folders: call collect first). Deterministic whatever o.jobs.
+Report run(const std::vector<std::string>& files, const Options& o);
+
+// glslang's process-wide initialisation, once (thread-safe; run() calls it).
+void initialize();
+
+// Report formats. Text: "file:line:col: severity: message" plus notes, one block per finding,
+// then a summary line. JSON: one object. JUnit: one testcase per file and target. SARIF 2.1.0.
+std::string format_text(const Report& r);
+// "shadebook validate: N files, M file x target checks: P passed, F failed; ..." and a newline.
+std::string format_summary(const Report& r);
+std::string format_json(const Report& r);
+std::string format_junit(const Report& r);
+std::string format_sarif(const Report& r);
+// The portability matrix (file x target -> pass / fail / not claimed) as a Markdown table.
+std::string format_matrix(const Report& r, const std::string& strip_prefix = "");
+
+// --- lint (exposed for tests) -----------------------------------------------------------------
+
+// Names a file declares that break some GLSL version, or collide: keywords and reserved words
+// of any GLSL / ESSL version, "__", "gl_"/"GL_" prefixes, and (library == true) public names
+// without the sb_ / SB_ prefix. `file` names the diagnostics.
+std::vector<pp::Diagnostic> lint(std::string_view text, const std::string& file, bool library);
+
+// The targets a library file's header claims (" * targets:  gl110 gl120 ..."); nullopt if none.
+std::optional<std::vector<pp::Target>> claimed_targets(std::string_view text);
+
+// --- a synthetic include tree, for benchmarks ---------------------------------------------------
+
+struct SyntheticTree {
+  std::vector<std::pair<std::string, std::string>> files;  // relative path, contents
+};
+// About `count` files, 1..12 includes each, nesting up to `depth`, ~2 KB each, a guard on every
+// file; deterministic for a seed. Every file compiles as a library file for every target.
+SyntheticTree synthetic_tree(unsigned count = 650, unsigned depth = 8, unsigned seed = 1);
+// Writes it under `dir` (created); returns an error message or "".
+std::string write_tree(const SyntheticTree& t, const std::string& dir);
+
+}  // namespace shadebook::validate

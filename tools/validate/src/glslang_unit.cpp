@@ -1,0 +1,202 @@
+// One translation unit through glslang (and SPIRV-Tools for vk450). The call order is
+// glslang's own (ShaderLang.h): InitializeProcess() once, then TShader -> setStrings -> parse ->
+// info log; GL targets get no setEnv*, as an OpenGL driver would compile them.
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
+#include <cctype>
+#include <cstdio>
+#include <mutex>
+#include <spirv-tools/libspirv.hpp>
+
+#include "internal.hpp"
+
+namespace shadebook::validate {
+
+void initialize() {
+  static std::once_flag once;
+  std::call_once(once, [] { glslang::InitializeProcess(); });
+}
+
+const std::string* SourceCache::line(const std::string& file, int line) {
+  auto it = files_.find(file);
+  if (it == files_.end()) {
+    std::vector<std::string> lines;
+    if (std::FILE* f = std::fopen(file.c_str(), "rb")) {
+      std::string cur;
+      int ch;
+      while ((ch = std::fgetc(f)) != EOF) {
+        if (ch == '\n') {
+          lines.push_back(std::move(cur));
+          cur.clear();
+        } else if (ch != '\r') {
+          cur += static_cast<char>(ch);
+        }
+      }
+      lines.push_back(std::move(cur));
+      std::fclose(f);
+    }
+    it = files_.emplace(file, std::move(lines)).first;
+  }
+  if (line < 1 || line > static_cast<int>(it->second.size())) return nullptr;
+  return &it->second[static_cast<std::size_t>(line - 1)];
+}
+
+namespace {
+
+constexpr const char* kWrapper = "<shadebook validate>";  // the generated translation unit's name
+
+// The wrapper is not a file the user wrote: drop it from include chains.
+void unwrap(pp::Diagnostic& d, const std::string& path) {
+  if (d.file == kWrapper || d.file == "<output>" || d.file.empty()) {
+    d.file = path;
+    d.line = 0;
+  }
+  while (!d.chain.empty() && d.chain.back().file == kWrapper) d.chain.pop_back();
+}
+
+EShLanguage language(Stage s) {
+  switch (s) {
+    case Stage::vert: return EShLangVertex;
+    case Stage::comp: return EShLangCompute;
+    case Stage::geom: return EShLangGeometry;
+    case Stage::tesc: return EShLangTessControl;
+    case Stage::tese: return EShLangTessEvaluation;
+    default: return EShLangFragment;  // frag, and library files (derivatives are allowed there)
+  }
+}
+
+bool ident_char(char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; }
+
+// glslang gives no column; its messages start with the offending token in quotes ("'x' : ...").
+// Find that token in the user's line.
+int column_of(const std::string& message, const std::string* line) {
+  if (line == nullptr || message.size() < 3 || message[0] != '\'') return 0;
+  std::size_t close = message.find('\'', 1);
+  if (close == std::string::npos || close == 1) return 0;
+  std::string tok = message.substr(1, close - 1);
+  std::size_t pos = 0;
+  while ((pos = line->find(tok, pos)) != std::string::npos) {
+    bool word = !ident_char(tok.front()) ||
+                ((pos == 0 || !ident_char((*line)[pos - 1])) &&
+                 (pos + tok.size() >= line->size() || !ident_char((*line)[pos + tok.size()])));
+    if (word) return static_cast<int>(pos) + 1;
+    ++pos;
+  }
+  return 0;
+}
+
+void take_log(const char* log, const pp::SourceMap& map, const UnitInput& in, SourceCache& sources, Check& c) {
+  std::string_view s = log != nullptr ? log : "";
+  std::size_t i = 0;
+  while (i < s.size()) {
+    std::size_t nl = s.find('\n', i);
+    std::string_view line = s.substr(i, nl == std::string_view::npos ? std::string_view::npos : nl - i);
+    i = nl == std::string_view::npos ? s.size() : nl + 1;
+    if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+    if (auto d = map.map_log_line(line)) {
+      unwrap(*d, in.path);  // a line the validator or preprocessor generated: the file as a whole
+      // glslang stops at the first error; what it says about the rest is noise
+      if (d->message.find("compilation terminated") != std::string::npos) continue;
+      if (d->message.find("missing #endif") != std::string::npos && !c.diagnostics.empty()) continue;
+      if (d->column == 0) d->column = column_of(d->message, sources.line(d->file, d->line));
+      c.diagnostics.push_back(std::move(*d));
+      continue;
+    }
+    // Messages without a location ("ERROR: Linking fragment stage: Missing entry point ...").
+    for (auto [prefix, sev] : {std::pair{std::string_view("ERROR: "), pp::Severity::error},
+                               std::pair{std::string_view("WARNING: "), pp::Severity::warning}}) {
+      if (line.substr(0, prefix.size()) != prefix) continue;
+      std::string msg(line.substr(prefix.size()));
+      if (msg.find("compilation errors") != std::string::npos || msg.find("compilation terminated") != std::string::npos)
+        break;
+      while (!msg.empty() && (msg.back() == '\r' || msg.back() == ' ')) msg.pop_back();
+      c.diagnostics.push_back({sev, in.path, 0, 0, msg, {}, {}});
+      break;
+    }
+  }
+}
+
+}  // namespace
+
+void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& sources, const UnitInput& in,
+                  Check& c, std::vector<std::string>& deps) {
+  host.diagnostics.clear();
+  pp::Result r;
+  if (in.append_main) {
+    // A library file: a generated translation unit includes it, so the preprocessor's --target
+    // handling decides the #version and precision, as it does for users.
+    std::size_t slash = in.path.find_last_of('/');
+    std::string dir = slash == std::string::npos ? "." : in.path.substr(0, slash + 1);
+    std::string base = slash == std::string::npos ? in.path : in.path.substr(slash + 1);
+    r = pre.run_text("#include \"" + base + "\"\nvoid main() {}\n", kWrapper, dir);
+  } else {
+    r = pre.run(in.path);
+  }
+  for (auto& d : host.diagnostics) {
+    unwrap(d, in.path);
+    c.diagnostics.push_back(std::move(d));
+  }
+  host.diagnostics.clear();
+  for (std::size_t s = 1; s < r.map.sources.size(); ++s) deps.push_back(r.map.sources[s].canonical);
+  if (!r.ok) {
+    c.compiled = false;
+    return;
+  }
+  std::string text = std::move(r.text);
+
+  const EShLanguage lang = language(in.stage);
+  EShMessages messages = EShMsgDefault;
+  if (in.vulkan) messages = static_cast<EShMessages>(messages | EShMsgSpvRules | EShMsgVulkanRules);
+  if (in.stage == Stage::lib) messages = static_cast<EShMessages>(messages | EShMsgKeepUncalled);
+
+  glslang::TShader shader(lang);
+  const char* strings[] = {text.c_str()};
+  shader.setStrings(strings, 1);
+  if (in.vulkan) {  // only Vulkan has an environment to set; GL stays as a driver sees it
+    shader.setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientVulkan, 100);
+    shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+    shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+  }
+  bool ok = shader.parse(GetDefaultResources(), 110, false, messages);
+  take_log(shader.getInfoLog(), r.map, in, sources, c);
+  if (!ok) {
+    c.compiled = false;
+    return;
+  }
+  glslang::TProgram program;
+  program.addShader(&shader);
+  ok = program.link(messages);
+  take_log(program.getInfoLog(), r.map, in, sources, c);
+  if (!ok) {
+    c.compiled = false;
+    return;
+  }
+  if (in.vulkan) {
+    std::vector<unsigned int> spirv;
+    spv::SpvBuildLogger logger;
+    glslang::SpvOptions opts;
+    opts.disableOptimizer = true;
+    opts.validate = false;
+    glslang::GlslangToSpv(*program.getIntermediate(lang), spirv, &logger, &opts);
+    if (std::string m = logger.getAllMessages(); !m.empty())
+      c.diagnostics.push_back({pp::Severity::warning, in.path, 0, 0, "SPIR-V generation: " + m, {}, {}});
+    spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
+    std::vector<std::string> problems;
+    tools.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* msg) {
+      if (level <= SPV_MSG_ERROR) problems.emplace_back(msg);
+    });
+    if (!tools.Validate(spirv.data(), spirv.size())) {
+      for (auto& p : problems)
+        c.diagnostics.push_back({pp::Severity::error, in.path, 0, 0, "SPIR-V validator: " + p, {}, {}});
+      if (problems.empty())
+        c.diagnostics.push_back({pp::Severity::error, in.path, 0, 0, "SPIR-V validator rejected the module", {}, {}});
+      c.compiled = false;
+      return;
+    }
+  }
+  c.compiled = true;
+}
+
+}  // namespace shadebook::validate

@@ -1,0 +1,463 @@
+// The validator's core: plan file x target checks, run them on a pool of threads, map every
+// compiler message back to the user's files.
+#include <dirent.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "internal.hpp"
+#include "shadebook/validate/validate.hpp"
+
+namespace shadebook::validate {
+
+std::string_view stage_name(Stage s) {
+  switch (s) {
+    case Stage::automatic: return "auto";
+    case Stage::vert: return "vert";
+    case Stage::frag: return "frag";
+    case Stage::comp: return "comp";
+    case Stage::geom: return "geom";
+    case Stage::tesc: return "tesc";
+    case Stage::tese: return "tese";
+    case Stage::lib: return "lib";
+  }
+  return "?";
+}
+
+std::optional<Stage> parse_stage(std::string_view s) {
+  for (Stage st : {Stage::automatic, Stage::vert, Stage::frag, Stage::comp, Stage::geom, Stage::tesc, Stage::tese,
+                   Stage::lib})
+    if (stage_name(st) == s) return st;
+  return std::nullopt;
+}
+
+namespace {
+
+constexpr std::string_view kExtensions[] = {".glsl", ".vert", ".frag", ".comp", ".geom", ".tesc", ".tese"};
+
+bool ends_with(std::string_view s, std::string_view e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+bool is_shader_name(std::string_view name) {
+  for (auto e : kExtensions)
+    if (ends_with(name, e)) return true;
+  return false;
+}
+
+void walk(const std::string& dir, std::vector<std::string>& out) {
+  DIR* d = ::opendir(dir.c_str());
+  if (d == nullptr) return;
+  std::vector<std::string> names;
+  while (dirent* e = ::readdir(d)) {
+    std::string name = e->d_name;
+    if (name == "." || name == ".." || name[0] == '.') continue;
+    names.push_back(name);
+  }
+  ::closedir(d);
+  std::sort(names.begin(), names.end());
+  for (const auto& name : names) {
+    std::string p = dir == "." ? name : (ends_with(dir, "/") ? dir + name : dir + "/" + name);
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) continue;
+    if (S_ISDIR(st.st_mode)) walk(p, out);
+    else if (S_ISREG(st.st_mode) && is_shader_name(name)) out.push_back(p);
+  }
+}
+
+// Where the text has a definition of main (comments ignored).
+bool has_main(std::string_view code) {
+  std::size_t i = 0;
+  while ((i = code.find("main", i)) != std::string_view::npos) {
+    bool start = i == 0 || !(std::isalnum(static_cast<unsigned char>(code[i - 1])) || code[i - 1] == '_');
+    std::size_t j = i + 4;
+    bool end = j >= code.size() || !(std::isalnum(static_cast<unsigned char>(code[j])) || code[j] == '_');
+    if (start && end) {
+      std::size_t k = i;
+      while (k > 0 && std::isspace(static_cast<unsigned char>(code[k - 1]))) --k;
+      bool after_void = k >= 4 && code.compare(k - 4, 4, "void") == 0;
+      while (j < code.size() && std::isspace(static_cast<unsigned char>(code[j]))) ++j;
+      if (after_void && j < code.size() && code[j] == '(') return true;
+    }
+    i += 4;
+  }
+  return false;
+}
+
+Stage stage_of(const std::string& path, std::string_view code, Stage asked) {
+  if (asked != Stage::automatic) return asked;
+  if (ends_with(path, ".vert")) return Stage::vert;
+  if (ends_with(path, ".frag")) return Stage::frag;
+  if (ends_with(path, ".comp")) return Stage::comp;
+  if (ends_with(path, ".geom")) return Stage::geom;
+  if (ends_with(path, ".tesc")) return Stage::tesc;
+  if (ends_with(path, ".tese")) return Stage::tese;
+  if (!has_main(code)) return Stage::lib;
+  // A .glsl with main: guess the stage from what it writes.
+  if (code.find("local_size_x") != std::string_view::npos) return Stage::comp;
+  if (code.find("gl_Position") != std::string_view::npos && code.find("gl_FragCoord") == std::string_view::npos)
+    return Stage::vert;
+  return Stage::frag;
+}
+
+// The file's own #version (number, es), if it has one before any code.
+std::optional<std::pair<int, bool>> own_version(std::string_view code) {
+  std::size_t i = 0;
+  while (i < code.size()) {
+    std::size_t nl = code.find('\n', i);
+    std::string_view line = code.substr(i, nl == std::string_view::npos ? std::string_view::npos : nl - i);
+    i = nl == std::string_view::npos ? code.size() : nl + 1;
+    std::size_t a = line.find_first_not_of(" \t\r");
+    if (a == std::string_view::npos) continue;
+    line = line.substr(a);
+    if (line[0] != '#') {
+      return std::nullopt;
+    }
+    std::size_t b = line.find_first_not_of(" \t", 1);
+    if (b == std::string_view::npos || line.compare(b, 7, "version") != 0) continue;
+    std::string_view rest = line.substr(b + 7);
+    int n = 0;
+    std::size_t k = rest.find_first_of("0123456789");
+    if (k == std::string_view::npos) return std::nullopt;
+    while (k < rest.size() && std::isdigit(static_cast<unsigned char>(rest[k]))) n = n * 10 + (rest[k++] - '0');
+    bool es = rest.find("es", k) != std::string_view::npos || n == 100;
+    return std::make_pair(n, es);
+  }
+  return std::nullopt;
+}
+
+std::optional<pp::Target> target_for_version(int n, bool es) {
+  for (pp::Target t : pp::all_targets)
+    if (t != pp::Target::vk450 && pp::target_version(t) == n && pp::target_is_es(t) == es) return t;
+  return std::nullopt;
+}
+
+std::string target_list(const std::vector<pp::Target>& ts) {
+  std::string s;
+  for (auto t : ts) s += (s.empty() ? "" : " ") + std::string(pp::target_name(t));
+  return s;
+}
+
+// Replace comments by spaces (newlines kept), for has_main and stage detection.
+std::string strip_comments(std::string_view s) {
+  std::string o(s);
+  for (std::size_t i = 0; i + 1 < o.size(); ++i) {
+    if (o[i] == '/' && o[i + 1] == '/') {
+      while (i < o.size() && o[i] != '\n') o[i++] = ' ';
+    } else if (o[i] == '/' && o[i + 1] == '*') {
+      o[i] = o[i + 1] = ' ';
+      i += 2;
+      while (i + 1 < o.size() && !(o[i] == '*' && o[i + 1] == '/')) {
+        if (o[i] != '\n') o[i] = ' ';
+        ++i;
+      }
+      if (i + 1 < o.size()) o[i] = o[i + 1] = ' ';
+      ++i;
+    }
+  }
+  return o;
+}
+
+// Why a file cannot be validated at all (size, binary, encoding); "" when it can.
+std::string input_problem(const std::string& data, std::size_t max) {
+  if (data.size() > max)
+    return "file is " + std::to_string(data.size() >> 20) + " MiB, over the " + std::to_string(max >> 20) +
+           " MiB limit for a shader";
+  for (std::size_t i = 0; i < data.size(); ++i)
+    if (data[i] == '\0') return "binary file (NUL byte at offset " + std::to_string(i) + "), not GLSL source";
+  std::size_t i = 0;
+  while (i < data.size()) {
+    unsigned char c = static_cast<unsigned char>(data[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    bool ok = n != 0 && i + n <= data.size();
+    for (std::size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(data[i + k]) & 0xC0) == 0x80;
+    if (!ok) return "not UTF-8 text (invalid byte 0x" + [&] {
+        char b[8];
+        std::snprintf(b, sizeof b, "%02X", c);
+        return std::string(b);
+      }() + " at offset " + std::to_string(i) + ")";
+    i += n;
+  }
+  return {};
+}
+
+bool read_file(const std::string& path, std::string& data, std::string& err, std::size_t max) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    err = std::strerror(errno);
+    return false;
+  }
+  struct stat st {};
+  if (::fstat(fileno(f), &st) == 0 && static_cast<std::size_t>(st.st_size) > max) {
+    std::fclose(f);
+    data.clear();
+    err = "file is " + std::to_string(static_cast<std::size_t>(st.st_size) >> 20) + " MiB, over the " +
+          std::to_string(max >> 20) + " MiB limit for a shader";
+    return false;
+  }
+  char buf[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
+  std::fclose(f);
+  return true;
+}
+
+bool under_library(const std::string& path, const std::string& library_dir) {
+  char buf[4096];
+  std::string canon = ::realpath(path.c_str(), buf) != nullptr ? buf : path;
+  if (!library_dir.empty()) {
+    std::string lib = ::realpath(library_dir.c_str(), buf) != nullptr ? buf : library_dir;
+    if (canon.compare(0, lib.size() + 11, lib + "/shadebook/") == 0) return true;
+  }
+  return canon.find("/glsl/shadebook/") != std::string::npos;
+}
+
+// One unit of work: one file for one target.
+struct Job {
+  std::size_t file;
+  std::size_t check;
+  std::optional<pp::Target> target;  // nullopt: the file's own #version
+};
+
+struct Planned {
+  std::string code;  // comments stripped
+  bool library = false;
+  bool main = false;
+};
+
+// Per thread: one host and one preprocessor per target (the preprocessor caches file contents).
+struct Worker {
+  explicit Worker(const Options& o) : options(o) {}
+  const Options& options;
+  pp::FileSystemHost host;
+  std::map<int, std::unique_ptr<pp::Preprocessor>> pre;  // key: target index, -1 for none
+  SourceCache sources;
+
+  pp::Preprocessor& preprocessor(std::optional<pp::Target> t) {
+    int key = t ? static_cast<int>(*t) : -1;
+    auto& p = pre[key];
+    if (!p) {
+      pp::Options po;
+      po.include_dirs = options.include_dirs;
+      if (std::string lib = options.library_dir; !lib.empty()) po.include_dirs.push_back(lib);
+      po.defines = options.defines;
+      po.target = t;
+      po.lines = pp::LineMode::numeric;
+      po.source_table = false;
+      p = std::make_unique<pp::Preprocessor>(host, po);
+    }
+    return *p;
+  }
+};
+
+}  // namespace
+
+std::vector<std::string> collect(const std::vector<std::string>& paths, std::vector<pp::Diagnostic>& errors) {
+  std::vector<std::string> out;
+  for (const auto& p : paths) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) {
+      errors.push_back({pp::Severity::error, p, 0, 0, std::string("no such file or folder (") + std::strerror(errno) + ")", {}, {}});
+      continue;
+    }
+    if (S_ISDIR(st.st_mode)) {
+      std::size_t before = out.size();
+      walk(p, out);
+      if (out.size() == before)
+        errors.push_back({pp::Severity::error, p, 0, 0,
+                          "folder has no shader files (.glsl .vert .frag .comp .geom .tesc .tese)", {}, {}});
+    } else {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+Report run(const std::vector<std::string>& files, const Options& o) {
+  initialize();
+  Report rep;
+  rep.files.resize(files.size());
+  std::vector<Planned> plan(files.size());
+  std::vector<Job> jobs;
+
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    FileReport& fr = rep.files[i];
+    fr.path = files[i];
+    std::string data, err;
+    auto file_error = [&](std::string msg) {
+      fr.diagnostics.push_back({pp::Severity::error, fr.path, 0, 0, std::move(msg), {}, {}});
+    };
+    if (!read_file(fr.path, data, err, o.max_file_size)) {
+      file_error(err.find("limit") != std::string::npos ? err : "cannot read: " + err);
+      continue;
+    }
+    if (std::string why = input_problem(data, o.max_file_size); !why.empty()) {
+      file_error(why);
+      continue;
+    }
+    Planned& pl = plan[i];
+    pl.code = strip_comments(data);
+    pl.main = has_main(pl.code);
+    pl.library = under_library(fr.path, o.library_dir);
+    fr.stage = stage_of(fr.path, pl.code, o.stage);
+
+    // Which targets the file claims.
+    std::vector<pp::Target> claimed;
+    std::optional<std::pair<int, bool>> version = own_version(pl.code);
+    bool own_only = false;  // a full shader whose #version is not one of the seven targets
+    if (fr.stage == Stage::lib) {
+      if (auto c = claimed_targets(data)) claimed = *c;
+      else claimed.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
+      if (pl.library && !claimed_targets(data))
+        fr.diagnostics.push_back({pp::Severity::warning, fr.path, 0, 0,
+                                  "library file has no ' * targets:' header line; checking every target", {}, {}});
+    } else if (!version) {
+      claimed = {pp::Target::gl110};  // GLSL: no #version means 1.10
+      if (o.targets != TargetMode::automatic) claimed.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
+    } else if (auto t = target_for_version(version->first, version->second)) {
+      claimed = {*t};
+    } else {
+      own_only = true;
+    }
+
+    auto add = [&](std::optional<pp::Target> t, std::string name, bool is_claimed) {
+      Check c;
+      c.target = std::move(name);
+      c.claimed = is_claimed;
+      fr.checks.push_back(std::move(c));
+      if (is_claimed || o.targets == TargetMode::all)
+        jobs.push_back({i, fr.checks.size() - 1, t});
+    };
+    auto is_claimed = [&](pp::Target t) { return std::find(claimed.begin(), claimed.end(), t) != claimed.end(); };
+
+    if (own_only) {
+      std::string name = std::string(version->second ? "es" : "gl") + std::to_string(version->first);
+      if (o.targets == TargetMode::list) {
+        for (pp::Target t : o.target_list) {
+          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}});
+          fr.checks.back().diagnostics.push_back(
+              {pp::Severity::error, fr.path, 0, 0,
+               "does not claim target " + std::string(pp::target_name(t)) + ": its #version says " + name, {}, {}});
+        }
+      } else {
+        add(std::nullopt, name, true);
+      }
+      continue;
+    }
+    if (o.targets == TargetMode::list) {
+      for (pp::Target t : o.target_list) {
+        if (is_claimed(t)) {
+          add(t, std::string(pp::target_name(t)), true);
+        } else {
+          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}});
+          std::string why = fr.stage == Stage::lib ? "its header claims: " + target_list(claimed)
+                                                   : "its #version means " + target_list(claimed);
+          fr.checks.back().diagnostics.push_back(
+              {pp::Severity::error, fr.path, 0, 0,
+               "does not claim target " + std::string(pp::target_name(t)) + " (" + why + ")", {}, {}});
+        }
+      }
+    } else if (o.targets == TargetMode::all || o.matrix) {
+      for (pp::Target t : pp::all_targets) add(t, std::string(pp::target_name(t)), is_claimed(t));
+    } else {
+      for (pp::Target t : claimed) add(t, std::string(pp::target_name(t)), true);
+    }
+    if (fr.stage != Stage::lib && version && o.targets == TargetMode::automatic) {
+      // the full shader's own version: preprocess without --target so its #version line stays as written
+      for (auto& j : jobs)
+        if (j.file == i) j.target = std::nullopt;
+    }
+
+    if (o.lint) {
+      for (auto& d : lint(data, fr.path, pl.library)) fr.diagnostics.push_back(std::move(d));
+    }
+  }
+
+  // Run the jobs on a pool; each writes only its own slot, so the order is fixed.
+  unsigned n = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  n = static_cast<unsigned>(std::min<std::size_t>(n, std::max<std::size_t>(1, jobs.size())));
+  std::vector<std::vector<std::string>> deps(jobs.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    Worker w(o);
+    for (std::size_t k; (k = next.fetch_add(1)) < jobs.size();) {
+      const Job& j = jobs[k];
+      FileReport& fr = rep.files[j.file];
+      Check& c = fr.checks[j.check];
+      auto t0 = std::chrono::steady_clock::now();
+      UnitInput in;
+      in.path = fr.path;
+      in.stage = fr.stage;
+      in.vulkan = j.target == pp::Target::vk450;
+      in.append_main = fr.stage == Stage::lib && !plan[j.file].main;
+      compile_unit(w.host, w.preprocessor(j.target), w.sources, in, c, deps[k]);
+      c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  };
+  if (n <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < n; ++t) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+  }
+
+  // Not self-contained: a library file fails alone for a target while a file that includes it passes.
+  for (std::size_t f = 0; f < rep.files.size(); ++f) {
+    if (!plan[f].library) continue;
+    FileReport& fr = rep.files[f];
+    char buf[4096];
+    std::string canon = ::realpath(fr.path.c_str(), buf) != nullptr ? buf : fr.path;
+    for (std::size_t ci = 0; ci < fr.checks.size(); ++ci) {
+      Check& c = fr.checks[ci];
+      if (c.compiled || !c.claimed) continue;
+      for (std::size_t k = 0; k < jobs.size(); ++k) {
+        const Job& j = jobs[k];
+        if (j.file == f) continue;
+        const Check& other = rep.files[j.file].checks[j.check];
+        if (other.target != c.target || !other.compiled) continue;
+        if (std::find(deps[k].begin(), deps[k].end(), canon) == deps[k].end()) continue;
+        c.diagnostics.push_back({o.werror ? pp::Severity::error : pp::Severity::warning, fr.path, 0, 0,
+                                 "not self-contained: fails on its own for " + c.target + " but compiles when " +
+                                     rep.files[j.file].path + " includes it first; include what it uses",
+                                 {}, {}});
+        break;
+      }
+    }
+  }
+
+  // Tally: werror turns warnings into errors; a file passes when none of its claimed checks fail.
+  for (auto& fr : rep.files) {
+    auto count = [&](std::vector<pp::Diagnostic>& ds) {
+      for (auto& d : ds) {
+        if (d.severity == pp::Severity::warning && o.werror) d.severity = pp::Severity::error;
+        if (d.severity == pp::Severity::error) ++rep.errors;
+        else if (d.severity == pp::Severity::warning) ++rep.warnings;
+      }
+    };
+    count(fr.diagnostics);
+    bool file_errors = std::any_of(fr.diagnostics.begin(), fr.diagnostics.end(),
+                                   [](const pp::Diagnostic& d) { return d.severity == pp::Severity::error; });
+    fr.passed = !file_errors && !(fr.checks.empty() && !fr.diagnostics.empty());
+    for (auto& c : fr.checks) {
+      count(c.diagnostics);
+      bool errs = std::any_of(c.diagnostics.begin(), c.diagnostics.end(),
+                              [](const pp::Diagnostic& d) { return d.severity == pp::Severity::error; });
+      c.passed = c.claimed ? c.compiled && !errs && !file_errors : (o.targets == TargetMode::all ? c.compiled && !errs : false);
+      bool counts = c.claimed || o.targets == TargetMode::all || !c.diagnostics.empty();
+      if (counts && !c.passed) fr.passed = false;
+    }
+  }
+  return rep;
+}
+
+}  // namespace shadebook::validate
