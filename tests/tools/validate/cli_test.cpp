@@ -1,0 +1,205 @@
+// shadebook validate as a command: exit codes, report formats, -o, -j, and bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support.hpp"
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+struct Cli : ::testing::Test {
+  sbtest::Scratch s{::testing::UnitTest::GetInstance()->current_test_info()->name()};
+  sbtest::Run run(const std::string& args) { return sbtest::shadebook("validate " + args, s.dir.string()); }
+  void SetUp() override {
+    s.write("ok/clean.glsl", sbtest::kCleanLib);
+    s.write("ok/main.frag", "#version 330 core\n#include \"clean.glsl\"\nout vec4 o;\nvoid main() { o = vec4(sb_clean(1.0)); }\n");
+    s.write("bad/inc/a.glsl", "#ifndef A_G\n#define A_G\n#include \"b.glsl\"\n#endif\n");
+    s.write("bad/inc/b.glsl", "#ifndef B_G\n#define B_G\n#include \"c.glsl\"\n#endif\n");
+    s.write("bad/inc/c.glsl", "#ifndef C_G\n#define C_G\n\nfloat fc(float x) { return x * nothing; }\n#endif\n");
+    s.write("bad/deep.frag", "#version 330 core\n#include \"inc/a.glsl\"\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n");
+  }
+};
+
+TEST_F(Cli, PassingFilesExitZero) {
+  auto r = run("ok");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("2 files, 8 file x target checks: 8 passed, 0 failed"));
+}
+
+TEST_F(Cli, ErrorThreeIncludesDeep) {
+  auto r = run("bad/deep.frag");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.err, HasSubstr("bad/inc/c.glsl:4:32: error: 'nothing' : undeclared identifier (gl330)\n"
+                               "note: included from bad/inc/b.glsl:3\n"
+                               "note: included from bad/inc/a.glsl:3\n"
+                               "note: included from bad/deep.frag:2\n"));
+}
+
+TEST_F(Cli, Json) {
+  auto r = run("--format json ok bad/deep.frag");
+  EXPECT_EQ(r.rc, 1);
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["passed"].get<bool>());
+  ASSERT_EQ(j["files"].size(), 3u);
+  EXPECT_EQ(j["files"][0]["path"], "ok/clean.glsl");
+  EXPECT_EQ(j["files"][0]["checks"].size(), 7u);
+  auto d = j["files"][2]["checks"][0]["diagnostics"][0];
+  EXPECT_EQ(d["file"], "bad/inc/c.glsl");
+  EXPECT_EQ(d["line"], 4);
+  EXPECT_EQ(d["included_from"].size(), 3u);
+}
+
+TEST_F(Cli, JunitHasOneTestCasePerFileAndTarget) {
+  auto r = run("--format junit ok bad/deep.frag");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.out, HasSubstr("<testsuites name=\"shadebook validate\" tests=\"9\" failures=\"1\""));
+  EXPECT_THAT(r.out, HasSubstr("<testcase classname=\"ok/clean.glsl\" name=\"ok/clean.glsl [vk450]\""));
+  EXPECT_THAT(r.out, HasSubstr("<failure message=\"&apos;nothing&apos; : undeclared identifier\""));
+}
+
+TEST_F(Cli, Sarif) {
+  auto r = run("--format sarif bad/deep.frag");
+  EXPECT_EQ(r.rc, 1);
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["version"], "2.1.0");
+  auto res = j["runs"][0]["results"][0];
+  EXPECT_EQ(res["level"], "error");
+  EXPECT_EQ(res["locations"][0]["physicalLocation"]["artifactLocation"]["uri"], "bad/inc/c.glsl");
+  EXPECT_EQ(res["locations"][0]["physicalLocation"]["region"]["startLine"], 4);
+  EXPECT_EQ(res["relatedLocations"].size(), 3u);
+}
+
+TEST_F(Cli, OutputIsAtomicAndUnwritablePlacesAreRefused) {
+  auto r = run("--format json -o report.json ok");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::accept(sbtest::slurp(s.path("report.json"))));
+  r = run("-o no/such/folder/report.json ok");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_THAT(r.err, HasSubstr("folder 'no/such/folder' does not exist"));
+  std::filesystem::create_directories(s.path("ro"));
+  std::filesystem::permissions(s.path("ro"), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  if (::geteuid() != 0) {
+    r = run("-o ro/report.json ok");
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_THAT(r.err, HasSubstr("'ro' is not writable"));
+  }
+  std::filesystem::permissions(s.path("ro"), std::filesystem::perms::owner_all);
+  r = run("-o /proc/report.json ok");  // a folder nobody can write, root included
+  EXPECT_NE(r.rc, 0);
+  EXPECT_THAT(r.err, HasSubstr("/proc"));
+}
+
+TEST_F(Cli, ThreadsDoNotChangeTheOutput) {
+  auto a = run("--format junit -j 1 ok bad");
+  auto b = run("--format junit -j 3 ok bad");
+  auto strip = [](std::string x) {  // times differ
+    std::string o;
+    for (std::size_t i = 0; i < x.size();) {
+      auto p = x.find("time=\"", i);
+      if (p == std::string::npos) {
+        o += x.substr(i);
+        break;
+      }
+      o += x.substr(i, p - i);
+      i = x.find('"', p + 6) + 1;
+    }
+    return o;
+  };
+  EXPECT_EQ(strip(a.out), strip(b.out));
+  EXPECT_EQ(a.err, b.err);
+}
+
+TEST_F(Cli, Matrix) {
+  s.write("lib/x.glsl", "/* x\n * targets:  gl330 es300 */\nfloat sb_x(float v) { return v; }\n");
+  auto r = run("--matrix lib/");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("| `x.glsl` | not claimed | not claimed | pass | not claimed | not claimed | pass | not claimed |"));
+}
+
+// --- bad input ----------------------------------------------------------------------------------
+
+TEST_F(Cli, NonexistentPath) {
+  auto r = run("no/such.glsl");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.err, HasSubstr("no/such.glsl: error: no such file or folder"));
+}
+
+TEST_F(Cli, EmptyFolder) {
+  std::filesystem::create_directories(s.path("empty"));
+  s.write("notes/readme.txt", "not a shader\n");
+  auto r = run("empty notes");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.err, HasSubstr("empty: error: folder has no shader files"));
+  EXPECT_THAT(r.err, HasSubstr("notes: error: folder has no shader files"));
+}
+
+TEST_F(Cli, BinaryFile) {
+  s.write("bin.frag", std::string("\x7f" "ELF\x02\x01\x00\x00", 8));
+  auto r = run("bin.frag");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.err, HasSubstr("bin.frag: error: binary file (NUL byte at offset 6), not GLSL source"));
+}
+
+TEST_F(Cli, NotUtf8) {
+  s.write("latin1.glsl", "// caf\xe9\nfloat sb_x;\n");
+  auto r = run("latin1.glsl");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.err, HasSubstr("latin1.glsl: error: not UTF-8 text (invalid byte 0xE9 at offset 6)"));
+}
+
+TEST_F(Cli, FileOver16MiB) {
+  std::string big(16u << 20, ' ');
+  big += "float sb_x;\n";
+  s.write("big.glsl", big);
+  auto r = run("big.glsl");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.err, HasSubstr("big.glsl: error: file is 16 MiB, over the 16 MiB limit for a shader"));
+}
+
+TEST_F(Cli, UnknownTargetOrStage) {
+  auto r = run("--targets gl330,gl999 ok");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown target 'gl999'"));
+  r = run("--stage pixel ok");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown stage 'pixel'"));
+  r = run("--format xml ok");
+  EXPECT_EQ(r.rc, 2);
+  r = run("--bogus ok");
+  EXPECT_EQ(r.rc, 2);
+  r = run("");
+  EXPECT_EQ(r.rc, 2);
+}
+
+TEST_F(Cli, TargetTheFileDoesNotClaim) {
+  s.write("only330.glsl", "/* x\n * targets:  gl330 */\nfloat sb_x(float v) { return v; }\n");
+  auto r = run("--targets gl110 only330.glsl");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.err, HasSubstr("only330.glsl: error: does not claim target gl110 (its header claims: gl330)"));
+  r = run("--targets es300 ok/main.frag");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.err, HasSubstr("does not claim target es300 (its #version means gl330)"));
+}
+
+TEST_F(Cli, ZeroThreads) {
+  auto r = run("-j 0 ok");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_THAT(r.err, HasSubstr("-j 0: the number of threads must be 1 to 1024"));
+}
+
+TEST_F(Cli, StageLibAndIncludesFromTheCommandLine) {
+  s.write("roots/inc/k.glsl", "#ifndef K_G\n#define K_G\nfloat sb_k(float v) { return v * K; }\n#endif\n");
+  s.write("user.glsl", "#include \"inc/k.glsl\"\nfloat sb_user(float v) { return sb_k(v); }\n");
+  auto r = run("-I roots -D K=2.0 --targets gl110,vk450 --stage lib user.glsl");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  r = run("-I roots --targets gl110 user.glsl");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_THAT(r.err, HasSubstr("roots/inc/k.glsl:3:"));
+  EXPECT_THAT(r.err, HasSubstr("'K' : undeclared identifier"));
+}
+
+}  // namespace
