@@ -1,6 +1,16 @@
 # tests of tools/validate (and of the glslang-differential proof of tools/preprocess).
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(SPIRV-Tools CONFIG REQUIRED)
 shadebook_test(validate_test SOURCES validate_test.cpp cli_test.cpp
   LIBS shadebook::validate shadebook::preprocess nlohmann_json::nlohmann_json)
 add_dependencies(validate_test shadebook)
 target_compile_definitions(validate_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+
+# The glslang differential proof of the preprocessor (issue 2); its source lives beside the
+# preprocessor's tests, its corpus in tests/tools/preprocess/data/differential/.
+find_package(SPIRV-Tools-opt CONFIG REQUIRED)
+shadebook_test(glslang_differential_test SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/preprocess/glslang_differential_test.cpp
+  LIBS shadebook::preprocess glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  SPIRV-Tools-opt SPIRV-Tools-static)
