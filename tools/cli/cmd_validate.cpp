@@ -38,6 +38,8 @@ options:
   --no-lint                no lint warnings
   --format F               text (default): file:line:col: severity: message; json; junit; sarif
   -o FILE                  write the report to FILE (atomically) instead of standard output
+  -MF FILE                 write a Make/Ninja depfile listing every file read (for build systems)
+  -MT TARGET               the depfile's target (default: the -o file, else FILE without .d)
   -j N                     threads (default: the number of cores)
   --matrix                 print the portability matrix (file x target: pass / fail / not
                            claimed) as a Markdown table
@@ -56,7 +58,7 @@ bool valid_identifier(std::string_view s) {
 int run(Args args) {
   validate::Options o;
   std::vector<std::string> paths;
-  std::string format = "text", output;
+  std::string format = "text", output, depfile, dep_target;
   bool matrix = false, only_paths = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -136,6 +138,14 @@ int run(Args args) {
       if (v.empty() || *end != '\0' || n < 1 || n > 1024)
         return usage_error("validate", "-j " + v + ": the number of threads must be 1 to 1024");
       o.jobs = static_cast<unsigned>(n);
+    } else if (a == "-MF") {
+      if (!need(a)) return usage_error("validate", "-MF needs a file name");
+      depfile = v;
+    } else if (a == "-MT") {
+      if (!need(a)) return usage_error("validate", "-MT needs a target name");
+      dep_target = v;
+    } else if (a == "-MD") {
+      // accepted for symmetry with shadebook include; -MF names the file
     } else if (a == "--matrix") {
       matrix = true;
     } else {
@@ -165,6 +175,31 @@ int run(Args args) {
     fr.diagnostics.push_back(*it);
     r.files.insert(r.files.begin(), std::move(fr));
     ++r.errors;
+  }
+
+  if (!depfile.empty()) {
+    std::vector<std::string> deps;
+    for (const auto& f : r.files)
+      for (const auto& c : f.checks)
+        for (const auto& d : c.dependencies)
+          if (std::find(deps.begin(), deps.end(), d) == deps.end()) deps.push_back(d);
+    std::string target = !dep_target.empty() ? dep_target : !output.empty() ? output : depfile.substr(0, depfile.size() - (depfile.size() > 2 && depfile.compare(depfile.size() - 2, 2, ".d") == 0 ? 2 : 0));
+    auto esc = [](const std::string& x) {
+      std::string e;
+      for (char ch : x) {
+        if (ch == ' ' || ch == '#' || ch == '\\') e += '\\';
+        if (ch == '$') e += '$';
+        e += ch;
+      }
+      return e;
+    };
+    std::string text = esc(target) + ":";
+    for (const auto& d : deps) text += " \\\n  " + esc(d);
+    text += "\n";
+    if (auto err = io::atomic_write(depfile, text); !err.empty()) {
+      std::fprintf(stderr, "shadebook validate: error: %s\n", err.c_str());
+      return 2;
+    }
   }
 
   std::string report;

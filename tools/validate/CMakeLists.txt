@@ -15,4 +15,6 @@ set_target_properties(shadebook_validate PROPERTIES EXPORT_NAME validate POSITIO
 if(SHADEBOOK_INSTALL)
   install(TARGETS shadebook_validate EXPORT shadebookTargets)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # shadebook_add_shaders, included by shadebookConfig.cmake
+  install(FILES ${PROJECT_SOURCE_DIR}/cmake/ShadebookShaders.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shadebook)
 endif()

@@ -343,7 +343,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
       std::string name = std::string(version->second ? "es" : "gl") + std::to_string(version->first);
       if (o.targets == TargetMode::list) {
         for (pp::Target t : o.target_list) {
-          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}});
+          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}});
           fr.checks.back().diagnostics.push_back(
               {pp::Severity::error, fr.path, 0, 0,
                "does not claim target " + std::string(pp::target_name(t)) + ": its #version says " + name, {}, {}});
@@ -358,7 +358,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
         if (is_claimed(t)) {
           add(t, std::string(pp::target_name(t)), true);
         } else {
-          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}});
+          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}});
           std::string why = fr.stage == Stage::lib ? "its header claims: " + target_list(claimed)
                                                    : "its #version means " + target_list(claimed);
           fr.checks.back().diagnostics.push_back(
@@ -401,6 +401,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
       in.append_main = fr.stage == Stage::lib && !plan[j.file].main;
       compile_unit(w.host, w.preprocessor(j.target), w.sources, in, c, deps[k]);
       c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      c.dependencies = deps[k];
     }
   };
   if (n <= 1) {

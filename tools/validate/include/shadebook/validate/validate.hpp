@@ -52,6 +52,7 @@ struct Check {
   bool passed = false;       // compiled and no errors (lint errors with --werror included)
   double seconds = 0;
   std::vector<pp::Diagnostic> diagnostics;  // mapped to the user's files
+  std::vector<std::string> dependencies;    // canonical paths of every file the check read
 };
 
 struct FileReport {
