@@ -1,1 +1,2 @@
-# Tests of harness/reference/: the CPU mirrors of glsl/shadebook/.
+# Tests of harness/reference/: the CPU mirrors of glsl/shadebook/, one executable per area.
+shadebook_test(reference_transform_test SOURCES transform_test.cpp LIBS shadebook::reference)

@@ -1,0 +1,23 @@
+// shadebook/common/safe.hpp: mirror of glsl/shadebook/common/safe.glsl.
+#pragma once
+
+#include <concepts>
+
+#include <glm/glm.hpp>
+
+#include "shadebook/common/constants.hpp"
+
+namespace shadebook::ref {
+
+template <glm::length_t N, std::floating_point T>
+glm::vec<N, T> safeNormalize(glm::vec<N, T> v, glm::vec<N, T> fallback) {
+  T l2 = glm::dot(v, v);
+  return l2 > T(SB_TINY) ? v * glm::inversesqrt(l2) : fallback;  // zero vector: caller's choice
+}
+
+template <std::floating_point T>
+T safeAtan(T y, T x) {
+  return glm::abs(x) + glm::abs(y) > T(SB_TINY) ? glm::atan(y, x) : T(0);  // atan(0, 0) undefined
+}
+
+}  // namespace shadebook::ref
