@@ -1,2 +1,3 @@
 # Tests of harness/reference/: the CPU mirrors of glsl/shadebook/, one executable per area.
 shadebook_test(reference_transform_test SOURCES transform_test.cpp LIBS shadebook::reference)
+shadebook_test(reference_interpolation_test SOURCES interpolation_test.cpp LIBS shadebook::reference)

@@ -1,0 +1,73 @@
+/* shadebook/interpolation/bilinear.glsl: bilinear interpolation on the unit square and on a rectangle.
+ * use:      float sb_bilinear(float q00, float q10, float q01, float q11, vec2 t)
+ * use:      vec2 sb_bilinear(vec2 q00, vec2 q10, vec2 q01, vec2 q11, vec2 t)
+ * use:      vec3 sb_bilinear(vec3 q00, vec3 q10, vec3 q01, vec3 q11, vec2 t)
+ * use:      vec4 sb_bilinear(vec4 q00, vec4 q10, vec4 q01, vec4 q11, vec2 t)
+ * use:      float sb_bilinear(vec2 p, vec2 p0, vec2 p1, float q00, float q10, float q01, float q11)
+ * use:      vec2 sb_bilinear(vec2 p, vec2 p0, vec2 p1, vec2 q00, vec2 q10, vec2 q01, vec2 q11)
+ * use:      vec3 sb_bilinear(vec2 p, vec2 p0, vec2 p1, vec3 q00, vec3 q10, vec3 q01, vec3 q11)
+ * use:      vec4 sb_bilinear(vec2 p, vec2 p0, vec2 p1, vec4 q00, vec4 q10, vec4 q01, vec4 q11)
+ * requires: GLSL 1.10 / ES 1.00 and later
+ * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
+ * ref:      the notes §2.1.1 (2.1.2) to (2.1.5)
+ * mirror:   harness/reference/shadebook/interpolation/bilinear.hpp
+ * domain:   sb_bilinear: q00 [-100, 100]; q10 [-100, 100]; q01 [-100, 100]; q11 [-100, 100]; t [0, 1]; p [-1, 1]; p0 [-10, -1]; p1 [1, 10]
+ * edges:    sb_bilinear: t = 0; q10 = q00; p = p0; p = p1
+ * ops:      sb_bilinear: add 9, mul 6, div 2
+ * offdomain: sb_bilinear: p outside the rectangle (or t outside [0, 1]) extrapolates; a rectangle side shorter than SB_EPSILON uses coordinate 0 along it (finite)
+ */
+#ifndef SB_INTERPOLATION_BILINEAR_GLSL
+#define SB_INTERPOLATION_BILINEAR_GLSL
+
+#include "shadebook/common/constants.glsl"
+#include "shadebook/interpolation/lerp.glsl"
+
+// Position in a rectangle to unit-square coordinates; a side shorter than SB_EPSILON counts as
+// degenerate and takes coordinate 0 there (the q00/q01 side), instead of dividing by zero.
+vec2 sb_bilinear_unitCoords(vec2 p, vec2 p0, vec2 p1) {
+    vec2 d = p1 - p0;
+    return vec2(abs(d.x) > SB_EPSILON ? (p.x - p0.x) / d.x : 0.0,
+                abs(d.y) > SB_EPSILON ? (p.y - p0.y) / d.y : 0.0);
+}
+
+// Unit square: q00 at t = (0, 0), q10 at (1, 0), q01 at (0, 1), q11 at (1, 1); x first (2.1.2, 2.1.3), then y (2.1.4).
+float sb_bilinear(float q00, float q10, float q01, float q11, vec2 t) {
+    return sb_lerp(sb_lerp(q00, q10, t.x), sb_lerp(q01, q11, t.x), t.y);
+}
+
+// Rectangle with corners p0 = (x0, y0) and p1 = (x1, y1): (2.1.5), evaluated as the unit-square form.
+float sb_bilinear(vec2 p, vec2 p0, vec2 p1, float q00, float q10, float q01, float q11) {
+    return sb_bilinear(q00, q10, q01, q11, sb_bilinear_unitCoords(p, p0, p1));
+}
+
+// Unit square: q00 at t = (0, 0), q10 at (1, 0), q01 at (0, 1), q11 at (1, 1); x first (2.1.2, 2.1.3), then y (2.1.4).
+vec2 sb_bilinear(vec2 q00, vec2 q10, vec2 q01, vec2 q11, vec2 t) {
+    return sb_lerp(sb_lerp(q00, q10, t.x), sb_lerp(q01, q11, t.x), t.y);
+}
+
+// Rectangle with corners p0 = (x0, y0) and p1 = (x1, y1): (2.1.5), evaluated as the unit-square form.
+vec2 sb_bilinear(vec2 p, vec2 p0, vec2 p1, vec2 q00, vec2 q10, vec2 q01, vec2 q11) {
+    return sb_bilinear(q00, q10, q01, q11, sb_bilinear_unitCoords(p, p0, p1));
+}
+
+// Unit square: q00 at t = (0, 0), q10 at (1, 0), q01 at (0, 1), q11 at (1, 1); x first (2.1.2, 2.1.3), then y (2.1.4).
+vec3 sb_bilinear(vec3 q00, vec3 q10, vec3 q01, vec3 q11, vec2 t) {
+    return sb_lerp(sb_lerp(q00, q10, t.x), sb_lerp(q01, q11, t.x), t.y);
+}
+
+// Rectangle with corners p0 = (x0, y0) and p1 = (x1, y1): (2.1.5), evaluated as the unit-square form.
+vec3 sb_bilinear(vec2 p, vec2 p0, vec2 p1, vec3 q00, vec3 q10, vec3 q01, vec3 q11) {
+    return sb_bilinear(q00, q10, q01, q11, sb_bilinear_unitCoords(p, p0, p1));
+}
+
+// Unit square: q00 at t = (0, 0), q10 at (1, 0), q01 at (0, 1), q11 at (1, 1); x first (2.1.2, 2.1.3), then y (2.1.4).
+vec4 sb_bilinear(vec4 q00, vec4 q10, vec4 q01, vec4 q11, vec2 t) {
+    return sb_lerp(sb_lerp(q00, q10, t.x), sb_lerp(q01, q11, t.x), t.y);
+}
+
+// Rectangle with corners p0 = (x0, y0) and p1 = (x1, y1): (2.1.5), evaluated as the unit-square form.
+vec4 sb_bilinear(vec2 p, vec2 p0, vec2 p1, vec4 q00, vec4 q10, vec4 q01, vec4 q11) {
+    return sb_bilinear(q00, q10, q01, q11, sb_bilinear_unitCoords(p, p0, p1));
+}
+
+#endif

@@ -1,0 +1,49 @@
+/* shadebook/interpolation/smoothstep.glsl: smooth step exactly as the notes define it, and smoother step.
+ * use:      float sb_smoothstep(float a, float b, float x)
+ * use:      float sb_smootherstep(float a, float b, float x)
+ * requires: GLSL 1.10 / ES 1.00 and later
+ * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
+ * ref:      the notes §2.4 (2.4.1); Perlin, Improving Noise, SIGGRAPH 2002 (smootherstep)
+ * mirror:   harness/reference/shadebook/interpolation/smoothstep.hpp
+ * domain:   sb_smoothstep: a [-10, 0]; b [0.01, 10]; x [-12, 12]
+ * domain:   sb_smootherstep: a [-10, 0]; b [0.01, 10]; x [-12, 12]
+ * edges:    sb_smoothstep: b = a; x = a; x = b
+ * edges:    sb_smootherstep: b = a; x = a; x = b
+ * ops:      sb_smoothstep: add 3, mul 3, div 1, max 1
+ * ops:      sb_smootherstep: add 4, mul 5, div 1, max 1
+ * offdomain: sb_smoothstep: a >= b (undefined for GLSL's smoothstep) gives 0 for x < a and 1 for x >= a, the cases of (2.4.1) taken in order
+ * offdomain: sb_smootherstep: a >= b gives 0 for x < a and 1 for x >= a, like sb_smoothstep
+ */
+#ifndef SB_INTERPOLATION_SMOOTHSTEP_GLSL
+#define SB_INTERPOLATION_SMOOTHSTEP_GLSL
+
+#include "shadebook/common/constants.glsl"
+
+// (2.4.1): 0 for x < a, 1 for x >= b, t^2 (3 - 2t) with t = (x - a) / (b - a) otherwise. For a > b
+// the first two cases overlap on [b, a); they are taken in the order written, so the result is a
+// step at a. The cubic is reached only when a <= x < b, so b - a > 0 there; max() only guards a
+// denormal difference that a GPU may flush to zero.
+float sb_smoothstep(float a, float b, float x) {
+    if (x < a) {
+        return 0.0;
+    }
+    if (x >= b) {
+        return 1.0;
+    }
+    float t = (x - a) / max(b - a, SB_TINY);
+    return t * t * (3.0 - 2.0 * t);
+}
+
+// Same cases, 6t^5 - 15t^4 + 10t^3: zero first and second derivatives at both ends.
+float sb_smootherstep(float a, float b, float x) {
+    if (x < a) {
+        return 0.0;
+    }
+    if (x >= b) {
+        return 1.0;
+    }
+    float t = (x - a) / max(b - a, SB_TINY);
+    return t * t * t * (t * (6.0 * t - 15.0) + 10.0);
+}
+
+#endif
