@@ -10,7 +10,7 @@
  * edges:    sb_smoothstep: b = a; x = a; x = b
  * edges:    sb_smootherstep: b = a; x = a; x = b
  * ops:      sb_smoothstep: add 3, mul 3, div 1, max 1
- * ops:      sb_smootherstep: add 4, mul 5, div 1, max 1
+ * ops:      sb_smootherstep: add 5, mul 5, div 1, max 1, min 1
  * offdomain: sb_smoothstep: a >= b (undefined for GLSL's smoothstep) gives 0 for x < a and 1 for x >= a, the cases of (2.4.1) taken in order
  * offdomain: sb_smootherstep: a >= b gives 0 for x < a and 1 for x >= a, like sb_smoothstep
  */
@@ -34,7 +34,9 @@ float sb_smoothstep(float a, float b, float x) {
     return t * t * (3.0 - 2.0 * t);
 }
 
-// Same cases, 6t^5 - 15t^4 + 10t^3: zero first and second derivatives at both ends.
+// Same cases, s(t) = 6t^5 - 15t^4 + 10t^3: zero first and second derivatives at both ends.
+// Evaluated from the nearer end (s(t) = 1 - s(1 - t)): the quintic summed near t = 1 cancels to
+// ~15 ULPs in float and steps backwards; from the end it is within an ULP and monotonic.
 float sb_smootherstep(float a, float b, float x) {
     if (x < a) {
         return 0.0;
@@ -43,7 +45,9 @@ float sb_smootherstep(float a, float b, float x) {
         return 1.0;
     }
     float t = (x - a) / max(b - a, SB_TINY);
-    return t * t * t * (t * (6.0 * t - 15.0) + 10.0);
+    float u = min(t, 1.0 - t);
+    float s = u * u * u * (u * (6.0 * u - 15.0) + 10.0);
+    return t > 0.5 ? 1.0 - s : s;
 }
 
 #endif

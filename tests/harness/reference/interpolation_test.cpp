@@ -247,10 +247,8 @@ TYPED_TEST(Interpolation, SmoothstepAndSmootherstepAreMonotonic) {
     for (int i = 0; i <= 4000; ++i) {
       T x = T(-10) + T(i) * T(20) / T(4000);
       T s = ref::smoothstep(a, b, x), s2 = ref::smootherstep(a, b, x);
-      // float rounding of the quintic near t = 1 may step back by an ULP of 1; double may not
-      T slack = std::is_same_v<T, float> ? T(2.4e-7) : T(0);
       EXPECT_GE(s, prev) << a << " " << b << " " << x;
-      EXPECT_GE(s2 + slack, prev2) << a << " " << b << " " << x;
+      EXPECT_GE(s2, prev2) << a << " " << b << " " << x;
       EXPECT_GE(s, T(0));
       EXPECT_LE(s, T(1));
       prev = s;
@@ -288,13 +286,15 @@ TYPED_TEST(Interpolation, SmoothstepWithEqualOrReversedEdgesIsTheNotesStep) {
   EXPECT_TRUE(sbtest::finite(ref::smoothstep(T(0), tiny, T(0))));
 }
 
-TEST(InterpolationDouble, SmootherstepHandValuesAndFlatEnds) {
-  using T = double;
+TYPED_TEST(Interpolation, SmootherstepHandValuesAndFlatEnds) {
+  using T = TypeParam;
   EXPECT_EQ(ref::smootherstep(T(0), T(1), T(0.5)), T(0.5));
   EXPECT_EQ(ref::smootherstep(T(0), T(1), T(0.25)), T(0.103515625));  // 6/1024 - 15/256 + 10/64
   EXPECT_EQ(ref::smootherstep(T(0), T(1), T(0)), T(0));
   EXPECT_EQ(ref::smootherstep(T(0), T(1), T(1)), T(1));
   T h = T(1e-3);
-  EXPECT_LT(ref::smootherstep(T(0), T(1), h) / h, T(1e-5));  // slope ~ 30 h^2
-  EXPECT_LT((T(1) - ref::smootherstep(T(0), T(1), T(1) - h)) / h, T(1e-5));
+  EXPECT_LT(ref::smootherstep(T(0), T(1), h) / h, T(1.1e-5));  // s(h) = 10 h^3 (1 - 1.5 h + ...)
+  // from the nearer end, as accurate near 1 as near 0 (the plain quintic is ~100x off in float)
+  EXPECT_TRUE(nearScalar(T(1) - ref::smootherstep(T(0), T(1), T(1) - h), ref::smootherstep(T(0), T(1), h),
+                         T(2) * std::numeric_limits<T>::epsilon()));
 }

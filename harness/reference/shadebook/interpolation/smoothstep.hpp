@@ -30,7 +30,9 @@ T smootherstep(T a, T b, T x) {
     return T(1);
   }
   T t = (x - a) / glm::max(b - a, T(SB_TINY));
-  return t * t * t * (t * (T(6) * t - T(15)) + T(10));
+  T u = glm::min(t, T(1) - t);  // from the nearer end: no cancellation near t = 1
+  T s = u * u * u * (u * (T(6) * u - T(15)) + T(10));
+  return t > T(0.5) ? T(1) - s : s;
 }
 
 }  // namespace shadebook::ref
