@@ -1,3 +1,4 @@
 # Tests of harness/reference/: the CPU mirrors of glsl/shadebook/, one executable per area.
 shadebook_test(reference_transform_test SOURCES transform_test.cpp LIBS shadebook::reference)
 shadebook_test(reference_interpolation_test SOURCES interpolation_test.cpp LIBS shadebook::reference)
+shadebook_test(reference_geometry_test SOURCES geometry_test.cpp LIBS shadebook::reference)
