@@ -95,8 +95,9 @@ function(shadebook_add_shaders)
       add_custom_command(OUTPUT "${header}"
         COMMAND "${CMAKE_COMMAND}" -E make_directory "${header_dir}"
         COMMAND "${exe}" include ${embed_target} ${common} --emit cpp --symbol "${SB_NAMESPACE}::${symbol}"
-                -MD -MF "${header}.d" -MT "${header}" -o "${header}" "${rel}"
-        WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+                -MD -MF "${header}.d" -MT "${header}" -o "${header}" "${abs}"
+        # run from the build folder with absolute paths, so the depfile names every file absolutely
+        WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
         DEPENDS "${abs}" "${stamp}"
         DEPFILE "${header}.d"
         COMMENT "shadebook include --emit cpp ${rel}"

@@ -14,3 +14,10 @@ find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 shadebook_test(glslang_differential_test SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/preprocess/glslang_differential_test.cpp
   LIBS shadebook::preprocess glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
   SPIRV-Tools-opt SPIRV-Tools-static)
+
+# The installed package used by a consumer project (tests/install/): configures and builds a tiny
+# project, so it runs serially and takes some seconds.
+add_test(NAME install.consumer_project
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${PROJECT_BINARY_DIR}/test-scratch/install-consumer
+          -P ${PROJECT_SOURCE_DIR}/tests/install/consumer_test.cmake)
+set_tests_properties(install.consumer_project PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS install)

@@ -1,0 +1,66 @@
+# The installed package, used by a consumer project (tests/install/consumer):
+#   cmake -DBUILD_DIR=<shadebook build> -DWORK=<scratch folder> -P consumer_test.cmake
+# installs shadebook into WORK/prefix, builds the consumer against it (find_package(shadebook),
+# shadebook::glsl, shadebook::preprocess, shadebook_add_shaders with EMBED and TESTS), runs it and
+# its per-shader tests, checks that touching an included file rebuilds exactly its dependents,
+# then breaks that included file and checks that the build fails naming the file and line.
+cmake_minimum_required(VERSION 3.25)
+foreach(v BUILD_DIR WORK)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "consumer_test: -D${v}=... is required")
+  endif()
+endforeach()
+get_filename_component(here "${CMAKE_CURRENT_LIST_FILE}" DIRECTORY)
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(rc "${rc}" PARENT_SCOPE)
+  set(out "${out}${err}" PARENT_SCOPE)
+  if(NOT what STREQUAL "may-fail" AND NOT rc EQUAL 0)
+    message(FATAL_ERROR "consumer_test: ${what} failed (${rc}):\n${out}${err}")
+  endif()
+endfunction()
+
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+run("install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK}/prefix")
+file(COPY "${here}/consumer/" DESTINATION "${WORK}/src")
+
+run("configure the consumer" "${CMAKE_COMMAND}" -S "${WORK}/src" -B "${WORK}/build" -G Ninja
+    "-DCMAKE_PREFIX_PATH=${WORK}/prefix" -DCMAKE_BUILD_TYPE=Release)
+run("build the consumer" "${CMAKE_COMMAND}" --build "${WORK}/build")
+run("run the consumer" "${WORK}/build/consumer")
+if(NOT out MATCHES "lit [0-9]+ bytes, sky [0-9]+ bytes, has_main 1")
+  message(FATAL_ERROR "consumer_test: unexpected consumer output: ${out}")
+endif()
+run("the consumer's per-shader tests" "${CMAKE_CTEST_COMMAND}" --test-dir "${WORK}/build" --output-on-failure)
+if(NOT out MATCHES "shadebook_validate.consumer_shaders.shaders/lit.frag.gl330")
+  message(FATAL_ERROR "consumer_test: no per-shader test ran:\n${out}")
+endif()
+
+# Touch a file only lit.frag includes: ninja must plan lit.frag's steps and none of sky.frag's.
+file(TOUCH "${WORK}/src/shaders/inc/tint.glsl")
+run("ninja -n" ninja -C "${WORK}/build" -n)
+if(NOT out MATCHES "lit\\.frag" OR out MATCHES "sky\\.frag")
+  message(FATAL_ERROR "consumer_test: touching inc/tint.glsl should rebuild lit.frag only:\n${out}")
+endif()
+# And a file both include: both.
+file(TOUCH "${WORK}/src/shaders/inc/common.glsl")
+run("ninja -n" ninja -C "${WORK}/build" -n)
+if(NOT out MATCHES "lit\\.frag" OR NOT out MATCHES "sky\\.frag")
+  message(FATAL_ERROR "consumer_test: touching inc/common.glsl should rebuild both shaders:\n${out}")
+endif()
+run("rebuild" "${CMAKE_COMMAND}" --build "${WORK}/build")
+
+# Break the included file on line 5: the build fails and names that file and line, with the chain.
+file(WRITE "${WORK}/src/shaders/inc/tint.glsl"
+  "#ifndef SB_CONSUMER_TINT\n#define SB_CONSUMER_TINT\n#include \"common.glsl\"\nvec3 sb_consumerTint(vec3 c, float t) {\n    return c * sb_consumerWav(t);\n}\n#endif\n")
+run(may-fail "${CMAKE_COMMAND}" --build "${WORK}/build")
+if(rc EQUAL 0)
+  message(FATAL_ERROR "consumer_test: the build passed with a broken include:\n${out}")
+endif()
+if(NOT out MATCHES "shaders/inc/tint\\.glsl:5:16: error: 'sb_consumerWav' : no matching overloaded function found"
+   OR NOT out MATCHES "note: included from shaders/lit\\.frag:2")
+  message(FATAL_ERROR "consumer_test: the failure does not name shaders/inc/tint.glsl:5 and its chain:\n${out}")
+endif()
+message(STATUS "consumer_test: passed")
