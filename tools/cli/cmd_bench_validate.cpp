@@ -1,5 +1,257 @@
-// shadebook bench validate: placeholder until the benchmark lands.
+// shadebook bench validate: `shadebook validate` against glslangValidator on the same inputs.
+//
+// Inputs: the library (glsl/shadebook/) and the synthetic include tree of the spine issue (650
+// files, 1-12 includes each, nesting up to 8, ~2 KB per file, guards everywhere, fixed seed), every
+// file for all seven targets. Measured, in one run:
+//   shadebook      `shadebook validate --targets all` over the folder: one process, every file x target
+//   per-invocation glslangValidator once per file and target, on the translation unit shadebook
+//                  checks (flattened, with #version and precision; library files with an empty main);
+//                  vk450 with -V (SPIR-V, as shadebook generates and validates it). When the full run
+//                  would take over ~2 minutes a regular sample is timed and scaled; the output says so.
+//   batch          glslangValidator -t given every GL-target unit in one invocation; vk450 is left
+//                  out of this one because glslangValidator -V links all its inputs into one module
+//                  (so shadebook is timed on the six GL targets for this ratio).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
 #include "command.hpp"
+#include "shadebook/io/atomic_file.hpp"
+#include "shadebook/preprocess/preprocess.hpp"
+#include "shadebook/validate/validate.hpp"
+
 namespace shadebook::cli {
-int bench_validate(Args) { return 2; }
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// Runs argv directly (no shell: the batch command line is far over a shell's limits), output
+// discarded; returns the wall time.
+double run_timed(const std::vector<std::string>& argv, int* status = nullptr) {
+  std::vector<char*> av;
+  for (const auto& a : argv) av.push_back(const_cast<char*>(a.c_str()));
+  av.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  auto t0 = Clock::now();
+  pid_t pid = 0;
+  int st = -1;
+  if (posix_spawnp(&pid, av[0], &fa, nullptr, av.data(), environ) == 0) ::waitpid(pid, &st, 0);
+  double secs = std::chrono::duration<double>(Clock::now() - t0).count();
+  posix_spawn_file_actions_destroy(&fa);
+  if (status) *status = st >= 0 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return secs;
+}
+
+std::vector<std::string> split_args(std::vector<std::string> head, const std::vector<std::string>& tail) {
+  head.insert(head.end(), tail.begin(), tail.end());
+  return head;
+}
+
+std::string self_exe() {
+  char buf[4096];
+  ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "shadebook";
+}
+
+struct Unit {
+  std::string path;  // the translation unit written for glslangValidator
+  bool vulkan;
+};
+
+struct Figures {
+  std::string name;
+  std::size_t files = 0, units = 0, gl_units = 0;
+  double shadebook_s = 0, shadebook_gl_s = 0;
+  int shadebook_status = 0;
+  double per_invocation_s = 0;  // total, scaled when sampled
+  std::size_t sampled = 0;      // invocations actually timed
+  double batch_s = 0;
+  int per_invocation_failures = 0, batch_status = 0;
+};
+
+// Writes the units shadebook validates (one per file x target) for glslangValidator.
+std::vector<Unit> write_units(const std::vector<std::string>& files, const std::vector<std::string>& includes,
+                              const std::string& out) {
+  std::vector<Unit> units;
+  pp::FileSystemHost host;
+  for (pp::Target t : pp::all_targets) {
+    pp::Options o;
+    o.include_dirs = includes;
+    o.include_dirs.push_back(pp::library_glsl_dir());
+    o.target = t;
+    o.source_table = false;
+    pp::Preprocessor pre(host, o);
+    const std::string dir = out + "/" + std::string(pp::target_name(t));
+    fs::create_directories(dir);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const std::string& f = files[i];
+      std::size_t slash = f.find_last_of('/');
+      pp::Result r = pre.run_text("#include \"" + f.substr(slash + 1) + "\"\nvoid main() {}\n", "unit", f.substr(0, slash));
+      if (!r.ok) continue;
+      std::string path = dir + "/u" + std::to_string(i) + ".frag";
+      if (!io::atomic_write(path, r.text).empty()) continue;
+      units.push_back({path, t == pp::Target::vk450});
+    }
+  }
+  return units;
+}
+
+Figures measure(const std::string& name, const std::string& folder, const std::vector<std::string>& includes,
+                const std::string& scratch, unsigned jobs, double per_invocation_budget_s) {
+  Figures fg;
+  fg.name = name;
+  std::vector<pp::Diagnostic> errs;
+  std::vector<std::string> files = validate::collect({folder}, errs);
+  fg.files = files.size();
+  std::vector<std::string> inc;
+  for (const auto& i : includes) inc.push_back("-I"), inc.push_back(i);
+  const std::string exe = self_exe();
+  const std::string j = std::to_string(jobs);
+  fg.shadebook_s = run_timed(split_args({exe, "validate", "--targets", "all", "--no-lint", "-j", j}, split_args(inc, {folder})),
+                             &fg.shadebook_status);
+  fg.shadebook_gl_s = run_timed(split_args({exe, "validate", "--targets", "gl110,gl120,gl330,gl450,es100,es300", "--no-lint", "-j", j},
+                                           split_args(inc, {folder})));
+
+  std::vector<Unit> units = write_units(files, includes, scratch + "/" + name);
+  fg.units = units.size();
+  auto invocation = [](const Unit& u) {
+    return u.vulkan ? std::vector<std::string>{"glslangValidator", "-V", "--target-env", "vulkan1.0", "-o", "/dev/null", u.path}
+                    : std::vector<std::string>{"glslangValidator", u.path};
+  };
+  // Per invocation: estimate from 20 units spread over the set, then time every unit, or a regular
+  // sample of them when the whole run would exceed the budget (scaled to the full count).
+  double probe = 0;
+  const std::size_t probe_n = std::min<std::size_t>(20, units.size());
+  for (std::size_t k = 0; k < probe_n; ++k) probe += run_timed(invocation(units[k * units.size() / probe_n]));
+  const double full_estimate = probe / static_cast<double>(std::max<std::size_t>(1, probe_n)) * static_cast<double>(units.size());
+  std::size_t stride = 1;
+  if (full_estimate > per_invocation_budget_s)
+    stride = static_cast<std::size_t>(std::ceil(full_estimate / per_invocation_budget_s));
+  double t = 0;
+  std::size_t timed = 0;
+  for (std::size_t i = stride / 2; i < units.size(); i += stride) {
+    int st = 0;
+    t += run_timed(invocation(units[i]), &st);
+    fg.per_invocation_failures += st != 0;
+    ++timed;
+  }
+  fg.sampled = timed;
+  fg.per_invocation_s = t / static_cast<double>(timed) * static_cast<double>(units.size());
+
+  // Batch: every GL-target unit in one glslangValidator -t invocation.
+  std::vector<std::string> batch = {"glslangValidator", "-t"};
+  for (const auto& u : units)
+    if (!u.vulkan) batch.push_back(u.path), ++fg.gl_units;
+  fg.batch_s = run_timed(batch, &fg.batch_status);
+  return fg;
+}
+
+std::string fmt(double v, int prec = 3) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+
+}  // namespace
+
+int bench_validate(Args args) {
+  bool json = false;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  double budget = 120;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--format" && i + 1 < args.size() && (args[i + 1] == "json" || args[i + 1] == "text")) {
+      json = args[++i] == "json";
+    } else if (args[i] == "-j" && i + 1 < args.size() && std::atoi(args[i + 1].c_str()) > 0) {
+      jobs = static_cast<unsigned>(std::atoi(args[++i].c_str()));
+    } else if (args[i] == "--budget" && i + 1 < args.size() && std::atof(args[i + 1].c_str()) > 0) {
+      budget = std::atof(args[++i].c_str());
+    } else if (args[i] == "-h" || args[i] == "--help") {
+      std::puts("usage: shadebook bench validate [--format text|json] [-j N] [--budget SECONDS]\n\n"
+                "Times shadebook validate over the library and a synthetic include tree, all targets, against\n"
+                "glslangValidator once per file and target (sampled and scaled past --budget, default 120 s)\n"
+                "and glslangValidator -t over all GL-target units in one invocation.");
+      return 0;
+    } else {
+      return usage_error("bench", "validate: unknown option '" + args[i] + "'");
+    }
+  }
+  int probe = 0;
+  run_timed({"glslangValidator", "--version"}, &probe);
+  if (probe != 0) {
+    std::fprintf(stderr, "shadebook bench validate: error: glslangValidator not found (Debian package glslang-tools)\n");
+    return 1;
+  }
+  char tmpl[] = "/tmp/shadebook-bench-validate-XXXXXX";
+  if (::mkdtemp(tmpl) == nullptr) {
+    std::fprintf(stderr, "shadebook bench validate: error: cannot create a scratch folder\n");
+    return 1;
+  }
+  const std::string scratch = tmpl;
+  const std::string tree = scratch + "/tree";
+  if (auto e = validate::write_tree(validate::synthetic_tree(650, 8, 1), tree); !e.empty()) {
+    std::fprintf(stderr, "shadebook bench validate: error: %s\n", e.c_str());
+    return 1;
+  }
+  std::vector<Figures> all;
+  const std::string lib = pp::library_glsl_dir();
+  if (!lib.empty() && fs::is_directory(lib + "/shadebook")) all.push_back(measure("library", lib + "/shadebook", {}, scratch, jobs, budget));
+  all.push_back(measure("synthetic", tree + "/synthetic", {tree}, scratch, jobs, budget));
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+
+  std::string out;
+  if (json) {
+    out = "{\n  \"benchmark\": \"validate\",\n  \"cores\": " + std::to_string(std::thread::hardware_concurrency()) +
+          ",\n  \"jobs\": " + std::to_string(jobs) + ",\n  \"targets\": 7,\n  \"sets\": [";
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const Figures& f = all[i];
+      out += std::string(i ? "," : "") + "\n    {\"name\": \"" + f.name + "\", \"files\": " + std::to_string(f.files) +
+             ", \"units\": " + std::to_string(f.units) + ", \"gl_units\": " + std::to_string(f.gl_units) +
+             ",\n     \"shadebook_s\": " + fmt(f.shadebook_s, 4) + ", \"shadebook_status\": " + std::to_string(f.shadebook_status) +
+             ", \"shadebook_gl_targets_s\": " + fmt(f.shadebook_gl_s, 4) +
+             ",\n     \"glslang_per_invocation_s\": " + fmt(f.per_invocation_s, 4) + ", \"per_invocation_sampled\": " +
+             std::to_string(f.sampled) + ", \"per_invocation_scaled\": " + (f.sampled < f.units ? "true" : "false") +
+             ", \"per_invocation_failures_in_sample\": " + std::to_string(f.per_invocation_failures) +
+             ",\n     \"glslang_batch_gl_targets_s\": " + fmt(f.batch_s, 4) + ", \"batch_status\": " + std::to_string(f.batch_status) +
+             ",\n     \"ratio_vs_per_invocation\": " + fmt(f.per_invocation_s / f.shadebook_s, 2) +
+             ", \"ratio_vs_batch\": " + fmt(f.batch_s / f.shadebook_gl_s, 2) + "}";
+    }
+    out += "\n  ]\n}\n";
+  } else {
+    out = "shadebook bench validate: " + std::to_string(std::thread::hardware_concurrency()) + " cores, -j " +
+          std::to_string(jobs) + ", all seven targets\n";
+    for (const auto& f : all) {
+      out += "\n" + f.name + ": " + std::to_string(f.files) + " files, " + std::to_string(f.units) + " file x target units\n";
+      out += "  shadebook validate (all targets, one process)      " + fmt(f.shadebook_s) + " s" +
+             (f.shadebook_status ? " (exit " + std::to_string(f.shadebook_status) + ")" : "") + "\n";
+      out += "  glslangValidator once per file and target          " + fmt(f.per_invocation_s) + " s" +
+             (f.sampled < f.units ? "  (sampled " + std::to_string(f.sampled) + " of " + std::to_string(f.units) + ", scaled)" : "") +
+             "\n";
+      out += "  ratio                                              " + fmt(f.per_invocation_s / f.shadebook_s, 1) + "x\n";
+      out += "  shadebook validate (six GL targets)                " + fmt(f.shadebook_gl_s) + " s\n";
+      out += "  glslangValidator -t, " + std::to_string(f.gl_units) + " GL units in one invocation   " + fmt(f.batch_s) + " s" +
+             (f.batch_status ? " (exit " + std::to_string(f.batch_status) + ")" : "") + "\n";
+      out += "  ratio                                              " + fmt(f.batch_s / f.shadebook_gl_s, 1) + "x\n";
+    }
+    out += "\n(vk450 is not in the batch figure: glslangValidator -V links all its inputs into one module.)\n";
+  }
+  std::fputs(out.c_str(), stdout);
+  return 0;
+}
+
 }  // namespace shadebook::cli

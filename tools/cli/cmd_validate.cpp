@@ -34,6 +34,8 @@ options:
                            generated translation unit per target and type-checked
   -I DIR                   add an include root (before the library's glsl/)
   -D NAME[=VALUE]          add '#define NAME VALUE' after #version
+  --spirv-all-functions    vk450, library files: every function into the SPIR-V and through
+                           the validator, not only what main calls (slower on large trees)
   --werror                 lint warnings are errors
   --no-lint                no lint warnings
   --format F               text (default): file:line:col: severity: message; json; junit; sarif
@@ -121,6 +123,8 @@ int run(Args args) {
       o.stage = *s;
     } else if (a == "--werror") {
       o.werror = true;
+    } else if (a == "--spirv-all-functions") {
+      o.spirv_all_functions = true;
     } else if (a == "--no-lint") {
       o.lint = false;
     } else if (a == "--format") {

@@ -203,3 +203,18 @@ TEST_F(Cli, StageLibAndIncludesFromTheCommandLine) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Bench, IsATableOfSubcommands) {
+  auto r = sbtest::shadebook("bench --help", SHADEBOOK_BINARY_DIR);
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_THAT(r.out, HasSubstr("validate"));
+  r = sbtest::shadebook("bench nonsense", SHADEBOOK_BINARY_DIR);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown benchmark 'nonsense'"));
+  r = sbtest::shadebook("bench validate --bogus", SHADEBOOK_BINARY_DIR);
+  EXPECT_EQ(r.rc, 2);
+}
+
+}  // namespace

@@ -149,7 +149,10 @@ void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& 
   const EShLanguage lang = language(in.stage);
   EShMessages messages = EShMsgDefault;
   if (in.vulkan) messages = static_cast<EShMessages>(messages | EShMsgSpvRules | EShMsgVulkanRules);
-  if (in.stage == Stage::lib) messages = static_cast<EShMessages>(messages | EShMsgKeepUncalled);
+  // Every function of a library file into the SPIR-V (and so through the validator), on request:
+  // glslang otherwise drops what main does not call; the type checks cover every body either way.
+  if (in.stage == Stage::lib && in.vulkan && in.spirv_all_functions)
+    messages = static_cast<EShMessages>(messages | EShMsgKeepUncalled);
 
   glslang::TShader shader(lang);
   const char* strings[] = {text.c_str()};

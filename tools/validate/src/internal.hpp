@@ -24,6 +24,7 @@ struct UnitInput {
   Stage stage = Stage::frag;
   bool vulkan = false;
   bool append_main = false;  // a library file: the generated translation unit gets an empty main
+  bool spirv_all_functions = false;
 };
 
 // Preprocess `in.path` with `pre` (whose host is `host`), compile it with glslang, and for

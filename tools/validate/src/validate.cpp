@@ -399,6 +399,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
       in.stage = fr.stage;
       in.vulkan = j.target == pp::Target::vk450;
       in.append_main = fr.stage == Stage::lib && !plan[j.file].main;
+      in.spirv_all_functions = o.spirv_all_functions;
       compile_unit(w.host, w.preprocessor(j.target), w.sources, in, c, deps[k]);
       c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       c.dependencies = deps[k];

@@ -38,6 +38,9 @@ struct Options {
   // The portability matrix: every target is listed; those a file does not claim are marked so,
   // not compiled, and not failures.
   bool matrix = false;
+  // vk450, library files: put every function into the SPIR-V so the validator sees every body
+  // (glslang drops functions main does not call; about 7x the vk450 time on a large tree).
+  bool spirv_all_functions = false;
   unsigned jobs = 0;    // 0: the number of cores
   std::size_t max_file_size = 16u << 20;
   // The library root (glsl/): files under <root>/shadebook/ get the library lint rules.
