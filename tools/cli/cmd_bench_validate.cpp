@@ -214,10 +214,17 @@ int bench_validate(Args args) {
   std::error_code ec;
   fs::remove_all(scratch, ec);
 
+  // The load while it ran: on a shared machine, other work slows both sides (and skews ratios).
+  std::string load = "?";
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    char b[64] = {};
+    if (std::fgets(b, sizeof b, f)) load = std::string(b).substr(0, std::string(b).find(' '));
+    std::fclose(f);
+  }
   std::string out;
   if (json) {
     out = "{\n  \"benchmark\": \"validate\",\n  \"cores\": " + std::to_string(std::thread::hardware_concurrency()) +
-          ",\n  \"jobs\": " + std::to_string(jobs) + ",\n  \"targets\": 7,\n  \"sets\": [";
+          ",\n  \"load_average_1min\": " + load + ",\n  \"jobs\": " + std::to_string(jobs) + ",\n  \"targets\": 7,\n  \"sets\": [";
     for (std::size_t i = 0; i < all.size(); ++i) {
       const Figures& f = all[i];
       out += std::string(i ? "," : "") + "\n    {\"name\": \"" + f.name + "\", \"files\": " + std::to_string(f.files) +
@@ -234,7 +241,7 @@ int bench_validate(Args args) {
     out += "\n  ]\n}\n";
   } else {
     out = "shadebook bench validate: " + std::to_string(std::thread::hardware_concurrency()) + " cores, -j " +
-          std::to_string(jobs) + ", all seven targets\n";
+          std::to_string(jobs) + ", all seven targets, load average " + load + "\n";
     for (const auto& f : all) {
       out += "\n" + f.name + ": " + std::to_string(f.files) + " files, " + std::to_string(f.units) + " file x target units\n";
       out += "  shadebook validate (all targets, one process)      " + fmt(f.shadebook_s) + " s" +
