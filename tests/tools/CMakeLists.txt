@@ -1,1 +1,2 @@
-# tests of tools/
+add_subdirectory(preprocess)
+add_subdirectory(cli)

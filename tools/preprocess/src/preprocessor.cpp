@@ -553,7 +553,9 @@ class Run {
       for (const auto& r : roots_) candidates.push_back((r == "/" ? "" : r) + "/" + name);
     }
     std::vector<std::string> searched;
+    std::set<std::string> tried;
     for (const auto& c : candidates) {
+      if (!tried.insert(c).second) continue;
       const Resolved& r = p_.resolve(c);
       if (r.kind == EntryKind::missing) {
         searched.push_back("searched: " + p_.host.display(c));
@@ -652,7 +654,12 @@ class Run {
     }
 
     int next_phys = 0;  // physical lines already emitted
-    bool need_line = !is_root || true;
+    // An included file always starts with a #line; the root only when something is put before
+    // its first line (a #version it did not have there, defines, the table, an extension).
+    bool need_line = !is_root || !(version_at_ == 1 || version_line_.empty() || !p_.options.target) ||
+                     !p_.options.defines.empty() || p_.options.lines == LineMode::google ||
+                     (p_.options.lines == LineMode::numeric && p_.options.source_table);
+    if (is_root && !version_line_.empty() && version_at_ != 1) need_line = true;
     auto sync = [&](int phys_index) {
       if (need_line) {
         line_directive(phys_index + 1, source, f.name);

@@ -1,0 +1,12 @@
+# The embedded header is made at build time by the shadebook program itself, with a depfile, as
+# engines would: editing data/embed_part.glsl regenerates it.
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated_shader.hpp)
+add_custom_command(OUTPUT ${generated}
+  COMMAND shadebook include -I ${CMAKE_CURRENT_SOURCE_DIR}/data --emit cpp --symbol test_data::embed_frag
+          -o ${generated} -MD -MF ${generated}.d -MT ${generated} ${CMAKE_CURRENT_SOURCE_DIR}/data/embed.frag
+  DEPFILE ${generated}.d
+  DEPENDS shadebook ${CMAKE_CURRENT_SOURCE_DIR}/data/embed.frag
+  COMMENT "shadebook include --emit cpp data/embed.frag")
+shadebook_test(include_cli_test SOURCES include_cli_test.cpp ${generated} LIBS shadebook::preprocess LABELS cli)
+target_include_directories(include_cli_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(include_cli_test shadebook)

@@ -1,0 +1,1 @@
+shadebook_test(preprocess_test SOURCES preprocessor_test.cpp LIBS shadebook::preprocess LABELS preprocess SANITIZED)
