@@ -6,7 +6,7 @@ include(GoogleTest)
 # sanitized_tests builds just those.
 add_custom_target(sanitized_tests)
 
-# shadebook_test(NAME SOURCES... [LIBS ...] [LABELS ...] [SANITIZED])
+# shadebook_test(NAME SOURCES... [LIBS ...] [LABELS label] [SANITIZED])
 function(shadebook_test name)
   cmake_parse_arguments(T "SANITIZED" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
@@ -14,12 +14,14 @@ function(shadebook_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     SHADEBOOK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADEBOOK_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  set(labels ${T_LABELS})
+  # One label per test (gtest_discover_tests flattens lists): its area, or "sanitized" for the
+  # suites that the ASan+UBSan build runs again.
+  set(label ${T_LABELS})
   if(T_SANITIZED)
-    list(APPEND labels sanitized)
+    set(label sanitized)
     add_dependencies(sanitized_tests ${name})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(tools)

@@ -189,6 +189,16 @@ TEST(Preprocess, PrecisionComesAfterTheRootsExtensions) {
   EXPECT_LT(r.text.find("#extension GL_EXT_shader_framebuffer_fetch"), r.text.find("precision highp float;"));
 }
 
+TEST(Preprocess, PrecisionStaysOutsideTheRootsConditionals) {
+  Tree t;
+  t.options.target = pp::Target::es300;
+  t.host.add("/src/main.frag", "#version 300 es\n#ifdef FANCY\nfloat x;\n#endif\nout highp vec4 c;\n");
+  auto r = t.run("/src/main.frag");
+  ASSERT_TRUE(r.ok) << t.errors();
+  EXPECT_LT(r.text.find("precision highp float;"), r.text.find("#ifdef FANCY"));
+  EXPECT_THAT(r.text, HasSubstr("precision highp int;\n#line 2 1\n#ifdef FANCY\n"));
+}
+
 TEST(Preprocess, TargetMatchingTheFilesVersionKeepsItsProfile) {
   Tree t;
   t.options.target = pp::Target::gl450;

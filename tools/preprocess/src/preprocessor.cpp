@@ -357,8 +357,7 @@ class Run {
  public:
   Run(Preprocessor::Impl& impl, std::vector<std::string> roots) : p_(impl), roots_(std::move(roots)) {}
 
-  Result go(FileInfo& root, const std::string& root_dir_canonical) {
-    root_dir_ = root_dir_canonical;
+  Result go(FileInfo& root) {
     result_.map.mode = p_.options.lines;
     Source out_src;
     out_src.name = "<output>";
@@ -409,7 +408,6 @@ class Run {
 
   Preprocessor::Impl& p_;
   std::vector<std::string> roots_;
-  std::string root_dir_;
   Result result_;
   std::string body_;
   std::vector<Origin> body_origins_;
@@ -468,12 +466,14 @@ class Run {
   void put_phys(const FileInfo& f, int phys, int source, bool last_of_root) {
     const PhysLine& pl = f.phys[static_cast<std::size_t>(phys)];
     body_.append(f.text, pl.offset, pl.length + pl.eol);
-    if (pl.eol == 0 && !last_of_root) body_ += '\n';
-    if (pl.eol != 0 || !last_of_root) body_origins_.push_back({source, phys + 1});
-    else body_origins_.push_back({source, phys + 1});
+    if (pl.eol == 0 && !last_of_root) body_ += '\n';  // the next file must start on a new line
+    body_origins_.push_back({source, phys + 1});
   }
   void line_directive(int next_line, int source, const std::string& name) {
     if (p_.options.lines == LineMode::none) return;
+    put_line(line_directive_text(next_line, source, name), {-1, 0});
+  }
+  std::string line_directive_text(int next_line, int source, const std::string& name) const {
     // GLSL >= 3.30 and ES: the next line is N; before 3.30, N + 1.
     const bool next_is_n = version_es_ || version_number_ >= 330;
     const int n = next_is_n ? next_line : next_line - 1;
@@ -488,24 +488,33 @@ class Run {
     } else {
       d += std::to_string(source);
     }
-    put_line(d, {-1, 0});
+    return d;
   }
+  // The default precision an ES target needs goes before the root's first code, outside every
+  // conditional: when that code sits inside an #if, it is inserted before the outermost #if.
   void flush_precision() {
     if (!precision_pending_) return;
     precision_pending_ = false;
-    if (version_number_ == 100) {
-      put_line("#ifdef GL_FRAGMENT_PRECISION_HIGH", {-1, 0});
-      put_line("precision highp float;", {-1, 0});
-      put_line("#else", {-1, 0});
-      put_line("precision mediump float;", {-1, 0});
-      put_line("#endif", {-1, 0});
-    } else {
-      put_line("precision highp float;", {-1, 0});
-      put_line("precision highp int;", {-1, 0});
+    std::vector<std::string> lines;
+    if (version_number_ == 100)
+      lines = {"#ifdef GL_FRAGMENT_PRECISION_HIGH", "precision highp float;", "#else", "precision mediump float;", "#endif"};
+    else
+      lines = {"precision highp float;", "precision highp int;"};
+    if (!outer_if_) {
+      for (const auto& l : lines) put_line(l, {-1, 0});
+      return;
     }
-    precision_flushed_ = true;
+    if (p_.options.lines != LineMode::none) lines.push_back(line_directive_text(outer_if_->line, 1, stack_.front().file->name));
+    std::string text;
+    for (const auto& l : lines) text += l + "\n";
+    body_.insert(outer_if_->body_at, text);
+    body_origins_.insert(body_origins_.begin() + static_cast<std::ptrdiff_t>(outer_if_->origins_at), lines.size(), Origin{-1, 0});
   }
-  bool precision_flushed_ = false;
+  struct Mark {
+    std::size_t body_at, origins_at;
+    int line;
+  };
+  std::optional<Mark> outer_if_;  // where the root's outermost open #if began
 
   // -- #version in the root
   void find_version(FileInfo& root) {
@@ -539,10 +548,6 @@ class Run {
   int version_index_ = -1;
 
   // -- include resolution
-  struct Found {
-    FileInfo* file = nullptr;
-  };
-
   FileInfo* resolve_include(const FileInfo& from, const LogicalLine& ll, const std::string& name, bool angled) {
     const int line = ll.first + 1;
     std::vector<std::string> candidates;
@@ -648,7 +653,7 @@ class Run {
     if (f.encoding_error) {
       Line at = line_of(f, f.encoding_error->offset);
       error(f, at.line, at.column,
-            f.encoding_error->message + " at byte offset " + std::to_string(f.encoding_error->offset + (0)));
+            f.encoding_error->message + " at byte offset " + std::to_string(f.encoding_error->offset));
       stack_.pop_back();
       return;
     }
@@ -725,6 +730,7 @@ class Run {
             break;
           }
           if_lines_.push_back(line);
+          if (stack_.size() == 1 && fr.if_depth == 1) outer_if_ = Mark{body_.size(), body_origins_.size(), line};
           pass();
           break;
         }
@@ -737,6 +743,7 @@ class Run {
           if (static_cast<int>(li) != f.guard_close || !f.guard) --fr.cond_depth;
           if_lines_.pop_back();
           pass();
+          if (stack_.size() == 1 && fr.if_depth == 0) outer_if_.reset();
           break;
         case Kind::version:
           if (!is_root) {
@@ -759,7 +766,7 @@ class Run {
           FileInfo* inc = resolve_include(f, ll, name, angled);
           if (inc == nullptr) break;
           note_dependency(*inc);
-          if (is_root) flush_precision_before_include();
+          if (is_root) flush_precision();  // included code may need it
           include(*inc, f, ll, source);
           need_line = true;
           if (ll.opens_comment) {
@@ -780,11 +787,7 @@ class Run {
     }
     stack_.pop_back();
   }
-  std::vector<int> if_lines_;
-
-  void flush_precision_before_include() {
-    if (precision_pending_) flush_precision();
-  }
+  std::vector<int> if_lines_;  // the lines of the open #ifs along the include stack
 
   void include(FileInfo& inc, const FileInfo& from, const LogicalLine& ll, int source) {
     const int line = ll.first + 1;
@@ -850,8 +853,6 @@ class Run {
         add("//   " + std::to_string(i) + "  " + result_.map.sources[i].name);
     }
     for (const auto& [name, value] : p_.options.defines) add("#define " + name + (value.empty() ? "" : " " + value));
-    const bool body_starts_in_step = head_origins.size() == 1 && version_at_ == 1 && !precision_flushed_;
-    (void)body_starts_in_step;
     result_.text = head + body_;
     result_.map.lines = head_origins;
     result_.map.lines.insert(result_.map.lines.end(), body_origins_.begin(), body_origins_.end());
@@ -880,7 +881,7 @@ Result Preprocessor::run(const std::string& path) {
   if (std::find(roots.begin(), roots.end(), dir) == roots.end()) roots.push_back(dir);
   FileInfo& f = impl_->load(r.canonical, roots);
   Run run(*impl_, roots);
-  return run.go(f, dir);
+  return run.go(f);
 }
 
 Result Preprocessor::run_text(std::string_view text, const std::string& name, const std::string& dir) {
@@ -900,7 +901,7 @@ Result Preprocessor::run_text(std::string_view text, const std::string& name, co
     confirm_guard(f);
   }
   Run run(*impl_, roots);
-  return run.go(f, cdir);
+  return run.go(f);
 }
 
 }  // namespace shadebook::pp

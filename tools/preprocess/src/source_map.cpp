@@ -69,9 +69,7 @@ std::vector<IncludeSite> SourceMap::chain(int source) const {
   std::vector<IncludeSite> c;
   for (int s = source; s > 0 && s < static_cast<int>(sources.size());) {
     const Source& src = sources[static_cast<std::size_t>(s)];
-    if (src.parent <= 0 && src.parent != 1 && src.parent < 1) {
-      if (src.parent < 1) break;
-    }
+    if (src.parent < 1) break;  // the root
     c.push_back({sources[static_cast<std::size_t>(src.parent)].display, src.parent_line});
     s = src.parent;
   }
