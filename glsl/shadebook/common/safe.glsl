@@ -3,18 +3,23 @@
  * use:      vec3 sb_safeNormalize(vec3 v, vec3 fallback)
  * use:      vec4 sb_safeNormalize(vec4 v, vec4 fallback)
  * use:      float sb_safeAtan(float y, float x)
+ * use:      float sb_safePow(float x, float y)
  * requires: GLSL 1.10 / ES 1.00 and later
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      GLSL 4.60 §8.4 (normalize of a zero vector and atan(0, 0) are undefined)
  * mirror:   harness/reference/shadebook/common/safe.hpp
  * domain:   sb_safeNormalize: v [-10, 10]; fallback [-1, 1]
  * domain:   sb_safeAtan: y [-10, 10]; x [-10, 10]
+ * domain:   sb_safePow: x [0, 1]; y [0, 128]
  * edges:    sb_safeNormalize: v = 0
  * edges:    sb_safeAtan: x = 0; y = 0
+ * edges:    sb_safePow: x = 0; y = 0
  * ops:      sb_safeNormalize: dot 1, inversesqrt 1, mul 1
  * ops:      sb_safeAtan: atan 1
+ * ops:      sb_safePow: pow(y) 1
  * offdomain: sb_safeNormalize: |v|^2 <= SB_TINY (|v| <= 1e-9) gives fallback
  * offdomain: sb_safeAtan: |x| + |y| <= SB_TINY gives 0
+ * offdomain: sb_safePow: x <= SB_TINY (zero or negative) gives 0 for y > 0 and 1 for y <= 0 (0^0 = 1), instead of GLSL's undefined pow
  */
 #ifndef SB_COMMON_SAFE_GLSL
 #define SB_COMMON_SAFE_GLSL
@@ -38,6 +43,12 @@ vec4 sb_safeNormalize(vec4 v, vec4 fallback) {
 
 float sb_safeAtan(float y, float x) {
     return abs(x) + abs(y) > SB_TINY ? atan(y, x) : 0.0; // atan(0, 0) is undefined in GLSL
+}
+
+// max(x, 0)^y with 0^y = 0 for y > 0 and 0^0 = 1: GLSL's pow is undefined for x < 0 and for
+// x = 0, y <= 0. (Flooring x at a small constant instead would be wrong for small y: 1e-18^0.01 = 0.66.)
+float sb_safePow(float x, float y) {
+    return x > SB_TINY ? pow(x, y) : (y > 0.0 ? 0.0 : 1.0);
 }
 
 #endif

@@ -498,3 +498,14 @@ TYPED_TEST(Transform, NlerpIsNormalisedLerp) {
     EXPECT_TRUE(near(ref::quatNlerp(q0, q1, t), glm::normalize(glm::mix(q0, q1, t)), tol<T>()));
   }
 }
+
+TYPED_TEST(Transform, SafePowIsPowWithZeroToTheZeroOne) {
+  using T = TypeParam;
+  EXPECT_TRUE(sbtest::nearScalar(ref::safePow(T(0.5), T(3)), T(0.125), tol<T>()));
+  EXPECT_EQ(ref::safePow(T(0.7), T(0)), T(1));
+  EXPECT_EQ(ref::safePow(T(0), T(0)), T(1));
+  EXPECT_EQ(ref::safePow(T(0), T(2)), T(0));
+  EXPECT_EQ(ref::safePow(T(-0.5), T(2)), T(0));     // negative base: max(x, 0)^y
+  EXPECT_EQ(ref::safePow(T(-0.5), T(0.01)), T(0));  // a floored base would give 1e-18^0.01 = 0.66
+  EXPECT_TRUE(sbtest::finite(ref::safePow(T(0), T(-3))));
+}

@@ -1,6 +1,7 @@
 // shadebook/common/safe.hpp: mirror of glsl/shadebook/common/safe.glsl.
 #pragma once
 
+#include <cmath>
 #include <concepts>
 
 #include <glm/glm.hpp>
@@ -18,6 +19,11 @@ glm::vec<N, T> safeNormalize(glm::vec<N, T> v, glm::vec<N, T> fallback) {
 template <std::floating_point T>
 T safeAtan(T y, T x) {
   return glm::abs(x) + glm::abs(y) > T(SB_TINY) ? glm::atan(y, x) : T(0);  // atan(0, 0) undefined
+}
+
+template <std::floating_point T>
+T safePow(T x, T y) {
+  return x > T(SB_TINY) ? std::pow(x, y) : (y > T(0) ? T(0) : T(1));
 }
 
 }  // namespace shadebook::ref

@@ -1,0 +1,59 @@
+/* shadebook/lighting/attenuation.glsl: distance and cone falloff of a light.
+ * use:      float sb_attenuation(float d, float kc, float kl, float kq)
+ * use:      float sb_spotFactor(vec3 L, vec3 spotDirection, float exponent)
+ * use:      float sb_spotFactor(vec3 L, vec3 spotDirection, float exponent, float cosCutoff)
+ * use:      float sb_windowedFalloff(float d, float radius)
+ * requires: GLSL 1.10 / ES 1.00 and later
+ * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
+ * ref:      the notes §3.1.1 (3.1.1), §3.1.2 (3.1.2); OpenGL 2.1 spec §2.14.1; Karis, Real Shading in Unreal Engine 4, SIGGRAPH 2013 course (windowed falloff)
+ * mirror:   harness/reference/shadebook/lighting/attenuation.hpp
+ * domain:   sb_attenuation: d [0, 1000]; kc [0, 10]; kl [0, 10]; kq [0, 10]
+ * domain:   sb_spotFactor: L unit; spotDirection unit; exponent [0, 128]; cosCutoff [-1, 1]
+ * domain:   sb_windowedFalloff: d [0, 1000]; radius [0.01, 1000]
+ * edges:    sb_attenuation: d = 0; kc = 0; kl = 0; kq = 0
+ * edges:    sb_spotFactor: spotDirection = -L; spotDirection = L; exponent = 0; cosCutoff = -1
+ * edges:    sb_windowedFalloff: d = 0; d = radius
+ * ops:      sb_attenuation: add 2, mul 2, div 1, max 1
+ * ops:      sb_spotFactor: dot 1, pow(exponent) 1
+ * ops:      sb_windowedFalloff: abs 1, div 2, max 1, min 1, mul 5, add 2
+ * offdomain: sb_attenuation: all-zero coefficients (a denominator below SB_EPSILON) give 1/SB_EPSILON = 1e6, not Inf; negative values are off the domain
+ * offdomain: sb_spotFactor: exponent 0 gives 1 everywhere, behind the spot too (0^0 = 1 via sb_safePow; OpenGL's uniform spot); cosCutoff <= -1 means no cone (OpenGL's 180 degree cutoff): 1
+ * offdomain: sb_windowedFalloff: radius below SB_EPSILON is SB_EPSILON (everything beyond it is dark); d >= radius gives exactly 0
+ */
+#ifndef SB_LIGHTING_ATTENUATION_GLSL
+#define SB_LIGHTING_ATTENUATION_GLSL
+
+#include "shadebook/common/safe.glsl"
+
+// (3.1.1): 1 / (kc + kl d + kq d^2), d the distance to the light.
+float sb_attenuation(float d, float kc, float kl, float kq) {
+    return 1.0 / max(kc + (kl + kq * d) * d, SB_EPSILON); // all-zero coefficients: finite, not Inf
+}
+
+// (3.1.2)'s numerator: max(<-R, L>, 0)^exponent with R = spotDirection, the unit direction the
+// spot points in, and L the unit vector from the surface to the light.
+float sb_spotFactor(vec3 L, vec3 spotDirection, float exponent) {
+    return sb_safePow(dot(-L, spotDirection), exponent); // max(., 0)^exponent; pow(0, 0) is undefined
+}
+
+// OpenGL's spot light: 0 outside the cone <-L, R> < cos(cutoff), the factor above inside; a
+// cosCutoff of -1 (a 180 degree cutoff) is no spot light at all: 1.
+float sb_spotFactor(vec3 L, vec3 spotDirection, float exponent, float cosCutoff) {
+    if (cosCutoff <= -1.0) {
+        return 1.0;
+    }
+    float c = dot(-L, spotDirection);
+    return c < cosCutoff ? 0.0 : sb_safePow(c, exponent);
+}
+
+// Inverse-square falloff windowed to reach exactly 0 at radius:
+// clamp(1 - (d / radius)^4, 0, 1)^2 / (d^2 + 1). The + 1 (one unit, e.g. a metre) keeps it finite
+// at d = 0 and is the light's size; d^4 / radius^4 is clamped before the power so nothing overflows.
+float sb_windowedFalloff(float d, float radius) {
+    float x = min(abs(d) / max(radius, SB_EPSILON), 1.0);
+    float x2 = x * x;
+    float w = 1.0 - x2 * x2;
+    return w * w / (d * d + 1.0);
+}
+
+#endif

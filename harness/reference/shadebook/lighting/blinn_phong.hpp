@@ -1,0 +1,38 @@
+// shadebook/lighting/blinn_phong.hpp: mirror of glsl/shadebook/lighting/blinn_phong.glsl.
+#pragma once
+
+#include <cmath>
+#include <concepts>
+
+#include <glm/glm.hpp>
+
+#include "shadebook/common/safe.hpp"
+
+namespace shadebook::ref {
+
+template <std::floating_point T>
+glm::vec<3, T> halfway(glm::vec<3, T> L, glm::vec<3, T> V) {
+  return safeNormalize(L + V, glm::vec<3, T>(T(0)));
+}
+
+template <std::floating_point T>
+T blinnPhong(glm::vec<3, T> N, glm::vec<3, T> L, glm::vec<3, T> V, T shininess) {
+  if (glm::dot(N, L) <= T(0)) {
+    return T(0);
+  }
+  glm::vec<3, T> H = safeNormalize(L + V, glm::vec<3, T>(T(0)));
+  return safePow(glm::dot(N, H), shininess);
+}
+
+template <std::floating_point T>
+T blinnPhongNormalization(T shininess) {
+  return (shininess + T(2)) * (shininess + T(4)) /
+         (T(8) * T(SB_PI) * (shininess + std::exp2(T(-0.5) * shininess)));
+}
+
+template <std::floating_point T>
+T blinnPhongNormalized(glm::vec<3, T> N, glm::vec<3, T> L, glm::vec<3, T> V, T shininess) {
+  return blinnPhongNormalization(shininess) * blinnPhong(N, L, V, shininess);
+}
+
+}  // namespace shadebook::ref
