@@ -14,10 +14,10 @@
  * edges:    sb_spotFactor: spotDirection = -L; spotDirection = L; exponent = 0; cosCutoff = -1
  * edges:    sb_windowedFalloff: d = 0; d = radius
  * ops:      sb_attenuation: add 2, mul 2, div 1, max 1
- * ops:      sb_spotFactor: dot 1, pow(exponent) 1
+ * ops:      sb_spotFactor: dot 1, min 1, pow(exponent) 1
  * ops:      sb_windowedFalloff: abs 1, div 2, max 1, min 1, mul 5, add 2
  * offdomain: sb_attenuation: all-zero coefficients (a denominator below SB_EPSILON) give 1/SB_EPSILON = 1e6, not Inf; negative values are off the domain
- * offdomain: sb_spotFactor: exponent 0 gives 1 everywhere, behind the spot too (0^0 = 1 via sb_safePow; OpenGL's uniform spot); cosCutoff <= -1 means no cone (OpenGL's 180 degree cutoff): 1
+ * offdomain: sb_spotFactor: exponent 0 gives 1 everywhere, behind the spot too (0^0 = 1 via sb_safePow; OpenGL's uniform spot); cosCutoff <= -1 means no cone (OpenGL's 180 degree cutoff): 1; non-unit vectors: the cosine is clamped to 1 before the power (result in [0, 1])
  * offdomain: sb_windowedFalloff: radius below SB_EPSILON is SB_EPSILON (everything beyond it is dark); d >= radius gives exactly 0
  */
 #ifndef SB_LIGHTING_ATTENUATION_GLSL
@@ -33,7 +33,7 @@ float sb_attenuation(float d, float kc, float kl, float kq) {
 // (3.1.2)'s numerator: max(<-R, L>, 0)^exponent with R = spotDirection, the unit direction the
 // spot points in, and L the unit vector from the surface to the light.
 float sb_spotFactor(vec3 L, vec3 spotDirection, float exponent) {
-    return sb_safePow(dot(-L, spotDirection), exponent); // max(., 0)^exponent; pow(0, 0) is undefined
+    return sb_safePow(min(dot(-L, spotDirection), 1.0), exponent); // max(., 0)^exponent; pow(0, 0) is undefined
 }
 
 // OpenGL's spot light: 0 outside the cone <-L, R> < cos(cutoff), the factor above inside; a
@@ -43,7 +43,7 @@ float sb_spotFactor(vec3 L, vec3 spotDirection, float exponent, float cosCutoff)
         return 1.0;
     }
     float c = dot(-L, spotDirection);
-    return c < cosCutoff ? 0.0 : sb_safePow(c, exponent);
+    return c < cosCutoff ? 0.0 : sb_safePow(min(c, 1.0), exponent);
 }
 
 // Inverse-square falloff windowed to reach exactly 0 at radius:

@@ -16,11 +16,11 @@
  * edges:    sb_blinnPhongNormalization: shininess = 0
  * edges:    sb_blinnPhongNormalized: L = N; V = N; shininess = 0
  * ops:      sb_halfway: add 3, dot 1, inversesqrt 1, mul 3
- * ops:      sb_blinnPhong: dot 3, add 3, inversesqrt 1, mul 3, pow(shininess) 1
+ * ops:      sb_blinnPhong: dot 3, add 3, inversesqrt 1, mul 3, min 1, pow(shininess) 1
  * ops:      sb_blinnPhongNormalization: add 3, mul 4, div 1, exp2 1
- * ops:      sb_blinnPhongNormalized: dot 3, add 6, inversesqrt 1, mul 8, pow(shininess) 1, div 1, exp2 1
+ * ops:      sb_blinnPhongNormalized: dot 3, add 6, inversesqrt 1, mul 8, min 1, pow(shininess) 1, div 1, exp2 1
  * offdomain: sb_halfway: V = -L has no halfway vector: vec3(0)
- * offdomain: sb_blinnPhong: 0 whenever dot(N, L) <= 0 (3.2.8); V = -L gives 0 (for shininess > 0); shininess 0 gives 1 on the lit side
+ * offdomain: sb_blinnPhong: 0 whenever dot(N, L) <= 0 (3.2.8); V = -L gives 0 (for shininess > 0); shininess 0 gives 1 on the lit side; a non-unit N: <N, H> is clamped to 1 before the power (result in [0, 1])
  * offdomain: sb_blinnPhongNormalization: shininess < 0 is off the domain (finite down to -1.9)
  * offdomain: sb_blinnPhongNormalized: as sb_blinnPhong, times sb_blinnPhongNormalization
  */
@@ -40,7 +40,7 @@ float sb_blinnPhong(vec3 N, vec3 L, vec3 V, float shininess) {
         return 0.0;
     }
     vec3 H = sb_safeNormalize(L + V, vec3(0.0));
-    return sb_safePow(dot(N, H), shininess); // max(<N, H>, 0)^f; GLSL's pow(0, 0) is undefined
+    return sb_safePow(min(dot(N, H), 1.0), shininess); // max(<N, H>, 0)^f; GLSL's pow(0, 0) is undefined
 }
 
 // The factor that makes the lobe conserve energy: with f = k <N, H>^s, the reflected fraction

@@ -10,8 +10,8 @@
  * edges:    sb_reflectedLight: L = N
  * edges:    sb_phong: L = N; V = L; V = N; shininess = 0
  * ops:      sb_reflectedLight: reflect 1
- * ops:      sb_phong: dot 2, reflect 1, pow(shininess) 1
- * offdomain: sb_phong: 0 whenever dot(N, L) <= 0 (3.2.5); shininess 0 gives 1 on the lit side (0^0 = 1, via sb_safePow); negative shininess is off the domain (finite: 1 where <R, V> <= 0)
+ * ops:      sb_phong: dot 2, reflect 1, min 1, pow(shininess) 1
+ * offdomain: sb_phong: 0 whenever dot(N, L) <= 0 (3.2.5); shininess 0 gives 1 on the lit side (0^0 = 1, via sb_safePow); negative shininess is off the domain (finite: 1 where <R, V> <= 0); non-unit vectors: <R, V> is clamped to 1 before the power, so the result stays in [0, 1]
  */
 #ifndef SB_LIGHTING_PHONG_GLSL
 #define SB_LIGHTING_PHONG_GLSL
@@ -31,7 +31,7 @@ float sb_phong(vec3 N, vec3 L, vec3 V, float shininess) {
         return 0.0; // light behind the surface: no highlight
     }
     vec3 R = reflect(-L, N);
-    return sb_safePow(dot(R, V), shininess); // max(<R, V>, 0)^f; GLSL's pow(0, 0) is undefined
+    return sb_safePow(min(dot(R, V), 1.0), shininess); // max(<R, V>, 0)^f; GLSL's pow(0, 0) is undefined
 }
 
 #endif

@@ -17,10 +17,10 @@
  * edges:    sb_blinnPhongLight: light.position.w = 0; light.spotCosCutoff = -1; light.constantAttenuation = 0; N = 0
  * edges:    sb_phongShade: light.position.w = 0; light.spotCosCutoff = -1; position = 0; N = 0
  * edges:    sb_blinnPhongShade: light.position.w = 0; light.spotCosCutoff = -1; position = 0; N = 0
- * ops:      sb_phongLight: div 7, add 20, mul 24, dot 6, inversesqrt 3, length 1, max 4, reflect 1, pow(material.shininess) 1, pow(light.spotExponent) 1
- * ops:      sb_blinnPhongLight: div 7, add 23, mul 27, dot 7, inversesqrt 4, length 1, max 4, pow(material.shininess) 1, pow(light.spotExponent) 1
- * ops:      sb_phongShade: div 7, add 26, mul 27, dot 6, inversesqrt 3, length 1, max 4, reflect 1, pow(material.shininess) 1, pow(light.spotExponent) 1
- * ops:      sb_blinnPhongShade: div 7, add 29, mul 30, dot 7, inversesqrt 4, length 1, max 4, pow(material.shininess) 1, pow(light.spotExponent) 1
+ * ops:      sb_phongLight: div 7, add 20, mul 24, dot 6, inversesqrt 3, length 1, max 4, reflect 1, pow(material.shininess) 1, pow(light.spotExponent) 1, min 2
+ * ops:      sb_blinnPhongLight: div 7, add 23, mul 27, dot 7, inversesqrt 4, length 1, max 4, pow(material.shininess) 1, pow(light.spotExponent) 1, min 2
+ * ops:      sb_phongShade: div 7, add 26, mul 27, dot 6, inversesqrt 3, length 1, max 4, reflect 1, pow(material.shininess) 1, pow(light.spotExponent) 1, min 2
+ * ops:      sb_blinnPhongShade: div 7, add 29, mul 30, dot 7, inversesqrt 4, length 1, max 4, pow(material.shininess) 1, pow(light.spotExponent) 1, min 2
  * offdomain: sb_phongLight: N need not be unit (it is normalised; a zero N lights only the ambient term); directional lights (|position.w| <= SB_EPSILON) are not attenuated; a light at the point itself gives L = 0 (ambient only); all-zero attenuation coefficients give the finite 1/SB_EPSILON
  * offdomain: sb_blinnPhongLight: as sb_phongLight
  * offdomain: sb_phongShade: as sb_phongLight; the eye at the point (position = 0) takes V = +z

@@ -127,7 +127,8 @@ vec4 sb_quatNlerp(vec4 q0, vec4 q1, float t) {
 }
 
 // Spherical linear interpolation on the shorter arc; nlerp when the inputs are nearly equal, where
-// sin(theta) -> 0 makes the slerp weights ill-conditioned (nlerp differs by < 1e-7 rad there).
+// sin(theta) -> 0 makes the slerp weights ill-conditioned. At the switch (dot 0.9995, a rotation of
+// 0.063 rad) nlerp is off the slerp arc by at most 1.0e-6 rad of rotation, less below it.
 vec4 sb_quatSlerp(vec4 q0, vec4 q1, float t) {
     float d = dot(q0, q1);
     if (d < 0.0) {

@@ -3,4 +3,4 @@ shadebook_test(reference_transform_test SOURCES transform_test.cpp LIBS shadeboo
 shadebook_test(reference_interpolation_test SOURCES interpolation_test.cpp LIBS shadebook::reference)
 shadebook_test(reference_geometry_test SOURCES geometry_test.cpp LIBS shadebook::reference)
 shadebook_test(reference_lighting_test SOURCES lighting_test.cpp LIBS shadebook::reference)
-shadebook_test(reference_mirror_test SOURCES mirror_test.cpp LIBS shadebook::reference)
+shadebook_test(reference_mirror_test SOURCES mirror_test.cpp finite_test.cpp LIBS shadebook::reference)

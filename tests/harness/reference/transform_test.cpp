@@ -473,7 +473,8 @@ TYPED_TEST(Transform, SlerpAndNlerpTakeTheShortestPath) {
 TYPED_TEST(Transform, SlerpIsStableForNearlyIdenticalInputs) {
   using T = TypeParam;
   V4<T> q0 = glm::normalize(V4<T>(T(0.1), T(0.2), T(0.3), T(0.9)));
-  for (T angle : {T(0), T(1e-7), T(1e-5), T(1e-3), T(0.03), T(0.0317)}) {
+  // rotation angles around the nlerp switch at dot(q0, q1) = 0.9995, i.e. 2 acos(0.9995) = 0.06325
+  for (T angle : {T(0), T(1e-7), T(1e-5), T(1e-3), T(0.03), T(0.0632), T(0.0633), T(0.1), T(1)}) {
     V4<T> q1 = ref::quatMul(ref::quatFromAxisAngle(V3<T>(0, 1, 0), angle), q0);
     for (T t : {T(0), T(0.3), T(0.5), T(1)}) {
       V4<T> s = ref::quatSlerp(q0, q1, t);
@@ -481,7 +482,8 @@ TYPED_TEST(Transform, SlerpIsStableForNearlyIdenticalInputs) {
       EXPECT_TRUE(sbtest::nearScalar(glm::length(s), T(1), tol<T>()));
       // the exact slerp of a rotation about y by `angle` is the rotation by t * angle
       V4<T> exact = ref::quatMul(ref::quatFromAxisAngle(V3<T>(0, 1, 0), t * angle), q0);
-      EXPECT_TRUE(near(s, exact, T(std::is_same_v<T, float> ? 3e-6 : 1e-7))) << angle << " " << t;
+      // nlerp's deviation from the arc: at most 5.1e-7 in the quaternion (1.0e-6 rad of rotation)
+      EXPECT_TRUE(near(s, exact, T(std::is_same_v<T, float> ? 3e-6 : 5.2e-7))) << angle << " " << t;
     }
   }
 }

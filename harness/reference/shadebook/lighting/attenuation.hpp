@@ -17,7 +17,7 @@ T attenuation(T d, T kc, T kl, T kq) {
 
 template <std::floating_point T>
 T spotFactor(glm::vec<3, T> L, glm::vec<3, T> spotDirection, T exponent) {
-  return safePow(glm::dot(-L, spotDirection), exponent);
+  return safePow(glm::min(glm::dot(-L, spotDirection), T(1)), exponent);
 }
 
 template <std::floating_point T>
@@ -26,7 +26,7 @@ T spotFactor(glm::vec<3, T> L, glm::vec<3, T> spotDirection, T exponent, T cosCu
     return T(1);
   }
   T c = glm::dot(-L, spotDirection);
-  return c < cosCutoff ? T(0) : safePow(c, exponent);
+  return c < cosCutoff ? T(0) : safePow(glm::min(c, T(1)), exponent);
 }
 
 template <std::floating_point T>

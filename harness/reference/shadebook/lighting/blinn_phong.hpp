@@ -21,7 +21,7 @@ T blinnPhong(glm::vec<3, T> N, glm::vec<3, T> L, glm::vec<3, T> V, T shininess) 
     return T(0);
   }
   glm::vec<3, T> H = safeNormalize(L + V, glm::vec<3, T>(T(0)));
-  return safePow(glm::dot(N, H), shininess);
+  return safePow(glm::min(glm::dot(N, H), T(1)), shininess);
 }
 
 template <std::floating_point T>

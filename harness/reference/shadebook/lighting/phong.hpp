@@ -21,7 +21,7 @@ T phong(glm::vec<3, T> N, glm::vec<3, T> L, glm::vec<3, T> V, T shininess) {
     return T(0);
   }
   glm::vec<3, T> R = glm::reflect(-L, N);
-  return safePow(glm::dot(R, V), shininess);
+  return safePow(glm::min(glm::dot(R, V), T(1)), shininess);
 }
 
 }  // namespace shadebook::ref
