@@ -13,6 +13,7 @@
 //                  (so shadebook is timed on the six GL targets for this ratio).
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -39,7 +40,7 @@ using Clock = std::chrono::steady_clock;
 
 // Runs argv directly (no shell: the batch command line is far over a shell's limits), output
 // discarded; returns the wall time.
-double run_timed(const std::vector<std::string>& argv, int* status = nullptr) {
+double run_timed(const std::vector<std::string>& argv, int* status = nullptr, double* cpu = nullptr) {
   std::vector<char*> av;
   for (const auto& a : argv) av.push_back(const_cast<char*>(a.c_str()));
   av.push_back(nullptr);
@@ -50,8 +51,12 @@ double run_timed(const std::vector<std::string>& argv, int* status = nullptr) {
   auto t0 = Clock::now();
   pid_t pid = 0;
   int st = -1;
-  if (posix_spawnp(&pid, av[0], &fa, nullptr, av.data(), environ) == 0) ::waitpid(pid, &st, 0);
+  struct rusage ru {};
+  if (posix_spawnp(&pid, av[0], &fa, nullptr, av.data(), environ) == 0) ::wait4(pid, &st, 0, &ru);
   double secs = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (cpu)
+    *cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+           static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
   posix_spawn_file_actions_destroy(&fa);
   if (status) *status = st >= 0 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return secs;
@@ -77,6 +82,7 @@ struct Figures {
   std::string name;
   std::size_t files = 0, units = 0, gl_units = 0;
   double shadebook_s = 0, shadebook_gl_s = 0;
+  double shadebook_cpu = 0, shadebook_gl_cpu = 0, per_invocation_cpu = 0, batch_cpu = 0;  // user + system
   int shadebook_status = 0;
   double per_invocation_s = 0;  // total, scaled when sampled
   std::size_t sampled = 0;      // invocations actually timed
@@ -123,9 +129,9 @@ Figures measure(const std::string& name, const std::string& folder, const std::v
   const std::string exe = self_exe();
   const std::string j = std::to_string(jobs);
   fg.shadebook_s = run_timed(split_args({exe, "validate", "--targets", "all", "--no-lint", "-j", j}, split_args(inc, {folder})),
-                             &fg.shadebook_status);
+                             &fg.shadebook_status, &fg.shadebook_cpu);
   fg.shadebook_gl_s = run_timed(split_args({exe, "validate", "--targets", "gl110,gl120,gl330,gl450,es100,es300", "--no-lint", "-j", j},
-                                           split_args(inc, {folder})));
+                                           split_args(inc, {folder})), nullptr, &fg.shadebook_gl_cpu);
 
   std::vector<Unit> units = write_units(files, includes, scratch + "/" + name);
   fg.units = units.size();
@@ -142,22 +148,25 @@ Figures measure(const std::string& name, const std::string& folder, const std::v
   std::size_t stride = 1;
   if (full_estimate > per_invocation_budget_s)
     stride = static_cast<std::size_t>(std::ceil(full_estimate / per_invocation_budget_s));
-  double t = 0;
+  double t = 0, cpu = 0;
   std::size_t timed = 0;
   for (std::size_t i = stride / 2; i < units.size(); i += stride) {
     int st = 0;
-    t += run_timed(invocation(units[i]), &st);
+    double c = 0;
+    t += run_timed(invocation(units[i]), &st, &c);
+    cpu += c;
     fg.per_invocation_failures += st != 0;
     ++timed;
   }
   fg.sampled = timed;
   fg.per_invocation_s = t / static_cast<double>(timed) * static_cast<double>(units.size());
+  fg.per_invocation_cpu = cpu / static_cast<double>(timed) * static_cast<double>(units.size());
 
   // Batch: every GL-target unit in one glslangValidator -t invocation.
   std::vector<std::string> batch = {"glslangValidator", "-t"};
   for (const auto& u : units)
     if (!u.vulkan) batch.push_back(u.path), ++fg.gl_units;
-  fg.batch_s = run_timed(batch, &fg.batch_status);
+  fg.batch_s = run_timed(batch, &fg.batch_status, &fg.batch_cpu);
   return fg;
 }
 
@@ -236,7 +245,11 @@ int bench_validate(Args args) {
              ", \"per_invocation_failures_in_sample\": " + std::to_string(f.per_invocation_failures) +
              ",\n     \"glslang_batch_gl_targets_s\": " + fmt(f.batch_s, 4) + ", \"batch_status\": " + std::to_string(f.batch_status) +
              ",\n     \"ratio_vs_per_invocation\": " + fmt(f.per_invocation_s / f.shadebook_s, 2) +
-             ", \"ratio_vs_batch\": " + fmt(f.batch_s / f.shadebook_gl_s, 2) + "}";
+             ", \"ratio_vs_batch\": " + fmt(f.batch_s / f.shadebook_gl_s, 2) +
+             ",\n     \"cpu_s\": {\"shadebook\": " + fmt(f.shadebook_cpu, 4) + ", \"shadebook_gl_targets\": " + fmt(f.shadebook_gl_cpu, 4) +
+             ", \"glslang_per_invocation\": " + fmt(f.per_invocation_cpu, 4) + ", \"glslang_batch_gl_targets\": " + fmt(f.batch_cpu, 4) +
+             "}, \"cpu_ratio_vs_per_invocation\": " + fmt(f.per_invocation_cpu / f.shadebook_cpu, 2) +
+             ", \"cpu_ratio_vs_batch\": " + fmt(f.batch_cpu / f.shadebook_gl_cpu, 2) + "}";
     }
     out += "\n  ]\n}\n";
   } else {
@@ -254,6 +267,9 @@ int bench_validate(Args args) {
       out += "  glslangValidator -t, " + std::to_string(f.gl_units) + " GL units in one invocation   " + fmt(f.batch_s) + " s" +
              (f.batch_status ? " (exit " + std::to_string(f.batch_status) + ")" : "") + "\n";
       out += "  ratio                                              " + fmt(f.batch_s / f.shadebook_gl_s, 1) + "x\n";
+      out += "  CPU seconds (user + system): shadebook " + fmt(f.shadebook_cpu) + " / " + fmt(f.shadebook_gl_cpu) +
+             " (GL), per invocation " + fmt(f.per_invocation_cpu) + ", batch " + fmt(f.batch_cpu) + "; ratios " +
+             fmt(f.per_invocation_cpu / f.shadebook_cpu, 1) + "x and " + fmt(f.batch_cpu / f.shadebook_gl_cpu, 1) + "x\n";
     }
     out += "\n(vk450 is not in the batch figure: glslangValidator -V links all its inputs into one module.)\n";
   }
