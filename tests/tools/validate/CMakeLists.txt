@@ -21,3 +21,9 @@ add_test(NAME install.consumer_project
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${PROJECT_BINARY_DIR}/test-scratch/install-consumer
           -P ${PROJECT_SOURCE_DIR}/tests/install/consumer_test.cmake)
 set_tests_properties(install.consumer_project PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS install)
+
+# The library itself: every file, every target it claims, lint as errors, every function through
+# the SPIR-V validator.
+add_test(NAME validate.library
+  COMMAND shadebook validate --werror --spirv-all-functions ${PROJECT_SOURCE_DIR}/glsl)
+set_tests_properties(validate.library PROPERTIES LABELS validate)
