@@ -8,6 +8,7 @@
 namespace shadebook::cli {
 
 int bench_validate(Args args);  // cmd_bench_validate.cpp
+int bench_include(Args args);   // cmd_bench_include.cpp
 
 namespace {
 
@@ -18,6 +19,7 @@ struct Bench {
 };
 
 constexpr Bench kBenches[] = {
+    {"include", "shadebook include vs glslc -E and glslangValidator -E over a synthetic tree", bench_include},
     {"validate", "shadebook validate vs glslangValidator over the library and a synthetic tree", bench_validate},
 };
 

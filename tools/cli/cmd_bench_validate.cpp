@@ -27,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "command.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
@@ -38,28 +39,12 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// Runs argv directly (no shell: the batch command line is far over a shell's limits), output
-// discarded; returns the wall time.
+// Wall time of argv (bench::run), with its exit status and CPU seconds when asked.
 double run_timed(const std::vector<std::string>& argv, int* status = nullptr, double* cpu = nullptr) {
-  std::vector<char*> av;
-  for (const auto& a : argv) av.push_back(const_cast<char*>(a.c_str()));
-  av.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  auto t0 = Clock::now();
-  pid_t pid = 0;
-  int st = -1;
-  struct rusage ru {};
-  if (posix_spawnp(&pid, av[0], &fa, nullptr, av.data(), environ) == 0) ::wait4(pid, &st, 0, &ru);
-  double secs = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (cpu)
-    *cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-           static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
-  posix_spawn_file_actions_destroy(&fa);
-  if (status) *status = st >= 0 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return secs;
+  const bench::Timed t = bench::run(argv);
+  if (status) *status = t.status;
+  if (cpu) *cpu = t.cpu_s;
+  return t.wall_s;
 }
 
 std::vector<std::string> split_args(std::vector<std::string> head, const std::vector<std::string>& tail) {
@@ -67,11 +52,7 @@ std::vector<std::string> split_args(std::vector<std::string> head, const std::ve
   return head;
 }
 
-std::string self_exe() {
-  char buf[4096];
-  ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "shadebook";
-}
+using bench::self_exe;
 
 struct Unit {
   std::string path;  // the translation unit written for glslangValidator
@@ -170,11 +151,7 @@ Figures measure(const std::string& name, const std::string& folder, const std::v
   return fg;
 }
 
-std::string fmt(double v, int prec = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
-}
+std::string fmt(double v, int prec = 3) { return bench::fixed(v, prec); }
 
 }  // namespace
 
@@ -224,12 +201,7 @@ int bench_validate(Args args) {
   fs::remove_all(scratch, ec);
 
   // The load while it ran: on a shared machine, other work slows both sides (and skews ratios).
-  std::string load = "?";
-  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
-    char b[64] = {};
-    if (std::fgets(b, sizeof b, f)) load = std::string(b).substr(0, std::string(b).find(' '));
-    std::fclose(f);
-  }
+  const std::string load = bench::load_average();
   std::string out;
   if (json) {
     out = "{\n  \"benchmark\": \"validate\",\n  \"cores\": " + std::to_string(std::thread::hardware_concurrency()) +

@@ -130,7 +130,9 @@ TEST_F(IncludeCli, HelpExitsZero) {
 TEST_F(IncludeCli, DepfilesListEveryFileRead) {
   ASSERT_EQ(run("-I inc -o out.frag -MD shaders/main.frag").status, 0);
   const std::string d = slurp(dir / "out.frag.d");
-  EXPECT_EQ(d, "out.frag: \\\n  shaders/main.frag \\\n  shaders/common/a.glsl \\\n  inc/b.glsl\n");
+  const std::string root = fs::canonical(dir).string();
+  EXPECT_EQ(d, "out.frag: \\\n  " + root + "/shaders/main.frag \\\n  " + root + "/shaders/common/a.glsl \\\n  " + root +
+                   "/inc/b.glsl\n");
   ASSERT_EQ(run("-I inc -o out.frag -MD -MF deps/x.d -MT 'my target' shaders/main.frag").status, 1);  // no deps/
   fs::create_directories(dir / "deps");
   ASSERT_EQ(run("-I inc -o out.frag -MD -MF deps/x.d -MT 'my target' shaders/main.frag").status, 0);

@@ -199,6 +199,16 @@ TEST(Preprocess, PrecisionStaysOutsideTheRootsConditionals) {
   EXPECT_THAT(r.text, HasSubstr("precision highp int;\n#line 2 1\n#ifdef FANCY\n"));
 }
 
+TEST(Preprocess, PrecisionNeverLandsInsideAComment) {
+  Tree t;
+  t.options.target = pp::Target::es100;
+  t.host.add("/src/lib.glsl", "/* a header\n   that runs on\n */ float f() { return 1.0; }\n");
+  auto r = t.run("/src/lib.glsl");
+  ASSERT_TRUE(r.ok) << t.errors();
+  EXPECT_LT(r.text.find("precision mediump float;"), r.text.find("/* a header"));
+  EXPECT_THAT(r.text, HasSubstr("#endif\n#line 1 1\n/* a header\n   that runs on\n */ float f()"));
+}
+
 TEST(Preprocess, TargetMatchingTheFilesVersionKeepsItsProfile) {
   Tree t;
   t.options.target = pp::Target::gl450;

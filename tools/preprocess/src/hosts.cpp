@@ -59,9 +59,11 @@ ReadResult FileSystemHost::read(const std::string& canonical) {
 }
 
 std::string FileSystemHost::display(const std::string& canonical) {
-  char buf[PATH_MAX];
-  if (::getcwd(buf, sizeof buf) == nullptr) return canonical;
-  std::string cwd = buf;
+  if (cwd_.empty()) {
+    char buf[PATH_MAX];
+    cwd_ = ::getcwd(buf, sizeof buf) != nullptr ? buf : "/";
+  }
+  const std::string& cwd = cwd_;
   if (cwd != "/" && canonical.size() > cwd.size() && canonical.compare(0, cwd.size(), cwd) == 0 &&
       canonical[cwd.size()] == '/')
     return canonical.substr(cwd.size() + 1);

@@ -34,7 +34,9 @@ struct LogicalLine {
   int column = 1;  // of the directive's '#'
   std::string keyword;  // the directive's name ("include", "define", ...)
   std::string rest;     // directive text after the keyword, comments removed, continuations joined
-  bool opens_comment = false;  // the line ends inside a /* comment */
+  bool opens_comment = false;     // the line ends inside a /* comment */
+  bool starts_in_comment = false; // the line begins inside a /* comment */
+  bool has_code = false;          // something other than comments and white space
 };
 
 struct EncodingError {
@@ -160,9 +162,11 @@ void analyse(FileInfo& f) {
     const bool started_in_comment = in_block;
     std::string code = strip_comments(joined, in_block);
     ll.opens_comment = in_block;
+    ll.starts_in_comment = started_in_comment;
     std::size_t k = 0;
     while (k < code.size() && is_space(code[k])) ++k;
     const bool blank = k == code.size();
+    ll.has_code = !blank;
     if (!started_in_comment && !blank && code[k] == '#') {
       ll.column = static_cast<int>(k) + 1;
       std::size_t j = k + 1;
@@ -443,7 +447,7 @@ class Run {
   }
 
   void note_dependency(const FileInfo& f) {
-    if (deps_seen_.insert(f.canonical).second) result_.dependencies.push_back(f.display);
+    if (deps_seen_.insert(f.canonical).second) result_.dependencies.push_back(f.canonical);
   }
 
   // -- output
@@ -492,29 +496,34 @@ class Run {
   }
   // The default precision an ES target needs goes before the root's first code, outside every
   // conditional: when that code sits inside an #if, it is inserted before the outermost #if.
-  void flush_precision() {
-    if (!precision_pending_) return;
+  // Returns true when the lines went at the end (the caller then needs a #line before its next
+  // line), false when they were inserted at the anchor with a #line of their own.
+  bool flush_precision() {
+    if (!precision_pending_) return false;
     precision_pending_ = false;
     std::vector<std::string> lines;
     if (version_number_ == 100)
       lines = {"#ifdef GL_FRAGMENT_PRECISION_HIGH", "precision highp float;", "#else", "precision mediump float;", "#endif"};
     else
       lines = {"precision highp float;", "precision highp int;"};
-    if (!outer_if_) {
+    if (!anchor_ || anchor_->body_at == body_.size()) {
       for (const auto& l : lines) put_line(l, {-1, 0});
-      return;
+      return true;
     }
-    if (p_.options.lines != LineMode::none) lines.push_back(line_directive_text(outer_if_->line, 1, stack_.front().file->name));
+    if (p_.options.lines != LineMode::none && body_.compare(anchor_->body_at, 6, "#line ") != 0) lines.push_back(line_directive_text(anchor_->line, 1, stack_.front().file->name));
     std::string text;
     for (const auto& l : lines) text += l + "\n";
-    body_.insert(outer_if_->body_at, text);
-    body_origins_.insert(body_origins_.begin() + static_cast<std::ptrdiff_t>(outer_if_->origins_at), lines.size(), Origin{-1, 0});
+    body_.insert(anchor_->body_at, text);
+    body_origins_.insert(body_origins_.begin() + static_cast<std::ptrdiff_t>(anchor_->origins_at), lines.size(), Origin{-1, 0});
+    return false;
   }
   struct Mark {
     std::size_t body_at, origins_at;
     int line;
   };
-  std::optional<Mark> outer_if_;  // where the root's outermost open #if began
+  // The start of the root's latest line that began outside every comment and conditional: where
+  // the precision statement may go.
+  std::optional<Mark> anchor_;
 
   // -- #version in the root
   void find_version(FileInfo& root) {
@@ -563,7 +572,7 @@ class Run {
       if (!tried.insert(c).second) continue;
       const Resolved& r = p_.resolve(c);
       if (r.kind == EntryKind::missing) {
-        searched.push_back("searched: " + p_.host.display(c));
+        searched.push_back(c);  // named to the user only if nothing is found
         continue;
       }
       bool inside = false;
@@ -587,6 +596,7 @@ class Run {
       FileInfo& f = p_.load(r.canonical, roots_);
       return &f;
     }
+    for (auto& c : searched) c = "searched: " + p_.host.display(c);
     error(from, line, ll.column, "cannot find '" + name + "'", searched);
     return nullptr;
   }
@@ -681,6 +691,8 @@ class Run {
       if (ll.first < next_phys) continue;  // the root's #version on line 1
       Frame& fr = stack_.back();
       const int line = ll.first + 1;
+      if (is_root && precision_pending_ && !ll.starts_in_comment && fr.if_depth == 0)
+        anchor_ = Mark{body_.size(), body_origins_.size(), line};
       auto pass = [&] {
         std::size_t bytes = 0;
         for (int k = 0; k < ll.count; ++k) bytes += f.phys[static_cast<std::size_t>(ll.first + k)].length + 2;
@@ -698,15 +710,7 @@ class Run {
       };
       switch (ll.kind) {
         case Kind::text: {
-          if (precision_pending_ && is_root) {
-            bool in_block = false;
-            const PhysLine& pl = f.phys[static_cast<std::size_t>(ll.first)];
-            std::string code = strip_comments(std::string_view(f.text.data() + pl.offset, pl.length), in_block);
-            if (code.find_first_not_of(" \t\r\f\v") != std::string::npos) {
-              flush_precision();
-              need_line = true;
-            }
-          }
+          if (precision_pending_ && is_root && ll.has_code && flush_precision()) need_line = true;
           pass();
           break;
         }
@@ -730,7 +734,6 @@ class Run {
             break;
           }
           if_lines_.push_back(line);
-          if (stack_.size() == 1 && fr.if_depth == 1) outer_if_ = Mark{body_.size(), body_origins_.size(), line};
           pass();
           break;
         }
@@ -743,7 +746,6 @@ class Run {
           if (static_cast<int>(li) != f.guard_close || !f.guard) --fr.cond_depth;
           if_lines_.pop_back();
           pass();
-          if (stack_.size() == 1 && fr.if_depth == 0) outer_if_.reset();
           break;
         case Kind::version:
           if (!is_root) {
@@ -766,7 +768,7 @@ class Run {
           FileInfo* inc = resolve_include(f, ll, name, angled);
           if (inc == nullptr) break;
           note_dependency(*inc);
-          if (is_root) flush_precision();  // included code may need it
+          if (is_root && precision_pending_ && flush_precision()) need_line = true;  // included code may need it
           include(*inc, f, ll, source);
           need_line = true;
           if (ll.opens_comment) {

@@ -101,6 +101,9 @@ class FileSystemHost : public Host {
   void report(const Diagnostic& d) override;  // appended to diagnostics; printed if print_to set
   std::vector<Diagnostic> diagnostics;
   std::FILE* print_to = nullptr;
+
+ private:
+  std::string cwd_;  // read once: display() runs for every file
 };
 
 // An in-memory tree: paths are '/'-separated, "a/../b" is normalised lexically, folders are
@@ -187,7 +190,9 @@ struct Result {
   bool ok = false;
   std::string text;                       // the flattened shader (empty when !ok)
   SourceMap map;
-  std::vector<std::string> dependencies;  // every file read, display names, in first-read order
+  // Every file read, canonical (absolute) paths in first-read order: depfiles name them so, since
+  // a build tool reads relative paths against its own folder, not the compiler's.
+  std::vector<std::string> dependencies;
   int errors = 0;
 };
 
