@@ -26,3 +26,4 @@ endfunction()
 
 add_subdirectory(tools)
 add_subdirectory(harness)
+add_subdirectory(docs)

@@ -594,6 +594,13 @@ TEST(BadInput, VersionAfterCode) {
   EXPECT_THAT(first_error(t).message, HasSubstr("#version must come before anything else"));
 }
 
+TEST(BadInput, AVersionNumberTooLongToBeOne) {
+  Tree t;
+  t.host.add("/src/main.frag", "#version 33033333333333333333333\n");
+  EXPECT_FALSE(t.run("/src/main.frag").ok);
+  EXPECT_THAT(first_error(t).message, HasSubstr("is not a GLSL version"));
+}
+
 TEST(BadInput, AnIfOpenedInOneFileAndClosedInAnother) {
   Tree t;
   t.host.add("/src/main.frag", "#include \"open.glsl\"\n#include \"close.glsl\"\n");

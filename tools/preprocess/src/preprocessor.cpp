@@ -539,6 +539,10 @@ class Run {
           error(root, ll.first + 1, ll.column, "#version needs a number");
           return;
         }
+        if (e > 3) {  // GLSL versions are 100 to 460 (a fuzzer found the overflow)
+          error(root, ll.first + 1, ll.column, "#version " + rest.substr(0, e) + " is not a GLSL version");
+          return;
+        }
         version_number_ = std::stoi(rest.substr(0, e));
         std::string profile = trim(rest.substr(e));
         version_es_ = profile == "es" || version_number_ == 100;
