@@ -1,0 +1,51 @@
+// shadebook/harness/executor.hpp: runs a generated kernel on a Context (Amber's executor).
+//
+// Each kernel is flattened by the preprocessor (the wrapper #includes the library file; the
+// harness never pastes files), compiled and linked with GL errors checked after every step; a
+// compile or link log is mapped to the library's file:line through the preprocessor's SourceMap.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "shadebook/harness/backend.hpp"
+#include "shadebook/harness/generator.hpp"
+
+namespace shadebook::harness {
+
+// A kernel that does not preprocess, compile or link; what() holds the mapped log.
+class CompileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Executor {
+ public:
+  // `glsl_root`: the folder library files are included from (the library's glsl/ or a copy).
+  Executor(Context& context, std::string glsl_root, Grid grid = {});
+  ~Executor();
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+
+  // Runs fn over `count` samples of layout_of(fn).in_floats floats each; returns count *
+  // out_floats floats. Throws CompileError or GlError.
+  std::vector<float> run(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
+                         const std::vector<float>& inputs, std::size_t count);
+
+  const Grid& grid() const { return grid_; }
+
+ private:
+  struct Program;
+  Program& program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage, int pass);
+  Context& ctx_;
+  std::string root_;
+  Grid grid_;
+  std::map<std::string, std::unique_ptr<Program>> programs_;
+  GLuint vao_ = 0, vbo_ = 0;
+};
+
+}  // namespace shadebook::harness

@@ -1,0 +1,67 @@
+// shadebook/harness/generator.hpp: the test shader for one function, target, stage and pass.
+//
+// Inputs come from one RGBA32F texture, never literals (compilers fold them): a function's inputs
+// flatten to floats, four to a chunk; chunk c of the sample at (x, y) is texel (x, y + c*height).
+// Outputs flatten the same way to RGBA32F render targets, up to `max_outputs` chunks per pass
+// (several passes when the target has fewer draw buffers than the function has output chunks).
+//
+// The part every stage shares is call_block(): it reads chunks c0..cN, builds the arguments,
+// calls the function and packs the results into vec4s r0..rM. A stage is a wrapper around it:
+// the fragment stage fetches by gl_FragCoord and writes render targets; the vertex stage
+// (transform feedback) and the compute stage (storage buffers) are one more case of
+// generate(), the same call_block() with another fetch and store.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "shadebook/harness/kernel.hpp"
+#include "shadebook/preprocess/preprocess.hpp"
+
+namespace shadebook::harness {
+
+enum class Stage { frag, vert, comp };
+
+std::string_view stage_name(Stage s);                 // "frag"
+std::optional<Stage> parse_stage(std::string_view s);  // "frag" -> Stage::frag
+
+// How one function's values lie in the input texture and the outputs.
+struct Layout {
+  std::vector<Leaf> inputs;   // every in/inout leaf, in parameter order, offsets into the input floats
+  std::vector<Leaf> outputs;  // the return value's leaves ("return", "return.x"), then out/inout parameters
+  int in_floats = 0;
+  int out_floats = 0;
+  int in_chunks() const { return (in_floats + 3) / 4; }
+  int out_chunks() const { return (out_floats + 3) / 4; }
+};
+
+// Throws std::runtime_error for a type the harness cannot flatten (an unknown struct).
+Layout layout_of(const Signature& sig, const StructTable& structs);
+
+// What a stage can write per pass on a target (draw buffers; 1 for es100's gl_FragData[0]).
+int max_outputs(pp::Target t, Stage s);
+
+struct KernelText {
+  std::string wrapper;   // the text that #includes the library file; flattened by the preprocessor
+  std::string vertex;    // the other stage's shader, complete (#version included); empty for compute
+  int first_chunk = 0;   // output chunks [first_chunk, first_chunk + chunks) are written by this pass
+  int chunks = 0;
+};
+
+struct Grid {
+  int width = 128;   // samples per row
+  int height = 128;  // rows
+};
+
+KernelText generate(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
+                    const Grid& grid, int pass);
+
+// Passes needed to write every output chunk.
+int passes(const Layout& l, pp::Target t, Stage s);
+
+// The shared body: argument construction from c0..c{in_chunks-1}, the call, the results in
+// vec4 r0..r{out_chunks-1}. Exposed for tests and for the other stages.
+std::string call_block(const Function& fn, const StructTable& structs, const Layout& l);
+
+}  // namespace shadebook::harness

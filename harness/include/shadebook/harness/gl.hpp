@@ -1,0 +1,59 @@
+// shadebook/harness/gl.hpp: the GL entry points the harness uses, loaded through the backend's
+// GetProcAddress (eglGetProcAddress or OSMesaGetProcAddress), so one table serves every backend
+// and no GL symbol is linked directly.
+#pragma once
+
+#include <GL/glcorearb.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace shadebook::harness {
+
+// X(type-suffix, name): PFN<NAME>PROC is the pointer type from glcorearb.h.
+#define SHADEBOOK_GL_FUNCTIONS(X)                                                              \
+  X(GETERROR, GetError) X(GETSTRING, GetString) X(GETINTEGERV, GetIntegerv)                    \
+  X(CREATESHADER, CreateShader) X(SHADERSOURCE, ShaderSource) X(COMPILESHADER, CompileShader)  \
+  X(GETSHADERIV, GetShaderiv) X(GETSHADERINFOLOG, GetShaderInfoLog)                           \
+  X(CREATEPROGRAM, CreateProgram) X(ATTACHSHADER, AttachShader)                                \
+  X(BINDATTRIBLOCATION, BindAttribLocation) X(LINKPROGRAM, LinkProgram)                        \
+  X(GETPROGRAMIV, GetProgramiv) X(GETPROGRAMINFOLOG, GetProgramInfoLog)                        \
+  X(USEPROGRAM, UseProgram) X(DELETESHADER, DeleteShader) X(DELETEPROGRAM, DeleteProgram)      \
+  X(GETUNIFORMLOCATION, GetUniformLocation) X(UNIFORM1I, Uniform1i)                            \
+  X(GENTEXTURES, GenTextures) X(BINDTEXTURE, BindTexture) X(TEXPARAMETERI, TexParameteri)      \
+  X(TEXIMAGE2D, TexImage2D) X(DELETETEXTURES, DeleteTextures) X(ACTIVETEXTURE, ActiveTexture)  \
+  X(GENFRAMEBUFFERS, GenFramebuffers) X(BINDFRAMEBUFFER, BindFramebuffer)                      \
+  X(FRAMEBUFFERTEXTURE2D, FramebufferTexture2D)                                                \
+  X(CHECKFRAMEBUFFERSTATUS, CheckFramebufferStatus) X(DELETEFRAMEBUFFERS, DeleteFramebuffers)  \
+  X(DRAWBUFFERS, DrawBuffers) X(READBUFFER, ReadBuffer) X(READPIXELS, ReadPixels)              \
+  X(VIEWPORT, Viewport) X(GENBUFFERS, GenBuffers) X(BINDBUFFER, BindBuffer)                    \
+  X(BUFFERDATA, BufferData) X(DELETEBUFFERS, DeleteBuffers)                                    \
+  X(GENVERTEXARRAYS, GenVertexArrays) X(BINDVERTEXARRAY, BindVertexArray)                      \
+  X(DELETEVERTEXARRAYS, DeleteVertexArrays)                                                    \
+  X(ENABLEVERTEXATTRIBARRAY, EnableVertexAttribArray)                                          \
+  X(VERTEXATTRIBPOINTER, VertexAttribPointer) X(DRAWARRAYS, DrawArrays) X(FINISH, Finish)      \
+  X(PIXELSTOREI, PixelStorei) X(DISABLE, Disable)
+
+struct Gl {
+#define SHADEBOOK_GL_MEMBER(T, N) PFNGL##T##PROC N = nullptr;
+  SHADEBOOK_GL_FUNCTIONS(SHADEBOOK_GL_MEMBER)
+#undef SHADEBOOK_GL_MEMBER
+
+  // Loads every entry point; throws GlError naming the first one missing.
+  using ProcLoader = void* (*)(const char* name);
+  void load(ProcLoader loader);
+};
+
+// A failed GL step: which step, and the GL error or log.
+class GlError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "GL_INVALID_OPERATION"
+std::string gl_error_name(GLenum e);
+
+// Throws GlError("<step>: GL_INVALID_ENUM") when glGetError reports anything; drains the queue.
+void check_gl(const Gl& gl, const char* step);
+
+}  // namespace shadebook::harness

@@ -1,0 +1,112 @@
+// shadebook/harness/oracle.hpp: the verifier: inputs, the double-precision reference, the error
+// budget, and the comparison that turns GPU results into a Result.
+//
+// Inputs, per function (the same for every configuration, from one seed):
+//   special  fixed values per leaf (0, +-min normal, +-1, +-2, 0.5, the domain's ends and one
+//            ULP inside them; axis and zero vectors; identity quaternion and matrix), each with
+//            the other leaves random, then every scalar leaf at once at 0, 1, -1, 2, min normal
+//   edge     each `edges:` entry on 16 random bases; a scalar edge also one ULP either side
+//   random   seeded, exponents spread log-wise over the domain (half the draws), uniform (half)
+// A sample outside the function's domain is "off-domain": it is only checked to give finite
+// results (the library promises no NaN or Inf for finite inputs) and is reported apart.
+//
+// The budget model (see harness/README.md, "Error budgets"). Per sample x and output component c
+// with reference r = f(x) in double:
+//   H(x)   = sum over the `ops:` line of count * w(op), in half-ULP roundings:
+//            add/mul 1, div 5 (2.5 ULP), inversesqrt 4 (2 ULP), sqrt 9 (1/inversesqrt),
+//            dot 5, cross 3, length 14, normalize 10, reflect 8, mix 3, smoothstep 11,
+//            exp/exp2 6 + 4|arg| ((3 + 2|x|) ULP, arg estimated as ln|r| / log2|r|),
+//            log/log2 6 (3 ULP; plus 2^-21 absolute), asin/acos/atan 8192 (Vulkan's 4096 ULP),
+//            pow(P) 6 + 4|log2 r| + 5.55|P| (exp2(P*log2 b): exp2's (3 + 2|arg|) ULP plus
+//            log2's 2^-21 absolute error times P, which is ln2*|P|*2^-21 relative),
+//            sin/cos/tan 0 (they carry an absolute 2^-11 instead), clamp/min/max/abs/sign/
+//            floor/fract/step 0 (exact; their kinks are covered by kappa below)
+//   kappa  = max over 4 sign patterns s of |f(x * (1 + s * 2^-24)) - f(x)|: what one half-ULP
+//            rounding, anywhere upstream, moves the result; it grows at cancellation and jumps at
+//            a discontinuity, which is where a fixed epsilon is wrong
+//   budget = H * max(kappa, ulp(r)/2)                       every rounding, propagated
+//          + H_lin * 2^-24 * M                               cancellation floor: M = the sample's
+//                                                            largest input magnitude (pow exponents
+//                                                            excluded), H_lin = H of + * dot ...
+//          + (n_trig * 2^-11 + n_log * 2^-21) * max(1, M)    absolute bounds of sin/cos and log
+//          + H * 2^-126                                      denormals flushed (llvmpipe)
+// An int or bool output gets 0.5 + H * kappa: exact, except next to a step.
+// A sample fails when |gpu - r| > budget or the GPU result is not finite; budget_ratio is the
+// largest |gpu - r| / budget (1.0 = at the edge of what the spec allows).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "shadebook/harness/generator.hpp"
+#include "shadebook/harness/kernel.hpp"
+
+namespace shadebook::harness {
+
+// The CPU reference of one overload, in double: `in` holds Layout::in_floats values, `out`
+// receives Layout::out_floats (the registry adapts shadebook::ref::<name><double> to this).
+using Reference = std::function<void(const double* in, double* out)>;
+
+enum class Origin : std::uint8_t { special, edge, random };
+
+struct Inputs {
+  std::size_t count = 0;
+  std::vector<float> values;  // count * in_floats
+  std::vector<Origin> origin;
+  std::vector<bool> in_domain;
+  std::vector<std::string> notes;  // defaults taken ("no domain for x: [-10, 10]")
+};
+
+Inputs make_inputs(const Function& fn, const Layout& l, std::size_t random_count, std::uint64_t seed);
+
+// "d = 0x1p+0, N = (0x1p+0, 0x0p+0, 0x0p+0)": every input leaf, exactly.
+std::string format_input(const Layout& l, const float* in);
+
+// The expected values, with each component's budget (see above).
+struct Expected {
+  std::vector<double> ref;     // count * out_floats
+  std::vector<double> budget;  // same
+  std::vector<bool> ref_finite;
+};
+Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Reference& ref);
+
+struct Worst {
+  double value = 0;       // the error (ULP, absolute or ratio)
+  std::size_t sample = 0;
+  std::string output;     // "return.y"
+  float gpu = 0;
+  double ref = 0;
+  double budget = 0;
+  std::string input;      // format_input of the sample
+  bool set = false;
+};
+
+enum class Status { pass, fail, error, unsupported };
+std::string_view status_name(Status s);
+
+struct Result {
+  // configuration
+  std::string function;  // "float sb_attenuation(float d, float kc, float kl, float kq)"
+  std::string name;      // "sb_attenuation"
+  std::string key;       // "sb_attenuation(float,float,float,float)"
+  std::string file;
+  std::string backend, driver, platform, renderer, gl_version, target, stage;
+  std::uint64_t seed = 0;
+  // findings
+  Status status = Status::error;
+  std::string message;  // why it is error/unsupported, or a one-line summary of a failure
+  std::size_t samples = 0, in_domain = 0, off_domain = 0, off_domain_nonfinite = 0, failures = 0;
+  double max_ulp = 0, max_abs = 0, budget_ratio = 0;
+  Worst worst_ulp, worst_abs, worst_ratio, first_nonfinite;
+  bool pass() const { return status == Status::pass; }
+};
+
+// Compares GPU output (count * out_floats) with the expectation; fills the findings of `r`.
+void compare(const Layout& l, const Inputs& in, const Expected& e, const std::vector<float>& gpu, Result& r);
+
+// A readable multi-line report of one result (what a failing test prints).
+std::string describe(const Result& r);
+
+}  // namespace shadebook::harness

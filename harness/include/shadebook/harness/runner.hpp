@@ -1,0 +1,66 @@
+// shadebook/harness/runner.hpp: runs the conformance for configurations (backend x driver), each
+// in its own worker process so that GALLIUM_DRIVER is read fresh by Mesa, and collects Results.
+//
+// A worker is fork()ed from a parent that has made no GL context; it sets GALLIUM_DRIVER, opens
+// its backend, makes one context per target group (compatibility for gl110/gl120, core 3.3 for
+// gl330, core 4.5 for gl450, GLES 3 for es100/es300), runs every selected function claiming the
+// target, and sends its results back as JSON lines over a pipe. A worker that crashes becomes an
+// error result naming the configuration and what it was doing, never a lost row.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "shadebook/harness/backend.hpp"
+#include "shadebook/harness/generator.hpp"
+#include "shadebook/harness/kernel.hpp"
+#include "shadebook/harness/oracle.hpp"
+#include "shadebook/harness/registry.hpp"
+
+namespace shadebook::harness {
+
+struct Config {
+  std::string backend;  // "egl", "osmesa"
+  std::string driver;   // "llvmpipe", "softpipe", "vendor"
+  std::string name() const { return backend + "/" + driver; }
+};
+
+struct RunOptions {
+  std::string glsl_root;                 // the library (or a copy of it)
+  std::vector<pp::Target> targets;       // empty: every target a function claims
+  std::vector<Stage> stages{Stage::frag};
+  std::size_t samples = 16384;           // random samples per function, on top of specials and edges
+  std::uint64_t seed = 0x5eedb00c;
+  std::vector<std::string> filters;      // globs over names, keys or files; empty: all
+  const Registry* registry = nullptr;    // null: Registry::library()
+  Grid grid{};
+  int jobs = 2;                          // worker processes at once
+  std::function<void(const std::string& config, const std::string& what)> progress;  // may be empty
+};
+
+// The context a target's kernels run in.
+ContextRequest request_for(pp::Target t);
+// Why (backend, driver) cannot run `t` by design ("softpipe offers GL 3.3 at most"), or "".
+std::string unsupported_reason(const Config& c, pp::Target t, Stage s);
+
+bool matches(const std::vector<std::string>& filters, const Function& fn);
+
+// Runs one configuration in this process (the worker's body; also usable directly when the
+// process has set GALLIUM_DRIVER itself and made no other context).
+std::vector<Result> run_config(const Config& c, const Library& lib, const RunOptions& o);
+
+// Runs each configuration in a worker process, `o.jobs` at a time; results in config order.
+std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o);
+
+// The default configurations: every backend x {llvmpipe, softpipe}, plus egl/vendor where a
+// hardware EGL device exists.
+std::vector<Config> default_configs();
+
+nlohmann::json to_json(const Result& r);
+Result result_from_json(const nlohmann::json& j);
+
+}  // namespace shadebook::harness

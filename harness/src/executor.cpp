@@ -1,0 +1,232 @@
+// harness/src/executor.cpp: compile, upload, draw, read back.
+#include "shadebook/harness/executor.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace shadebook::harness {
+
+struct Executor::Program {
+  GLuint id = 0;
+  KernelText text;
+  const Gl* gl = nullptr;
+  ~Program() {
+    if (id) gl->DeleteProgram(id);
+  }
+};
+
+namespace {
+
+std::string shader_log(const Gl& gl, GLuint s) {
+  GLint n = 0;
+  gl.GetShaderiv(s, GL_INFO_LOG_LENGTH, &n);
+  std::string log(static_cast<std::size_t>(std::max(n, 1)), '\0');
+  gl.GetShaderInfoLog(s, n, nullptr, log.data());
+  log.resize(std::strlen(log.c_str()));
+  return log;
+}
+
+std::string program_log(const Gl& gl, GLuint p) {
+  GLint n = 0;
+  gl.GetProgramiv(p, GL_INFO_LOG_LENGTH, &n);
+  std::string log(static_cast<std::size_t>(std::max(n, 1)), '\0');
+  gl.GetProgramInfoLog(p, n, nullptr, log.data());
+  log.resize(std::strlen(log.c_str()));
+  return log;
+}
+
+GLuint compile(const Gl& gl, GLenum type, const std::string& text, const pp::SourceMap* map, const std::string& what) {
+  GLuint s = gl.CreateShader(type);
+  const char* src = text.c_str();
+  gl.ShaderSource(s, 1, &src, nullptr);
+  gl.CompileShader(s);
+  check_gl(gl, ("compiling " + what).c_str());
+  GLint ok = 0;
+  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::string log = shader_log(gl, s);
+    gl.DeleteShader(s);
+    throw CompileError(what + " does not compile:\n" + (map ? map->map_log(log) : log));
+  }
+  return s;
+}
+
+}  // namespace
+
+Executor::Executor(Context& context, std::string glsl_root, Grid grid)
+    : ctx_(context), root_(std::move(glsl_root)), grid_(grid) {
+  const Gl& gl = ctx_.gl();
+  // One triangle that covers the viewport.
+  const float tri[] = {-1.f, -1.f, 3.f, -1.f, -1.f, 3.f};
+  gl.GenVertexArrays(1, &vao_);
+  gl.BindVertexArray(vao_);
+  gl.GenBuffers(1, &vbo_);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+  gl.BufferData(GL_ARRAY_BUFFER, sizeof tri, tri, GL_STATIC_DRAW);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  check_gl(gl, "vertex buffer setup");
+}
+
+Executor::~Executor() {
+  const Gl& gl = ctx_.gl();
+  programs_.clear();
+  gl.DeleteBuffers(1, &vbo_);
+  gl.DeleteVertexArrays(1, &vao_);
+}
+
+Executor::Program& Executor::program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
+                                     int pass) {
+  std::string key = fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target)) + "|" +
+                    std::string(stage_name(stage)) + "|" + std::to_string(pass);
+  auto it = programs_.find(key);
+  if (it != programs_.end()) return *it->second;
+
+  const Gl& gl = ctx_.gl();
+  auto p = std::make_unique<Program>();
+  p->gl = &gl;
+  p->text = generate(fn, structs, target, stage, grid_, pass);
+
+  pp::FileSystemHost host;
+  pp::Options opt;
+  opt.include_dirs = {root_};
+  opt.target = target;
+  pp::Preprocessor pre(host, opt);
+  const std::string name = "<harness " + fn.sig.name + " " + std::string(pp::target_name(target)) + ">";
+  pp::Result r = pre.run_text(p->text.wrapper, name, root_);
+  if (!r.ok) {
+    std::string log;
+    for (const auto& d : host.diagnostics) log += pp::format(d);
+    throw CompileError("the kernel for " + fn.sig.display() + " does not preprocess:\n" + log);
+  }
+  const std::string what = std::string(stage_name(stage)) + " kernel of " + fn.sig.display() + " for " +
+                           std::string(pp::target_name(target));
+  GLuint vs = compile(gl, GL_VERTEX_SHADER, p->text.vertex, nullptr, "vertex shader for " + what);
+  GLuint fs = 0;
+  try {
+    fs = compile(gl, GL_FRAGMENT_SHADER, r.text, &r.map, what);
+  } catch (...) {
+    gl.DeleteShader(vs);
+    throw;
+  }
+  p->id = gl.CreateProgram();
+  gl.AttachShader(p->id, vs);
+  gl.AttachShader(p->id, fs);
+  gl.BindAttribLocation(p->id, 0, "sb_harness_pos");
+  gl.LinkProgram(p->id);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  check_gl(gl, ("linking " + what).c_str());
+  GLint ok = 0;
+  gl.GetProgramiv(p->id, GL_LINK_STATUS, &ok);
+  if (!ok) throw CompileError(what + " does not link:\n" + r.map.map_log(program_log(gl, p->id)));
+  auto& ref = *p;
+  programs_[key] = std::move(p);
+  return ref;
+}
+
+std::vector<float> Executor::run(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
+                                 const std::vector<float>& inputs, std::size_t count) {
+  const Gl& gl = ctx_.gl();
+  const Layout l = layout_of(fn.sig, structs);
+  const int W = grid_.width, H = grid_.height;
+  const std::size_t per_draw = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
+  const int in_chunks = std::max(1, l.in_chunks());
+  const auto in_floats = static_cast<std::size_t>(l.in_floats);
+  const auto out_floats = static_cast<std::size_t>(l.out_floats);
+  std::vector<float> out(count * out_floats);
+  const int npass = passes(l, target, stage);
+
+  GLuint tex = 0, fbo = 0;
+  std::vector<GLuint> targets(4);
+  gl.GenTextures(1, &tex);
+  gl.GenFramebuffers(1, &fbo);
+  gl.GenTextures(4, targets.data());
+  auto cleanup = [&] {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.DeleteFramebuffers(1, &fbo);
+    gl.DeleteTextures(4, targets.data());
+    gl.DeleteTextures(1, &tex);
+  };
+  try {
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, tex);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    check_gl(gl, "input texture setup");
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    for (int i = 0; i < 4; ++i) {
+      gl.BindTexture(GL_TEXTURE_2D, targets[static_cast<std::size_t>(i)]);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H, 0, GL_RGBA, GL_FLOAT, nullptr);
+    }
+    gl.BindTexture(GL_TEXTURE_2D, tex);
+    check_gl(gl, "render target setup (RGBA32F)");
+    gl.Viewport(0, 0, W, H);
+    gl.Disable(GL_BLEND);
+    gl.Disable(GL_DITHER);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+
+    std::vector<float> texels(per_draw * static_cast<std::size_t>(in_chunks) * 4);
+    std::vector<float> readback(per_draw * 4);
+    for (std::size_t base = 0; base < count; base += per_draw) {
+      const std::size_t n = std::min(per_draw, count - base);
+      std::fill(texels.begin(), texels.end(), 0.f);
+      for (std::size_t s = 0; s < n; ++s)
+        for (std::size_t f = 0; f < in_floats; ++f) {
+          std::size_t c = f / 4;
+          texels[(c * per_draw + s) * 4 + f % 4] = inputs[(base + s) * in_floats + f];
+        }
+      gl.BindTexture(GL_TEXTURE_2D, tex);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H * in_chunks, 0, GL_RGBA, GL_FLOAT, texels.data());
+      check_gl(gl, "uploading the inputs");
+      for (int pass = 0; pass < npass; ++pass) {
+        Program& p = program(fn, structs, target, stage, pass);
+        gl.UseProgram(p.id);
+        GLint loc = gl.GetUniformLocation(p.id, "sb_harness_in");
+        if (loc >= 0) gl.Uniform1i(loc, 0);
+        check_gl(gl, "binding the kernel");
+        std::vector<GLenum> bufs;
+        for (int i = 0; i < p.text.chunks; ++i) {
+          gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), GL_TEXTURE_2D,
+                                  targets[static_cast<std::size_t>(i)], 0);
+          bufs.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
+        }
+        for (int i = p.text.chunks; i < 4; ++i)
+          gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), GL_TEXTURE_2D, 0, 0);
+        gl.DrawBuffers(static_cast<GLsizei>(bufs.size()), bufs.data());
+        check_gl(gl, "attaching the render targets");
+        GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE)
+          throw GlError("the RGBA32F framebuffer is incomplete (status 0x" + std::to_string(status) + ")");
+        gl.BindVertexArray(vao_);
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+        check_gl(gl, "drawing");
+        for (int i = 0; i < p.text.chunks; ++i) {
+          gl.ReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
+          gl.ReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, readback.data());
+          check_gl(gl, "reading back the results");
+          const std::size_t c = static_cast<std::size_t>(p.text.first_chunk + i);
+          for (std::size_t s = 0; s < n; ++s)
+            for (std::size_t j = 0; j < 4; ++j) {
+              std::size_t f = c * 4 + j;
+              if (f < out_floats) out[(base + s) * out_floats + f] = readback[s * 4 + j];
+            }
+        }
+      }
+    }
+    gl.UseProgram(0);
+  } catch (...) {
+    cleanup();
+    throw;
+  }
+  cleanup();
+  check_gl(gl, "releasing the framebuffer");
+  return out;
+}
+
+}  // namespace shadebook::harness

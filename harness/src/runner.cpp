@@ -1,0 +1,418 @@
+// harness/src/runner.cpp: worker processes, one per configuration.
+#include "shadebook/harness/runner.hpp"
+
+#include <fnmatch.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "shadebook/harness/executor.hpp"
+
+namespace shadebook::harness {
+
+using nlohmann::json;
+
+ContextRequest request_for(pp::Target t) {
+  switch (t) {
+    case pp::Target::gl110:
+    case pp::Target::gl120: return {Api::gl_compat, 3, 0};
+    case pp::Target::gl330: return {Api::gl_core, 3, 3};
+    case pp::Target::gl450:
+    case pp::Target::vk450: return {Api::gl_core, 4, 5};
+    case pp::Target::es100:
+    case pp::Target::es300: return {Api::gles, 3, 0};
+  }
+  return {};
+}
+
+std::string unsupported_reason(const Config& c, pp::Target t, Stage s) {
+  if (t == pp::Target::vk450) return "vk450 runs through GL_ARB_gl_spirv (issue 6)";
+  if (s != Stage::frag) return "the " + std::string(stage_name(s)) + " stage comes with issue 6";
+  if (c.backend == "osmesa" && pp::target_is_es(t)) return "OSMesa makes desktop GL contexts only";
+  if (c.driver == "softpipe" && t == pp::Target::gl450) return "softpipe offers OpenGL 3.3 at most";
+  return "";
+}
+
+bool matches(const std::vector<std::string>& filters, const Function& fn) {
+  if (filters.empty()) return true;
+  for (const auto& f : filters) {
+    if (fnmatch(f.c_str(), fn.sig.name.c_str(), 0) == 0 || fnmatch(f.c_str(), fn.sig.key().c_str(), 0) == 0 ||
+        fnmatch(f.c_str(), fn.file.c_str(), 0) == 0)
+      return true;
+  }
+  return false;
+}
+
+namespace {
+
+Result blank(const Function& fn, const Config& c, pp::Target t, Stage s, const RunOptions& o) {
+  Result r;
+  r.function = fn.sig.display();
+  r.name = fn.sig.name;
+  r.key = fn.sig.key();
+  r.file = fn.file;
+  r.backend = c.backend;
+  r.driver = c.driver;
+  r.target = std::string(pp::target_name(t));
+  r.stage = std::string(stage_name(s));
+  r.seed = o.seed;
+  return r;
+}
+
+std::vector<pp::Target> targets_of(const Function& fn, const RunOptions& o) {
+  std::vector<pp::Target> out;
+  for (auto t : fn.contract.targets)
+    if (o.targets.empty() || std::find(o.targets.begin(), o.targets.end(), t) != o.targets.end()) out.push_back(t);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Result> run_config(const Config& c, const Library& lib, const RunOptions& o) {
+  const Registry& reg = o.registry ? *o.registry : Registry::library();
+  std::vector<const Function*> fns;
+  for (const Function* f : lib.functions())
+    if (matches(o.filters, *f)) fns.push_back(f);
+  std::vector<Result> results;
+
+  std::unique_ptr<Backend> backend;
+  std::string backend_error;
+  try {
+    backend = open_backend(c.backend, c.driver);
+  } catch (const std::exception& e) {
+    backend_error = e.what();
+  }
+
+  struct Prepared {
+    Layout layout;
+    Inputs inputs;
+    Expected expected;
+    std::string error;
+  };
+  std::map<std::string, Prepared> prepared;
+  auto prepare = [&](const Function& fn) -> Prepared& {
+    auto it = prepared.find(fn.file + "|" + fn.sig.key());
+    if (it != prepared.end()) return it->second;
+    Prepared& p = prepared[fn.file + "|" + fn.sig.key()];
+    try {
+      p.layout = layout_of(fn.sig, lib.structs);
+      const Registry::Entry* e = reg.find(fn.sig.key());
+      if (!e) {
+        p.error = "no CPU reference bound to " + fn.sig.key() + " (harness/src/registry.cpp)";
+        return p;
+      }
+      p.inputs = make_inputs(fn, p.layout, o.samples, o.seed);
+      p.expected = expect(fn, p.layout, p.inputs, e->make(fn.sig));
+    } catch (const std::exception& ex) {
+      p.error = ex.what();
+    }
+    return p;
+  };
+
+  for (pp::Target t : pp::all_targets) {
+    if (!o.targets.empty() && std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) continue;
+    for (Stage s : o.stages) {
+      std::vector<const Function*> here;
+      for (const Function* f : fns) {
+        auto ts = targets_of(*f, o);
+        if (std::find(ts.begin(), ts.end(), t) != ts.end()) here.push_back(f);
+      }
+      if (here.empty()) continue;
+      std::string why = unsupported_reason(c, t, s);
+      std::unique_ptr<Context> ctx;
+      std::string ctx_error = backend_error;
+      if (why.empty() && backend) {
+        try {
+          ctx = backend->create(request_for(t));
+        } catch (const std::exception& e) {
+          ctx_error = e.what();
+        }
+      }
+      std::unique_ptr<Executor> ex;
+      if (ctx) {
+        try {
+          ex = std::make_unique<Executor>(*ctx, o.glsl_root, o.grid);
+        } catch (const std::exception& e) {
+          ctx_error = e.what();
+        }
+      }
+      for (const Function* f : here) {
+        Result r = blank(*f, c, t, s, o);
+        if (ctx) {
+          r.renderer = ctx->info().renderer;
+          r.platform = ctx->info().platform;
+          r.gl_version = ctx->info().version;
+        }
+        if (!why.empty()) {
+          r.status = Status::unsupported;
+          r.message = why;
+        } else if (!ex) {
+          r.status = Status::error;
+          r.message = ctx_error;
+        } else {
+          if (o.progress) o.progress(c.name(), f->sig.name + " " + r.target);
+          Prepared& p = prepare(*f);
+          if (!p.error.empty()) {
+            r.status = Status::error;
+            r.message = p.error;
+          } else {
+            try {
+              auto gpu = ex->run(*f, lib.structs, t, s, p.inputs.values, p.inputs.count);
+              compare(p.layout, p.inputs, p.expected, gpu, r);
+            } catch (const std::exception& e) {
+              r.status = Status::error;
+              r.message = e.what();
+            }
+          }
+        }
+        results.push_back(std::move(r));
+      }
+    }
+  }
+  return results;
+}
+
+json to_json(const Result& r) {
+  auto worst = [](const Worst& w) {
+    if (!w.set) return json(nullptr);
+    char g[64], rf[64], b[64];
+    std::snprintf(g, sizeof g, "%a", static_cast<double>(w.gpu));
+    std::snprintf(rf, sizeof rf, "%a", w.ref);
+    std::snprintf(b, sizeof b, "%a", w.budget);
+    return json{{"value", w.value}, {"sample", w.sample}, {"output", w.output}, {"gpu", g},
+                {"reference", rf},  {"budget", b},        {"input", w.input}};
+  };
+  json j{{"function", r.function},
+         {"name", r.name},
+         {"key", r.key},
+         {"file", r.file},
+         {"backend", r.backend},
+         {"driver", r.driver},
+         {"platform", r.platform},
+         {"renderer", r.renderer},
+         {"gl_version", r.gl_version},
+         {"target", r.target},
+         {"stage", r.stage},
+         {"seed", r.seed},
+         {"status", std::string(status_name(r.status))},
+         {"pass", r.pass()},
+         {"message", r.message},
+         {"samples", r.samples},
+         {"in_domain", r.in_domain},
+         {"off_domain", r.off_domain},
+         {"off_domain_nonfinite", r.off_domain_nonfinite},
+         {"failures", r.failures},
+         {"max_ulp", r.max_ulp},
+         {"max_abs", r.max_abs},
+         {"budget_ratio", r.budget_ratio},
+         {"worst_input", r.worst_ratio.set ? json(r.worst_ratio.input) : json(nullptr)},
+         {"worst", worst(r.worst_ratio)},
+         {"worst_ulp", worst(r.worst_ulp)},
+         {"worst_abs", worst(r.worst_abs)},
+         {"first_nonfinite", worst(r.first_nonfinite)}};
+  return j;
+}
+
+Result result_from_json(const json& j) {
+  Result r;
+  r.function = j.value("function", "");
+  r.name = j.value("name", "");
+  r.key = j.value("key", "");
+  r.file = j.value("file", "");
+  r.backend = j.value("backend", "");
+  r.driver = j.value("driver", "");
+  r.platform = j.value("platform", "");
+  r.renderer = j.value("renderer", "");
+  r.gl_version = j.value("gl_version", "");
+  r.target = j.value("target", "");
+  r.stage = j.value("stage", "");
+  r.seed = j.value("seed", std::uint64_t{0});
+  std::string st = j.value("status", "error");
+  r.status = st == "pass" ? Status::pass : st == "fail" ? Status::fail : st == "unsupported" ? Status::unsupported : Status::error;
+  r.message = j.value("message", "");
+  r.samples = j.value("samples", std::size_t{0});
+  r.in_domain = j.value("in_domain", std::size_t{0});
+  r.off_domain = j.value("off_domain", std::size_t{0});
+  r.off_domain_nonfinite = j.value("off_domain_nonfinite", std::size_t{0});
+  r.failures = j.value("failures", std::size_t{0});
+  r.max_ulp = j.value("max_ulp", 0.0);
+  r.max_abs = j.value("max_abs", 0.0);
+  r.budget_ratio = j.value("budget_ratio", 0.0);
+  auto worst = [&](const char* k, Worst& w) {
+    if (!j.contains(k) || j[k].is_null()) return;
+    const json& x = j[k];
+    w.set = true;
+    w.value = x.value("value", 0.0);
+    w.sample = x.value("sample", std::size_t{0});
+    w.output = x.value("output", "");
+    w.gpu = static_cast<float>(std::strtod(x.value("gpu", "0").c_str(), nullptr));
+    w.ref = std::strtod(x.value("reference", "0").c_str(), nullptr);
+    w.budget = std::strtod(x.value("budget", "0").c_str(), nullptr);
+    w.input = x.value("input", "");
+  };
+  worst("worst", r.worst_ratio);
+  worst("worst_ulp", r.worst_ulp);
+  worst("worst_abs", r.worst_abs);
+  worst("first_nonfinite", r.first_nonfinite);
+  return r;
+}
+
+namespace {
+
+struct Worker {
+  Config config;
+  pid_t pid = -1;
+  int fd = -1;
+  std::string buffer;
+  std::string last;  // the last progress line
+  std::vector<Result> results;
+  bool got_results = false;
+};
+
+void write_all(int fd, const std::string& s) {
+  const char* p = s.data();
+  std::size_t n = s.size();
+  while (n > 0) {
+    ssize_t w = ::write(fd, p, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return;
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
+[[noreturn]] void worker_main(int fd, const Config& c, const Library& lib, RunOptions o) {
+  if (c.driver == "vendor") ::unsetenv("GALLIUM_DRIVER");
+  else ::setenv("GALLIUM_DRIVER", c.driver.c_str(), 1);
+  o.progress = [fd](const std::string&, const std::string& what) {
+    write_all(fd, json{{"progress", what}}.dump() + "\n");
+  };
+  int status = 0;
+  try {
+    auto results = run_config(c, lib, o);
+    json arr = json::array();
+    for (const auto& r : results) arr.push_back(to_json(r));
+    write_all(fd, json{{"results", arr}}.dump() + "\n");
+  } catch (const std::exception& e) {
+    write_all(fd, json{{"fatal", e.what()}}.dump() + "\n");
+    status = 1;
+  }
+  ::close(fd);
+  std::fflush(nullptr);
+  ::_exit(status);
+}
+
+void consume(Worker& w, const RunOptions& o) {
+  std::size_t nl;
+  while ((nl = w.buffer.find('\n')) != std::string::npos) {
+    std::string line = w.buffer.substr(0, nl);
+    w.buffer.erase(0, nl + 1);
+    json j = json::parse(line, nullptr, false);
+    if (j.is_discarded()) continue;
+    if (j.contains("progress")) {
+      w.last = j["progress"].get<std::string>();
+      if (o.progress) o.progress(w.config.name(), w.last);
+    } else if (j.contains("results")) {
+      for (const auto& r : j["results"]) w.results.push_back(result_from_json(r));
+      w.got_results = true;
+    } else if (j.contains("fatal")) {
+      w.last = "fatal: " + j["fatal"].get<std::string>();
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o) {
+  std::vector<Worker> workers(configs.size());
+  for (std::size_t i = 0; i < configs.size(); ++i) workers[i].config = configs[i];
+  std::size_t next = 0, running = 0;
+  const std::size_t jobs = static_cast<std::size_t>(std::max(1, o.jobs));
+  std::fflush(nullptr);
+  while (next < workers.size() || running > 0) {
+    while (next < workers.size() && running < jobs) {
+      Worker& w = workers[next++];
+      int fds[2];
+      if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+      pid_t pid = ::fork();
+      if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+      if (pid == 0) {
+        ::close(fds[0]);
+        worker_main(fds[1], w.config, lib, o);
+      }
+      ::close(fds[1]);
+      w.pid = pid;
+      w.fd = fds[0];
+      ++running;
+    }
+    std::vector<pollfd> pfds;
+    std::vector<Worker*> which;
+    for (auto& w : workers)
+      if (w.fd >= 0) {
+        pfds.push_back({w.fd, POLLIN, 0});
+        which.push_back(&w);
+      }
+    if (pfds.empty()) break;
+    int n = ::poll(pfds.data(), pfds.size(), -1);
+    if (n < 0 && errno == EINTR) continue;
+    for (std::size_t i = 0; i < pfds.size(); ++i) {
+      if (!(pfds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      Worker& w = *which[i];
+      char buf[65536];
+      ssize_t r = ::read(w.fd, buf, sizeof buf);
+      if (r > 0) {
+        w.buffer.append(buf, static_cast<std::size_t>(r));
+        consume(w, o);
+        continue;
+      }
+      if (r < 0 && errno == EINTR) continue;
+      ::close(w.fd);
+      w.fd = -1;
+      int status = 0;
+      ::waitpid(w.pid, &status, 0);
+      --running;
+      if (!w.got_results) {
+        Result e;
+        e.backend = w.config.backend;
+        e.driver = w.config.driver;
+        e.function = "(worker)";
+        e.status = Status::error;
+        e.seed = o.seed;
+        std::string how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                              : "exit status " + std::to_string(WEXITSTATUS(status));
+        e.message = "the " + w.config.name() + " worker ended (" + how + ") without results" +
+                    (w.last.empty() ? "" : "; last: " + w.last);
+        w.results.push_back(e);
+      }
+    }
+  }
+  std::vector<Result> all;
+  for (auto& w : workers)
+    for (auto& r : w.results) all.push_back(std::move(r));
+  return all;
+}
+
+std::vector<Config> default_configs() {
+  std::vector<Config> c;
+  for (const auto& b : backend_names())
+    for (const char* d : {"llvmpipe", "softpipe"}) c.push_back({b, d});
+  // Probed in a child: enumerating EGL devices loads drivers, and workers fork from this process.
+  std::fflush(nullptr);
+  pid_t pid = ::fork();
+  if (pid == 0) ::_exit(has_vendor_device() ? 0 : 1);
+  int status = 0;
+  if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+    c.push_back({"egl", "vendor"});
+  return c;
+}
+
+}  // namespace shadebook::harness
