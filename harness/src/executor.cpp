@@ -91,6 +91,10 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   pp::Options opt;
   opt.include_dirs = {root_};
   opt.target = target;
+  // No #line directives: Mesa 22.3 applies "#line N S"'s line but prints source 0 in its logs, so
+  // numeric mode would map library errors to the wrapper. Without them, the driver reports the
+  // flattened text's own lines in source 0, which the SourceMap maps to the file the user wrote.
+  opt.lines = pp::LineMode::none;
   pp::Preprocessor pre(host, opt);
   const std::string name = "<harness " + fn.sig.name + " " + std::string(pp::target_name(target)) + ">";
   pp::Result r = pre.run_text(p->text.wrapper, name, root_);

@@ -387,6 +387,7 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
   const auto ni = static_cast<std::size_t>(l.in_floats), no = static_cast<std::size_t>(l.out_floats);
   e.ref.resize(in.count * no);
   e.budget.resize(in.count * no);
+  e.ref_ftz.assign(in.count * no, std::numeric_limits<double>::quiet_NaN());
   e.ref_finite.resize(in.count, true);
   std::vector<std::string> notes;
   const Weights w = weights_of(fn.contract, notes);
@@ -410,6 +411,18 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
       x[i] = v[i];
       if (in_m[i]) m = std::max(m, std::fabs(x[i]));
     }
+    bool denormal = false;
+    for (std::size_t i = 0; i < ni; ++i) {
+      xp[i] = x[i];
+      if (x[i] != 0 && std::fabs(x[i]) < static_cast<double>(kMinNormal)) {
+        denormal = true;
+        xp[i] = std::copysign(0.0, x[i]);
+      }
+    }
+    if (denormal) {
+      ref(xp.data(), rp.data());
+      std::copy(rp.begin(), rp.end(), e.ref_ftz.begin() + static_cast<std::ptrdiff_t>(s * no));
+    }
     ref(x.data(), r.data());
     bool finite = true;
     for (std::size_t c = 0; c < no; ++c) finite = finite && std::isfinite(r[c]);
@@ -427,7 +440,7 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
       }
     }
     for (std::size_t c = 0; c < no; ++c) {
-      double H = w.fixed;
+      double H = w.fixed, V = 0;
       double lr = std::fabs(r[c]) > 0 ? std::min(std::fabs(std::log2(std::fabs(r[c]))), 126.0) : 126.0;
       for (const auto& var : w.var) {
         double arg = var.name == "exp" ? lr * std::log(2.0) : lr;
@@ -442,13 +455,13 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
           }
           wt += 5.55 * std::fabs(p);
         }
-        H += var.count * wt;
+        V += var.count * wt;
       }
       double b;
-      if (discrete[c]) b = 0.5 + H * kappa[c];
+      if (discrete[c]) b = 0.5 + (H + V) * kappa[c];
       else
-        b = H * std::max(kappa[c], ulp32(r[c]) / 2) + w.lin * 0x1p-24 * m +
-            (w.trig * 0x1p-11 + w.logs * 0x1p-21) * std::max(1.0, m) + H * 0x1p-126;
+        b = H * std::max(kappa[c], ulp32(r[c]) / 2) + V * ulp32(r[c]) / 2 + w.lin * 0x1p-24 * m * std::min(1.0, std::fabs(r[c])) +
+            (w.trig * 0x1p-11 + w.logs * 0x1p-21) * std::max(1.0, m) + (H + V) * 0x1p-126;
       e.ref[s * no + c] = r[c];
       e.budget[s * no + c] = b;
     }
@@ -500,6 +513,11 @@ void compare(const Layout& l, const Inputs& in, const Expected& e, const std::ve
     for (std::size_t c = 0; c < no; ++c) {
       double g = gpu[s * no + c], ref = e.ref[s * no + c], b = e.budget[s * no + c];
       double err = std::isfinite(g) ? std::fabs(g - ref) : std::numeric_limits<double>::infinity();
+      double alt = e.ref_ftz[s * no + c];
+      if (std::isfinite(g) && !std::isnan(alt) && std::fabs(g - alt) < err) {
+        err = std::fabs(g - alt);
+        ref = alt;
+      }
       double ulps = err / ulp32(ref);
       double ratio = err == 0 ? 0 : err / b;
       if (!std::isfinite(g) && !r.first_nonfinite.set) note(r.first_nonfinite, 1, s, c);

@@ -1,1 +1,145 @@
+// tests/harness/kernel_test.cpp: reading signatures, structs and contracts from library text, and
+// the shaders generated from them (no GL here).
+#include "shadebook/harness/kernel.hpp"
 
+#include <gtest/gtest.h>
+
+#include "shadebook/harness/generator.hpp"
+
+namespace shadebook::harness {
+namespace {
+
+const char* const kFile = R"(/* shadebook/x/y.glsl: test.
+ * targets:  gl110 gl330 es300
+ * domain:   sb_attenuation: d [0, 1000]; kc [0, 10]; kl [0, 10]; kq [1e-3, 10]
+ * domain:   sb_shade: light.position [-10, 10]; light.color [0, 1]; N unit
+ * edges:    sb_attenuation: d = 0; kl = kc; kq = -kl
+ * ops:      sb_attenuation: add 2, mul 2, div 1, max 1
+ * ops:      sb_shade: dot 1, pow(8) 1, pow(light.power) 2
+ * offdomain: sb_attenuation: all-zero coefficients give 1/SB_EPSILON
+ * targets:  sb_shade: gl330 */
+#ifndef X
+#define X
+struct sb_Light { vec3 position; vec4 color; float power, radius; };
+float sb_attenuation(float d, float kc, float kl, float kq) {
+    return 1.0 / max(kc + (kl + kq * d) * d, 1e-6); // { not a brace that counts
+}
+float sb_x_helper(float a) { return a; }
+vec3 sb_lerp(vec3 a, vec3 b, float t) { return mix(a, b, t); }
+vec2 sb_lerp(
+    const in vec2 a,
+    highp vec2 b,
+    float t) { return mix(a, b, t); }
+void sb_split(in mat3 m, out vec3 x, inout float y) { x = m[0]; y += 1.0; }
+float sb_shade(sb_Light light, vec3 N) { return light.power * N.x; }
+#endif
+)";
+
+TEST(Kernel, ReadsSignaturesOverloadsAndStructs) {
+  LibraryFile f = parse_library_file(kFile, "shadebook/x/y.glsl");
+  EXPECT_TRUE(f.errors.empty()) << f.errors.front();
+  ASSERT_EQ(f.functions.size(), 5u);  // the private sb_x_helper is not public
+  EXPECT_EQ(f.functions[0].sig.key(), "sb_attenuation(float,float,float,float)");
+  EXPECT_EQ(f.functions[0].sig.line, 13);
+  EXPECT_EQ(f.functions[1].sig.key(), "sb_lerp(vec3,vec3,float)");
+  EXPECT_EQ(f.functions[2].sig.key(), "sb_lerp(vec2,vec2,float)");
+  EXPECT_EQ(f.functions[3].sig.display(), "void sb_split(mat3 m, out vec3 x, inout float y)");
+  ASSERT_EQ(f.structs.size(), 1u);
+  ASSERT_EQ(f.structs[0].fields.size(), 4u);
+  EXPECT_EQ(f.structs[0].fields[3].name, "radius");
+  StructTable st{{"sb_Light", f.structs[0]}};
+  Type light = f.functions[4].sig.params[0].type;
+  EXPECT_EQ(flat_size(light, st), 3 + 4 + 1 + 1);
+  std::vector<Leaf> ls;
+  leaves(light, "light", 0, st, ls);
+  ASSERT_EQ(ls.size(), 4u);
+  EXPECT_EQ(ls[1].path, "light.color");
+  EXPECT_EQ(ls[1].offset, 3);
+}
+
+TEST(Kernel, ReadsTheContract) {
+  LibraryFile f = parse_library_file(kFile, "shadebook/x/y.glsl");
+  const Contract& c = f.functions[0].contract;
+  ASSERT_EQ(c.targets.size(), 3u);
+  EXPECT_EQ(c.targets[2], pp::Target::es300);
+  EXPECT_EQ(c.domain.at("d").hi, 1000);
+  EXPECT_EQ(c.domain.at("kq").lo, 1e-3);
+  ASSERT_EQ(c.edges.size(), 3u);
+  EXPECT_EQ(c.edges[0].kind, Edge::Kind::constant);
+  EXPECT_EQ(c.edges[1].kind, Edge::Kind::param);
+  EXPECT_EQ(c.edges[1].other, "kc");
+  EXPECT_EQ(c.edges[2].kind, Edge::Kind::negated);
+  ASSERT_EQ(c.ops.size(), 4u);
+  EXPECT_EQ(c.ops[2].name, "div");
+  EXPECT_NE(c.offdomain.find("1/SB_EPSILON"), std::string::npos);
+  const Contract& s = f.functions[4].contract;
+  ASSERT_EQ(s.targets.size(), 1u);  // its own targets line wins
+  EXPECT_EQ(s.domain.at("N").kind, Spec::Kind::unit);
+  EXPECT_EQ(s.ops[1].arg, "8");
+  EXPECT_EQ(s.ops[2].arg, "light.power");
+  EXPECT_EQ(s.ops[2].count, 2);
+}
+
+TEST(Kernel, BadContractLinesAreErrorsWithTheirLine) {
+  LibraryFile f = parse_library_file(
+      "/* targets: gl330 gl999\n * domain: sb_f: x [3, 1]\n * edges: sb_f: x 0\n * ops: sb_g: add 1 */\n"
+      "float sb_f(float x) { return x; }\n",
+      "a.glsl");
+  ASSERT_EQ(f.errors.size(), 4u);
+  EXPECT_EQ(f.errors[0], "a.glsl:1: error: unknown target 'gl999'");
+  EXPECT_NE(f.errors[1].find("a.glsl:2: error: domain entry 'x [3, 1]'"), std::string::npos) << f.errors[1];
+  EXPECT_NE(f.errors[2].find("a.glsl:3: error: edge 'x 0'"), std::string::npos) << f.errors[2];
+  EXPECT_NE(f.errors[3].find("'sb_g', which the file does not define"), std::string::npos) << f.errors[3];
+}
+
+TEST(Kernel, SpecsParse) {
+  EXPECT_EQ(parse_spec("[-1, 2.5]")->hi, 2.5);
+  EXPECT_EQ(parse_spec("rigid")->kind, Spec::Kind::rigid);
+  EXPECT_EQ(parse_spec("unitquat")->kind, Spec::Kind::unitquat);
+  EXPECT_FALSE(parse_spec("[1]"));
+  EXPECT_FALSE(parse_spec("positive"));
+}
+
+TEST(Generator, FeedsInputsFromATextureAndWritesEveryOutput) {
+  LibraryFile f = parse_library_file(kFile, "shadebook/x/y.glsl");
+  StructTable st{{"sb_Light", f.structs[0]}};
+  const Function& split = f.functions[3];
+  Layout l = layout_of(split.sig, st);
+  EXPECT_EQ(l.in_floats, 9 + 1);  // m, y (x is out only)
+  EXPECT_EQ(l.out_floats, 3 + 1);
+  KernelText core = generate(split, st, pp::Target::gl330, Stage::frag, {}, 0);
+  EXPECT_NE(core.wrapper.find("#include \"shadebook/x/y.glsl\""), std::string::npos);
+  EXPECT_NE(core.wrapper.find("texelFetch(sb_harness_in"), std::string::npos);
+  EXPECT_NE(core.wrapper.find("mat3 sb_harness_a_m = mat3(c0.x, c0.y, c0.z, c0.w, c1.x"), std::string::npos) << core.wrapper;
+  EXPECT_NE(core.wrapper.find("float sb_harness_a_y = c2.y;"), std::string::npos) << core.wrapper;
+  EXPECT_NE(core.wrapper.find("vec3 sb_harness_a_x;"), std::string::npos);
+  EXPECT_EQ(core.wrapper.find("#version"), std::string::npos);  // the preprocessor writes it
+  KernelText old = generate(split, st, pp::Target::gl110, Stage::frag, {}, 0);
+  EXPECT_NE(old.wrapper.find("texture2D(sb_harness_in"), std::string::npos);
+  EXPECT_NE(old.wrapper.find("gl_FragData[0] = r0;"), std::string::npos);
+  EXPECT_EQ(old.vertex.rfind("#version 110", 0), 0u);
+
+  // A struct argument is built with its constructor; a literal never appears as an input.
+  KernelText shade = generate(f.functions[4], st, pp::Target::es300, Stage::frag, {}, 0);
+  EXPECT_NE(shade.wrapper.find("sb_Light sb_harness_a_light = sb_Light(vec3(c0.x, c0.y, c0.z), vec4(c0.w, c1.x, c1.y, c1.z), c1.w, c2.x);"),
+            std::string::npos)
+      << shade.wrapper;
+}
+
+TEST(Generator, Es100WritesOneOutputPerPass) {
+  LibraryFile f = parse_library_file("/* targets: es100 gl330 */\nmat4 sb_m(mat4 a) { return a; }\n", "m.glsl");
+  Layout l = layout_of(f.functions[0].sig, {});
+  EXPECT_EQ(passes(l, pp::Target::es100, Stage::frag), 4);
+  EXPECT_EQ(passes(l, pp::Target::gl330, Stage::frag), 1);
+  KernelText k = generate(f.functions[0], {}, pp::Target::es100, Stage::frag, {}, 2);
+  EXPECT_EQ(k.first_chunk, 2);
+  EXPECT_NE(k.wrapper.find("gl_FragData[0] = r2;"), std::string::npos) << k.wrapper;
+}
+
+TEST(Generator, OtherStagesAreNotSilentlyFragment) {
+  LibraryFile f = parse_library_file("/* targets: gl450 */\nfloat sb_f(float a) { return a; }\n", "f.glsl");
+  EXPECT_THROW(generate(f.functions[0], {}, pp::Target::gl450, Stage::comp, {}, 0), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace shadebook::harness

@@ -19,7 +19,7 @@ glm::vec<3, T> toyScale(const glm::vec<3, T>& x, T k) { return x * k + T(1); }
 
 template <typename T>
 T toyLight(const glm::vec<3, T>& N, const glm::vec<3, T>& L, T shininess) {
-  return glm::pow(glm::max(glm::dot(N, L), T(0)), shininess);
+  return glm::pow(glm::max(glm::dot(N, L), T(0)), glm::max(shininess, T(1)));
 }
 
 template <typename T>

@@ -1,1 +1,136 @@
+// tests/harness/toy_test.cpp: the whole harness (parser, generator, executor, oracle, runner) on
+// the toy library in tests/harness/data/toy, parameterised over function x backend x driver x
+// target x stage; and the cases that must fail: a wrong reference, a kernel that does not compile.
+#include <gtest/gtest.h>
 
+#include <map>
+
+#include "shadebook/harness/executor.hpp"
+#include "shadebook/harness/runner.hpp"
+#include "toy_registry.hpp"
+#include "worker.hpp"
+
+namespace shadebook::harness {
+namespace {
+
+using testing::toy_registry;
+using testing::toy_root;
+
+struct Cell {
+  std::string key, name, backend, driver;
+  pp::Target target;
+  Stage stage;
+};
+
+std::string sanitize(std::string s) {
+  std::string o;
+  for (char c : s) o += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return o;
+}
+
+std::vector<Cell> cells() {
+  std::vector<Cell> out;
+  Library lib = scan_library(toy_root());
+  for (const Function* f : lib.functions())
+    for (const auto& b : backend_names())
+      for (std::string d : {"llvmpipe", "softpipe"})
+        for (auto t : f->contract.targets)
+          if (unsupported_reason({b, d}, t, Stage::frag).empty()) out.push_back({f->sig.key(), f->sig.name, b, d, t, Stage::frag});
+  return out;
+}
+
+// One run per configuration, shared by every cell of it in this process.
+const std::vector<Result>& results_for(const std::string& backend, const std::string& driver) {
+  static std::map<std::string, std::vector<Result>> cache;
+  static const Registry reg = toy_registry();
+  static const Library lib = scan_library(toy_root());
+  auto& slot = cache[backend + "/" + driver];
+  if (slot.empty()) {
+    RunOptions o;
+    o.glsl_root = toy_root();
+    o.registry = &reg;
+    o.samples = 16384;
+    slot = run_isolated({{backend, driver}}, lib, o);
+  }
+  return slot;
+}
+
+class Toy : public ::testing::TestWithParam<Cell> {};
+
+TEST_P(Toy, MatchesItsReferenceWithinBudget) {
+  const Cell& c = GetParam();
+  const auto& results = results_for(c.backend, c.driver);
+  const Result* r = nullptr;
+  for (const auto& x : results)
+    if (x.key == c.key && x.target == pp::target_name(c.target) && x.stage == stage_name(c.stage)) r = &x;
+  std::string all;
+  for (const auto& x : results) all += describe(x);
+  ASSERT_NE(r, nullptr) << "no result for " << c.key << "; the run gave:\n" << all;
+  EXPECT_TRUE(r->pass()) << describe(*r);
+  EXPECT_GE(r->samples, 16384u);
+  EXPECT_GT(r->in_domain, 16384u);
+  EXPECT_EQ(r->renderer.rfind(c.driver, 0), 0u) << r->renderer;
+}
+
+INSTANTIATE_TEST_SUITE_P(Frag, Toy, ::testing::ValuesIn(cells()), [](const auto& i) {
+  const Cell& c = i.param;
+  return sanitize(c.key) + "_" + c.backend + "_" + c.driver + "_" + std::string(pp::target_name(c.target)) + "_" +
+         std::string(stage_name(c.stage));
+});
+
+TEST(ToyMustFail, AWrongReferenceFailsThatFunctionOnly) {
+  // A reference with a dropped term: the GPU is right, the oracle must still notice the mismatch.
+  Registry reg = toy_registry();
+  reg.bind("sb_toyRotate", +[](glm::dmat3 m, glm::dvec3 v) { return glm::transpose(m) * v; });
+  Library lib = scan_library(toy_root());
+  RunOptions o;
+  o.glsl_root = toy_root();
+  o.registry = &reg;
+  o.targets = {pp::Target::gl330};
+  o.samples = 4096;
+  auto results = run_isolated({{"egl", "llvmpipe"}}, lib, o);
+  ASSERT_FALSE(results.empty());
+  for (const auto& r : results) {
+    if (r.name == "sb_toyRotate") {
+      EXPECT_EQ(r.status, Status::fail) << describe(r);
+      EXPECT_GT(r.budget_ratio, 1000.0) << describe(r);
+      EXPECT_NE(describe(r).find("m = (0x"), std::string::npos) << describe(r);  // the worst input, in %a
+    } else {
+      EXPECT_TRUE(r.pass()) << describe(r);
+    }
+  }
+}
+
+TEST(ToyMustFail, AKernelThatDoesNotCompileNamesTheLibraryLine) {
+  const std::string root = SHADEBOOK_SOURCE_DIR "/tests/harness/data/broken";
+  auto r = testing::in_child("llvmpipe", [&] {
+    Library lib = scan_library(root);
+    auto b = open_backend("egl", "llvmpipe");
+    auto ctx = b->create(request_for(pp::Target::gl330));
+    Executor ex(*ctx, root);
+    std::vector<float> in(4, 0.f);
+    ex.run(*lib.functions().at(0), lib.structs, pp::Target::gl330, Stage::frag, in, 1);
+    return std::string("compiled");
+  });
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.output.find("shadebook/broken.glsl:6:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+}
+
+TEST(ToyMustFail, AFunctionWithoutReferenceIsAnError) {
+  Registry empty;
+  Library lib = scan_library(toy_root());
+  RunOptions o;
+  o.glsl_root = toy_root();
+  o.registry = &empty;
+  o.targets = {pp::Target::gl330};
+  o.filters = {"sb_toyLight"};
+  auto results = run_isolated({{"egl", "llvmpipe"}}, lib, o);
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].status, Status::error);
+  EXPECT_NE(results[0].message.find("no CPU reference bound to sb_toyLight(vec3,vec3,float)"), std::string::npos)
+      << results[0].message;
+}
+
+}  // namespace
+}  // namespace shadebook::harness

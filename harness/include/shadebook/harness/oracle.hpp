@@ -11,26 +11,33 @@
 // results (the library promises no NaN or Inf for finite inputs) and is reported apart.
 //
 // The budget model (see harness/README.md, "Error budgets"). Per sample x and output component c
-// with reference r = f(x) in double:
-//   H(x)   = sum over the `ops:` line of count * w(op), in half-ULP roundings:
-//            add/mul 1, div 5 (2.5 ULP), inversesqrt 4 (2 ULP), sqrt 9 (1/inversesqrt),
-//            dot 5, cross 3, length 14, normalize 10, reflect 8, mix 3, smoothstep 11,
-//            exp/exp2 6 + 4|arg| ((3 + 2|x|) ULP, arg estimated as ln|r| / log2|r|),
-//            log/log2 6 (3 ULP; plus 2^-21 absolute), asin/acos/atan 8192 (Vulkan's 4096 ULP),
-//            pow(P) 6 + 4|log2 r| + 5.55|P| (exp2(P*log2 b): exp2's (3 + 2|arg|) ULP plus
-//            log2's 2^-21 absolute error times P, which is ln2*|P|*2^-21 relative),
-//            sin/cos/tan 0 (they carry an absolute 2^-11 instead), clamp/min/max/abs/sign/
-//            floor/fract/step 0 (exact; their kinks are covered by kappa below)
-//   kappa  = max over 4 sign patterns s of |f(x * (1 + s * 2^-24)) - f(x)|: what one half-ULP
-//            rounding, anywhere upstream, moves the result; it grows at cancellation and jumps at
-//            a discontinuity, which is where a fixed epsilon is wrong
-//   budget = H * max(kappa, ulp(r)/2)                       every rounding, propagated
-//          + H_lin * 2^-24 * M                               cancellation floor: M = the sample's
+// with reference r = f(x) in double, from the `ops:` line, in half-ULP units:
+//   H      = sum of count * w(op) over the rounding ops, whose errors propagate through the rest
+//            of the function: add/mul 1, div 5 (2.5 ULP), inversesqrt 4 (2 ULP), sqrt 9
+//            (1/inversesqrt), dot 5, cross 3, length 14, normalize 10, reflect 8, mix 3,
+//            smoothstep 11, log/log2 6 (3 ULP; plus 2^-21 absolute), tan 5, asin/acos/atan 8192
+//            (Vulkan's 4096 ULP); clamp/min/max/abs/sign/floor/fract/step 0 (exact: their kinks
+//            are covered by kappa); sin/cos/tan carry an absolute 2^-11 instead
+//   V(x)   = the ops whose bound is relative to their own result, taken as r's:
+//            exp/exp2 6 + 4|arg| ((3 + 2|x|) ULP, arg = ln|r| or log2|r|), pow(P) 6 + 4|log2 r| +
+//            5.55|P| (exp2(P*log2 b): exp2's (3 + 2|arg|) ULP, plus log2's 2^-21 absolute error
+//            times P, which is ln2*|P|*2^-21 relative); P is the named parameter's value or a constant
+//   kappa  = max over 4 sign patterns s of |f(x * (1 + s * 2^-24)) - f(x)|: how far one half-ULP
+//            rounding upstream moves the result; it grows at cancellation and jumps at a
+//            discontinuity, which is where a fixed epsilon is wrong
+//   budget = H * max(kappa, ulp(r)/2) + V * ulp(r)/2        every rounding, propagated
+//          + H_lin * 2^-24 * M * min(1, |r|)                 cancellation floor: M = the sample's
 //                                                            largest input magnitude (pow exponents
-//                                                            excluded), H_lin = H of + * dot ...
+//                                                            excluded), H_lin = H of + * dot ...;
+//                                                            kappa sees cancellation between inputs,
+//                                                            this covers a variable cancelling
+//                                                            itself ((1 + x) - x), capped at |r| so
+//                                                            a small result of large inputs (1/d^2)
+//                                                            keeps a relative budget
 //          + (n_trig * 2^-11 + n_log * 2^-21) * max(1, M)    absolute bounds of sin/cos and log
-//          + H * 2^-126                                      denormals flushed (llvmpipe)
-// An int or bool output gets 0.5 + H * kappa: exact, except next to a step.
+//          + (H + V) * 2^-126                                denormals flushed (llvmpipe)
+// An int or bool output gets 0.5 + (H + V) * kappa: exact, except next to a step.
+// A sample with denormal inputs may also match the reference at those inputs flushed to zero.
 // A sample fails when |gpu - r| > budget or the GPU result is not finite; budget_ratio is the
 // largest |gpu - r| / budget (1.0 = at the edge of what the spec allows).
 #pragma once
@@ -67,6 +74,9 @@ std::string format_input(const Layout& l, const float* in);
 // The expected values, with each component's budget (see above).
 struct Expected {
   std::vector<double> ref;     // count * out_floats
+  // The reference with denormal inputs flushed to (signed) zero, where a sample has any (NaN
+  // otherwise): a driver may flush denormals (llvmpipe does), so either answer is allowed.
+  std::vector<double> ref_ftz;
   std::vector<double> budget;  // same
   std::vector<bool> ref_finite;
 };

@@ -5,8 +5,8 @@
  * edges:     sb_toyScale: x = 0; x = -k
  * ops:       sb_toyScale: mul 1, add 1
  * domain:    sb_toyLight: N unit; L unit; shininess [1, 128]
- * ops:       sb_toyLight: dot 1, max 1, pow(shininess) 1
- * offdomain: sb_toyLight: any N and L give a finite value: max() keeps pow's base >= 0
+ * ops:       sb_toyLight: dot 1, max 2, pow(shininess) 1
+ * offdomain: sb_toyLight: finite for any input: pow's base is kept >= 0 and its exponent >= 1
  * domain:    sb_toyRotate: m rotation; v [-10, 10]
  * ops:       sb_toyRotate: mul 3, add 2
  * domain:    sb_toyTranslate: T rigid; d [-10, 10]
@@ -32,7 +32,7 @@ vec3 sb_toyScale(vec3 x, float k) {
 }
 
 float sb_toyLight(vec3 N, vec3 L, float shininess) {
-    return pow(max(dot(N, L), 0.0), shininess);
+    return pow(max(dot(N, L), 0.0), max(shininess, 1.0));
 }
 
 vec3 sb_toyRotate(mat3 m, vec3 v) { return m * v; }
