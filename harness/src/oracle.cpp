@@ -427,16 +427,18 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
     bool finite = true;
     for (std::size_t c = 0; c < no; ++c) finite = finite && std::isfinite(r[c]);
     e.ref_finite[s] = finite;
+    // kappa: each input moved by half an ULP on its own, the output moves summed. For a sum of
+    // terms this is 2^-24 times the sum of the terms' magnitudes, the size of the rounding errors
+    // that cancellation exposes; at a discontinuity it is the jump.
     std::fill(kappa.begin(), kappa.end(), 0.0);
-    for (int pattern = 0; pattern < 4; ++pattern) {
-      for (std::size_t i = 0; i < ni; ++i) {
-        double sign = pattern == 0 ? 1 : pattern == 1 ? -1 : pattern == 2 ? (i % 2 ? 1 : -1) : ((s * 2654435761u + i * 40503u) >> 7) % 2 ? 1 : -1;
-        xp[i] = perturb[i] ? x[i] * (1 + sign * 0x1p-24) : x[i];
-      }
+    for (std::size_t i = 0; i < ni; ++i) {
+      if (!perturb[i] || x[i] == 0) continue;
+      std::copy(x.begin(), x.end(), xp.begin());
+      xp[i] = x[i] * (1 + 0x1p-24);
       ref(xp.data(), rp.data());
       for (std::size_t c = 0; c < no; ++c) {
         double d = std::fabs(rp[c] - r[c]);
-        kappa[c] = std::max(kappa[c], std::isfinite(d) ? d : std::numeric_limits<double>::infinity());
+        kappa[c] += std::isfinite(d) ? d : std::numeric_limits<double>::infinity();
       }
     }
     for (std::size_t c = 0; c < no; ++c) {
@@ -453,7 +455,8 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
             if (end != var.arg.c_str() && *end == '\0') p = num;
             else if (const Leaf* leaf = find_leaf(l, var.arg)) p = x[static_cast<std::size_t>(leaf->offset)];
           }
-          wt += 5.55 * std::fabs(p);
+          // log2's error (2^-21 absolute in [0.5, 2], 3 ULP outside) times P, in exp2's argument
+          wt += std::max(5.55 * std::fabs(p), 8.32 * lr);
         }
         V += var.count * wt;
       }

@@ -20,11 +20,14 @@
 //            are covered by kappa); sin/cos/tan carry an absolute 2^-11 instead
 //   V(x)   = the ops whose bound is relative to their own result, taken as r's:
 //            exp/exp2 6 + 4|arg| ((3 + 2|x|) ULP, arg = ln|r| or log2|r|), pow(P) 6 + 4|log2 r| +
-//            5.55|P| (exp2(P*log2 b): exp2's (3 + 2|arg|) ULP, plus log2's 2^-21 absolute error
-//            times P, which is ln2*|P|*2^-21 relative); P is the named parameter's value or a constant
-//   kappa  = max over 4 sign patterns s of |f(x * (1 + s * 2^-24)) - f(x)|: how far one half-ULP
-//            rounding upstream moves the result; it grows at cancellation and jumps at a
-//            discontinuity, which is where a fixed epsilon is wrong
+//            max(5.55|P|, 8.32|log2 r|) (exp2(P*log2 b): exp2's (3 + 2|arg|) ULP, plus log2's
+//            error (2^-21 absolute in [0.5, 2], else 3 ULP of log2 b = log2(r)/P) times P, which
+//            moves the result by ln2 times that, relatively); P is the named parameter's value or
+//            a constant
+//   kappa  = sum over inputs i of |f(x with x_i * (1 + 2^-24)) - f(x)|: how far half-ULP
+//            roundings upstream move the result; for a sum of terms it is 2^-24 times the sum of
+//            their magnitudes (what cancellation exposes), and at a discontinuity it is the jump,
+//            which is where a fixed epsilon is wrong
 //   budget = H * max(kappa, ulp(r)/2) + V * ulp(r)/2        every rounding, propagated
 //          + H_lin * 2^-24 * M * min(1, |r|)                 cancellation floor: M = the sample's
 //                                                            largest input magnitude (pow exponents
