@@ -2,7 +2,10 @@
 #include "shadebook/harness/executor.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <functional>
 
 namespace shadebook::harness {
 
@@ -103,7 +106,15 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
     for (const auto& d : host.diagnostics) log += pp::format(d);
     throw CompileError("the kernel for " + fn.sig.display() + " does not preprocess:\n" + log);
   }
-  const std::string what = std::string(stage_name(stage)) + " kernel of " + fn.sig.display() + " for " +
+  if (const char* keep = std::getenv("SHADEBOOK_KEEP_KERNELS")) {  // debugging: the exact text compiled
+    std::string path = std::string(keep) + "/" + fn.sig.name + "_" + std::to_string(std::hash<std::string>{}(key) % 100000) +
+                       "_" + std::string(pp::target_name(target)) + "_" + std::to_string(pass) + ".frag";
+    if (std::FILE* f = std::fopen(path.c_str(), "w")) {
+      std::fputs(r.text.c_str(), f);
+      std::fclose(f);
+    }
+  }
+    const std::string what = std::string(stage_name(stage)) + " kernel of " + fn.sig.display() + " for " +
                            std::string(pp::target_name(target));
   GLuint vs = compile(gl, GL_VERTEX_SHADER, p->text.vertex, nullptr, "vertex shader for " + what);
   GLuint fs = 0;

@@ -382,7 +382,8 @@ Weights weights_of(const Contract& c, std::vector<std::string>& notes) {
 
 }  // namespace
 
-Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Reference& ref) {
+Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Reference& ref,
+                const Reference* ref_float) {
   Expected e;
   const auto ni = static_cast<std::size_t>(l.in_floats), no = static_cast<std::size_t>(l.out_floats);
   e.ref.resize(in.count * no);
@@ -403,7 +404,7 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
   for (const auto& leaf : l.outputs)
     for (int k = 0; k < leaf.size; ++k) discrete[static_cast<std::size_t>(leaf.offset + k)] = leaf.type.scalar != Scalar::float_;
 
-  std::vector<double> x(ni), xp(ni), r(no), rp(no), kappa(no);
+  std::vector<double> x(ni), xp(ni), r(no), rp(no), kappa(no), noise(no), rf(no), rpd(no);
   for (std::size_t s = 0; s < in.count; ++s) {
     const float* v = in.values.data() + s * ni;
     double m = 0;
@@ -441,6 +442,23 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
         kappa[c] += std::isfinite(d) ? d : std::numeric_limits<double>::infinity();
       }
     }
+    // noise: the formula's float rounding at x and 4 perturbations of it (same inputs both sides).
+    std::fill(noise.begin(), noise.end(), 0.0);
+    if (ref_float) {
+      for (int pattern = 0; pattern < 5; ++pattern) {
+        for (std::size_t i = 0; i < ni; ++i) {
+          double sign = pattern == 1 ? 1 : pattern == 2 ? -1 : pattern == 3 ? (i % 2 ? 1 : -1) : ((s + i * 7) % 3 ? 1 : -1);
+          xp[i] = pattern == 0 || !perturb[i] ? x[i] : static_cast<double>(std::nextafter(static_cast<float>(x[i]), static_cast<float>(sign * INFINITY)));
+        }
+        (*ref_float)(xp.data(), rf.data());
+        if (pattern == 0) std::copy(r.begin(), r.end(), rpd.begin());
+        else ref(xp.data(), rpd.data());
+        for (std::size_t c = 0; c < no; ++c) {
+          double d = std::fabs(rf[c] - rpd[c]);
+          if (std::isfinite(d)) noise[c] = std::max(noise[c], d);
+        }
+      }
+    }
     for (std::size_t c = 0; c < no; ++c) {
       double H = w.fixed, V = 0;
       double lr = std::fabs(r[c]) > 0 ? std::min(std::fabs(std::log2(std::fabs(r[c]))), 126.0) : 126.0;
@@ -465,6 +483,7 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
       else
         b = H * std::max(kappa[c], ulp32(r[c]) / 2) + V * ulp32(r[c]) / 2 + w.lin * 0x1p-24 * m * std::min(1.0, std::fabs(r[c])) +
             (w.trig * 0x1p-11 + w.logs * 0x1p-21) * std::max(1.0, m) + (H + V) * 0x1p-126;
+      if (!discrete[c]) b = std::max(b, 4 * noise[c]);
       e.ref[s * no + c] = r[c];
       e.budget[s * no + c] = b;
     }

@@ -1,1 +1,276 @@
+// harness/src/report.cpp: the four report formats over one matrix model.
+#include "shadebook/harness/report.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "shadebook/harness/runner.hpp"
+
+namespace shadebook::harness {
+namespace {
+
+struct Matrix {
+  std::vector<std::string> configs;                 // "egl/llvmpipe"
+  std::vector<std::string> columns;                 // "gl330 frag"
+  std::vector<std::pair<std::string, std::string>> rows;  // (file, function display)
+  std::map<std::tuple<std::string, std::string, std::string>, const Result*> cell;  // (row key, config, column)
+};
+
+std::string row_key(const Result& r) { return r.file + "|" + r.function; }
+
+Matrix build(const std::vector<Result>& results) {
+  Matrix m;
+  std::set<std::string> seen_rows;
+  static const char* order[] = {"gl110", "gl120", "gl330", "gl450", "es100", "es300", "vk450"};
+  std::set<std::string> cols;
+  for (const auto& r : results) {
+    if (r.target.empty()) continue;  // a worker that died: reported in the failures list
+    std::string cfg = r.backend + "/" + r.driver;
+    if (std::find(m.configs.begin(), m.configs.end(), cfg) == m.configs.end()) m.configs.push_back(cfg);
+    cols.insert(r.target + " " + r.stage);
+    if (seen_rows.insert(row_key(r)).second) m.rows.push_back({r.file, r.function});
+    m.cell[{row_key(r), cfg, r.target + " " + r.stage}] = &r;
+  }
+  for (const char* t : order)
+    for (const char* s : {"frag", "vert", "comp"})
+      if (cols.count(std::string(t) + " " + s)) m.columns.push_back(std::string(t) + " " + s);
+  std::stable_sort(m.rows.begin(), m.rows.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return m;
+}
+
+std::string ratio(double v) {
+  char buf[32];
+  if (v >= 100) std::snprintf(buf, sizeof buf, "%.3g", v);
+  else std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+// The short text of a cell: "0.12", "FAIL 3.4", "n/a", "ERROR", "" (not claimed).
+std::string cell_text(const Result* r) {
+  if (!r) return "";
+  switch (r->status) {
+    case Status::pass: return ratio(r->budget_ratio);
+    case Status::fail: return "FAIL " + ratio(r->budget_ratio);
+    case Status::error: return "ERROR";
+    case Status::unsupported: return "n/a";
+  }
+  return "?";
+}
+
+std::string config_line(const std::vector<Result>& results, const std::string& cfg) {
+  std::size_t pass = 0, total = 0, na = 0;
+  double worst = 0;
+  std::string renderer;
+  for (const auto& r : results) {
+    if (r.backend + "/" + r.driver != cfg) continue;
+    if (r.status == Status::unsupported) { ++na; continue; }
+    ++total;
+    pass += r.pass();
+    worst = std::max(worst, r.budget_ratio);
+    if (renderer.empty() && !r.renderer.empty()) renderer = r.renderer;
+  }
+  std::ostringstream o;
+  o << cfg << " (" << (renderer.empty() ? "no context" : renderer) << "): " << pass << "/" << total
+    << " pass, worst budget ratio " << ratio(worst);
+  if (na) o << ", " << na << " not applicable";
+  return o.str();
+}
+
+std::vector<const Result*> problems(const std::vector<Result>& results) {
+  std::vector<const Result*> p;
+  for (const auto& r : results)
+    if (r.status == Status::fail || r.status == Status::error) p.push_back(&r);
+  return p;
+}
+
+std::string header_line(const std::vector<Result>& results, const RunInfo& info) {
+  Summary s = summarize(results);
+  std::ostringstream o;
+  o << s.passed << " of " << (s.cells - s.unsupported) << " cells pass";
+  if (s.failed) o << ", " << s.failed << " fail";
+  if (s.errors) o << ", " << s.errors << " errors";
+  if (s.unsupported) o << ", " << s.unsupported << " not applicable";
+  o << " (seed " << info.seed << ", " << info.samples << " random samples per function and configuration";
+  if (info.seconds > 0) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, ", %.1f s", info.seconds);
+    o << buf;
+  }
+  o << ")";
+  return o.str();
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
+Summary summarize(const std::vector<Result>& results) {
+  Summary s;
+  for (const auto& r : results) {
+    ++s.cells;
+    switch (r.status) {
+      case Status::pass: ++s.passed; break;
+      case Status::fail: ++s.failed; break;
+      case Status::error: ++s.errors; break;
+      case Status::unsupported: ++s.unsupported; break;
+    }
+  }
+  return s;
+}
+
+std::string report_text(const std::vector<Result>& results, const RunInfo& info) {
+  Matrix m = build(results);
+  std::ostringstream o;
+  o << "shadebook check: " << header_line(results, info) << "\n";
+  for (const auto& n : info.notes) o << "note: " << n << "\n";
+  std::size_t w = 8;
+  for (const auto& row : m.rows) w = std::max(w, row.second.size());
+  w = std::min<std::size_t>(w, 72);
+  for (const auto& cfg : m.configs) {
+    o << "\n" << config_line(results, cfg) << "\n";
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "  %-*s", static_cast<int>(w), "function");
+    o << buf;
+    for (const auto& c : m.columns) {
+      std::snprintf(buf, sizeof buf, " %11s", c.substr(0, c.find(' ')).c_str());
+      o << buf;
+    }
+    o << "\n";
+    std::string file;
+    for (const auto& row : m.rows) {
+      if (row.first != file) {
+        file = row.first;
+        o << "  " << file << "\n";
+      }
+      std::string name = row.second.size() > w ? row.second.substr(0, w - 3) + "..." : row.second;
+      std::snprintf(buf, sizeof buf, "  %-*s", static_cast<int>(w), name.c_str());
+      o << buf;
+      for (const auto& c : m.columns) {
+        auto it = m.cell.find({row.first + "|" + row.second, cfg, c});
+        std::snprintf(buf, sizeof buf, " %11s", cell_text(it == m.cell.end() ? nullptr : it->second).c_str());
+        o << buf;
+      }
+      o << "\n";
+    }
+  }
+  auto p = problems(results);
+  if (!p.empty()) {
+    o << "\n" << p.size() << " problems:\n";
+    for (const Result* r : p) o << describe(*r);
+  }
+  return o.str();
+}
+
+std::string report_json(const std::vector<Result>& results, const RunInfo& info) {
+  nlohmann::json j;
+  Summary s = summarize(results);
+  j["tool"] = "shadebook check";
+  j["seed"] = info.seed;
+  j["samples"] = info.samples;
+  j["glsl"] = info.glsl_root;
+  j["seconds"] = info.seconds;
+  j["notes"] = info.notes;
+  j["summary"] = {{"cells", s.cells}, {"passed", s.passed}, {"failed", s.failed}, {"errors", s.errors},
+                  {"unsupported", s.unsupported}, {"ok", s.ok()}};
+  j["results"] = nlohmann::json::array();
+  for (const auto& r : results) j["results"].push_back(to_json(r));
+  return j.dump(2) + "\n";
+}
+
+std::string report_markdown(const std::vector<Result>& results, const RunInfo& info) {
+  Matrix m = build(results);
+  std::ostringstream o;
+  o << "**shadebook check**: " << header_line(results, info) << "\n\n";
+  o << "Cells are the worst error-to-budget ratio over every sample (1.00 = at the edge of what the GLSL spec "
+       "allows); n/a: the configuration cannot run that target.\n";
+  for (const auto& cfg : m.configs) {
+    o << "\n#### " << config_line(results, cfg) << "\n\n| function |";
+    for (const auto& c : m.columns) o << " " << c.substr(0, c.find(' ')) << " |";
+    o << "\n|---|";
+    for (std::size_t i = 0; i < m.columns.size(); ++i) o << "---:|";
+    o << "\n";
+    for (const auto& row : m.rows) {
+      std::string fn = row.second;
+      o << "| `" << fn << "` |";
+      for (const auto& c : m.columns) {
+        auto it = m.cell.find({row.first + "|" + row.second, cfg, c});
+        std::string t = cell_text(it == m.cell.end() ? nullptr : it->second);
+        if (t.rfind("FAIL", 0) == 0 || t == "ERROR") t = "**" + t + "**";
+        o << " " << t << " |";
+      }
+      o << "\n";
+    }
+  }
+  auto p = problems(results);
+  if (!p.empty()) {
+    o << "\n#### Problems\n\n```\n";
+    for (const Result* r : p) o << describe(*r);
+    o << "```\n";
+  }
+  for (const auto& n : info.notes) o << "\n- " << n;
+  if (!info.notes.empty()) o << "\n";
+  return o.str();
+}
+
+std::string report_html(const std::vector<Result>& results, const RunInfo& info) {
+  Matrix m = build(results);
+  std::ostringstream o;
+  o << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>shadebook check</title>\n<style>\n"
+       "body{font:14px/1.4 system-ui,sans-serif;margin:2em;color:#222}table{border-collapse:collapse;margin:1em 0}"
+       "th,td{border:1px solid #ccc;padding:2px 8px}td.r{text-align:right;font-family:monospace}"
+       "td.pass{background:#e6f4e6}td.warn{background:#fff4cc}td.fail{background:#f8d0d0;font-weight:bold}"
+       "td.na{color:#999}pre{background:#f6f6f6;padding:1em;overflow:auto}code{font-size:13px}\n"
+       "</style></head><body>\n";
+  o << "<h1>shadebook check</h1>\n<p>" << html_escape(header_line(results, info)) << "</p>\n";
+  o << "<p>Cells: the worst error-to-budget ratio over every sample (1.00 = at the edge of what the GLSL spec "
+       "allows). Hover a cell for its worst input.</p>\n";
+  for (const auto& cfg : m.configs) {
+    o << "<h2>" << html_escape(config_line(results, cfg)) << "</h2>\n<table><tr><th>function</th>";
+    for (const auto& c : m.columns) o << "<th>" << html_escape(c) << "</th>";
+    o << "</tr>\n";
+    for (const auto& row : m.rows) {
+      o << "<tr><td><code>" << html_escape(row.second) << "</code></td>";
+      for (const auto& c : m.columns) {
+        auto it = m.cell.find({row.first + "|" + row.second, cfg, c});
+        const Result* r = it == m.cell.end() ? nullptr : it->second;
+        std::string cls = !r ? "na" : r->status == Status::pass ? (r->budget_ratio > 0.5 ? "warn" : "pass")
+                                    : r->status == Status::unsupported ? "na" : "fail";
+        std::string title = r ? (r->worst_ratio.set ? r->worst_ratio.input : r->message) : "";
+        o << "<td class=\"r " << cls << "\" title=\"" << html_escape(title) << "\">" << html_escape(cell_text(r))
+          << "</td>";
+      }
+      o << "</tr>\n";
+    }
+    o << "</table>\n";
+  }
+  auto p = problems(results);
+  if (!p.empty()) {
+    o << "<h2>Problems</h2>\n<pre>";
+    for (const Result* r : p) o << html_escape(describe(*r));
+    o << "</pre>\n";
+  }
+  if (!info.notes.empty()) {
+    o << "<h2>Notes</h2>\n<ul>";
+    for (const auto& n : info.notes) o << "<li>" << html_escape(n) << "</li>";
+    o << "</ul>\n";
+  }
+  o << "</body></html>\n";
+  return o.str();
+}
+
+}  // namespace shadebook::harness

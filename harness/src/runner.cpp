@@ -109,7 +109,8 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
         return p;
       }
       p.inputs = make_inputs(fn, p.layout, o.samples, o.seed);
-      p.expected = expect(fn, p.layout, p.inputs, e->make(fn.sig));
+      Reference rf = e->make_float ? e->make_float(fn.sig) : Reference{};
+      p.expected = expect(fn, p.layout, p.inputs, e->make(fn.sig), e->make_float ? &rf : nullptr);
     } catch (const std::exception& ex) {
       p.error = ex.what();
     }

@@ -1,71 +1,204 @@
-// shadebook check: the main job. Until the GPU harness lands, it runs what exists: every library
-// file flattened through the preprocessor for every target.
-#include <dirent.h>
-#include <sys/stat.h>
+// shadebook check: the main job. Validates the library (the validator's seam, below), then runs
+// every library function on real GL (Mesa llvmpipe and softpipe through EGL and OSMesa, a vendor
+// driver through EGL's device platform where there is one) and compares it with its CPU
+// reference under error budgets derived from the GLSL spec (harness/README.md).
+#include <unistd.h>
 
-#include <algorithm>
+#include <chrono>
 #include <cstdio>
-#include <functional>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
+#include "shadebook/harness/report.hpp"
+#include "shadebook/harness/runner.hpp"
+#include "shadebook/io/atomic_file.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::cli {
 namespace {
 
-void walk(const std::string& dir, std::vector<std::string>& out) {
-  DIR* d = ::opendir(dir.c_str());
-  if (d == nullptr) return;
-  while (dirent* e = ::readdir(d)) {
-    std::string name = e->d_name;
-    if (name == "." || name == "..") continue;
-    std::string p = dir + "/" + name;
-    struct stat st {};
-    if (::stat(p.c_str(), &st) != 0) continue;
-    if (S_ISDIR(st.st_mode)) walk(p, out);
-    else if (name.size() > 5 && name.compare(name.size() - 5, 5, ".glsl") == 0) out.push_back(p);
-  }
-  ::closedir(d);
-  std::sort(out.begin(), out.end());
-}
+constexpr const char* kHelp = R"(usage: shadebook check [options]
 
-int run(Args args) {
-  for (const auto& a : args) {
-    if (a == "-h" || a == "--help") {
-      std::puts("usage: shadebook check\n\nFlattens every library file for every target (the GPU conformance run joins here).");
-      return 0;
-    }
-    return usage_error("check", "unknown option '" + a + "'");
-  }
-  const std::string lib = pp::library_glsl_dir();
-  if (lib.empty()) {
-    std::fprintf(stderr, "shadebook check: error: cannot find the library's glsl/ folder\n");
-    return 1;
-  }
-  std::vector<std::string> files;
-  walk(lib, files);
-  int failures = 0, runs = 0;
-  for (pp::Target t : pp::all_targets) {
-    pp::FileSystemHost host;
-    host.print_to = stderr;
-    pp::Options o;
-    o.include_dirs = {lib};
-    o.target = t;
-    pp::Preprocessor pre(host, o);
-    for (const auto& f : files) {
-      ++runs;
-      if (!pre.run(f).ok) ++failures;
+Runs every function of the library on real OpenGL and compares it with its CPU reference in
+double precision, under a per-sample error budget derived from the GLSL spec's precision table.
+Each configuration (backend x driver) runs in its own worker process.
+
+options:
+  --backend B      egl|osmesa|all (default all)
+  --driver D       llvmpipe|softpipe|vendor|all (default all: llvmpipe and softpipe, and vendor
+                   where an EGL device with a hardware driver exists)
+  --targets T,...  among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)
+  --stages S,...   frag (vert, comp: issue 6) (default frag)
+  --samples N      random samples per function and configuration, on top of the special values
+                   and edges (default 16384)
+  --seed S         the seed of the random samples (default 1592635404); printed in every report
+  --filter GLOB    only functions whose name, signature or file matches (repeatable)
+  --format F       text|json|md|html (default text)
+  -o FILE          write the report to FILE, atomically (default: standard output)
+  --glsl DIR       the library to check (default: the installed or source tree's glsl/)
+  --jobs N         worker processes at once (default 2)
+  --no-validate    skip the validator step
+  -h, --help       this text
+
+exit status: 0 every cell passes, 1 any failure or error (or nothing could run), 2 usage errors
+)";
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ',' || c == ' ') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
     }
   }
-  std::printf("shadebook check: %zu library files x %zu targets flattened: %d failed\n", files.size(),
-              std::size(pp::all_targets), failures);
-  (void)runs;
-  return failures == 0 ? 0 : 1;
+  if (!cur.empty()) out.push_back(cur);
+  return out;
 }
 
-Registration reg{"check", "validate and run the library (the main job)", run};
+// The validator's seam: when tools/validate (shadebook::validate) lands, call it here and return
+// its findings' exit status; check then runs only on a library that validates. Until then the
+// harness's own parse errors of the contract lines are reported as notes.
+int validate_first(const std::string& /*glsl_root*/) { return 0; }
 
 }  // namespace
+
+int run_check(Args args) {
+  std::string backend = "all", driver = "all", format = "text", output, glsl;
+  harness::RunOptions o;
+  bool validate = true;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string& into) {
+      if (i + 1 >= args.size()) return false;
+      into = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "-h" || a == "--help") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (a == "--backend") {
+      if (!value(backend)) return usage_error("check", "--backend needs a value");
+      if (backend != "egl" && backend != "osmesa" && backend != "all")
+        return usage_error("check", "unknown backend '" + backend + "' (egl, osmesa, all)");
+    } else if (a == "--driver") {
+      if (!value(driver)) return usage_error("check", "--driver needs a value");
+      if (driver != "llvmpipe" && driver != "softpipe" && driver != "vendor" && driver != "all")
+        return usage_error("check", "unknown driver '" + driver + "' (llvmpipe, softpipe, vendor, all)");
+    } else if (a == "--targets") {
+      if (!value(v)) return usage_error("check", "--targets needs a value");
+      for (const auto& t : split_list(v)) {
+        auto pt = pp::parse_target(t);
+        if (!pt) return usage_error("check", "unknown target '" + t + "'");
+        o.targets.push_back(*pt);
+      }
+    } else if (a == "--stages") {
+      if (!value(v)) return usage_error("check", "--stages needs a value");
+      o.stages.clear();
+      for (const auto& s : split_list(v)) {
+        auto ps = harness::parse_stage(s);
+        if (!ps) return usage_error("check", "unknown stage '" + s + "' (frag, vert, comp)");
+        o.stages.push_back(*ps);
+      }
+    } else if (a == "--samples" || a == "--seed" || a == "--jobs") {
+      if (!value(v)) return usage_error("check", a + " needs a value");
+      char* end = nullptr;
+      unsigned long long n = std::strtoull(v.c_str(), &end, 0);
+      if (v.empty() || *end != '\0' || v[0] == '-') return usage_error("check", a + " takes a number, not '" + v + "'");
+      if (a == "--samples") o.samples = static_cast<std::size_t>(n);
+      else if (a == "--seed") o.seed = n;
+      else if (n == 0 || n > 64) return usage_error("check", "--jobs takes 1 to 64");
+      else o.jobs = static_cast<int>(n);
+    } else if (a == "--filter") {
+      if (!value(v)) return usage_error("check", "--filter needs a value");
+      o.filters.push_back(v);
+    } else if (a == "--format") {
+      if (!value(format)) return usage_error("check", "--format needs a value");
+      if (format != "text" && format != "json" && format != "md" && format != "html")
+        return usage_error("check", "unknown format '" + format + "' (text, json, md, html)");
+    } else if (a == "-o") {
+      if (!value(output)) return usage_error("check", "-o needs a file");
+    } else if (a == "--glsl") {
+      if (!value(glsl)) return usage_error("check", "--glsl needs a folder");
+    } else if (a == "--no-validate") {
+      validate = false;
+    } else {
+      return usage_error("check", "unexpected argument '" + a + "'");
+    }
+  }
+  if (glsl.empty()) glsl = pp::library_glsl_dir();
+  o.glsl_root = glsl;
+
+  if (validate) {
+    int v = validate_first(glsl);
+    if (v != 0) return v;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  harness::Library lib = harness::scan_library(glsl);
+  harness::RunInfo info;
+  info.seed = o.seed;
+  info.samples = o.samples;
+  info.glsl_root = glsl;
+  for (const auto& e : lib.errors()) {
+    std::fprintf(stderr, "%s\n", e.c_str());
+    info.notes.push_back(e);
+  }
+  if (lib.functions().empty()) {
+    std::fprintf(stderr, "shadebook check: error: no library functions under '%s'\n", glsl.c_str());
+    return 1;
+  }
+
+  std::vector<harness::Config> configs;
+  for (const auto& c : harness::default_configs()) {
+    if (backend != "all" && c.backend != backend) continue;
+    if (driver != "all" && c.driver != driver) continue;
+    configs.push_back(c);
+  }
+  if (driver == "vendor" && configs.empty()) {
+    configs.push_back({"egl", "vendor"});  // asked for: its worker says why there is none
+  }
+  if (driver == "all") {
+    std::string name;
+    if (!harness::has_vendor_device(&name)) info.notes.push_back("no hardware EGL device: Mesa's drivers only");
+  }
+  if (configs.empty()) return usage_error("check", "no configuration matches --backend " + backend + " --driver " + driver);
+
+  const bool tty = ::isatty(2) != 0;
+  if (tty) {
+    o.progress = [](const std::string& config, const std::string& what) {
+      std::fprintf(stderr, "\r\033[K[%s] %s", config.c_str(), what.c_str());
+      std::fflush(stderr);
+    };
+  }
+  std::vector<harness::Result> results = harness::run_isolated(configs, lib, o);
+  if (tty) std::fprintf(stderr, "\r\033[K");
+  info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::string text = format == "json" ? harness::report_json(results, info)
+                     : format == "md" ? harness::report_markdown(results, info)
+                     : format == "html" ? harness::report_html(results, info)
+                                        : harness::report_text(results, info);
+  std::string err = io::atomic_write(output.empty() ? "-" : output, text);
+  if (!err.empty()) {
+    std::fprintf(stderr, "shadebook check: error: %s\n", err.c_str());
+    return 1;
+  }
+  harness::Summary s = harness::summarize(results);
+  if (!output.empty() || format != "text") {
+    std::fprintf(stderr, "shadebook check: %zu of %zu cells pass, %zu fail, %zu errors (seed %llu)\n", s.passed,
+                 s.cells - s.unsupported, s.failed, s.errors, static_cast<unsigned long long>(o.seed));
+  }
+  return s.ok() ? 0 : 1;
+}
+
+namespace {
+Registration reg{"check", "run the library on real GL against its CPU references", run_check};
+}
+
 }  // namespace shadebook::cli

@@ -31,14 +31,18 @@
 //   budget = H * max(kappa, ulp(r)/2) + V * ulp(r)/2        every rounding, propagated
 //          + H_lin * 2^-24 * M * min(1, |r|)                 cancellation floor: M = the sample's
 //                                                            largest input magnitude (pow exponents
-//                                                            excluded), H_lin = H of + * dot ...;
-//                                                            kappa sees cancellation between inputs,
-//                                                            this covers a variable cancelling
-//                                                            itself ((1 + x) - x), capped at |r| so
-//                                                            a small result of large inputs (1/d^2)
-//                                                            keeps a relative budget
+//                                                            excluded), H_lin = H of + * dot ...,
+//                                                            capped at |r| so a small result of
+//                                                            large inputs (1/d^2) keeps a relative
+//                                                            budget
 //          + (n_trig * 2^-11 + n_log * 2^-21) * max(1, M)    absolute bounds of sin/cos and log
 //          + (H + V) * 2^-126                                denormals flushed (llvmpipe)
+//   and at least 4 * noise, where noise = the largest |f_float - f_double| over x and its 4
+//   perturbations above: the formula's own single-precision rounding, sampled. It sees what
+//   kappa cannot: a value cancelling itself inside the formula (cross(v2 - v1, v3 - v1) with v1
+//   large, Catmull-Rom's cubic near t = 1), where the error is set by intermediate magnitudes
+//   the inputs do not show; 4 covers a GPU that orders or contracts the same operations
+//   differently. The float reference is the library's own template at T = float.
 // An int or bool output gets 0.5 + (H + V) * kappa: exact, except next to a step.
 // A sample with denormal inputs may also match the reference at those inputs flushed to zero.
 // A sample fails when |gpu - r| > budget or the GPU result is not finite; budget_ratio is the
@@ -83,7 +87,9 @@ struct Expected {
   std::vector<double> budget;  // same
   std::vector<bool> ref_finite;
 };
-Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Reference& ref);
+// `ref_float`, when given, is the reference evaluated in float: the noise term of the budget.
+Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Reference& ref,
+                const Reference* ref_float = nullptr);
 
 struct Worst {
   double value = 0;       // the error (ULP, absolute or ratio)

@@ -95,6 +95,12 @@ struct Flat<double> {
   static void write(double*& out, double v) { *out++ = v; }
 };
 template <>
+struct Flat<float> {
+  static std::string name() { return "float"; }
+  static void read(const double*& in, float& v) { v = static_cast<float>(*in++); }
+  static void write(double*& out, float v) { *out++ = v; }
+};
+template <>
 struct Flat<int> {
   static std::string name() { return "int"; }
   static void read(const double*& in, int& v) { v = static_cast<int>(*in++); }
@@ -118,23 +124,55 @@ struct Flat<glm::vec<N, S, Q>> {
     for (int i = 0; i < N; ++i) Flat<S>::write(out, v[i]);
   }
 };
-template <int N, glm::qualifier Q>
-struct Flat<glm::mat<N, N, double, Q>> {  // column-major, as GLSL
+template <int N, class S, glm::qualifier Q>
+struct Flat<glm::mat<N, N, S, Q>> {  // column-major, as GLSL
   static std::string name() { return "mat" + std::to_string(N); }
-  static void read(const double*& in, glm::mat<N, N, double, Q>& m) {
+  static void read(const double*& in, glm::mat<N, N, S, Q>& m) {
     for (int c = 0; c < N; ++c)
-      for (int r = 0; r < N; ++r) m[c][r] = *in++;
+      for (int r = 0; r < N; ++r) m[c][r] = static_cast<S>(*in++);
   }
-  static void write(double*& out, const glm::mat<N, N, double, Q>& m) {
+  static void write(double*& out, const glm::mat<N, N, S, Q>& m) {
     for (int c = 0; c < N; ++c)
       for (int r = 0; r < N; ++r) *out++ = m[c][r];
   }
 };
 
+// The same type in single precision: what the GPU computes, for the rounding-noise estimate.
+template <class T>
+struct to_float { using type = T; };
+template <>
+struct to_float<double> { using type = float; };
+template <int N, glm::qualifier Q>
+struct to_float<glm::vec<N, double, Q>> { using type = glm::vec<N, float, Q>; };
+template <int N, glm::qualifier Q>
+struct to_float<glm::mat<N, N, double, Q>> { using type = glm::mat<N, N, float, Q>; };
+template <template <class> class S>
+struct to_float<S<double>> { using type = S<float>; };
+template <class T>
+struct to_float<T&> { using type = typename to_float<T>::type&; };
+template <class T>
+struct to_float<const T&> { using type = const typename to_float<T>::type&; };
+
 template <class A>
 constexpr bool is_out_param = std::is_lvalue_reference_v<A> && !std::is_const_v<std::remove_reference_t<A>>;
 
 }  // namespace detail
+
+// One line per GLSL overload: SHADEBOOK_BIND(reg, lerp, v3, v3, f1) binds sb_lerp(vec3, vec3,
+// float) to shadebook::ref::lerp at (glm::dvec3, glm::dvec3, double). Parameter types are spelt
+// with the aliases in shadebook::harness::ref_types (f1 v2 v3 v4 m3 m4, int, bool; `T&` for out).
+#define SHADEBOOK_BIND(REG, NAME, ...) \
+  (REG).bind_as<__VA_ARGS__>("sb_" #NAME, [](auto&&... a) { return ::shadebook::ref::NAME(a...); })
+
+namespace ref_types {
+using f1 = double;
+using v2 = glm::dvec2;
+using v3 = glm::dvec3;
+using v4 = glm::dvec4;
+using m2 = glm::dmat2;
+using m3 = glm::dmat3;
+using m4 = glm::dmat4;
+}  // namespace ref_types
 
 // --- the registry ---------------------------------------------------------------------------
 
@@ -144,17 +182,13 @@ class Registry {
     std::string key;
     // Builds the Reference for the GLSL signature (which says which parameters are inout).
     std::function<Reference(const Signature&)> make;
+    // The same reference evaluated in float (empty when bound from a plain function pointer).
+    std::function<Reference(const Signature&)> make_float;
   };
 
   template <class R, class... A>
-  void bind(const std::string& glsl_name, R (*fn)(A...)) {
-    std::string key = glsl_name + "(";
-    bool first = true;
-    ((key += (first ? "" : ","), key += detail::Flat<std::remove_cvref_t<A>>::name(), first = false), ...);
-    key += ")";
-    Entry e;
-    e.key = key;
-    e.make = [fn](const Signature& sig) -> Reference {
+  static std::function<Reference(const Signature&)> adapter(R (*fn)(A...)) {
+    return [fn](const Signature& sig) -> Reference {
       std::vector<Dir> dirs;
       for (const auto& p : sig.params) dirs.push_back(p.dir);
       return [fn, dirs](const double* in, double* out) {
@@ -179,7 +213,30 @@ class Registry {
             args);
       };
     };
+  }
+
+  // Binds a reference in double; `in_float`, when given, is the same reference in float (its
+  // rounding noise widens the budget where the formula cancels; see oracle.hpp).
+  template <class R, class... A>
+  void bind(const std::string& glsl_name, R (*fn)(A...)) {
+    std::string key = glsl_name + "(";
+    bool first = true;
+    ((key += (first ? "" : ","), key += detail::Flat<std::remove_cvref_t<A>>::name(), first = false), ...);
+    key += ")";
+    Entry e;
+    e.key = key;
+    e.make = adapter(fn);
     entries_[key] = std::move(e);
+    last_key_ = key;
+  }
+
+  // Binds a generic callable (a captureless lambda calling the overloaded reference) at the
+  // parameter types A...: what SHADEBOOK_BIND expands to.
+  template <class... A, class F>
+  void bind_as(const std::string& glsl_name, F) {
+    static_assert(std::is_empty_v<F>, "bind_as takes a captureless lambda");
+    bind(glsl_name, +[](A... a) { return F{}(a...); });
+    entries_[last_key_].make_float = adapter(+[](typename detail::to_float<A>::type... a) { return F{}(a...); });
   }
 
   const Entry* find(const std::string& key) const {
@@ -197,6 +254,7 @@ class Registry {
 
  private:
   std::map<std::string, Entry> entries_;
+  std::string last_key_;
 };
 
 }  // namespace shadebook::harness

@@ -1,0 +1,36 @@
+// shadebook/harness/report.hpp: the results of a check as text, JSON, Markdown or HTML.
+//
+// Every format carries the same facts: the matrix of functions (one row per overload) against
+// configurations (backend / driver, then target and stage), each cell the error-to-budget ratio
+// (1.0 = at the edge of what the spec allows) or why there is none; then one entry per failure
+// with its worst input in %a. JSON holds one record per function and configuration.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shadebook/harness/oracle.hpp"
+
+namespace shadebook::harness {
+
+struct RunInfo {
+  std::uint64_t seed = 0;
+  std::size_t samples = 0;  // random samples per function (specials and edges come on top)
+  std::string glsl_root;
+  double seconds = 0;
+  std::vector<std::string> notes;  // contract warnings, configurations that could not run
+};
+
+struct Summary {
+  std::size_t cells = 0, passed = 0, failed = 0, errors = 0, unsupported = 0;
+  bool ok() const { return failed == 0 && errors == 0 && cells > unsupported; }
+};
+Summary summarize(const std::vector<Result>& results);
+
+std::string report_text(const std::vector<Result>& results, const RunInfo& info);
+std::string report_json(const std::vector<Result>& results, const RunInfo& info);
+std::string report_markdown(const std::vector<Result>& results, const RunInfo& info);
+std::string report_html(const std::vector<Result>& results, const RunInfo& info);
+
+}  // namespace shadebook::harness
