@@ -473,7 +473,8 @@ TYPED_TEST(Transform, SlerpAndNlerpTakeTheShortestPath) {
 TYPED_TEST(Transform, SlerpIsStableForNearlyIdenticalInputs) {
   using T = TypeParam;
   V4<T> q0 = glm::normalize(V4<T>(T(0.1), T(0.2), T(0.3), T(0.9)));
-  for (T angle : {T(0), T(1e-7), T(1e-5), T(1e-3), T(0.03), T(0.0317)}) {
+  // rotation angles around the nlerp switch at dot(q0, q1) = 0.9995, i.e. 2 acos(0.9995) = 0.06325
+  for (T angle : {T(0), T(1e-7), T(1e-5), T(1e-3), T(0.03), T(0.0632), T(0.0633), T(0.1), T(1)}) {
     V4<T> q1 = ref::quatMul(ref::quatFromAxisAngle(V3<T>(0, 1, 0), angle), q0);
     for (T t : {T(0), T(0.3), T(0.5), T(1)}) {
       V4<T> s = ref::quatSlerp(q0, q1, t);
@@ -481,7 +482,8 @@ TYPED_TEST(Transform, SlerpIsStableForNearlyIdenticalInputs) {
       EXPECT_TRUE(sbtest::nearScalar(glm::length(s), T(1), tol<T>()));
       // the exact slerp of a rotation about y by `angle` is the rotation by t * angle
       V4<T> exact = ref::quatMul(ref::quatFromAxisAngle(V3<T>(0, 1, 0), t * angle), q0);
-      EXPECT_TRUE(near(s, exact, T(std::is_same_v<T, float> ? 3e-6 : 1e-7))) << angle << " " << t;
+      // nlerp's deviation from the arc: at most 5.1e-7 in the quaternion (1.0e-6 rad of rotation)
+      EXPECT_TRUE(near(s, exact, T(std::is_same_v<T, float> ? 3e-6 : 5.2e-7))) << angle << " " << t;
     }
   }
 }
@@ -497,4 +499,15 @@ TYPED_TEST(Transform, NlerpIsNormalisedLerp) {
     T t = T(rng.uniform(0, 1));
     EXPECT_TRUE(near(ref::quatNlerp(q0, q1, t), glm::normalize(glm::mix(q0, q1, t)), tol<T>()));
   }
+}
+
+TYPED_TEST(Transform, SafePowIsPowWithZeroToTheZeroOne) {
+  using T = TypeParam;
+  EXPECT_TRUE(sbtest::nearScalar(ref::safePow(T(0.5), T(3)), T(0.125), tol<T>()));
+  EXPECT_EQ(ref::safePow(T(0.7), T(0)), T(1));
+  EXPECT_EQ(ref::safePow(T(0), T(0)), T(1));
+  EXPECT_EQ(ref::safePow(T(0), T(2)), T(0));
+  EXPECT_EQ(ref::safePow(T(-0.5), T(2)), T(0));     // negative base: max(x, 0)^y
+  EXPECT_EQ(ref::safePow(T(-0.5), T(0.01)), T(0));  // a floored base would give 1e-18^0.01 = 0.66
+  EXPECT_TRUE(sbtest::finite(ref::safePow(T(0), T(-3))));
 }
