@@ -21,6 +21,15 @@
 #include "shadebook/transform/homogeneous.hpp"
 #include "shadebook/transform/quaternion.hpp"
 #include "shadebook/transform/rotation.hpp"
+#include "shadebook/lighting/attenuation.hpp"
+#include "shadebook/lighting/blinn_phong.hpp"
+#include "shadebook/lighting/lambert.hpp"
+#include "shadebook/lighting/light_vector.hpp"
+#include "shadebook/lighting/phong.hpp"
+#include "shadebook/lighting/phong_model.hpp"
+
+SHADEBOOK_GLSL_STRUCT(shadebook::ref::Light<double>, "sb_Light")
+SHADEBOOK_GLSL_STRUCT(shadebook::ref::Material<double>, "sb_Material")
 
 namespace shadebook::harness {
 
@@ -33,6 +42,7 @@ void bind_library(Registry& reg) {
   SHADEBOOK_BIND(reg, safeNormalize, v3, v3);
   SHADEBOOK_BIND(reg, safeNormalize, v4, v4);
   SHADEBOOK_BIND(reg, safeAtan, f1, f1);
+  SHADEBOOK_BIND(reg, safePow, f1, f1);
   // geometry/finite_difference.glsl
   SHADEBOOK_BIND(reg, tangentForward, v3, v3);
   SHADEBOOK_BIND(reg, tangentBackward, v3, v3);
@@ -122,6 +132,33 @@ void bind_library(Registry& reg) {
   SHADEBOOK_BIND(reg, rotateY, f1);
   SHADEBOOK_BIND(reg, rotateZ, f1);
   SHADEBOOK_BIND(reg, rotateAxis, v3, f1);
+  // lighting/attenuation.glsl
+  SHADEBOOK_BIND(reg, attenuation, f1, f1, f1, f1);
+  SHADEBOOK_BIND(reg, spotFactor, v3, v3, f1);
+  SHADEBOOK_BIND(reg, spotFactor, v3, v3, f1, f1);
+  SHADEBOOK_BIND(reg, windowedFalloff, f1, f1);
+  // lighting/blinn_phong.glsl
+  SHADEBOOK_BIND(reg, halfway, v3, v3);
+  SHADEBOOK_BIND(reg, blinnPhong, v3, v3, v3, f1);
+  SHADEBOOK_BIND(reg, blinnPhongNormalization, f1);
+  SHADEBOOK_BIND(reg, blinnPhongNormalized, v3, v3, v3, f1);
+  // lighting/lambert.glsl
+  SHADEBOOK_BIND(reg, lambert, v3, v3);
+  // lighting/light_vector.glsl
+  SHADEBOOK_BIND(reg, isDirectional, v4);
+  SHADEBOOK_BIND(reg, lightVector, v4, v3);
+  SHADEBOOK_BIND(reg, lightDistance, v4, v3);
+  SHADEBOOK_BIND(reg, viewVector, v3);
+  // lighting/phong.glsl
+  SHADEBOOK_BIND(reg, reflectedLight, v3, v3);
+  SHADEBOOK_BIND(reg, phong, v3, v3, v3, f1);
+  // lighting/phong_model.glsl
+  using Light = ref::Light<double>;
+  using Material = ref::Material<double>;
+  SHADEBOOK_BIND(reg, phongLight, Light, Material, v3, v3);
+  SHADEBOOK_BIND(reg, blinnPhongLight, Light, Material, v3, v3);
+  SHADEBOOK_BIND(reg, phongShade, Light, Material, v4, v3, v3);
+  SHADEBOOK_BIND(reg, blinnPhongShade, Light, Material, v4, v3, v3);
 }
 
 }  // namespace

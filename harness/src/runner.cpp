@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -243,14 +244,19 @@ Result result_from_json(const json& j) {
   r.off_domain = j.value("off_domain", std::size_t{0});
   r.off_domain_nonfinite = j.value("off_domain_nonfinite", std::size_t{0});
   r.failures = j.value("failures", std::size_t{0});
-  r.max_ulp = j.value("max_ulp", 0.0);
-  r.max_abs = j.value("max_abs", 0.0);
-  r.budget_ratio = j.value("budget_ratio", 0.0);
+  // JSON has no Inf: a non-finite error is written as null and read back as +Inf.
+  auto num = [](const json& x, const char* k) {
+    if (!x.contains(k)) return 0.0;
+    return x[k].is_number() ? x[k].get<double>() : std::numeric_limits<double>::infinity();
+  };
+  r.max_ulp = num(j, "max_ulp");
+  r.max_abs = num(j, "max_abs");
+  r.budget_ratio = num(j, "budget_ratio");
   auto worst = [&](const char* k, Worst& w) {
     if (!j.contains(k) || j[k].is_null()) return;
     const json& x = j[k];
     w.set = true;
-    w.value = x.value("value", 0.0);
+    w.value = num(x, "value");
     w.sample = x.value("sample", std::size_t{0});
     w.output = x.value("output", "");
     w.gpu = static_cast<float>(std::strtod(x.value("gpu", "0").c_str(), nullptr));

@@ -1,8 +1,24 @@
 # Tests of harness/: backends, kernels, the oracle, the registry and the conformance runner.
 add_subdirectory(reference)
 
-# GL tests: they make real contexts (Mesa llvmpipe and softpipe, offscreen) and never skip: a
-# context that cannot be made is a failure that says why.
+# GL tests make real contexts (Mesa llvmpipe and softpipe, offscreen) and never skip: a context
+# that cannot be made is a failure that says why.
 shadebook_test(harness_backend_test SOURCES backend_test.cpp LIBS shadebook::harness LABELS gl)
 shadebook_test(harness_kernel_test SOURCES kernel_test.cpp oracle_test.cpp LIBS shadebook::harness)
-shadebook_test(harness_toy_test SOURCES toy_test.cpp LIBS shadebook::harness LABELS gl)
+
+# Conformance suites: one gtest per function x backend x driver x target x stage, but each
+# configuration runs once per process, so ctest runs each binary whole (one ctest entry) rather
+# than discovering every case into its own process.
+function(harness_suite name)
+  add_executable(${name} ${ARGN})
+  shadebook_warnings(${name})
+  target_link_libraries(${name} PRIVATE shadebook::harness GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SHADEBOOK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHADEBOOK_BINARY_DIR="${PROJECT_BINARY_DIR}" SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+  add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
+  set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 600)
+endfunction()
+harness_suite(harness_toy_test toy_test.cpp)
+harness_suite(harness_library_test library_test.cpp)
+harness_suite(harness_planted_test planted_test.cpp)
+add_dependencies(harness_planted_test shadebook)
