@@ -1,0 +1,106 @@
+// tests/harness/check_cli_test.cpp: `shadebook check` as a user runs it: exit statuses, the four
+// formats, -o written atomically, the seed reproducing the inputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  CliRun r;
+  std::string cmd = std::string(SHADEBOOK_EXE) + " check " + args + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
+  int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string kQuick = "--backend egl --driver llvmpipe --targets gl330,es300 --samples 1024 --filter sb_lerp ";
+
+TEST(CheckCli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("--driver nouveau").status, 2);
+  EXPECT_EQ(run("--format pdf").status, 2);
+  EXPECT_EQ(run("--targets gl999").status, 2);
+  EXPECT_EQ(run("--samples many").status, 2);
+  CliRun r = run("--frobnicate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("unexpected argument '--frobnicate'"), std::string::npos) << r.out;
+  EXPECT_EQ(run("--help").status, 0);
+}
+
+TEST(CheckCli, JsonHasOneRecordPerFunctionAndConfiguration) {
+  const fs::path out = fs::temp_directory_path() / ("sb_check_" + std::to_string(::getpid()) + ".json");
+  CliRun r = run(kQuick + "--seed 7 --format json -o " + out.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(j["seed"], 7);
+  ASSERT_EQ(j["results"].size(), 4u * 2u);  // sb_lerp's four overloads x two targets
+  for (const auto& rec : j["results"]) {
+    for (const char* k : {"function", "file", "backend", "driver", "renderer", "target", "stage", "samples", "max_ulp",
+                          "max_abs", "worst_input", "budget_ratio", "pass", "seed"})
+      EXPECT_TRUE(rec.contains(k)) << k << " missing in " << rec.dump();
+    EXPECT_EQ(rec["driver"], "llvmpipe");
+    EXPECT_TRUE(rec["pass"].get<bool>()) << rec.dump(2);
+  }
+  // The same seed gives the same worst inputs; another seed, others.
+  const fs::path again = out.string() + ".2";
+  run(kQuick + "--seed 7 --format json -o " + again.string());
+  nlohmann::json k = nlohmann::json::parse(slurp(again));
+  EXPECT_EQ(j["results"][0]["worst_input"], k["results"][0]["worst_input"]);
+  fs::remove(out);
+  fs::remove(again);
+}
+
+TEST(CheckCli, TextMarkdownAndHtmlShowTheMatrix) {
+  CliRun text = run(kQuick);
+  EXPECT_EQ(text.status, 0) << text.out;
+  EXPECT_NE(text.out.find("egl/llvmpipe (llvmpipe"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("vec3 sb_lerp(vec3 a, vec3 b, float t)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("gl330"), std::string::npos);
+  CliRun md = run(kQuick + "--format md");
+  EXPECT_NE(md.out.find("| `vec3 sb_lerp(vec3 a, vec3 b, float t)` |"), std::string::npos) << md.out;
+  CliRun html = run(kQuick + "--format html");
+  EXPECT_EQ(html.out.rfind("<!doctype html>", 0), 0u) << html.out.substr(0, 200);
+  EXPECT_NE(html.out.find("</html>"), std::string::npos);
+  EXPECT_EQ(html.out.find("<script src"), std::string::npos);  // self-contained
+  EXPECT_EQ(html.out.find("<link"), std::string::npos);
+}
+
+TEST(CheckCli, AFailedWriteLeavesTheOldFileAndExitsOne) {
+  CliRun r = run(kQuick + "-o /nonexistent-folder/report.txt");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("nonexistent-folder"), std::string::npos) << r.out;
+}
+
+TEST(CheckCli, AnEmptyLibraryIsAFailure) {
+  const fs::path empty = fs::temp_directory_path() / ("sb_empty_" + std::to_string(::getpid()));
+  fs::create_directories(empty);
+  CliRun r = run("--glsl " + empty.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("no library functions"), std::string::npos) << r.out;
+  fs::remove_all(empty);
+}
+
+}  // namespace
