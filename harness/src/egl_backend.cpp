@@ -7,6 +7,7 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -104,7 +105,13 @@ class EglBackend : public Backend {
     auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(egl_proc("eglGetPlatformDisplayEXT"));
     if (!get_display) throw ContextError("egl: no eglGetPlatformDisplayEXT");
     std::string why;
-    if (driver_ != "vendor" && has_word(client, "EGL_MESA_platform_surfaceless")) {
+    // SHADEBOOK_EGL_PLATFORM=device skips the surfaceless platform: the device path (what a GPU
+    // machine's vendor driver takes) is then exercised on Mesa's software device too.
+    const char* forced = std::getenv("SHADEBOOK_EGL_PLATFORM");
+    const bool device_only = forced && std::string(forced) == "device";
+    if (device_only) {
+      why += "surfaceless platform skipped (SHADEBOOK_EGL_PLATFORM=device); ";
+    } else if (driver_ != "vendor" && has_word(client, "EGL_MESA_platform_surfaceless")) {
       dpy_ = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
       if (dpy_ != EGL_NO_DISPLAY && initialize()) {
         platform_ = "surfaceless";

@@ -101,6 +101,19 @@ TEST(Contexts, ADriverSetTooLateIsCaught) {
   EXPECT_NE(r.output.find("asked for llvmpipe but the renderer is 'softpipe'"), std::string::npos) << r.output;
 }
 
+TEST(Contexts, TheDevicePlatformWorksOnMesasSoftwareDevice) {
+  // The path a GPU machine's vendor driver takes (EGL_EXT_platform_device), on Mesa's own device.
+  auto r = in_child("llvmpipe", [] {
+    ::setenv("SHADEBOOK_EGL_PLATFORM", "device", 1);
+    auto b = open_backend("egl", "llvmpipe");
+    auto ctx = b->create({Api::gl_core, 3, 3});
+    return ctx->info().platform + " | " + ctx->info().renderer;
+  });
+  ASSERT_TRUE(r.ok) << r.output;
+  EXPECT_EQ(r.output.rfind("device ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("(software) | llvmpipe"), std::string::npos) << r.output;
+}
+
 TEST(Contexts, GlErrorsNameTheStep) {
   auto r = in_child("llvmpipe", [] {
     auto b = open_backend("egl", "llvmpipe");

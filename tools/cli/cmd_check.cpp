@@ -154,6 +154,10 @@ int run_check(Args args) {
     return 1;
   }
 
+  std::size_t selected = 0;
+  for (const harness::Function* f : lib.functions()) selected += harness::matches(o.filters, *f);
+  if (selected == 0) return usage_error("check", "no library function matches the --filter given");
+
   std::vector<harness::Config> configs;
   for (const auto& c : harness::default_configs()) {
     if (backend != "all" && c.backend != backend) continue;
