@@ -401,8 +401,12 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
     }
   }
   std::vector<bool> discrete(no, false);
+  std::vector<std::pair<int, int>> leaf_of(no);  // each output component's leaf [offset, offset + size)
   for (const auto& leaf : l.outputs)
-    for (int k = 0; k < leaf.size; ++k) discrete[static_cast<std::size_t>(leaf.offset + k)] = leaf.type.scalar != Scalar::float_;
+    for (int k = 0; k < leaf.size; ++k) {
+      discrete[static_cast<std::size_t>(leaf.offset + k)] = leaf.type.scalar != Scalar::float_;
+      leaf_of[static_cast<std::size_t>(leaf.offset + k)] = {leaf.offset, leaf.offset + leaf.size};
+    }
 
   std::vector<double> x(ni), xp(ni), r(no), rp(no), kappa(no), noise(no), rf(no), rpd(no);
   for (std::size_t s = 0; s < in.count; ++s) {
@@ -460,6 +464,10 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
       }
     }
     for (std::size_t c = 0; c < no; ++c) {
+      // A vector's or matrix's components carry errors on the scale of the whole value (a unit
+      // vector's near-zero component is as uncertain as its large ones): ULPs of the leaf's largest.
+      double scale = 0;
+      for (int k = leaf_of[c].first; k < leaf_of[c].second; ++k) scale = std::max(scale, std::fabs(r[static_cast<std::size_t>(k)]));
       double H = w.fixed, V = 0;
       double lr = std::fabs(r[c]) > 0 ? std::min(std::fabs(std::log2(std::fabs(r[c]))), 126.0) : 126.0;
       for (const auto& var : w.var) {
@@ -481,7 +489,7 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
       double b;
       if (discrete[c]) b = 0.5 + (H + V) * kappa[c];
       else
-        b = H * std::max(kappa[c], ulp32(r[c]) / 2) + V * ulp32(r[c]) / 2 + w.lin * 0x1p-24 * m * std::min(1.0, std::fabs(r[c])) +
+        b = H * std::max(kappa[c], ulp32(scale) / 2) + V * ulp32(r[c]) / 2 + w.lin * 0x1p-24 * m * std::min(1.0, std::fabs(r[c])) +
             (w.trig * 0x1p-11 + w.logs * 0x1p-21) * std::max(1.0, m) + (H + V) * 0x1p-126;
       if (!discrete[c]) b = std::max(b, 4 * noise[c]);
       e.ref[s * no + c] = r[c];

@@ -28,7 +28,10 @@
 //            roundings upstream move the result; for a sum of terms it is 2^-24 times the sum of
 //            their magnitudes (what cancellation exposes), and at a discontinuity it is the jump,
 //            which is where a fixed epsilon is wrong
-//   budget = H * max(kappa, ulp(r)/2) + V * ulp(r)/2        every rounding, propagated
+//   budget = H * max(kappa, ulp(|R|)/2) + V * ulp(r)/2     every rounding, propagated; |R| is the
+//                                                            largest component of r's vector or
+//                                                            matrix (a unit vector's small
+//                                                            components err on the scale of 1)
 //          + H_lin * 2^-24 * M * min(1, |r|)                 cancellation floor: M = the sample's
 //                                                            largest input magnitude (pow exponents
 //                                                            excluded), H_lin = H of + * dot ...,
