@@ -94,12 +94,34 @@ TEST(CheckCli, AFailedWriteLeavesTheOldFileAndExitsOne) {
   EXPECT_NE(r.out.find("nonexistent-folder"), std::string::npos) << r.out;
 }
 
+TEST(CheckCli, ALibraryThatDoesNotValidateIsNotRunOnGl) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_invalid_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  fs::copy(SHADEBOOK_SOURCE_DIR "/glsl", tmp / "glsl", fs::copy_options::recursive);
+  const fs::path f = tmp / "glsl/shadebook/interpolation/lerp.glsl";
+  std::string text = slurp(f);
+  text.replace(text.find("return (1.0 - t) * a + t * b;"), 29, "return (1.0 - t) * a + t * b");
+  std::ofstream(f) << text;
+  CliRun r = run("--glsl " + (tmp / "glsl").string() + " --filter sb_lerp");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("lerp.glsl:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("does not validate"), std::string::npos) << r.out;
+  CliRun skipped = run("--glsl " + (tmp / "glsl").string() + " --filter sb_lerp --no-validate --targets gl330");
+  EXPECT_EQ(skipped.status, 1);
+  EXPECT_NE(skipped.out.find("ERROR"), std::string::npos) << skipped.out;  // the GL compile names it instead
+  fs::remove_all(tmp);
+}
+
 TEST(CheckCli, AnEmptyLibraryIsAFailure) {
   const fs::path empty = fs::temp_directory_path() / ("sb_empty_" + std::to_string(::getpid()));
   fs::create_directories(empty);
   CliRun r = run("--glsl " + empty.string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("no library functions"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("has no shader files"), std::string::npos) << r.out;  // the validator says so first
+  CliRun unvalidated = run("--no-validate --glsl " + empty.string());
+  EXPECT_EQ(unvalidated.status, 1);
+  EXPECT_NE(unvalidated.out.find("no library functions"), std::string::npos) << unvalidated.out;
   fs::remove_all(empty);
 }
 

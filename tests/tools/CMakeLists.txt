@@ -1,1 +1,4 @@
 # tests of tools/
+add_subdirectory(preprocess)
+add_subdirectory(cli)
+add_subdirectory(validate)

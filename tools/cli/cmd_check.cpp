@@ -1,4 +1,4 @@
-// shadebook check: the main job. Validates the library (the validator's seam, below), then runs
+// shadebook check: the main job. Validates the library (tools/validate), then runs
 // every library function on real GL (Mesa llvmpipe and softpipe through EGL and OSMesa, a vendor
 // driver through EGL's device platform where there is one) and compares it with its CPU
 // reference under error budgets derived from the GLSL spec (harness/README.md).
@@ -15,6 +15,7 @@
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
+#include "shadebook/validate/validate.hpp"
 
 namespace shadebook::cli {
 namespace {
@@ -39,7 +40,7 @@ options:
   -o FILE          write the report to FILE, atomically (default: standard output)
   --glsl DIR       the library to check (default: the installed or source tree's glsl/)
   --jobs N         worker processes at once (default 2)
-  --no-validate    skip the validator step
+  --no-validate    skip the validator (glslang for every claimed target, and the lint)
   -h, --help       this text
 
 exit status: 0 every cell passes, 1 any failure or error (or nothing could run), 2 usage errors
@@ -60,10 +61,25 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-// The validator's seam: when tools/validate (shadebook::validate) lands, call it here and return
-// its findings' exit status; check then runs only on a library that validates. Until then the
-// harness's own parse errors of the contract lines are reported as notes.
-int validate_first(const std::string& /*glsl_root*/) { return 0; }
+// The validator first (tools/validate): every library file compiled by glslang for every target
+// it claims, and linted. A library that does not validate is not run on GL: its findings are
+// printed (mapped to the user's files) and check exits 1.
+int validate_first(const std::string& glsl_root) {
+  std::vector<pp::Diagnostic> problems;
+  std::vector<std::string> files = validate::collect({glsl_root}, problems);
+  validate::Options vo;
+  vo.targets = validate::TargetMode::automatic;
+  vo.library_dir = glsl_root;
+  validate::Report r = validate::run(files, vo);
+  for (const auto& d : problems) std::fputs(pp::format(d).c_str(), stderr);
+  if (!r.passed() || !problems.empty()) {
+    std::fputs(validate::format_text(r).c_str(), stderr);
+    std::fprintf(stderr, "shadebook check: error: the library does not validate (%d errors); not run on GL\n",
+                 r.errors + static_cast<int>(problems.size()));
+    return 1;
+  }
+  return 0;
+}
 
 }  // namespace
 

@@ -34,7 +34,9 @@ struct LogicalLine {
   int column = 1;  // of the directive's '#'
   std::string keyword;  // the directive's name ("include", "define", ...)
   std::string rest;     // directive text after the keyword, comments removed, continuations joined
-  bool opens_comment = false;  // the line ends inside a /* comment */
+  bool opens_comment = false;     // the line ends inside a /* comment */
+  bool starts_in_comment = false; // the line begins inside a /* comment */
+  bool has_code = false;          // something other than comments and white space
 };
 
 struct EncodingError {
@@ -160,9 +162,11 @@ void analyse(FileInfo& f) {
     const bool started_in_comment = in_block;
     std::string code = strip_comments(joined, in_block);
     ll.opens_comment = in_block;
+    ll.starts_in_comment = started_in_comment;
     std::size_t k = 0;
     while (k < code.size() && is_space(code[k])) ++k;
     const bool blank = k == code.size();
+    ll.has_code = !blank;
     if (!started_in_comment && !blank && code[k] == '#') {
       ll.column = static_cast<int>(k) + 1;
       std::size_t j = k + 1;
@@ -357,8 +361,7 @@ class Run {
  public:
   Run(Preprocessor::Impl& impl, std::vector<std::string> roots) : p_(impl), roots_(std::move(roots)) {}
 
-  Result go(FileInfo& root, const std::string& root_dir_canonical) {
-    root_dir_ = root_dir_canonical;
+  Result go(FileInfo& root) {
     result_.map.mode = p_.options.lines;
     Source out_src;
     out_src.name = "<output>";
@@ -409,7 +412,6 @@ class Run {
 
   Preprocessor::Impl& p_;
   std::vector<std::string> roots_;
-  std::string root_dir_;
   Result result_;
   std::string body_;
   std::vector<Origin> body_origins_;
@@ -445,7 +447,7 @@ class Run {
   }
 
   void note_dependency(const FileInfo& f) {
-    if (deps_seen_.insert(f.canonical).second) result_.dependencies.push_back(f.display);
+    if (deps_seen_.insert(f.canonical).second) result_.dependencies.push_back(f.canonical);
   }
 
   // -- output
@@ -468,12 +470,14 @@ class Run {
   void put_phys(const FileInfo& f, int phys, int source, bool last_of_root) {
     const PhysLine& pl = f.phys[static_cast<std::size_t>(phys)];
     body_.append(f.text, pl.offset, pl.length + pl.eol);
-    if (pl.eol == 0 && !last_of_root) body_ += '\n';
-    if (pl.eol != 0 || !last_of_root) body_origins_.push_back({source, phys + 1});
-    else body_origins_.push_back({source, phys + 1});
+    if (pl.eol == 0 && !last_of_root) body_ += '\n';  // the next file must start on a new line
+    body_origins_.push_back({source, phys + 1});
   }
   void line_directive(int next_line, int source, const std::string& name) {
     if (p_.options.lines == LineMode::none) return;
+    put_line(line_directive_text(next_line, source, name), {-1, 0});
+  }
+  std::string line_directive_text(int next_line, int source, const std::string& name) const {
     // GLSL >= 3.30 and ES: the next line is N; before 3.30, N + 1.
     const bool next_is_n = version_es_ || version_number_ >= 330;
     const int n = next_is_n ? next_line : next_line - 1;
@@ -488,24 +492,38 @@ class Run {
     } else {
       d += std::to_string(source);
     }
-    put_line(d, {-1, 0});
+    return d;
   }
-  void flush_precision() {
-    if (!precision_pending_) return;
+  // The default precision an ES target needs goes before the root's first code, outside every
+  // conditional: when that code sits inside an #if, it is inserted before the outermost #if.
+  // Returns true when the lines went at the end (the caller then needs a #line before its next
+  // line), false when they were inserted at the anchor with a #line of their own.
+  bool flush_precision() {
+    if (!precision_pending_) return false;
     precision_pending_ = false;
-    if (version_number_ == 100) {
-      put_line("#ifdef GL_FRAGMENT_PRECISION_HIGH", {-1, 0});
-      put_line("precision highp float;", {-1, 0});
-      put_line("#else", {-1, 0});
-      put_line("precision mediump float;", {-1, 0});
-      put_line("#endif", {-1, 0});
-    } else {
-      put_line("precision highp float;", {-1, 0});
-      put_line("precision highp int;", {-1, 0});
+    std::vector<std::string> lines;
+    if (version_number_ == 100)
+      lines = {"#ifdef GL_FRAGMENT_PRECISION_HIGH", "precision highp float;", "#else", "precision mediump float;", "#endif"};
+    else
+      lines = {"precision highp float;", "precision highp int;"};
+    if (!anchor_ || anchor_->body_at == body_.size()) {
+      for (const auto& l : lines) put_line(l, {-1, 0});
+      return true;
     }
-    precision_flushed_ = true;
+    if (p_.options.lines != LineMode::none && body_.compare(anchor_->body_at, 6, "#line ") != 0) lines.push_back(line_directive_text(anchor_->line, 1, stack_.front().file->name));
+    std::string text;
+    for (const auto& l : lines) text += l + "\n";
+    body_.insert(anchor_->body_at, text);
+    body_origins_.insert(body_origins_.begin() + static_cast<std::ptrdiff_t>(anchor_->origins_at), lines.size(), Origin{-1, 0});
+    return false;
   }
-  bool precision_flushed_ = false;
+  struct Mark {
+    std::size_t body_at, origins_at;
+    int line;
+  };
+  // The start of the root's latest line that began outside every comment and conditional: where
+  // the precision statement may go.
+  std::optional<Mark> anchor_;
 
   // -- #version in the root
   void find_version(FileInfo& root) {
@@ -539,10 +557,6 @@ class Run {
   int version_index_ = -1;
 
   // -- include resolution
-  struct Found {
-    FileInfo* file = nullptr;
-  };
-
   FileInfo* resolve_include(const FileInfo& from, const LogicalLine& ll, const std::string& name, bool angled) {
     const int line = ll.first + 1;
     std::vector<std::string> candidates;
@@ -553,10 +567,12 @@ class Run {
       for (const auto& r : roots_) candidates.push_back((r == "/" ? "" : r) + "/" + name);
     }
     std::vector<std::string> searched;
+    std::set<std::string> tried;
     for (const auto& c : candidates) {
+      if (!tried.insert(c).second) continue;
       const Resolved& r = p_.resolve(c);
       if (r.kind == EntryKind::missing) {
-        searched.push_back("searched: " + p_.host.display(c));
+        searched.push_back(c);  // named to the user only if nothing is found
         continue;
       }
       bool inside = false;
@@ -580,6 +596,7 @@ class Run {
       FileInfo& f = p_.load(r.canonical, roots_);
       return &f;
     }
+    for (auto& c : searched) c = "searched: " + p_.host.display(c);
     error(from, line, ll.column, "cannot find '" + name + "'", searched);
     return nullptr;
   }
@@ -646,13 +663,18 @@ class Run {
     if (f.encoding_error) {
       Line at = line_of(f, f.encoding_error->offset);
       error(f, at.line, at.column,
-            f.encoding_error->message + " at byte offset " + std::to_string(f.encoding_error->offset + (0)));
+            f.encoding_error->message + " at byte offset " + std::to_string(f.encoding_error->offset));
       stack_.pop_back();
       return;
     }
 
     int next_phys = 0;  // physical lines already emitted
-    bool need_line = !is_root || true;
+    // An included file always starts with a #line; the root only when something is put before
+    // its first line (a #version it did not have there, defines, the table, an extension).
+    bool need_line = !is_root || !(version_at_ == 1 || version_line_.empty() || !p_.options.target) ||
+                     !p_.options.defines.empty() || p_.options.lines == LineMode::google ||
+                     (p_.options.lines == LineMode::numeric && p_.options.source_table);
+    if (is_root && !version_line_.empty() && version_at_ != 1) need_line = true;
     auto sync = [&](int phys_index) {
       if (need_line) {
         line_directive(phys_index + 1, source, f.name);
@@ -669,6 +691,8 @@ class Run {
       if (ll.first < next_phys) continue;  // the root's #version on line 1
       Frame& fr = stack_.back();
       const int line = ll.first + 1;
+      if (is_root && precision_pending_ && !ll.starts_in_comment && fr.if_depth == 0)
+        anchor_ = Mark{body_.size(), body_origins_.size(), line};
       auto pass = [&] {
         std::size_t bytes = 0;
         for (int k = 0; k < ll.count; ++k) bytes += f.phys[static_cast<std::size_t>(ll.first + k)].length + 2;
@@ -686,15 +710,7 @@ class Run {
       };
       switch (ll.kind) {
         case Kind::text: {
-          if (precision_pending_ && is_root) {
-            bool in_block = false;
-            const PhysLine& pl = f.phys[static_cast<std::size_t>(ll.first)];
-            std::string code = strip_comments(std::string_view(f.text.data() + pl.offset, pl.length), in_block);
-            if (code.find_first_not_of(" \t\r\f\v") != std::string::npos) {
-              flush_precision();
-              need_line = true;
-            }
-          }
+          if (precision_pending_ && is_root && ll.has_code && flush_precision()) need_line = true;
           pass();
           break;
         }
@@ -752,7 +768,7 @@ class Run {
           FileInfo* inc = resolve_include(f, ll, name, angled);
           if (inc == nullptr) break;
           note_dependency(*inc);
-          if (is_root) flush_precision_before_include();
+          if (is_root && precision_pending_ && flush_precision()) need_line = true;  // included code may need it
           include(*inc, f, ll, source);
           need_line = true;
           if (ll.opens_comment) {
@@ -773,11 +789,7 @@ class Run {
     }
     stack_.pop_back();
   }
-  std::vector<int> if_lines_;
-
-  void flush_precision_before_include() {
-    if (precision_pending_) flush_precision();
-  }
+  std::vector<int> if_lines_;  // the lines of the open #ifs along the include stack
 
   void include(FileInfo& inc, const FileInfo& from, const LogicalLine& ll, int source) {
     const int line = ll.first + 1;
@@ -843,8 +855,6 @@ class Run {
         add("//   " + std::to_string(i) + "  " + result_.map.sources[i].name);
     }
     for (const auto& [name, value] : p_.options.defines) add("#define " + name + (value.empty() ? "" : " " + value));
-    const bool body_starts_in_step = head_origins.size() == 1 && version_at_ == 1 && !precision_flushed_;
-    (void)body_starts_in_step;
     result_.text = head + body_;
     result_.map.lines = head_origins;
     result_.map.lines.insert(result_.map.lines.end(), body_origins_.begin(), body_origins_.end());
@@ -873,7 +883,7 @@ Result Preprocessor::run(const std::string& path) {
   if (std::find(roots.begin(), roots.end(), dir) == roots.end()) roots.push_back(dir);
   FileInfo& f = impl_->load(r.canonical, roots);
   Run run(*impl_, roots);
-  return run.go(f, dir);
+  return run.go(f);
 }
 
 Result Preprocessor::run_text(std::string_view text, const std::string& name, const std::string& dir) {
@@ -893,7 +903,7 @@ Result Preprocessor::run_text(std::string_view text, const std::string& name, co
     confirm_guard(f);
   }
   Run run(*impl_, roots);
-  return run.go(f, cdir);
+  return run.go(f);
 }
 
 }  // namespace shadebook::pp

@@ -1,0 +1,29 @@
+# tests of tools/validate (and of the glslang-differential proof of tools/preprocess).
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(SPIRV-Tools CONFIG REQUIRED)
+shadebook_test(validate_test SOURCES validate_test.cpp cli_test.cpp
+  LIBS shadebook::validate shadebook::preprocess nlohmann_json::nlohmann_json)
+add_dependencies(validate_test shadebook)
+target_compile_definitions(validate_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+
+# The glslang differential proof of the preprocessor (issue 2); its source lives beside the
+# preprocessor's tests, its corpus in tests/tools/preprocess/data/differential/.
+find_package(SPIRV-Tools-opt CONFIG REQUIRED)
+shadebook_test(glslang_differential_test SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/preprocess/glslang_differential_test.cpp
+  LIBS shadebook::preprocess glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  SPIRV-Tools-opt SPIRV-Tools-static)
+
+# The installed package used by a consumer project (tests/install/): configures and builds a tiny
+# project, so it runs serially and takes some seconds.
+add_test(NAME install.consumer_project
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${PROJECT_BINARY_DIR}/test-scratch/install-consumer
+          -P ${PROJECT_SOURCE_DIR}/tests/install/consumer_test.cmake)
+set_tests_properties(install.consumer_project PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS install)
+
+# The library itself: every file, every target it claims, lint as errors, every function through
+# the SPIR-V validator.
+add_test(NAME validate.library
+  COMMAND shadebook validate --werror --spirv-all-functions ${PROJECT_SOURCE_DIR}/glsl)
+set_tests_properties(validate.library PROPERTIES LABELS validate)
