@@ -76,8 +76,33 @@ std::vector<pp::Target> targets_of(const Function& fn, const RunOptions& o) {
 
 }  // namespace
 
-std::vector<Result> run_config(const Config& c, const Library& lib, const RunOptions& o) {
+Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o) {
   const Registry& reg = o.registry ? *o.registry : Registry::library();
+  Prepared p;
+  try {
+    p.layout = layout_of(fn.sig, lib.structs);
+    const Registry::Entry* e = reg.find(fn.sig.key());
+    if (!e) {
+      p.error = "no CPU reference bound to " + fn.sig.key() + " (harness/src/registry.cpp)";
+      return p;
+    }
+    p.inputs = make_inputs(fn, p.layout, o.samples, o.seed);
+    Reference rf = e->make_float ? e->make_float(fn.sig) : Reference{};
+    p.expected = expect(fn, p.layout, p.inputs, e->make(fn.sig), e->make_float ? &rf : nullptr);
+  } catch (const std::exception& ex) {
+    p.error = ex.what();
+  }
+  return p;
+}
+
+PreparedSet prepare_all(const Library& lib, const RunOptions& o) {
+  PreparedSet set;
+  for (const Function* f : lib.functions())
+    if (matches(o.filters, *f)) set.emplace(f->file + "|" + f->sig.key(), prepare(*f, lib, o));
+  return set;
+}
+
+std::vector<Result> run_config(const Config& c, const Library& lib, const RunOptions& o, const PreparedSet* pre) {
   std::vector<const Function*> fns;
   for (const Function* f : lib.functions())
     if (matches(o.filters, *f)) fns.push_back(f);
@@ -91,31 +116,16 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
     backend_error = e.what();
   }
 
-  struct Prepared {
-    Layout layout;
-    Inputs inputs;
-    Expected expected;
-    std::string error;
-  };
-  std::map<std::string, Prepared> prepared;
-  auto prepare = [&](const Function& fn) -> Prepared& {
-    auto it = prepared.find(fn.file + "|" + fn.sig.key());
-    if (it != prepared.end()) return it->second;
-    Prepared& p = prepared[fn.file + "|" + fn.sig.key()];
-    try {
-      p.layout = layout_of(fn.sig, lib.structs);
-      const Registry::Entry* e = reg.find(fn.sig.key());
-      if (!e) {
-        p.error = "no CPU reference bound to " + fn.sig.key() + " (harness/src/registry.cpp)";
-        return p;
-      }
-      p.inputs = make_inputs(fn, p.layout, o.samples, o.seed);
-      Reference rf = e->make_float ? e->make_float(fn.sig) : Reference{};
-      p.expected = expect(fn, p.layout, p.inputs, e->make(fn.sig), e->make_float ? &rf : nullptr);
-    } catch (const std::exception& ex) {
-      p.error = ex.what();
+  std::map<std::string, Prepared> local;
+  auto prepared = [&](const Function& fn) -> const Prepared& {
+    const std::string key = fn.file + "|" + fn.sig.key();
+    if (pre) {
+      auto it = pre->find(key);
+      if (it != pre->end()) return it->second;
     }
-    return p;
+    auto it = local.find(key);
+    if (it == local.end()) it = local.emplace(key, prepare(fn, lib, o)).first;
+    return it->second;
   };
 
   for (pp::Target t : pp::all_targets) {
@@ -160,7 +170,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
           r.message = ctx_error;
         } else {
           if (o.progress) o.progress(c.name(), f->sig.name + " " + r.target);
-          Prepared& p = prepare(*f);
+          const Prepared& p = prepared(*f);
           if (!p.error.empty()) {
             r.status = Status::error;
             r.message = p.error;
@@ -297,7 +307,7 @@ void write_all(int fd, const std::string& s) {
   }
 }
 
-[[noreturn]] void worker_main(int fd, const Config& c, const Library& lib, RunOptions o) {
+[[noreturn]] void worker_main(int fd, const Config& c, const Library& lib, RunOptions o, const PreparedSet* pre) {
   if (c.driver == "vendor") ::unsetenv("GALLIUM_DRIVER");
   else ::setenv("GALLIUM_DRIVER", c.driver.c_str(), 1);
   o.progress = [fd](const std::string&, const std::string& what) {
@@ -305,7 +315,7 @@ void write_all(int fd, const std::string& s) {
   };
   int status = 0;
   try {
-    auto results = run_config(c, lib, o);
+    auto results = run_config(c, lib, o, pre);
     json arr = json::array();
     for (const auto& r : results) arr.push_back(to_json(r));
     write_all(fd, json{{"results", arr}}.dump() + "\n");
@@ -342,6 +352,9 @@ void consume(Worker& w, const RunOptions& o) {
 std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o) {
   std::vector<Worker> workers(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) workers[i].config = configs[i];
+  // Inputs and expectations once, in the parent: every worker inherits them.
+  if (o.progress) o.progress("reference", "inputs and double-precision references");
+  const PreparedSet pre = prepare_all(lib, o);
   std::size_t next = 0, running = 0;
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, o.jobs));
   std::fflush(nullptr);
@@ -354,7 +367,7 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
       if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
       if (pid == 0) {
         ::close(fds[0]);
-        worker_main(fds[1], w.config, lib, o);
+        worker_main(fds[1], w.config, lib, o, &pre);
       }
       ::close(fds[1]);
       w.pid = pid;

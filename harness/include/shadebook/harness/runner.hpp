@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -49,9 +50,23 @@ std::string unsupported_reason(const Config& c, pp::Target t, Stage s);
 
 bool matches(const std::vector<std::string>& filters, const Function& fn);
 
+// A function's inputs and expectations: the same for every configuration, so run_isolated
+// computes them once, before it forks its workers. Keyed by file + "|" + signature key.
+struct Prepared {
+  Layout layout;
+  Inputs inputs;
+  Expected expected;
+  std::string error;  // no reference, a type the harness cannot flatten
+};
+using PreparedSet = std::map<std::string, Prepared>;
+Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o);
+PreparedSet prepare_all(const Library& lib, const RunOptions& o);  // the functions o.filters selects
+
 // Runs one configuration in this process (the worker's body; also usable directly when the
 // process has set GALLIUM_DRIVER itself and made no other context).
-std::vector<Result> run_config(const Config& c, const Library& lib, const RunOptions& o);
+// `pre`: prepared inputs (prepare_all), or null to prepare each function here.
+std::vector<Result> run_config(const Config& c, const Library& lib, const RunOptions& o,
+                               const PreparedSet* pre = nullptr);
 
 // Runs each configuration in a worker process, `o.jobs` at a time; results in config order.
 std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o);
