@@ -572,6 +572,10 @@ void compare(const Layout& l, const Inputs& in, const Expected& e, const std::ve
 
 std::string describe(const Result& r) {
   std::ostringstream o;
+  if (r.target.empty()) {  // a configuration that produced no rows (its worker died)
+    o << r.backend << "/" << r.driver << ": " << status_name(r.status) << ": " << r.message << "\n";
+    return o.str();
+  }
   o << r.function << "  [" << r.file << "]\n";
   o << "  " << r.backend << " / " << r.driver << " (" << r.renderer << ", " << r.platform << ") " << r.target << " "
     << r.stage << ", seed " << r.seed << ": " << status_name(r.status);

@@ -3,9 +3,11 @@
 
 #include <fnmatch.h>
 #include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -289,6 +291,8 @@ struct Worker {
   int fd = -1;
   std::string buffer;
   std::string last;  // the last progress line
+  std::chrono::steady_clock::time_point started;
+  bool timed_out = false;
   std::vector<Result> results;
   bool got_results = false;
 };
@@ -372,6 +376,7 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
       ::close(fds[1]);
       w.pid = pid;
       w.fd = fds[0];
+      w.started = std::chrono::steady_clock::now();
       ++running;
     }
     std::vector<pollfd> pfds;
@@ -382,7 +387,16 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
         which.push_back(&w);
       }
     if (pfds.empty()) break;
-    int n = ::poll(pfds.data(), pfds.size(), -1);
+    // A hung driver must not hang the check: past o.timeout_s the worker is killed (SIGKILL, by
+    // its own pid) and its configuration becomes an error row.
+    const auto now = std::chrono::steady_clock::now();
+    for (Worker* w : which)
+      if (!w->timed_out && now - w->started > std::chrono::seconds(o.timeout_s)) {
+        w->timed_out = true;
+        w->last = "timed out after " + std::to_string(o.timeout_s) + " s; last: " + w->last;
+        ::kill(w->pid, SIGKILL);
+      }
+    int n = ::poll(pfds.data(), pfds.size(), 1000);
     if (n < 0 && errno == EINTR) continue;
     for (std::size_t i = 0; i < pfds.size(); ++i) {
       if (!(pfds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;

@@ -113,6 +113,14 @@ TEST(CheckCli, ALibraryThatDoesNotValidateIsNotRunOnGl) {
   fs::remove_all(tmp);
 }
 
+TEST(CheckCli, AHungWorkerIsKilledAndReported) {
+  CliRun r = run("--no-validate --backend egl --driver softpipe --timeout 1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("egl/softpipe: error: the egl/softpipe worker ended (killed by signal 9)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("timed out after 1 s; last: sb_"), std::string::npos) << r.out;
+}
+
 TEST(CheckCli, AnEmptyLibraryIsAFailure) {
   const fs::path empty = fs::temp_directory_path() / ("sb_empty_" + std::to_string(::getpid()));
   fs::create_directories(empty);

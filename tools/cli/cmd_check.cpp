@@ -4,6 +4,7 @@
 // reference under error budgets derived from the GLSL spec (harness/README.md).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -40,6 +41,7 @@ options:
   -o FILE          write the report to FILE, atomically (default: standard output)
   --glsl DIR       the library to check (default: the installed or source tree's glsl/)
   --jobs N         worker processes at once (default 2)
+  --timeout S      kill a configuration's worker after S seconds: an error, not a hang (default 900)
   --no-validate    skip the validator (glslang for every claimed target, and the lint)
   -h, --help       this text
 
@@ -121,13 +123,14 @@ int run_check(Args args) {
         if (!ps) return usage_error("check", "unknown stage '" + s + "' (frag, vert, comp)");
         o.stages.push_back(*ps);
       }
-    } else if (a == "--samples" || a == "--seed" || a == "--jobs") {
+    } else if (a == "--samples" || a == "--seed" || a == "--jobs" || a == "--timeout") {
       if (!value(v)) return usage_error("check", a + " needs a value");
       char* end = nullptr;
       unsigned long long n = std::strtoull(v.c_str(), &end, 0);
       if (v.empty() || *end != '\0' || v[0] == '-') return usage_error("check", a + " takes a number, not '" + v + "'");
       if (a == "--samples") o.samples = static_cast<std::size_t>(n);
       else if (a == "--seed") o.seed = n;
+      else if (a == "--timeout") o.timeout_s = static_cast<int>(std::min<unsigned long long>(n, 86400));
       else if (n == 0 || n > 64) return usage_error("check", "--jobs takes 1 to 64");
       else o.jobs = static_cast<int>(n);
     } else if (a == "--filter") {

@@ -40,6 +40,7 @@ struct RunOptions {
   const Registry* registry = nullptr;    // null: Registry::library()
   Grid grid{};
   int jobs = 2;                          // worker processes at once
+  int timeout_s = 900;                   // a worker still running after this is killed (an error row)
   std::function<void(const std::string& config, const std::string& what)> progress;  // may be empty
 };
 
