@@ -126,6 +126,31 @@ TEST(Compare, ADenormalInputMayBeFlushed) {
   EXPECT_FALSE(r.pass());
 }
 
+TEST(Budget, TheFloatReferenceSeesAValueCancellingItself) {
+  // (a + b) - a: exact in double, one rounding of a + b in float. Perturbing the inputs cannot see
+  // it (a cancels exactly), the float instantiation of the reference does.
+  Function f = parse_one("/* targets: gl330\n * domain: sb_c: a [1, 1e4]; b [1e-3, 1]\n * ops: sb_c: add 2 */\n"
+                         "float sb_c(float a, float b) { return (a + b) - a; }\n");
+  Layout l = layout_of(f.sig, {});
+  Inputs in;
+  in.count = 1;
+  in.values = {1e4f, 1e-3f};
+  in.origin = {Origin::random};
+  in.in_domain = {true};
+  Reference d = [](const double* x, double* o) { o[0] = (x[0] + x[1]) - x[0]; };
+  Reference fl = [](const double* x, double* o) {
+    float a = static_cast<float>(x[0]), b = static_cast<float>(x[1]);
+    volatile float s = a + b;  // one float rounding, as the GPU does
+    o[0] = s - a;
+  };
+  const float gpu = (1e4f + 1e-3f) - 1e4f;
+  Result without, with;
+  compare(l, in, expect(f, l, in, d), {gpu}, without);
+  compare(l, in, expect(f, l, in, d, &fl), {gpu}, with);
+  EXPECT_EQ(without.status, Status::fail) << describe(without);
+  EXPECT_TRUE(with.pass()) << describe(with);
+}
+
 struct Pair {
   glm::dvec3 a;
   double b;
