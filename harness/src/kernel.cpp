@@ -346,7 +346,8 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
     auto ft = fn_targets.find(f.sig.name);
     f.contract.targets = ft != fn_targets.end() ? ft->second : lf.targets;
   }
-  for (const auto& [name, c] : contracts) {
+  for (const auto& entry : contracts) {  // not a structured binding: clang 15 cannot capture one
+    const std::string& name = entry.first;
     bool found = std::any_of(lf.functions.begin(), lf.functions.end(),
                              [&](const Function& f) { return f.sig.name == name; });
     if (!found) error(0, "contract for '" + name + "', which the file does not define");
