@@ -17,11 +17,11 @@
  * edges:    sb_blinnPhongNormalized: L = N; V = N; shininess = 0
  * ops:      sb_halfway: add 3, dot 1, inversesqrt 1, mul 3
  * ops:      sb_blinnPhong: dot 3, add 3, inversesqrt 1, mul 3, min 1, pow(shininess) 1
- * ops:      sb_blinnPhongNormalization: add 3, mul 4, div 1, exp2 1
+ * ops:      sb_blinnPhongNormalization: max 1, add 3, mul 4, div 1, exp2 1
  * ops:      sb_blinnPhongNormalized: dot 3, add 6, inversesqrt 1, mul 8, min 1, pow(shininess) 1, div 1, exp2 1
  * offdomain: sb_halfway: V = -L has no halfway vector: vec3(0)
  * offdomain: sb_blinnPhong: 0 whenever dot(N, L) <= 0 (3.2.8); V = -L gives 0 (for shininess > 0); shininess 0 gives 1 on the lit side; a non-unit N: <N, H> is clamped to 1 before the power (result in [0, 1])
- * offdomain: sb_blinnPhongNormalization: shininess < 0 is off the domain (finite down to -1.9)
+ * offdomain: sb_blinnPhongNormalization: shininess < 0 is taken as 0 (1/pi): the formula's denominator vanishes near -2
  * offdomain: sb_blinnPhongNormalized: as sb_blinnPhong, times sb_blinnPhongNormalization
  */
 #ifndef SB_LIGHTING_BLINN_PHONG_GLSL
@@ -48,7 +48,8 @@ float sb_blinnPhong(vec3 N, vec3 L, vec3 V, float shininess) {
 // k = (s + 2)(s + 4) / (8 pi (s + 2^(-s/2))). s = 0 gives 1/pi, Lambert's BRDF; the familiar
 // (s + 8) / (8 pi) approximates it, up to 8% too bright (around s = 10).
 float sb_blinnPhongNormalization(float shininess) {
-    return (shininess + 2.0) * (shininess + 4.0) / (8.0 * SB_PI * (shininess + exp2(-0.5 * shininess)));
+    float s = max(shininess, 0.0); // a negative exponent is no lobe at all; s + 2^(-s/2) is 0 near s = -2
+    return (s + 2.0) * (s + 4.0) / (8.0 * SB_PI * (s + exp2(-0.5 * s)));
 }
 
 // The normalised lobe: a BRDF value. Multiply by <N, L> and the light's colour, like a

@@ -148,6 +148,11 @@ TEST(LightingDouble, NormalizedBlinnPhongConservesEnergyAtNormalIncidence) {
     EXPECT_LE(approx, 1.08 * ref::blinnPhongNormalization(s)) << s;        // by at most 8%
   }
   EXPECT_NEAR(ref::blinnPhongNormalization(0.0), ref::SB_INV_PI, 1e-15);  // Lambert's 1/pi
+  // Below the domain the formula's denominator s + 2^(-s/2) vanishes near s = -2 (NaN or Inf, found
+  // on the GPU by shadebook check's off-domain value -2): shadebook takes a negative exponent as 0.
+  for (double s : {-2.0, -1.9, -1e30})
+    EXPECT_EQ(ref::blinnPhongNormalization(s), ref::blinnPhongNormalization(0.0)) << s;
+  EXPECT_EQ(ref::blinnPhongNormalization(-2.0f), ref::blinnPhongNormalization(0.0f));
 }
 
 TEST(LightingDouble, NormalizedBlinnPhongNeverReflectsMoreThanItReceives) {

@@ -26,8 +26,8 @@ T blinnPhong(glm::vec<3, T> N, glm::vec<3, T> L, glm::vec<3, T> V, T shininess) 
 
 template <std::floating_point T>
 T blinnPhongNormalization(T shininess) {
-  return (shininess + T(2)) * (shininess + T(4)) /
-         (T(8) * T(SB_PI) * (shininess + std::exp2(T(-0.5) * shininess)));
+  T s = glm::max(shininess, T(0));  // a negative exponent is no lobe at all; s + 2^(-s/2) is 0 near s = -2
+  return (s + T(2)) * (s + T(4)) / (T(8) * T(SB_PI) * (s + std::exp2(T(-0.5) * s)));
 }
 
 template <std::floating_point T>
