@@ -19,3 +19,4 @@ target_link_libraries(shadebook_harness
   PUBLIC shadebook::preprocess shadebook::reference nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::SHADEBOOK_EGL PkgConfig::SHADEBOOK_OSMESA)
 set_target_properties(shadebook_harness PROPERTIES EXPORT_NAME harness POSITION_INDEPENDENT_CODE ON)
+include(render.cmake)

@@ -10,6 +10,7 @@
 
 #include "shadebook/lighting/attenuation.glsl"
 #include "shadebook/lighting/blinn_phong.glsl"
+#include "shadebook/lighting/fixed_function.glsl"
 #include "shadebook/lighting/lambert.glsl"
 #include "shadebook/lighting/light_vector.glsl"
 #include "shadebook/lighting/phong.glsl"

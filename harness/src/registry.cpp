@@ -23,6 +23,7 @@
 #include "shadebook/transform/rotation.hpp"
 #include "shadebook/lighting/attenuation.hpp"
 #include "shadebook/lighting/blinn_phong.hpp"
+#include "shadebook/lighting/fixed_function.hpp"
 #include "shadebook/lighting/lambert.hpp"
 #include "shadebook/lighting/light_vector.hpp"
 #include "shadebook/lighting/phong.hpp"
@@ -30,6 +31,10 @@
 
 SHADEBOOK_GLSL_STRUCT(shadebook::ref::Light<double>, "sb_Light")
 SHADEBOOK_GLSL_STRUCT(shadebook::ref::Material<double>, "sb_Material")
+SHADEBOOK_GLSL_STRUCT(shadebook::ref::FFLight<double>, "sb_FFLight")
+SHADEBOOK_GLSL_STRUCT(shadebook::ref::FFMaterial<double>, "sb_FFMaterial")
+SHADEBOOK_GLSL_STRUCT(shadebook::ref::FFLightModel<double>, "sb_FFLightModel")
+SHADEBOOK_GLSL_STRUCT(shadebook::ref::FFColor<double>, "sb_FFColor")
 
 namespace shadebook::harness {
 
@@ -159,6 +164,20 @@ void bind_library(Registry& reg) {
   SHADEBOOK_BIND(reg, blinnPhongLight, Light, Material, v3, v3);
   SHADEBOOK_BIND(reg, phongShade, Light, Material, v4, v3, v3);
   SHADEBOOK_BIND(reg, blinnPhongShade, Light, Material, v4, v3, v3);
+  // lighting/fixed_function.glsl (sb_fixedFunction_lighting takes an array: tests/harness/fixed_function_gl_test.cpp)
+  using FFLight = ref::FFLight<double>;
+  using FFMaterial = ref::FFMaterial<double>;
+  using FFLightModel = ref::FFLightModel<double>;
+  using FFColor = ref::FFColor<double>;
+  SHADEBOOK_BIND(reg, ffFaceMaterial, const FFLightModel&, const FFMaterial&, const FFMaterial&, v4, bool);
+  SHADEBOOK_BIND(reg, ffFaceNormal, const FFLightModel&, v3, bool);
+  SHADEBOOK_BIND(reg, ffBegin, const FFLightModel&, const FFMaterial&);
+  SHADEBOOK_BIND(reg, ffAddLight, FFColor, const FFLightModel&, const FFMaterial&, const FFLight&, v3, v3);
+  SHADEBOOK_BIND(reg, ffSceneColor, const FFLightModel&, const FFMaterial&);
+  SHADEBOOK_BIND(reg, ffAttenuation, const FFLight&, f1);
+  SHADEBOOK_BIND(reg, ffSpotFactor, const FFLight&, v3);
+  SHADEBOOK_BIND(reg, ffSpotCosCutoff, f1);
+  SHADEBOOK_BIND(reg, ffTrackColor, const FFLightModel&, const FFMaterial&, v4, bool);
 }
 
 }  // namespace

@@ -24,3 +24,7 @@ harness_suite(harness_planted_test planted_test.cpp)
 add_dependencies(harness_planted_test shadebook)
 harness_suite(harness_check_cli_test check_cli_test.cpp)
 add_dependencies(harness_check_cli_test shadebook)
+
+# The fixed-function proof (issue 7): Mesa's fixed-function pipeline against shadebook's GLSL.
+shadebook_test(fixed_function_gl_test SOURCES fixed_function_gl_test.cpp LIBS shadebook::render LABELS gl)
+shadebook_test(render_test SOURCES render_test.cpp LIBS shadebook::render LABELS gl)

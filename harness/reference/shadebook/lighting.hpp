@@ -3,6 +3,7 @@
 
 #include "shadebook/lighting/attenuation.hpp"
 #include "shadebook/lighting/blinn_phong.hpp"
+#include "shadebook/lighting/fixed_function.hpp"
 #include "shadebook/lighting/lambert.hpp"
 #include "shadebook/lighting/light_vector.hpp"
 #include "shadebook/lighting/phong.hpp"

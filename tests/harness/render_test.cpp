@@ -1,0 +1,97 @@
+// Tests of shadebook render (harness/src/render.cpp): the pictures are deterministic, come out of
+// the GPU with the pixels the scene implies (the highlight where N is nearest H, darkness outside
+// the spot's cone), and index.html shows every one of them.
+#include "shadebook/harness/render.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "worker.hpp"
+
+namespace {
+
+namespace h = shadebook::harness;
+namespace r = shadebook::harness::render;
+
+std::vector<r::Image> render_once() {
+  h::Opened o = h::open_first({"egl", "osmesa"}, "llvmpipe", {h::Api::gl_compat, 3, 3});
+  return r::render_all(*o.context);
+}
+
+const r::Image* find(const std::vector<r::Image>& v, const std::string& file) {
+  for (const auto& im : v)
+    if (im.file == file) return &im;
+  return nullptr;
+}
+
+// Runs in a child (GALLIUM_DRIVER=llvmpipe before the first context); returns "" or the failures.
+std::string check_pictures() {
+  std::ostringstream fail;
+  const std::vector<r::Image> a = render_once();
+  const std::vector<r::Image> b = render_once();
+  if (a.size() != b.size() || a.size() < 9) fail << "expected 9 pictures twice, got " << a.size() << " and " << b.size() << "\n";
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    if (a[i].rgba != b[i].rgba) fail << a[i].file << ": two renders differ\n";
+    if (r::encode_png(a[i]) != r::encode_png(b[i])) fail << a[i].file << ": two PNG encodings differ\n";
+    if (a[i].rgba.size() != static_cast<std::size_t>(a[i].width * a[i].height * 4)) fail << a[i].file << ": wrong size\n";
+    const std::string png = r::encode_png(a[i]);
+    if (png.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) fail << a[i].file << ": not a PNG\n";
+  }
+  const r::KnownPixels k = r::known_pixels();
+  // The highlight: the centroid of the saturated green pixels of the Blinn-Phong panel (green is
+  // 0.2 of the diffuse colour: only the specular lobe saturates it).
+  if (const r::Image* s = find(a, "lighting_spheres.png")) {
+    double sx = 0, sy = 0;
+    int n = 0;
+    for (int y = 0; y < s->height; ++y)
+      for (int x = 192; x < 384; ++x)
+        if (s->rgba[static_cast<std::size_t>((y * s->width + x) * 4 + 1)] >= 250) sx += x, sy += y, ++n;
+    if (n == 0) fail << "no highlight on the Blinn-Phong sphere\n";
+    else if (std::hypot(sx / n - k.highlight_x, sy / n - k.highlight_y) > 3)
+      fail << "Blinn-Phong highlight at (" << sx / n << ", " << sy / n << "), expected (" << k.highlight_x << ", "
+           << k.highlight_y << ")\n";
+    const std::size_t corner = 0;  // outside every sphere: black
+    if (s->rgba[corner] != 0 || s->rgba[corner + 1] != 0 || s->rgba[corner + 2] != 0) fail << "sphere background not black\n";
+  } else {
+    fail << "no lighting_spheres.png\n";
+  }
+  // Outside the spot's cone only the scene's ambient is left; inside, under the spot, it is bright.
+  if (const r::Image* p = find(a, "attenuation_planes.png")) {
+    for (int c = 0; c < 3; ++c) {
+      int v = p->rgba[static_cast<std::size_t>((k.dark_y * p->width + k.dark_x) * 4 + c)];
+      if (std::abs(v - k.dark_value[c]) > 1) fail << "outside the spot cone: channel " << c << " = " << v << ", expected " << int(k.dark_value[c]) << "\n";
+      int centre = p->rgba[static_cast<std::size_t>((96 * p->width + 192 + 96) * 4 + c)];
+      if (centre < 200) fail << "under the spot: channel " << c << " = " << centre << "\n";
+    }
+  } else {
+    fail << "no attenuation_planes.png\n";
+  }
+  // shadebook's fixed-function shader against the driver: black where they agree.
+  if (const r::Image* d = find(a, "fixed_function_difference.png")) {
+    int worst = 0;
+    for (int y = 0; y < d->height; ++y)
+      for (int x = 384; x < 576; ++x)
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, int(d->rgba[static_cast<std::size_t>((y * d->width + x) * 4 + c)]));
+    if (worst > 16) fail << "the difference image is not black: " << worst << " (" << d->note << ")\n";
+  } else {
+    fail << "no fixed_function_difference.png\n";
+  }
+  const std::string html = r::index_html(a, "", "No conformance matrix here.");
+  for (const auto& im : a)
+    if (html.find("src=\"" + im.file + "\"") == std::string::npos) fail << "index.html does not show " << im.file << "\n";
+  if (html.find("No conformance matrix here.") == std::string::npos) fail << "index.html does not say the matrix is missing\n";
+  if (r::index_html(a, "| f | x |", "").find("| f | x |") == std::string::npos) fail << "index.html drops the matrix\n";
+  return fail.str();
+}
+
+TEST(Render, DeterministicAndRight) {
+  auto res = h::testing::in_child("llvmpipe", [] { return check_pictures(); });
+  ASSERT_TRUE(res.ok) << res.output;
+  EXPECT_EQ(res.output, "");
+}
+
+}  // namespace

@@ -1,0 +1,94 @@
+// shadebook render: PNG pictures of the library's functions, rendered by OpenGL (Mesa llvmpipe)
+// from the library's own GLSL, and an index.html that shows them with their formulas and the
+// latest conformance matrix.
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "command.hpp"
+#include "shadebook/harness/backend.hpp"
+#include "shadebook/harness/render.hpp"
+#include "shadebook/io/atomic_file.hpp"
+
+namespace shadebook::cli {
+namespace {
+
+constexpr const char* kHelp = R"(usage: shadebook render [-o DIR] [--matrix FILE]
+
+Renders a picture of every library function through OpenGL on Mesa llvmpipe (EGL, else OSMesa),
+each from the library's own GLSL: lit spheres (Phong, Blinn-Phong, energy-normalised Blinn-Phong,
+the driver's fixed-function GL) and the difference of shadebook's fixed-function shader against
+the driver's pipeline; attenuation curves and lit planes; interpolation curves; bilinear
+interpolation; a heightfield's normals; Frenet and rotation-minimising frames. Writes the PNGs
+and index.html into DIR, every file atomically. The images are deterministic.
+
+options:
+  -o DIR           the folder to write into (default: render); it must exist
+  --matrix FILE    the Markdown of 'shadebook check --format md' to show in index.html
+                   (default: DIR/conformance.md; the page says so when there is none)
+  -h, --help       this text
+
+exit status: 0 written, 1 a GL or file error, 2 usage errors
+)";
+
+int run(Args args) {
+  std::string dir = "render", matrix;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-h" || a == "--help") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    if ((a == "-o" || a == "--matrix") && i + 1 < args.size()) {
+      (a == "-o" ? dir : matrix) = args[++i];
+      continue;
+    }
+    return usage_error("render", a == "-o" || a == "--matrix" ? a + " needs a value" : "unknown option '" + a + "'");
+  }
+  if (matrix.empty()) matrix = dir + "/conformance.md";
+  // Mesa reads GALLIUM_DRIVER when the first screen is made: the pictures are llvmpipe's.
+  ::setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+  std::vector<harness::render::Image> images;
+  std::string where;
+  try {
+    harness::Opened o = harness::open_first({"egl", "osmesa"}, "llvmpipe", {harness::Api::gl_compat, 3, 3});
+    where = std::string(o.backend->name()) + ", " + o.context->info().renderer;
+    images = harness::render::render_all(*o.context);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shadebook render: error: %s\n", e.what());
+    return 1;
+  }
+  int status = 0;
+  for (const auto& im : images) {
+    std::string err = io::atomic_write(dir + "/" + im.file, harness::render::encode_png(im));
+    if (!err.empty()) {
+      std::fprintf(stderr, "shadebook render: error: %s\n", err.c_str());
+      status = 1;
+    } else {
+      std::printf("%s/%s  %dx%d  %s\n", dir.c_str(), im.file.c_str(), im.width, im.height, im.title.c_str());
+    }
+  }
+  std::string md;
+  std::ifstream in(matrix, std::ios::binary);
+  if (in) {
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    md = ss.str();
+  }
+  const std::string missing = "No conformance matrix was found at " + matrix +
+                              ": run 'shadebook check --format md -o " + matrix + "' and render again.";
+  std::string err = io::atomic_write(dir + "/index.html", harness::render::index_html(images, md, missing));
+  if (!err.empty()) {
+    std::fprintf(stderr, "shadebook render: error: %s\n", err.c_str());
+    return 1;
+  }
+  std::printf("%s/index.html  (%s; conformance matrix: %s)\n", dir.c_str(), where.c_str(), md.empty() ? "none" : matrix.c_str());
+  return status;
+}
+
+Registration reg{"render", "PNG pictures of every function, rendered by GL, and index.html", run};
+
+}  // namespace
+}  // namespace shadebook::cli
