@@ -1,6 +1,8 @@
 // harness/src/report.cpp: the four report formats over one matrix model.
 #include "shadebook/harness/report.hpp"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -55,7 +57,7 @@ std::string cell_text(const Result* r) {
   if (!r) return "";
   switch (r->status) {
     case Status::pass: return ratio(r->budget_ratio);
-    case Status::fail: return "FAIL " + ratio(r->budget_ratio);
+    case Status::fail: return (r->known.empty() ? "FAIL " : "known ") + ratio(r->budget_ratio);
     case Status::error: return "ERROR";
     case Status::unsupported: return "n/a";
   }
@@ -84,7 +86,7 @@ std::string config_line(const std::vector<Result>& results, const std::string& c
 std::vector<const Result*> problems(const std::vector<Result>& results) {
   std::vector<const Result*> p;
   for (const auto& r : results)
-    if (r.status == Status::fail || r.status == Status::error) p.push_back(&r);
+    if ((r.status == Status::fail && r.known.empty()) || r.status == Status::error) p.push_back(&r);
   return p;
 }
 
@@ -93,6 +95,7 @@ std::string header_line(const std::vector<Result>& results, const RunInfo& info)
   std::ostringstream o;
   o << s.passed << " of " << (s.cells - s.unsupported) << " cells pass";
   if (s.failed) o << ", " << s.failed << " fail";
+  if (s.known) o << ", " << s.known << " known failures";
   if (s.errors) o << ", " << s.errors << " errors";
   if (s.unsupported) o << ", " << s.unsupported << " not applicable";
   o << " (seed " << info.seed << ", " << info.samples << " random samples per function and configuration";
@@ -117,7 +120,53 @@ std::string html_escape(const std::string& s) {
   return o;
 }
 
+std::vector<const Result*> known_list(const std::vector<Result>& results) {
+  std::vector<const Result*> p;
+  for (const auto& r : results)
+    if (r.status == Status::fail && !r.known.empty()) p.push_back(&r);
+  return p;
+}
+
 }  // namespace
+
+std::vector<KnownFailure> parse_known_failures(const std::string& text, std::vector<std::string>* errors) {
+  std::vector<KnownFailure> out;
+  std::istringstream in(text);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    std::string why;
+    if (auto h = line.find('#'); h != std::string::npos) {
+      why = line.substr(h + 1);
+      line = line.substr(0, h);
+      while (!why.empty() && why.front() == ' ') why.erase(0, 1);
+    }
+    std::istringstream ws(line);
+    std::vector<std::string> f;
+    for (std::string w; ws >> w;) f.push_back(w);
+    if (f.empty()) continue;
+    if (f.size() != 3) {
+      if (errors) errors->push_back("line " + std::to_string(n) + ": expected CONFIG TARGET FUNCTION-KEY  # why");
+      continue;
+    }
+    out.push_back({f[0], f[1], f[2], why.empty() ? "listed" : why});
+  }
+  return out;
+}
+
+std::string known_reason(const std::vector<KnownFailure>& list, const Result& r) {
+  const std::string config = r.backend + "/" + r.driver;
+  for (const auto& k : list)
+    if (fnmatch(k.config.c_str(), config.c_str(), 0) == 0 && fnmatch(k.target.c_str(), r.target.c_str(), 0) == 0 &&
+        fnmatch(k.key.c_str(), r.key.c_str(), 0) == 0)
+      return k.why;
+  return "";
+}
+
+void mark_known(const std::vector<KnownFailure>& list, std::vector<Result>& results) {
+  for (auto& r : results)
+    if (r.status == Status::fail) r.known = known_reason(list, r);
+}
 
 Summary summarize(const std::vector<Result>& results) {
   Summary s;
@@ -125,7 +174,7 @@ Summary summarize(const std::vector<Result>& results) {
     ++s.cells;
     switch (r.status) {
       case Status::pass: ++s.passed; break;
-      case Status::fail: ++s.failed; break;
+      case Status::fail: ++(r.known.empty() ? s.failed : s.known); break;
       case Status::error: ++s.errors; break;
       case Status::unsupported: ++s.unsupported; break;
     }
@@ -173,6 +222,12 @@ std::string report_text(const std::vector<Result>& results, const RunInfo& info)
     o << "\n" << p.size() << " problems:\n";
     for (const Result* r : p) o << describe(*r);
   }
+  auto k = known_list(results);
+  if (!k.empty()) {
+    o << "\n" << k.size() << " known failures (not counted against the check):\n";
+    for (const Result* r : k)
+      o << "  " << r->backend << "/" << r->driver << " " << r->target << " " << r->key << ": " << r->known << "\n";
+  }
   return o.str();
 }
 
@@ -185,7 +240,7 @@ std::string report_json(const std::vector<Result>& results, const RunInfo& info)
   j["glsl"] = info.glsl_root;
   j["seconds"] = info.seconds;
   j["notes"] = info.notes;
-  j["summary"] = {{"cells", s.cells}, {"passed", s.passed}, {"failed", s.failed}, {"errors", s.errors},
+  j["summary"] = {{"cells", s.cells}, {"passed", s.passed}, {"failed", s.failed}, {"known", s.known}, {"errors", s.errors},
                   {"unsupported", s.unsupported}, {"ok", s.ok()}};
   j["results"] = nlohmann::json::array();
   for (const auto& r : results) j["results"].push_back(to_json(r));

@@ -218,6 +218,7 @@ json to_json(const Result& r) {
          {"status", std::string(status_name(r.status))},
          {"pass", r.pass()},
          {"message", r.message},
+         {"known", r.known.empty() ? json(nullptr) : json(r.known)},
          {"samples", r.samples},
          {"in_domain", r.in_domain},
          {"off_domain", r.off_domain},
@@ -251,6 +252,7 @@ Result result_from_json(const json& j) {
   std::string st = j.value("status", "error");
   r.status = st == "pass" ? Status::pass : st == "fail" ? Status::fail : st == "unsupported" ? Status::unsupported : Status::error;
   r.message = j.value("message", "");
+  if (j.contains("known") && j["known"].is_string()) r.known = j["known"].get<std::string>();
   r.samples = j.value("samples", std::size_t{0});
   r.in_domain = j.value("in_domain", std::size_t{0});
   r.off_domain = j.value("off_domain", std::size_t{0});

@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,8 @@ options:
   --glsl DIR       the library to check (default: the installed or source tree's glsl/)
   --jobs N         worker processes at once (default 2)
   --timeout S      kill a configuration's worker after S seconds: an error, not a hang (default 900)
+  --known FILE     failures listed in FILE ("CONFIG TARGET FUNCTION-KEY  # why", globs) are
+                   shown as known and do not fail the check (tests/harness/known_failures.txt)
   --no-validate    skip the validator (glslang for every claimed target, and the lint)
   -h, --help       this text
 
@@ -86,7 +90,7 @@ int validate_first(const std::string& glsl_root) {
 }  // namespace
 
 int run_check(Args args) {
-  std::string backend = "all", driver = "all", format = "text", output, glsl;
+  std::string backend = "all", driver = "all", format = "text", output, glsl, known_file;
   harness::RunOptions o;
   bool validate = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -144,6 +148,8 @@ int run_check(Args args) {
       if (!value(output)) return usage_error("check", "-o needs a file");
     } else if (a == "--glsl") {
       if (!value(glsl)) return usage_error("check", "--glsl needs a folder");
+    } else if (a == "--known") {
+      if (!value(known_file)) return usage_error("check", "--known needs a file");
     } else if (a == "--no-validate") {
       validate = false;
     } else {
@@ -151,6 +157,16 @@ int run_check(Args args) {
     }
   }
   if (glsl.empty()) glsl = pp::library_glsl_dir();
+  std::vector<harness::KnownFailure> known;
+  if (!known_file.empty()) {
+    std::ifstream in(known_file);
+    if (!in) return usage_error("check", "cannot read --known file '" + known_file + "'");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::vector<std::string> bad;
+    known = harness::parse_known_failures(ss.str(), &bad);
+    if (!bad.empty()) return usage_error("check", known_file + ": " + bad.front());
+  }
   o.glsl_root = glsl;
 
   if (validate) {
@@ -201,6 +217,7 @@ int run_check(Args args) {
   }
   std::vector<harness::Result> results = harness::run_isolated(configs, lib, o);
   if (tty) std::fprintf(stderr, "\r\033[K");
+  harness::mark_known(known, results);
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::string text = format == "json" ? harness::report_json(results, info)
@@ -214,8 +231,8 @@ int run_check(Args args) {
   }
   harness::Summary s = harness::summarize(results);
   if (!output.empty() || format != "text") {
-    std::fprintf(stderr, "shadebook check: %zu of %zu cells pass, %zu fail, %zu errors (seed %llu)\n", s.passed,
-                 s.cells - s.unsupported, s.failed, s.errors, static_cast<unsigned long long>(o.seed));
+    std::fprintf(stderr, "shadebook check: %zu of %zu cells pass, %zu fail, %zu known failures, %zu errors (seed %llu)\n",
+                 s.passed, s.cells - s.unsupported, s.failed, s.known, s.errors, static_cast<unsigned long long>(o.seed));
   }
   return s.ok() ? 0 : 1;
 }

@@ -119,6 +119,7 @@ struct Result {
   // findings
   Status status = Status::error;
   std::string message;  // why it is error/unsupported, or a one-line summary of a failure
+  std::string known;    // a failure listed as known (shadebook check --known FILE), with its reason
   std::size_t samples = 0, in_domain = 0, off_domain = 0, off_domain_nonfinite = 0, failures = 0;
   double max_ulp = 0, max_abs = 0, budget_ratio = 0;
   Worst worst_ulp, worst_abs, worst_ratio, first_nonfinite;

@@ -23,9 +23,21 @@ struct RunInfo {
 };
 
 struct Summary {
-  std::size_t cells = 0, passed = 0, failed = 0, errors = 0, unsupported = 0;
+  std::size_t cells = 0, passed = 0, failed = 0, known = 0, errors = 0, unsupported = 0;
+  // Known failures (listed with a reason) do not fail the check; they are still shown.
   bool ok() const { return failed == 0 && errors == 0 && cells > unsupported; }
 };
+
+// Known failures: lines "CONFIG TARGET FUNCTION-KEY  # why", each field a glob (CONFIG is
+// backend/driver). Lines that do not parse are returned in `errors`.
+struct KnownFailure {
+  std::string config, target, key, why;
+};
+std::vector<KnownFailure> parse_known_failures(const std::string& text, std::vector<std::string>* errors = nullptr);
+// The reason `r` is allowed to fail, or "".
+std::string known_reason(const std::vector<KnownFailure>& list, const Result& r);
+// Marks every failing result the list names (Result::known).
+void mark_known(const std::vector<KnownFailure>& list, std::vector<Result>& results);
 Summary summarize(const std::vector<Result>& results);
 
 std::string report_text(const std::vector<Result>& results, const RunInfo& info);
