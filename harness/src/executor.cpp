@@ -71,6 +71,101 @@ Executor::Executor(Context& context, std::string glsl_root, Grid grid)
   check_gl(gl, "vertex buffer setup");
 }
 
+// The vertex stage: one point per sample, inputs by gl_VertexID, every output chunk captured by
+// transform feedback (interleaved) into one buffer; nothing is rasterised.
+std::vector<float> Executor::run_vertex(const Function& fn, const StructTable& structs, pp::Target target,
+                                        const std::vector<float>& inputs, std::size_t count) {
+  const Gl& gl = ctx_.gl();
+  const Layout l = layout_of(fn.sig, structs);
+  const int W = grid_.width, H = grid_.height;
+  const std::size_t per_draw = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
+  const int in_chunks = std::max(1, l.in_chunks());
+  const auto in_floats = static_cast<std::size_t>(l.in_floats), out_floats = static_cast<std::size_t>(l.out_floats);
+  const auto out_chunks = static_cast<std::size_t>(l.out_chunks());
+  std::vector<float> out(count * out_floats);
+  Program& p = program(fn, structs, target, Stage::vert, 0);
+  GLuint tex = 0, buf = 0, vao = 0, fbo = 0, rt = 0;
+  gl.GenTextures(1, &tex);
+  gl.GenBuffers(1, &buf);
+  gl.GenVertexArrays(1, &vao);  // no attributes: the sample is gl_VertexID
+  // A complete framebuffer even though nothing is rasterised: a surfaceless context has none.
+  gl.GenFramebuffers(1, &fbo);
+  gl.GenTextures(1, &rt);
+  auto cleanup = [&] {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.DeleteFramebuffers(1, &fbo);
+    gl.DeleteTextures(1, &rt);
+    gl.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    gl.Disable(GL_RASTERIZER_DISCARD);
+    gl.DeleteVertexArrays(1, &vao);
+    gl.DeleteBuffers(1, &buf);
+    gl.DeleteTextures(1, &tex);
+  };
+  try {
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, tex);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.BindTexture(GL_TEXTURE_2D, rt);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 1, 1, 0, GL_RGBA, GL_FLOAT, nullptr);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, rt, 0);
+    const GLenum buf0 = GL_COLOR_ATTACHMENT0;
+    gl.DrawBuffers(1, &buf0);
+    gl.Viewport(0, 0, 1, 1);
+    gl.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buf);
+    gl.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(per_draw * out_chunks * 4 * sizeof(float)),
+                  nullptr, GL_STREAM_READ);
+    check_gl(gl, "transform feedback setup");
+    std::vector<float> texels(per_draw * static_cast<std::size_t>(in_chunks) * 4);
+    for (std::size_t base = 0; base < count; base += per_draw) {
+      const std::size_t n = std::min(per_draw, count - base);
+      std::fill(texels.begin(), texels.end(), 0.f);
+      for (std::size_t s = 0; s < n; ++s)
+        for (std::size_t f = 0; f < in_floats; ++f)
+          texels[((f / 4) * per_draw + s) * 4 + f % 4] = inputs[(base + s) * in_floats + f];
+      gl.BindTexture(GL_TEXTURE_2D, tex);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H * in_chunks, 0, GL_RGBA, GL_FLOAT, texels.data());
+      check_gl(gl, "uploading the inputs");
+      gl.UseProgram(p.id);
+      GLint loc = gl.GetUniformLocation(p.id, "sb_harness_in");
+      if (loc >= 0) gl.Uniform1i(loc, 0);
+      GLint base_loc = gl.GetUniformLocation(p.id, "sb_harness_base");
+      gl.BindVertexArray(vao);
+      // At most 4096 points per draw: softpipe's gl_VertexID restarts at 0 every 4096 vertices.
+      constexpr std::size_t kPoints = 4096;
+      for (std::size_t sub = 0; sub < n; sub += kPoints) {
+        const std::size_t m = std::min(kPoints, n - sub);
+        gl.Uniform1i(base_loc, static_cast<GLint>(sub));
+        gl.Enable(GL_RASTERIZER_DISCARD);
+        gl.BeginTransformFeedback(GL_POINTS);
+        gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(m));
+        gl.EndTransformFeedback();
+        gl.Disable(GL_RASTERIZER_DISCARD);
+        check_gl(gl, "drawing with transform feedback");
+        const auto bytes = static_cast<GLsizeiptr>(m * out_chunks * 4 * sizeof(float));
+        const auto* mapped =
+            static_cast<const float*>(gl.MapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, GL_MAP_READ_BIT));
+        check_gl(gl, "mapping the captured results");
+        if (!mapped) throw GlError("glMapBufferRange returned null for the captured results");
+        for (std::size_t s = 0; s < m; ++s)
+          for (std::size_t f = 0; f < out_floats; ++f)
+            out[(base + sub + s) * out_floats + f] = mapped[s * out_chunks * 4 + f];
+        gl.UnmapBuffer(GL_TRANSFORM_FEEDBACK_BUFFER);
+        check_gl(gl, "unmapping the captured results");
+      }
+    }
+    gl.UseProgram(0);
+    gl.BindVertexArray(vao_);
+  } catch (...) {
+    cleanup();
+    throw;
+  }
+  cleanup();
+  check_gl(gl, "releasing the transform feedback buffer");
+  return out;
+}
+
 Executor::~Executor() {
   const Gl& gl = ctx_.gl();
   programs_.clear();
@@ -116,10 +211,14 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   }
     const std::string what = std::string(stage_name(stage)) + " kernel of " + fn.sig.display() + " for " +
                            std::string(pp::target_name(target));
-  GLuint vs = compile(gl, GL_VERTEX_SHADER, p->text.vertex, nullptr, "vertex shader for " + what);
-  GLuint fs = 0;
+  // The library kernel is the stage under test; the other one is the harness's own.
+  const bool vert = stage == Stage::vert;
+  GLuint vs = 0, fs = 0;
+  vs = vert ? compile(gl, GL_VERTEX_SHADER, r.text, &r.map, what)
+            : compile(gl, GL_VERTEX_SHADER, p->text.other, nullptr, "vertex shader for " + what);
   try {
-    fs = compile(gl, GL_FRAGMENT_SHADER, r.text, &r.map, what);
+    fs = vert ? compile(gl, GL_FRAGMENT_SHADER, p->text.other, nullptr, "fragment shader for " + what)
+              : compile(gl, GL_FRAGMENT_SHADER, r.text, &r.map, what);
   } catch (...) {
     gl.DeleteShader(vs);
     throw;
@@ -128,6 +227,11 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   gl.AttachShader(p->id, vs);
   gl.AttachShader(p->id, fs);
   gl.BindAttribLocation(p->id, 0, "sb_harness_pos");
+  if (vert) {
+    std::vector<const char*> names;
+    for (const auto& n : p->text.captured) names.push_back(n.c_str());
+    gl.TransformFeedbackVaryings(p->id, static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
+  }
   gl.LinkProgram(p->id);
   gl.DeleteShader(vs);
   gl.DeleteShader(fs);
@@ -152,6 +256,7 @@ std::vector<float> Executor::run(const Function& fn, const StructTable& structs,
   std::vector<float> out(count * out_floats);
   const int npass = passes(l, target, stage);
 
+  if (stage == Stage::vert) return run_vertex(fn, structs, target, inputs, count);
   GLuint tex = 0, fbo = 0;
   std::vector<GLuint> targets(4);
   gl.GenTextures(1, &tex);

@@ -45,6 +45,13 @@ Matrix build(const std::vector<Result>& results) {
   return m;
 }
 
+// "gl330" when every column is one stage, "gl330 vert" when the matrix has several.
+std::string column_title(const Matrix& m, const std::string& c) {
+  std::set<std::string> stages;
+  for (const auto& x : m.columns) stages.insert(x.substr(x.find(' ') + 1));
+  return stages.size() > 1 ? c : c.substr(0, c.find(' '));
+}
+
 std::string ratio(double v) {
   char buf[32];
   if (v >= 100) std::snprintf(buf, sizeof buf, "%.3g", v);
@@ -196,7 +203,7 @@ std::string report_text(const std::vector<Result>& results, const RunInfo& info)
     std::snprintf(buf, sizeof buf, "  %-*s", static_cast<int>(w), "function");
     o << buf;
     for (const auto& c : m.columns) {
-      std::snprintf(buf, sizeof buf, " %11s", c.substr(0, c.find(' ')).c_str());
+      std::snprintf(buf, sizeof buf, " %11s", column_title(m, c).c_str());
       o << buf;
     }
     o << "\n";
@@ -255,7 +262,7 @@ std::string report_markdown(const std::vector<Result>& results, const RunInfo& i
        "allows); n/a: the configuration cannot run that target.\n";
   for (const auto& cfg : m.configs) {
     o << "\n#### " << config_line(results, cfg) << "\n\n| function |";
-    for (const auto& c : m.columns) o << " " << c.substr(0, c.find(' ')) << " |";
+    for (const auto& c : m.columns) o << " " << column_title(m, c) << " |";
     o << "\n|---|";
     for (std::size_t i = 0; i < m.columns.size(); ++i) o << "---:|";
     o << "\n";

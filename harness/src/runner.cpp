@@ -37,7 +37,7 @@ ContextRequest request_for(pp::Target t) {
 
 std::string unsupported_reason(const Config& c, pp::Target t, Stage s) {
   if (t == pp::Target::vk450) return "vk450 runs through GL_ARB_gl_spirv (issue 6)";
-  if (s != Stage::frag) return "the " + std::string(stage_name(s)) + " stage comes with issue 6";
+  if (std::string why = stage_unsupported(t, s); !why.empty()) return why;
   if (c.backend == "osmesa" && pp::target_is_es(t)) return "OSMesa makes desktop GL contexts only";
   if (c.driver == "softpipe" && t == pp::Target::gl450) return "softpipe offers OpenGL 3.3 at most";
   return "";

@@ -56,7 +56,7 @@ TEST(CheckCli, JsonHasOneRecordPerFunctionAndConfiguration) {
   EXPECT_EQ(r.status, 0) << r.out;
   nlohmann::json j = nlohmann::json::parse(slurp(out));
   EXPECT_EQ(j["seed"], 7);
-  ASSERT_EQ(j["results"].size(), 4u * 2u);  // sb_lerp's four overloads x two targets
+  ASSERT_EQ(j["results"].size(), 4u * 2u * 2u);  // sb_lerp's four overloads x two targets x frag, vert
   for (const auto& rec : j["results"]) {
     for (const char* k : {"function", "file", "backend", "driver", "renderer", "target", "stage", "samples", "max_ulp",
                           "max_abs", "worst_input", "budget_ratio", "pass", "seed"})

@@ -117,7 +117,7 @@ TEST(Generator, FeedsInputsFromATextureAndWritesEveryOutput) {
   KernelText old = generate(split, st, pp::Target::gl110, Stage::frag, {}, 0);
   EXPECT_NE(old.wrapper.find("texture2D(sb_harness_in"), std::string::npos);
   EXPECT_NE(old.wrapper.find("gl_FragData[0] = r0;"), std::string::npos);
-  EXPECT_EQ(old.vertex.rfind("#version 110", 0), 0u);
+  EXPECT_EQ(old.other.rfind("#version 110", 0), 0u);
 
   // A struct argument is built with its constructor; a literal never appears as an input.
   KernelText shade = generate(f.functions[4], st, pp::Target::es300, Stage::frag, {}, 0);
@@ -139,6 +139,12 @@ TEST(Generator, Es100WritesOneOutputPerPass) {
 TEST(Generator, OtherStagesAreNotSilentlyFragment) {
   LibraryFile f = parse_library_file("/* targets: gl450 */\nfloat sb_f(float a) { return a; }\n", "f.glsl");
   EXPECT_THROW(generate(f.functions[0], {}, pp::Target::gl450, Stage::comp, {}, 0), std::runtime_error);
+  EXPECT_THROW(generate(f.functions[0], {}, pp::Target::gl120, Stage::vert, {}, 0), std::runtime_error);
+  KernelText v = generate(f.functions[0], {}, pp::Target::gl450, Stage::vert, {}, 0);
+  EXPECT_NE(v.wrapper.find("gl_VertexID"), std::string::npos) << v.wrapper;
+  EXPECT_NE(v.wrapper.find("float sb_harness_ret = sb_f(sb_harness_a_a);"), std::string::npos) << v.wrapper;  // the same call block
+  ASSERT_EQ(v.captured.size(), 1u);
+  EXPECT_EQ(v.captured[0], "sb_harness_out0");
 }
 
 }  // namespace

@@ -32,8 +32,8 @@ std::vector<Cell> cells() {
     for (const auto& b : backend_names())
       for (std::string d : {"llvmpipe", "softpipe"})
         for (auto t : f->contract.targets)
-          if (unsupported_reason({b, d}, t, Stage::frag).empty())
-            out.push_back({f->sig.key(), f->file, b, d, t, Stage::frag});
+          for (Stage s : {Stage::frag, Stage::vert})
+            if (unsupported_reason({b, d}, t, s).empty()) out.push_back({f->sig.key(), f->file, b, d, t, s});
   return out;
 }
 
@@ -72,7 +72,7 @@ TEST_P(Conformance, MatchesItsReferenceWithinBudget) {
   EXPECT_TRUE(r->pass()) << describe(*r);
 }
 
-INSTANTIATE_TEST_SUITE_P(Frag, Conformance, ::testing::ValuesIn(cells()), [](const auto& i) {
+INSTANTIATE_TEST_SUITE_P(Stages, Conformance, ::testing::ValuesIn(cells()), [](const auto& i) {
   const Cell& c = i.param;
   return sanitize(c.key) + "_" + c.backend + "_" + c.driver + "_" + std::string(pp::target_name(c.target)) + "_" +
          std::string(stage_name(c.stage));

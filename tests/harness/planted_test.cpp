@@ -111,8 +111,9 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
       EXPECT_TRUE(res.pass()) << "a function that does not use " << victim_name << " failed:\n" << describe(res);
     }
   }
-  // llvmpipe: gl110 gl120 gl330 gl450 es100 es300; softpipe: the same but gl450 (GL 3.3 at most).
-  EXPECT_EQ(victim_cells, 6u + 5u) << "the planted function must run on both drivers and every target";
+  // Fragment: llvmpipe gl110 gl120 gl330 gl450 es100 es300, softpipe the same but gl450 (GL 3.3 at
+  // most); vertex: llvmpipe gl330 gl450 es300, softpipe gl330 es300.
+  EXPECT_EQ(victim_cells, 6u + 5u + 3u + 2u) << "the planted function must run on both drivers, every target and stage";
   const std::string report = slurp(text_out);
   EXPECT_NE(report.find(p.victim.substr(0, p.victim.find('('))), std::string::npos);
   EXPECT_NE(report.find("worst ratio"), std::string::npos) << report;

@@ -35,7 +35,8 @@ std::vector<Cell> cells() {
     for (const auto& b : backend_names())
       for (std::string d : {"llvmpipe", "softpipe"})
         for (auto t : f->contract.targets)
-          if (unsupported_reason({b, d}, t, Stage::frag).empty()) out.push_back({f->sig.key(), f->sig.name, b, d, t, Stage::frag});
+          for (Stage s : {Stage::frag, Stage::vert})
+            if (unsupported_reason({b, d}, t, s).empty()) out.push_back({f->sig.key(), f->sig.name, b, d, t, s});
   return out;
 }
 
@@ -72,7 +73,7 @@ TEST_P(Toy, MatchesItsReferenceWithinBudget) {
   EXPECT_EQ(r->renderer.rfind(c.driver, 0), 0u) << r->renderer;
 }
 
-INSTANTIATE_TEST_SUITE_P(Frag, Toy, ::testing::ValuesIn(cells()), [](const auto& i) {
+INSTANTIATE_TEST_SUITE_P(Stages, Toy, ::testing::ValuesIn(cells()), [](const auto& i) {
   const Cell& c = i.param;
   return sanitize(c.key) + "_" + c.backend + "_" + c.driver + "_" + std::string(pp::target_name(c.target)) + "_" +
          std::string(stage_name(c.stage));
@@ -125,6 +126,7 @@ TEST(ToyMustFail, AFunctionWithoutReferenceIsAnError) {
   o.registry = &empty;
   o.targets = {pp::Target::gl330};
   o.filters = {"sb_toyLight"};
+  o.stages = {Stage::frag};
   auto results = run_isolated({{"egl", "llvmpipe"}}, lib, o);
   ASSERT_EQ(results.size(), 1u);
   EXPECT_EQ(results[0].status, Status::error);

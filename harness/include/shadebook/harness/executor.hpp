@@ -40,6 +40,8 @@ class Executor {
 
  private:
   struct Program;
+  std::vector<float> run_vertex(const Function& fn, const StructTable& structs, pp::Target target,
+                                const std::vector<float>& inputs, std::size_t count);
   Program& program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage, int pass);
   Context& ctx_;
   std::string root_;

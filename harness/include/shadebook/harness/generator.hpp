@@ -37,6 +37,8 @@ struct Layout {
 };
 
 // Throws std::runtime_error for a type the harness cannot flatten (an unknown struct).
+// The vertex stage reads sample gl_VertexID (texelFetch) and writes every output chunk to a
+// varying that transform feedback captures; it needs GLSL 3.30 / ES 3.00 (stage_supported).
 Layout layout_of(const Signature& sig, const StructTable& structs);
 
 // What a stage can write per pass on a target (draw buffers; 1 for es100's gl_FragData[0]).
@@ -44,7 +46,8 @@ int max_outputs(pp::Target t, Stage s);
 
 struct KernelText {
   std::string wrapper;   // the text that #includes the library file; flattened by the preprocessor
-  std::string vertex;    // the other stage's shader, complete (#version included); empty for compute
+  std::string other;     // the other stage's shader, complete (#version included); empty for compute
+  std::vector<std::string> captured;  // vertex stage: the varyings transform feedback captures, in order
   int first_chunk = 0;   // output chunks [first_chunk, first_chunk + chunks) are written by this pass
   int chunks = 0;
 };
@@ -56,6 +59,9 @@ struct Grid {
 
 KernelText generate(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
                     const Grid& grid, int pass);
+
+// Whether the generator has this stage for this target ("" if so, else why not).
+std::string stage_unsupported(pp::Target t, Stage s);
 
 // Passes needed to write every output chunk.
 int passes(const Layout& l, pp::Target t, Stage s);

@@ -32,7 +32,10 @@ namespace shadebook::harness {
   X(DELETEVERTEXARRAYS, DeleteVertexArrays)                                                    \
   X(ENABLEVERTEXATTRIBARRAY, EnableVertexAttribArray)                                          \
   X(VERTEXATTRIBPOINTER, VertexAttribPointer) X(DRAWARRAYS, DrawArrays) X(FINISH, Finish)      \
-  X(PIXELSTOREI, PixelStorei) X(DISABLE, Disable)
+  X(PIXELSTOREI, PixelStorei) X(DISABLE, Disable) X(ENABLE, Enable)                            \
+  X(TRANSFORMFEEDBACKVARYINGS, TransformFeedbackVaryings)                                      \
+  X(BEGINTRANSFORMFEEDBACK, BeginTransformFeedback) X(ENDTRANSFORMFEEDBACK, EndTransformFeedback) \
+  X(BINDBUFFERBASE, BindBufferBase) X(MAPBUFFERRANGE, MapBufferRange) X(UNMAPBUFFER, UnmapBuffer)
 
 struct Gl {
 #define SHADEBOOK_GL_MEMBER(T, N) PFNGL##T##PROC N = nullptr;

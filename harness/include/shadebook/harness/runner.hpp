@@ -33,7 +33,7 @@ struct Config {
 struct RunOptions {
   std::string glsl_root;                 // the library (or a copy of it)
   std::vector<pp::Target> targets;       // empty: every target a function claims
-  std::vector<Stage> stages{Stage::frag};
+  std::vector<Stage> stages{Stage::frag, Stage::vert};  // vert where the target has it (GLSL 3.30, ES 3.00)
   std::size_t samples = 16384;           // random samples per function, on top of specials and edges
   std::uint64_t seed = 0x5eedb00c;
   std::vector<std::string> filters;      // globs over names, keys or files; empty: all
