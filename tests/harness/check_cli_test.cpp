@@ -56,7 +56,7 @@ TEST(CheckCli, JsonHasOneRecordPerFunctionAndConfiguration) {
   EXPECT_EQ(r.status, 0) << r.out;
   nlohmann::json j = nlohmann::json::parse(slurp(out));
   EXPECT_EQ(j["seed"], 7);
-  ASSERT_EQ(j["results"].size(), 4u * 2u);  // sb_lerp's four overloads x two targets
+  ASSERT_EQ(j["results"].size(), 4u * 2u * 2u);  // sb_lerp's four overloads x two targets x frag, vert
   for (const auto& rec : j["results"]) {
     for (const char* k : {"function", "file", "backend", "driver", "renderer", "target", "stage", "samples", "max_ulp",
                           "max_abs", "worst_input", "budget_ratio", "pass", "seed"})
@@ -111,6 +111,18 @@ TEST(CheckCli, ALibraryThatDoesNotValidateIsNotRunOnGl) {
   EXPECT_EQ(skipped.status, 1);
   EXPECT_NE(skipped.out.find("ERROR"), std::string::npos) << skipped.out;  // the GL compile names it instead
   fs::remove_all(tmp);
+}
+
+TEST(CheckCli, KnownFailuresAreShownButDoNotFailTheCheck) {
+  const std::string cell = "--backend egl --driver llvmpipe --targets es100 --samples 1024 --filter sb_smoothstep ";
+  CliRun plain = run(cell);
+  EXPECT_EQ(plain.status, 1) << plain.out;  // llvmpipe's fp16 return in ES 1.00 (known_failures.txt)
+  EXPECT_NE(plain.out.find("FAIL"), std::string::npos) << plain.out;
+  CliRun known = run(cell + "--known " SHADEBOOK_SOURCE_DIR "/tests/harness/known_failures.txt");
+  EXPECT_EQ(known.status, 0) << known.out;
+  EXPECT_NE(known.out.find("1 known failures"), std::string::npos) << known.out;
+  EXPECT_NE(known.out.find("llvmpipe es100 fp16 return"), std::string::npos) << known.out;
+  EXPECT_EQ(run(cell + "--known /nonexistent.txt").status, 2);
 }
 
 TEST(CheckCli, AHungWorkerIsKilledAndReported) {
