@@ -40,6 +40,8 @@ endif()
 if(SHADEBOOK_INSTALL)
   include(CMakePackageConfigHelpers)
   install(DIRECTORY glsl/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook/glsl)
+  # The driver deviations shadebook check knows about, beside the library it checks.
+  install(FILES harness/known_deviations.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook)
   install(TARGETS shadebook_glsl EXPORT shadebookTargets)
   install(EXPORT shadebookTargets NAMESPACE shadebook:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shadebook)
   configure_package_config_file(cmake/shadebookConfig.cmake.in

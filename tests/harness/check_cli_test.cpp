@@ -115,13 +115,15 @@ TEST(CheckCli, ALibraryThatDoesNotValidateIsNotRunOnGl) {
 
 TEST(CheckCli, KnownFailuresAreShownButDoNotFailTheCheck) {
   const std::string cell = "--backend egl --driver llvmpipe --targets es100 --samples 1024 --filter sb_smoothstep ";
-  CliRun plain = run(cell);
-  EXPECT_EQ(plain.status, 1) << plain.out;  // llvmpipe's fp16 return in ES 1.00 (known_failures.txt)
-  EXPECT_NE(plain.out.find("FAIL"), std::string::npos) << plain.out;
-  CliRun known = run(cell + "--known " SHADEBOOK_SOURCE_DIR "/tests/harness/known_failures.txt");
-  EXPECT_EQ(known.status, 0) << known.out;
-  EXPECT_NE(known.out.find("1 known failures"), std::string::npos) << known.out;
-  EXPECT_NE(known.out.find("llvmpipe es100 fp16 return"), std::string::npos) << known.out;
+  CliRun strict = run(cell + "--strict");
+  EXPECT_EQ(strict.status, 1) << strict.out;  // llvmpipe's fp16 return in ES 1.00 (known_deviations.txt)
+  EXPECT_NE(strict.out.find("FAIL"), std::string::npos) << strict.out;
+  for (const std::string& how : {std::string(), std::string("--known " SHADEBOOK_SOURCE_DIR "/harness/known_deviations.txt")}) {
+    CliRun known = run(cell + how);  // by default, the list shipped beside the library
+    EXPECT_EQ(known.status, 0) << known.out;
+    EXPECT_NE(known.out.find("1 known failures"), std::string::npos) << known.out;
+    EXPECT_NE(known.out.find("llvmpipe es100 fp16 return"), std::string::npos) << known.out;
+  }
   EXPECT_EQ(run(cell + "--known /nonexistent.txt").status, 2);
 }
 

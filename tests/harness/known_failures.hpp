@@ -1,4 +1,4 @@
-// tests/harness/known_failures.hpp: known_failures.txt (cells that fail for a stated reason
+// tests/harness/known_failures.hpp: harness/known_deviations.txt (cells that fail for a stated reason
 // outside the harness), read with the same parser as shadebook check --known.
 #pragma once
 
@@ -12,7 +12,7 @@ namespace shadebook::harness::testing {
 
 inline const std::vector<KnownFailure>& known_failures() {
   static const std::vector<KnownFailure> list = [] {
-    std::ifstream in(SHADEBOOK_SOURCE_DIR "/tests/harness/known_failures.txt");
+    std::ifstream in(SHADEBOOK_SOURCE_DIR "/harness/known_deviations.txt");
     std::stringstream ss;
     ss << in.rdbuf();
     return parse_known_failures(ss.str());

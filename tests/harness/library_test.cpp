@@ -64,7 +64,7 @@ TEST_P(Conformance, MatchesItsReferenceWithinBudget) {
   EXPECT_GE(r->samples, 16384u);
   std::string known = testing::known_reason(*r);
   if (!known.empty()) {
-    if (r->pass()) std::printf("fixed: %s %s/%s %s passes; remove it from known_failures.txt\n", c.key.c_str(),
+    if (r->pass()) std::printf("fixed: %s %s/%s %s passes; remove it from harness/known_deviations.txt\n", c.key.c_str(),
                                c.backend.c_str(), c.driver.c_str(), r->target.c_str());
     else std::printf("known failure (%s):\n%s", known.c_str(), describe(*r).c_str());
     return;

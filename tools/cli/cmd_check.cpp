@@ -46,7 +46,9 @@ options:
   --jobs N         worker processes at once (default 2)
   --timeout S      kill a configuration's worker after S seconds: an error, not a hang (default 900)
   --known FILE     failures listed in FILE ("CONFIG TARGET FUNCTION-KEY  # why", globs) are
-                   shown as known and do not fail the check (tests/harness/known_failures.txt)
+                   shown as known and do not fail the check (default: the known driver
+                   deviations shipped beside the library, harness/known_deviations.txt)
+  --strict         known deviations fail the check too
   --no-validate    skip the validator (glslang for every claimed target, and the lint)
   -h, --help       this text
 
@@ -92,6 +94,7 @@ int validate_first(const std::string& glsl_root) {
 
 int run_check(Args args) {
   std::string backend = "all", driver = "all", format = "text", output, glsl, known_file;
+  bool strict = false;
   harness::RunOptions o;
   bool validate = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -151,6 +154,8 @@ int run_check(Args args) {
       if (!value(glsl)) return usage_error("check", "--glsl needs a folder");
     } else if (a == "--known") {
       if (!value(known_file)) return usage_error("check", "--known needs a file");
+    } else if (a == "--strict") {
+      strict = true;
     } else if (a == "--no-validate") {
       validate = false;
     } else {
@@ -158,6 +163,15 @@ int run_check(Args args) {
     }
   }
   if (glsl.empty()) glsl = pp::library_glsl_dir();
+  if (known_file.empty() && !strict) {
+    // The source tree keeps it in harness/, an installed package beside glsl/ in share/shadebook/.
+    for (const char* rel : {"/../harness/known_deviations.txt", "/../known_deviations.txt"})
+      if (std::ifstream(glsl + rel)) {
+        known_file = glsl + rel;
+        break;
+      }
+  }
+  if (strict) known_file.clear();
   std::vector<harness::KnownFailure> known;
   if (!known_file.empty()) {
     std::ifstream in(known_file);
