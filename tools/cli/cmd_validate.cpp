@@ -36,6 +36,9 @@ options:
   -D NAME[=VALUE]          add '#define NAME VALUE' after #version
   --spirv-all-functions    vk450, library files: every function into the SPIR-V and through
                            the validator, not only what main calls (slower on large trees)
+  --full-closures          compile every library file's whole include closure, bodies and all
+                           (default: the bodies of included files that pass their own checks in
+                           the same run are reused, as prototypes; the verdicts are the same)
   --werror                 lint warnings are errors
   --no-lint                no lint warnings
   --format F               text (default): file:line:col: severity: message; json; junit; sarif
@@ -125,6 +128,8 @@ int run(Args args) {
       o.werror = true;
     } else if (a == "--spirv-all-functions") {
       o.spirv_all_functions = true;
+    } else if (a == "--full-closures") {
+      o.reuse_included_bodies = false;
     } else if (a == "--no-lint") {
       o.lint = false;
     } else if (a == "--format") {

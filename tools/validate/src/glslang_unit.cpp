@@ -120,8 +120,8 @@ void take_log(const char* log, const pp::SourceMap& map, const UnitInput& in, So
 
 }  // namespace
 
-void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& sources, const UnitInput& in,
-                  Check& c, std::vector<std::string>& deps) {
+void prepare_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, const UnitInput& in, Check& c,
+                  std::vector<std::string>& deps, Prepared& out) {
   host.diagnostics.clear();
   pp::Result r;
   if (in.append_main) {
@@ -140,11 +140,24 @@ void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& 
   }
   host.diagnostics.clear();
   for (std::size_t s = 1; s < r.map.sources.size(); ++s) deps.push_back(r.map.sources[s].canonical);
-  if (!r.ok) {
+  out.ok = r.ok;
+  out.text = std::move(r.text);
+  out.map = std::move(r.map);
+}
+
+void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& sources, const UnitInput& in,
+                  Check& c, std::vector<std::string>& deps) {
+  Prepared p;
+  prepare_unit(host, pre, in, c, deps, p);
+  if (!p.ok) {
     c.compiled = false;
     return;
   }
-  std::string text = std::move(r.text);
+  compile_text(p.text, p.map, sources, in, c);
+}
+
+void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const UnitInput& in,
+                  Check& c) {
 
   const EShLanguage lang = language(in.stage);
   EShMessages messages = EShMsgDefault;
@@ -163,7 +176,7 @@ void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& 
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
   }
   bool ok = shader.parse(GetDefaultResources(), 110, false, messages);
-  take_log(shader.getInfoLog(), r.map, in, sources, c);
+  take_log(shader.getInfoLog(), map, in, sources, c);
   if (!ok) {
     c.compiled = false;
     return;
@@ -171,7 +184,7 @@ void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& 
   glslang::TProgram program;
   program.addShader(&shader);
   ok = program.link(messages);
-  take_log(program.getInfoLog(), r.map, in, sources, c);
+  take_log(program.getInfoLog(), map, in, sources, c);
   if (!ok) {
     c.compiled = false;
     return;

@@ -1,6 +1,7 @@
 // Pieces of the validator shared between its source files (not installed).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -26,6 +27,37 @@ struct UnitInput {
   bool append_main = false;  // a library file: the generated translation unit gets an empty main
   bool spirv_all_functions = false;
 };
+
+// A flattened translation unit, before glslang sees it.
+struct Prepared {
+  bool ok = false;
+  std::string text;
+  pp::SourceMap map;
+};
+
+// Preprocess `in.path` with `pre` (whose host is `host`): the preprocessor's diagnostics go to
+// c.diagnostics, the canonical path of every file read to `deps`.
+void prepare_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, const UnitInput& in, Check& c,
+                  std::vector<std::string>& deps, Prepared& out);
+// Compile a prepared unit (glslang; SPIR-V and its validator for Vulkan). Fills c.compiled and
+// appends to c.diagnostics, mapped through `map`.
+void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const UnitInput& in,
+                  Check& c);
+
+struct ReduceStats {
+  int reduced = 0;         // bodies replaced by prototypes
+  int kept = 0;            // bodies kept
+  bool ambiguous = false;  // the scanner gave up on the unit: everything kept
+};
+
+// The unit's text with the top-level function bodies of the sources marked in `reducible`
+// (indexed by source number) replaced by ';' and blank space, so the function becomes a prototype
+// and every line keeps its number. A body stays when it holds a directive, sits inside a
+// conditional other than an include guard, or uses a name (macro or top-level declaration) that
+// a source foreign to it declares: foreign(body_source, declaring_source). When anything about the
+// text is unclear (unbalanced braces in a source, a conditional inside braces) nothing changes.
+std::string reduce_included_bodies(const std::string& text, const pp::SourceMap& map, const std::vector<char>& reducible,
+                                   const std::function<bool(int, int)>& foreign, ReduceStats* stats);
 
 // Preprocess `in.path` with `pre` (whose host is `host`), compile it with glslang, and for
 // Vulkan generate SPIR-V and validate it. Fills c.compiled and c.diagnostics; `deps` gets the

@@ -13,6 +13,8 @@
 #include <mutex>
 #include <set>
 #include <thread>
+#include <unordered_map>
+#include <functional>
 
 #include "internal.hpp"
 #include "shadebook/validate/validate.hpp"
@@ -230,6 +232,7 @@ struct Job {
 
 struct Planned {
   std::string code;  // comments stripped
+  std::string canonical;  // realpath
   bool library = false;
   bool main = false;
 };
@@ -308,6 +311,10 @@ Report run(const std::vector<std::string>& files, const Options& o) {
     pl.code = strip_comments(data);
     pl.main = has_main(pl.code);
     pl.library = under_library(fr.path, o.library_dir);
+    {
+      char buf[4096];
+      pl.canonical = ::realpath(fr.path.c_str(), buf) != nullptr ? buf : fr.path;
+    }
     fr.stage = stage_of(fr.path, pl.code, o.stage);
 
     // Which targets the file claims.
@@ -385,32 +392,147 @@ Report run(const std::vector<std::string>& files, const Options& o) {
   // Run the jobs on a pool; each writes only its own slot, so the order is fixed.
   unsigned n = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   n = static_cast<unsigned>(std::min<std::size_t>(n, std::max<std::size_t>(1, jobs.size())));
-  std::vector<std::vector<std::string>> deps(jobs.size());
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    Worker w(o);
-    for (std::size_t k; (k = next.fetch_add(1)) < jobs.size();) {
-      const Job& j = jobs[k];
-      FileReport& fr = rep.files[j.file];
-      Check& c = fr.checks[j.check];
-      auto t0 = std::chrono::steady_clock::now();
-      UnitInput in;
-      in.path = fr.path;
-      in.stage = fr.stage;
-      in.vulkan = j.target == pp::Target::vk450;
-      in.append_main = fr.stage == Stage::lib && !plan[j.file].main;
-      in.spirv_all_functions = o.spirv_all_functions;
-      compile_unit(w.host, w.preprocessor(j.target), w.sources, in, c, deps[k]);
-      c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      c.dependencies = deps[k];
+  std::vector<std::unique_ptr<Worker>> workers;
+  for (unsigned t = 0; t < n; ++t) workers.push_back(std::make_unique<Worker>(o));
+  auto parallel = [&](const std::vector<std::size_t>& list, auto&& fn) {
+    std::atomic<std::size_t> next{0};
+    auto work = [&](Worker& w) {
+      for (std::size_t x; (x = next.fetch_add(1)) < list.size();) fn(w, list[x]);
+    };
+    unsigned m = static_cast<unsigned>(std::min<std::size_t>(n, list.size()));
+    if (m <= 1) {
+      work(*workers[0]);
+    } else {
+      std::vector<std::thread> pool;
+      for (unsigned t = 0; t < m; ++t) pool.emplace_back(work, std::ref(*workers[t]));
+      for (auto& t : pool) t.join();
     }
   };
-  if (n <= 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < n; ++t) pool.emplace_back(work);
-    for (auto& t : pool) t.join();
+  auto unit_input = [&](const Job& j) {
+    const FileReport& fr = rep.files[j.file];
+    UnitInput in;
+    in.path = fr.path;
+    in.stage = fr.stage;
+    in.vulkan = j.target == pp::Target::vk450;
+    in.append_main = fr.stage == Stage::lib && !plan[j.file].main;
+    in.spirv_all_functions = o.spirv_all_functions;
+    return in;
+  };
+
+  // 1. Flatten every unit (the preprocessor caches what it reads, per thread and target).
+  std::vector<std::vector<std::string>> deps(jobs.size());
+  std::vector<Prepared> prepared(jobs.size());
+  std::vector<double> seconds(jobs.size());
+  std::vector<std::size_t> all(jobs.size());
+  for (std::size_t k = 0; k < jobs.size(); ++k) all[k] = k;
+  parallel(all, [&](Worker& w, std::size_t k) {
+    const Job& j = jobs[k];
+    auto t0 = std::chrono::steady_clock::now();
+    prepare_unit(w.host, w.preprocessor(j.target), unit_input(j), rep.files[j.file].checks[j.check], deps[k], prepared[k]);
+    seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  });
+
+  // 2. Reuse of included bodies: a library unit whose included files are checked on their own for
+  // the same target in this run needs only their declarations. Providers: (file, target) -> job.
+  std::unordered_map<std::string, int> canon_id;
+  auto intern = [&](const std::string& c) { return canon_id.emplace(c, static_cast<int>(canon_id.size())).first->second; };
+  auto lookup = [&](const std::string& c) {
+    auto it = canon_id.find(c);
+    return it == canon_id.end() ? -1 : it->second;
+  };
+  std::vector<int> self(jobs.size(), -1);
+  std::vector<std::vector<int>> closure(jobs.size());  // sorted canonical ids of what the unit read, itself excluded
+  std::map<std::pair<int, int>, std::size_t> provider;
+  std::vector<char> eligible(jobs.size(), 0);
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& j = jobs[k];
+    const UnitInput in = unit_input(j);
+    if (!o.reuse_included_bodies || !in.append_main || !j.target || !prepared[k].ok) continue;
+    if (in.vulkan && o.spirv_all_functions) continue;  // every function goes into the SPIR-V: keep them whole
+    eligible[k] = 1;
+    self[k] = intern(plan[j.file].canonical);
+    for (const auto& d : deps[k])
+      if (int id = intern(d); id != self[k]) closure[k].push_back(id);
+    std::sort(closure[k].begin(), closure[k].end());
+    closure[k].erase(std::unique(closure[k].begin(), closure[k].end()), closure[k].end());
+    provider.emplace(std::pair{self[k], static_cast<int>(*j.target)}, k);
+  }
+  // Levels: a unit runs after every unit it could reuse (include cycles: the later one keeps bodies).
+  std::vector<int> level(jobs.size(), -1);  // -2: being computed
+  std::function<int(std::size_t)> level_of = [&](std::size_t k) -> int {
+    if (level[k] >= 0) return level[k];
+    if (level[k] == -2) return -1;
+    level[k] = -2;
+    int l = 0;
+    if (eligible[k])
+      for (int d : closure[k]) {
+        auto it = provider.find({d, static_cast<int>(*jobs[k].target)});
+        if (it != provider.end()) l = std::max(l, level_of(it->second) + 1);
+      }
+    return level[k] = l;
+  };
+  int levels = 0;
+  for (std::size_t k = 0; k < jobs.size(); ++k) levels = std::max(levels, level_of(k) + 1);
+  std::vector<std::vector<std::size_t>> waves(static_cast<std::size_t>(levels));
+  for (std::size_t k = 0; k < jobs.size(); ++k) waves[static_cast<std::size_t>(level[k])].push_back(k);
+
+  // 3. Compile, wave by wave.
+  auto has_error = [](const Check& c) {
+    return std::any_of(c.diagnostics.begin(), c.diagnostics.end(),
+                       [](const pp::Diagnostic& d) { return d.severity == pp::Severity::error; });
+  };
+  for (const auto& wave : waves) {
+    parallel(wave, [&](Worker& w, std::size_t k) {
+      const Job& j = jobs[k];
+      Check& c = rep.files[j.file].checks[j.check];
+      Prepared& p = prepared[k];
+      auto t0 = std::chrono::steady_clock::now();
+      const UnitInput in = unit_input(j);
+      if (!p.ok) {
+        c.compiled = false;
+      } else {
+        std::string reduced;
+        bool use_reduced = false;
+        if (eligible[k]) {
+          const int target = static_cast<int>(*j.target);
+          std::vector<int> src_canon(p.map.sources.size(), -1);
+          std::vector<std::size_t> src_provider(p.map.sources.size(), jobs.size());
+          std::vector<char> reducible(p.map.sources.size(), 0);
+          bool included_failed = false, any = false;
+          for (std::size_t si = 1; si < p.map.sources.size(); ++si) {
+            int id = lookup(p.map.sources[si].canonical);
+            src_canon[si] = id;
+            if (id < 0 || id == self[k]) continue;
+            auto it = provider.find({id, target});
+            if (it == provider.end() || level[it->second] >= level[k]) continue;
+            src_provider[si] = it->second;
+            const Check& pc = rep.files[jobs[it->second].file].checks[jobs[it->second].check];
+            if (!pc.compiled || has_error(pc)) included_failed = true;
+            else if (pc.diagnostics.empty()) reducible[si] = 1, any = true;
+          }
+          // An included file that fails on its own: the unit is compiled whole, as the plain path does.
+          if (any && !included_failed) {
+            auto foreign = [&](int body_src, int decl_src) {
+              const int b = src_canon[static_cast<std::size_t>(body_src)];
+              const int h = decl_src >= 0 && static_cast<std::size_t>(decl_src) < src_canon.size()
+                                ? src_canon[static_cast<std::size_t>(decl_src)]
+                                : -1;
+              if (h >= 0 && h == b) return false;
+              const std::size_t q = src_provider[static_cast<std::size_t>(body_src)];
+              if (h < 0 || q >= jobs.size()) return true;
+              return !std::binary_search(closure[q].begin(), closure[q].end(), h);
+            };
+            ReduceStats st;
+            reduced = reduce_included_bodies(p.text, p.map, reducible, foreign, &st);
+            use_reduced = st.reduced > 0;
+          }
+        }
+        compile_text(use_reduced ? reduced : p.text, p.map, w.sources, in, c);
+      }
+      p = Prepared{};  // free the text
+      c.seconds = seconds[k] + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      c.dependencies = deps[k];
+    });
   }
 
   // Not self-contained: a library file fails alone for a target while a file that includes it passes.

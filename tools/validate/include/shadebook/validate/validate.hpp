@@ -41,6 +41,11 @@ struct Options {
   // vk450, library files: put every function into the SPIR-V so the validator sees every body
   // (glslang drops functions main does not call; about 7x the vk450 time on a large tree).
   bool spirv_all_functions = false;
+  // A library file's unit gets the bodies of the files it includes as prototypes when those files
+  // are checked on their own for the same target in this run and pass cleanly (their bodies are
+  // type-checked there); verdicts and diagnostics are those of full closures. false: every unit
+  // is the whole flattened closure (--full-closures).
+  bool reuse_included_bodies = true;
   unsigned jobs = 0;    // 0: the number of cores
   std::size_t max_file_size = 16u << 20;
   // The library root (glsl/): files under <root>/shadebook/ get the library lint rules.

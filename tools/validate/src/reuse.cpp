@@ -1,0 +1,277 @@
+// Reuse of included bodies: a library file's translation unit with the function bodies of the files
+// it includes replaced by prototypes, when those files are checked on their own in the same run.
+//
+// The scan works on the flattened text, line by line, with the SourceMap telling which inclusion
+// (source number) each line came from. It is deliberately small and conservative: whenever the
+// text is not plain top-level GLSL it can follow, it keeps bodies in full.
+#include <cctype>
+#include <string_view>
+#include <unordered_map>
+
+#include "internal.hpp"
+
+namespace shadebook::validate {
+namespace {
+
+bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+struct Tok {
+  std::size_t at;    // offset in the text
+  std::size_t size;
+  int src;           // source number of its line (-1: generated)
+  bool ident;
+};
+
+struct Body {
+  std::size_t open_tok = 0;  // index of '{' in toks
+  std::size_t close_tok = 0;
+  int src = -1;
+  std::string_view name;     // the function's name
+  bool ok = true;            // no directive inside, one source, only include guards around it
+};
+
+}  // namespace
+
+std::string reduce_included_bodies(const std::string& text, const pp::SourceMap& map,
+                                   const std::vector<char>& reducible,
+                                   const std::function<bool(int, int)>& foreign, ReduceStats* stats) {
+  const std::string_view s = text;
+  std::vector<Tok> toks;
+  toks.reserve(s.size() / 4);
+  // names declared (macros, top-level declarations) per source number
+  std::unordered_map<std::string_view, std::vector<int>> declarers;
+  auto declare = [&](std::string_view name, int src) {
+    if (src < 1) return;  // the generated preamble (#version, -D, precision) is the same in every unit
+    auto& v = declarers[name];
+    if (v.empty() || v.back() != src) v.push_back(src);
+  };
+  std::vector<Body> bodies;
+  // conditional stack: true for an include guard (#ifndef N directly followed by #define N)
+  std::vector<char> conds;
+  int pending_guard = -1;                // index in conds of an #ifndef waiting for its #define
+  std::string_view pending_guard_name;
+  int depth = 0, parens = 0;
+  int body_index = -1;                   // the function body being scanned, if any
+  bool in_comment = false;
+  int prev_src = -2;
+  std::size_t line_no = 0;               // 0-based output line
+  std::size_t i = 0;
+  auto fail = [&]() {
+    if (stats) stats->ambiguous = true;
+    return text;
+  };
+
+  while (i < s.size()) {
+    std::size_t eol = s.find('\n', i);
+    if (eol == std::string_view::npos) eol = s.size();
+    const int src = line_no < map.lines.size() ? map.lines[line_no].source : -1;
+    std::size_t a = i;
+    while (a < eol && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
+    const bool directive = !in_comment && a < eol && s[a] == '#';
+    if (directive) {
+      // a directive, with its continuation lines
+      std::size_t end = eol;
+      std::size_t lines = 1;
+      while (end > i && end <= s.size() && s[end - 1] == '\\' && end < s.size()) {
+        std::size_t n = s.find('\n', end + 1);
+        end = n == std::string_view::npos ? s.size() : n;
+        ++lines;
+      }
+      std::string_view d = s.substr(a + 1, end - a - 1);
+      std::size_t p = d.find_first_not_of(" \t");
+      std::string_view word, name;
+      if (p != std::string_view::npos) {
+        std::size_t q = p;
+        while (q < d.size() && ident_char(d[q])) ++q;
+        word = d.substr(p, q - p);
+        std::size_t r = d.find_first_not_of(" \t", q);
+        if (r != std::string_view::npos) {
+          std::size_t e = r;
+          while (e < d.size() && ident_char(d[e])) ++e;
+          name = d.substr(r, e - r);
+        }
+      }
+      if (d.find("/*") != std::string_view::npos) return fail();  // a comment that may run on
+      if (depth != 0 || parens != 0) {
+        if (body_index >= 0) bodies[static_cast<std::size_t>(body_index)].ok = false;
+        // a directive inside a struct or a declaration: fine, it stays as it is
+      }
+      if (word == "define" || word == "undef") {
+        if (!name.empty()) declare(name, src);
+        if (word == "define" && pending_guard >= 0 && name == pending_guard_name)
+          conds[static_cast<std::size_t>(pending_guard)] = 1;
+      } else if (word == "if" || word == "ifdef" || word == "ifndef") {
+        if (depth != 0) return fail();
+        conds.push_back(0);
+        if (word == "ifndef" && !name.empty()) {
+          pending_guard = static_cast<int>(conds.size()) - 1;
+          pending_guard_name = name;
+          i = end < s.size() ? end + 1 : s.size();
+          line_no += lines;
+          continue;  // pending_guard survives only up to the next directive
+        }
+      } else if (word == "elif" || word == "else") {
+        if (depth != 0) return fail();
+        if (!conds.empty()) conds.back() = 0;
+      } else if (word == "endif") {
+        if (depth != 0) return fail();
+        if (!conds.empty()) conds.pop_back();
+      }
+      pending_guard = -1;
+      i = end < s.size() ? end + 1 : s.size();
+      line_no += lines;
+      continue;
+    }
+    std::size_t k = i;
+    while (k < eol) {
+      char ch = s[k];
+      if (in_comment) {
+        std::size_t e = s.find("*/", k);
+        if (e == std::string_view::npos || e >= eol) {
+          k = eol;
+          break;
+        }
+        in_comment = false;
+        k = e + 2;
+        continue;
+      }
+      if (ch == '/' && k + 1 < eol && s[k + 1] == '/') break;
+      if (ch == '/' && k + 1 < eol && s[k + 1] == '*') {
+        in_comment = true;
+        k += 2;
+        continue;
+      }
+      if (ch == '"' || ch == '\'' || ch == '\\') return fail();  // GLSL has no strings
+      if (ch == ' ' || ch == '\t' || ch == '\r') {
+        ++k;
+        continue;
+      }
+      if (src != prev_src) {
+        if (depth != 0 || parens != 0) return fail();
+        prev_src = src;
+      }
+      if (ident_start(ch)) {
+        std::size_t e = k;
+        while (e < eol && ident_char(s[e])) ++e;
+        toks.push_back({k, e - k, src, true});
+        k = e;
+        continue;
+      }
+      if (std::isdigit(static_cast<unsigned char>(ch)) || (ch == '.' && k + 1 < eol && std::isdigit(static_cast<unsigned char>(s[k + 1])))) {
+        std::size_t e = k;
+        while (e < eol && (ident_char(s[e]) || s[e] == '.' ||
+                           ((s[e] == '+' || s[e] == '-') && (s[e - 1] == 'e' || s[e - 1] == 'E'))))
+          ++e;
+        toks.push_back({k, e - k, src, false});
+        k = e;
+        continue;
+      }
+      toks.push_back({k, 1, src, false});
+      const std::size_t t = toks.size() - 1;
+      if (ch == '(') {
+        ++parens;
+      } else if (ch == ')') {
+        if (--parens < 0) return fail();
+      } else if (ch == '{') {
+        if (depth == 0 && parens == 0 && t > 0 && s[toks[t - 1].at] == ')' && toks[t - 1].size == 1) {
+          // a function definition: find its name, the identifier before the matching '('
+          int level = 0;
+          std::size_t b = t - 1;
+          for (;; --b) {
+            char c = s[toks[b].at];
+            if (!toks[b].ident && toks[b].size == 1) {
+              if (c == ')') ++level;
+              else if (c == '(' && --level == 0) break;
+            }
+            if (b == 0) return fail();
+          }
+          Body body;
+          body.open_tok = t;
+          body.src = src;
+          if (b > 0 && toks[b - 1].ident) body.name = s.substr(toks[b - 1].at, toks[b - 1].size);
+          else body.ok = false;
+          for (char c : conds)
+            if (!c) body.ok = false;
+          bodies.push_back(body);
+          body_index = static_cast<int>(bodies.size()) - 1;
+        }
+        ++depth;
+      } else if (ch == '}') {
+        if (--depth < 0) return fail();
+        if (depth == 0 && body_index >= 0) {
+          bodies[static_cast<std::size_t>(body_index)].close_tok = t;
+          body_index = -1;
+        }
+      }
+      ++k;
+    }
+    if (body_index >= 0 && src != bodies[static_cast<std::size_t>(body_index)].src && a < eol)
+      bodies[static_cast<std::size_t>(body_index)].ok = false;
+    i = eol < s.size() ? eol + 1 : s.size();
+    ++line_no;
+  }
+  if (depth != 0 || parens != 0 || in_comment || body_index >= 0) return fail();
+
+  // Top-level declarations: at brace depth 0 and outside parentheses, an identifier followed by
+  // ( ; = [ , { or after 'struct', before any '=' of its statement.
+  {
+    int d = 0, p = 0;
+    bool initializer = false;
+    for (std::size_t t = 0; t < toks.size(); ++t) {
+      const Tok& tk = toks[t];
+      char c = s[tk.at];
+      if (!tk.ident) {
+        if (tk.size != 1) continue;
+        if (c == '{') ++d;
+        else if (c == '}') d--;
+        else if (c == '(') ++p;
+        else if (c == ')') p--;
+        else if (c == ';' && d == 0 && p == 0) initializer = false;
+        else if (c == '=' && d == 0 && p == 0) initializer = true;
+        if (c == '}' && d == 0) initializer = false;
+        continue;
+      }
+      if (d != 0 || p != 0 || initializer) continue;
+      bool decl = t > 0 && toks[t - 1].ident && s.substr(toks[t - 1].at, toks[t - 1].size) == "struct";
+      if (!decl && t + 1 < toks.size() && !toks[t + 1].ident && toks[t + 1].size == 1) {
+        char n = s[toks[t + 1].at];
+        decl = n == '(' || n == ';' || n == '=' || n == '[' || n == ',' || n == '{';
+      }
+      if (decl) declare(s.substr(tk.at, tk.size), tk.src);
+    }
+  }
+
+  // Which bodies go: a reducible source's, when no name in it is declared by a file foreign to it.
+  std::string out;
+  bool changed = false;
+  for (const Body& b : bodies) {
+    if (!b.ok || b.src < 0 || static_cast<std::size_t>(b.src) >= reducible.size() || !reducible[static_cast<std::size_t>(b.src)]) {
+      if (stats) ++stats->kept;
+      continue;
+    }
+    bool clash = false;
+    auto check = [&](std::string_view name) {
+      auto it = declarers.find(name);
+      if (it == declarers.end()) return;
+      for (int h : it->second)
+        if (h != b.src && foreign(b.src, h)) clash = true;
+    };
+    check(b.name);
+    for (std::size_t t = b.open_tok + 1; t < b.close_tok && !clash; ++t)
+      if (toks[t].ident) check(s.substr(toks[t].at, toks[t].size));
+    if (clash) {
+      if (stats) ++stats->kept;
+      continue;
+    }
+    if (!changed) out = text, changed = true;
+    const std::size_t from = toks[b.open_tok].at, to = toks[b.close_tok].at;
+    out[from] = ';';
+    for (std::size_t x = from + 1; x <= to; ++x)
+      if (out[x] != '\n') out[x] = ' ';
+    if (stats) ++stats->reduced;
+  }
+  return changed ? out : text;
+}
+
+}  // namespace shadebook::validate
