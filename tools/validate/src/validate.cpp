@@ -507,7 +507,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
             if (it == provider.end() || level[it->second] >= level[k]) continue;
             src_provider[si] = it->second;
             const Check& pc = rep.files[jobs[it->second].file].checks[jobs[it->second].check];
-            if (!pc.compiled || has_error(pc)) included_failed = true;
+            if ((!pc.compiled || has_error(pc))) included_failed = true;
             else if (pc.diagnostics.empty()) reducible[si] = 1, any = true;
           }
           // An included file that fails on its own: the unit is compiled whole, as the plain path does.
@@ -525,6 +525,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
             ReduceStats st;
             reduced = reduce_included_bodies(p.text, p.map, reducible, foreign, &st);
             use_reduced = st.reduced > 0;
+            c.reused_bodies = st.reduced;
           }
         }
         compile_text(use_reduced ? reduced : p.text, p.map, w.sources, in, c);

@@ -61,6 +61,7 @@ struct Check {
   double seconds = 0;
   std::vector<pp::Diagnostic> diagnostics;  // mapped to the user's files
   std::vector<std::string> dependencies;    // canonical paths of every file the check read
+  int reused_bodies = 0;     // included function bodies given as prototypes (Options::reuse_included_bodies)
 };
 
 struct FileReport {
