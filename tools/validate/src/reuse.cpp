@@ -4,9 +4,10 @@
 // The scan works on the flattened text, line by line, with the SourceMap telling which inclusion
 // (source number) each line came from. It is deliberately small and conservative: whenever the
 // text is not plain top-level GLSL it can follow, it keeps bodies in full.
+#include <algorithm>
 #include <cctype>
 #include <string_view>
-#include <unordered_map>
+#include <climits>
 
 #include "internal.hpp"
 
@@ -37,16 +38,19 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
                                    const std::vector<char>& reducible,
                                    const std::function<bool(int, int)>& foreign, ReduceStats* stats) {
   const std::string_view s = text;
-  std::vector<Tok> toks;
-  toks.reserve(s.size() / 4);
-  // names declared (macros, top-level declarations) per source number
-  std::unordered_map<std::string_view, std::vector<int>> declarers;
+  // Scratch space, kept per thread between units (no allocation per unit once warm).
+  thread_local std::vector<Tok> toks;
+  thread_local std::vector<std::pair<std::string_view, int>> decls;  // names declared (macros, top level), by source
+  thread_local std::vector<Body> bodies;
+  thread_local std::vector<std::pair<std::size_t, std::size_t>> comments;  // [from, to) of every comment
+  toks.clear();
+  decls.clear();
+  bodies.clear();
+  comments.clear();
   auto declare = [&](std::string_view name, int src) {
     if (src < 1) return;  // the generated preamble (#version, -D, precision) is the same in every unit
-    auto& v = declarers[name];
-    if (v.empty() || v.back() != src) v.push_back(src);
+    decls.emplace_back(name, src);
   };
-  std::vector<Body> bodies;
   // conditional stack: true for an include guard (#ifndef N directly followed by #define N)
   std::vector<char> conds;
   int pending_guard = -1;                // index in conds of an #ifndef waiting for its #define
@@ -136,8 +140,17 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
         k = e + 2;
         continue;
       }
-      if (ch == '/' && k + 1 < eol && s[k + 1] == '/') break;
+      if (ch == '/' && k + 1 < eol && s[k + 1] == '/') {
+        std::size_t e = eol;
+        while (e > k && s[e - 1] == '\r') --e;
+        if (e > k && s[e - 1] == '\\') return fail();  // a comment continued on the next line
+        comments.push_back({k, eol});
+        break;
+      }
       if (ch == '/' && k + 1 < eol && s[k + 1] == '*') {
+        std::size_t e = s.find("*/", k + 2);
+        if (e == std::string_view::npos) return fail();
+        comments.push_back({k, e + 2});
         in_comment = true;
         k += 2;
         continue;
@@ -242,9 +255,16 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
     }
   }
 
+  std::sort(decls.begin(), decls.end());
+  decls.erase(std::unique(decls.begin(), decls.end()), decls.end());
+
   // Which bodies go: a reducible source's, when no name in it is declared by a file foreign to it.
-  std::string out;
-  bool changed = false;
+  // Dropped: the body (the '{' becomes ';') and every comment; newlines stay, so every line keeps
+  // its number, and less text is left for glslang to scan.
+  thread_local std::vector<std::pair<std::size_t, std::size_t>> drop;  // [from, to)
+  thread_local std::vector<char> is_body;
+  thread_local std::vector<std::size_t> order;
+  drop.clear();
   for (const Body& b : bodies) {
     if (!b.ok || b.src < 0 || static_cast<std::size_t>(b.src) >= reducible.size() || !reducible[static_cast<std::size_t>(b.src)]) {
       if (stats) ++stats->kept;
@@ -252,10 +272,9 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
     }
     bool clash = false;
     auto check = [&](std::string_view name) {
-      auto it = declarers.find(name);
-      if (it == declarers.end()) return;
-      for (int h : it->second)
-        if (h != b.src && foreign(b.src, h)) clash = true;
+      auto it = std::lower_bound(decls.begin(), decls.end(), std::pair<std::string_view, int>(name, INT_MIN));
+      for (; it != decls.end() && it->first == name; ++it)
+        if (it->second != b.src && foreign(b.src, it->second)) clash = true;
     };
     check(b.name);
     for (std::size_t t = b.open_tok + 1; t < b.close_tok && !clash; ++t)
@@ -264,14 +283,30 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
       if (stats) ++stats->kept;
       continue;
     }
-    if (!changed) out = text, changed = true;
-    const std::size_t from = toks[b.open_tok].at, to = toks[b.close_tok].at;
-    out[from] = ';';
-    for (std::size_t x = from + 1; x <= to; ++x)
-      if (out[x] != '\n') out[x] = ' ';
+    drop.push_back({toks[b.open_tok].at, toks[b.close_tok].at + 1});
     if (stats) ++stats->reduced;
   }
-  return changed ? out : text;
+  if (drop.empty()) return text;
+  is_body.assign(drop.size(), 1);
+  for (const auto& c : comments) drop.push_back(c), is_body.push_back(0);
+  order.resize(drop.size());
+  for (std::size_t x = 0; x < order.size(); ++x) order[x] = x;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return drop[a].first < drop[b].first; });
+  std::string out;
+  out.reserve(s.size() / 2);
+  std::size_t at = 0;
+  for (std::size_t x : order) {
+    auto [from, to] = drop[x];
+    if (to <= at) continue;  // a comment inside a dropped body
+    if (from < at) from = at;
+    out.append(s.substr(at, from - at));
+    out += is_body[x] ? ';' : ' ';
+    for (std::size_t y = from; y < to; ++y)
+      if (s[y] == '\n') out += '\n';
+    at = to;
+  }
+  out.append(s.substr(at));
+  return out;
 }
 
 }  // namespace shadebook::validate
