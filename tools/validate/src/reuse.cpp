@@ -5,6 +5,7 @@
 // (source number) each line came from. It is deliberately small and conservative: whenever the
 // text is not plain top-level GLSL it can follow, it keeps bodies in full.
 #include <algorithm>
+#include <bitset>
 #include <cctype>
 #include <string_view>
 #include <climits>
@@ -176,8 +177,15 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
         while (e < eol && (ident_char(s[e]) || s[e] == '.' ||
                            ((s[e] == '+' || s[e] == '-') && (s[e - 1] == 'e' || s[e - 1] == 'E'))))
           ++e;
-        toks.push_back({k, e - k, src, false});
+        if (depth == 0) toks.push_back({k, e - k, src, false});
         k = e;
+        continue;
+      }
+      // Inside braces only identifiers and braces are kept (the rest serves top-level scans only).
+      if (depth != 0 && ch != '{' && ch != '}') {
+        if (ch == '(') ++parens;
+        else if (ch == ')' && --parens < 0) return fail();
+        ++k;
         continue;
       }
       toks.push_back({k, 1, src, false});
@@ -257,6 +265,15 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
 
   std::sort(decls.begin(), decls.end());
   decls.erase(std::unique(decls.begin(), decls.end()), decls.end());
+  // a quick filter in front of the sorted list: most names in a body (locals, built-ins) are
+  // declared nowhere at top level
+  auto bucket = [](std::string_view n) {
+    std::size_t h = n.size() * 131u + static_cast<unsigned char>(n.front()) * 31u + static_cast<unsigned char>(n.back()) +
+                    static_cast<unsigned char>(n[n.size() / 2]) * 7919u;
+    return h & 4095u;
+  };
+  std::bitset<4096> maybe;
+  for (const auto& d : decls) maybe.set(bucket(d.first));
 
   // Which bodies go: a reducible source's, when no name in it is declared by a file foreign to it.
   // Dropped: the body (the '{' becomes ';') and every comment; newlines stay, so every line keeps
@@ -272,6 +289,7 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
     }
     bool clash = false;
     auto check = [&](std::string_view name) {
+      if (name.empty() || !maybe.test(bucket(name))) return;
       auto it = std::lower_bound(decls.begin(), decls.end(), std::pair<std::string_view, int>(name, INT_MIN));
       for (; it != decls.end() && it->first == name; ++it)
         if (it->second != b.src && foreign(b.src, it->second)) clash = true;

@@ -475,6 +475,13 @@ Report run(const std::vector<std::string>& files, const Options& o) {
   for (std::size_t k = 0; k < jobs.size(); ++k) levels = std::max(levels, level_of(k) + 1);
   std::vector<std::vector<std::size_t>> waves(static_cast<std::size_t>(levels));
   for (std::size_t k = 0; k < jobs.size(); ++k) waves[static_cast<std::size_t>(level[k])].push_back(k);
+  // Target by target within a wave: glslang builds a target's built-in symbol table under a global
+  // lock the first time it is needed, so threads that start on the same target overlap the next
+  // target's table with compiling (file-major order would have them queue for seven tables at once).
+  for (auto& w : waves)
+    std::stable_sort(w.begin(), w.end(), [&](std::size_t a, std::size_t b) {
+      return (jobs[a].target ? static_cast<int>(*jobs[a].target) : -1) < (jobs[b].target ? static_cast<int>(*jobs[b].target) : -1);
+    });
 
   // 3. Compile, wave by wave.
   auto has_error = [](const Check& c) {
