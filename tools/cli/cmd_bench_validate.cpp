@@ -4,6 +4,7 @@
 // files, 1-12 includes each, nesting up to 8, ~2 KB per file, guards everywhere, fixed seed), every
 // file for all seven targets. Measured, in one run:
 //   shadebook      `shadebook validate --targets all` over the folder: one process, every file x target
+//                  (and, for comparison, the same with --full-closures: no reuse of included bodies)
 //   per-invocation glslangValidator once per file and target, on the translation unit shadebook
 //                  checks (flattened, with #version and precision; library files with an empty main);
 //                  vk450 with -V (SPIR-V, as shadebook generates and validates it). When the full run
@@ -62,7 +63,7 @@ struct Unit {
 struct Figures {
   std::string name;
   std::size_t files = 0, units = 0, gl_units = 0;
-  double shadebook_s = 0, shadebook_gl_s = 0;
+  double shadebook_s = 0, shadebook_gl_s = 0, shadebook_full_s = 0, shadebook_full_cpu = 0;
   double shadebook_cpu = 0, shadebook_gl_cpu = 0, per_invocation_cpu = 0, batch_cpu = 0;  // user + system
   int shadebook_status = 0;
   double per_invocation_s = 0;  // total, scaled when sampled
@@ -113,6 +114,10 @@ Figures measure(const std::string& name, const std::string& folder, const std::v
                              &fg.shadebook_status, &fg.shadebook_cpu);
   fg.shadebook_gl_s = run_timed(split_args({exe, "validate", "--targets", "gl110,gl120,gl330,gl450,es100,es300", "--no-lint", "-j", j},
                                            split_args(inc, {folder})), nullptr, &fg.shadebook_gl_cpu);
+
+  // The plain path (every unit the whole flattened closure), to show what reusing included bodies buys.
+  fg.shadebook_full_s = run_timed(split_args({exe, "validate", "--full-closures", "--targets", "all", "--no-lint", "-j", j},
+                                             split_args(inc, {folder})), nullptr, &fg.shadebook_full_cpu);
 
   std::vector<Unit> units = write_units(files, includes, scratch + "/" + name);
   fg.units = units.size();
@@ -212,6 +217,7 @@ int bench_validate(Args args) {
              ", \"units\": " + std::to_string(f.units) + ", \"gl_units\": " + std::to_string(f.gl_units) +
              ",\n     \"shadebook_s\": " + fmt(f.shadebook_s, 4) + ", \"shadebook_status\": " + std::to_string(f.shadebook_status) +
              ", \"shadebook_gl_targets_s\": " + fmt(f.shadebook_gl_s, 4) +
+             ", \"shadebook_full_closures_s\": " + fmt(f.shadebook_full_s, 4) +
              ",\n     \"glslang_per_invocation_s\": " + fmt(f.per_invocation_s, 4) + ", \"per_invocation_sampled\": " +
              std::to_string(f.sampled) + ", \"per_invocation_scaled\": " + (f.sampled < f.units ? "true" : "false") +
              ", \"per_invocation_failures_in_sample\": " + std::to_string(f.per_invocation_failures) +
@@ -219,6 +225,7 @@ int bench_validate(Args args) {
              ",\n     \"ratio_vs_per_invocation\": " + fmt(f.per_invocation_s / f.shadebook_s, 2) +
              ", \"ratio_vs_batch\": " + fmt(f.batch_s / f.shadebook_gl_s, 2) +
              ",\n     \"cpu_s\": {\"shadebook\": " + fmt(f.shadebook_cpu, 4) + ", \"shadebook_gl_targets\": " + fmt(f.shadebook_gl_cpu, 4) +
+             ", \"shadebook_full_closures\": " + fmt(f.shadebook_full_cpu, 4) +
              ", \"glslang_per_invocation\": " + fmt(f.per_invocation_cpu, 4) + ", \"glslang_batch_gl_targets\": " + fmt(f.batch_cpu, 4) +
              "}, \"cpu_ratio_vs_per_invocation\": " + fmt(f.per_invocation_cpu / f.shadebook_cpu, 2) +
              ", \"cpu_ratio_vs_batch\": " + fmt(f.batch_cpu / f.shadebook_gl_cpu, 2) + "}";
@@ -231,6 +238,8 @@ int bench_validate(Args args) {
       out += "\n" + f.name + ": " + std::to_string(f.files) + " files, " + std::to_string(f.units) + " file x target units\n";
       out += "  shadebook validate (all targets, one process)      " + fmt(f.shadebook_s) + " s" +
              (f.shadebook_status ? " (exit " + std::to_string(f.shadebook_status) + ")" : "") + "\n";
+      out += "  shadebook validate --full-closures (no reuse)      " + fmt(f.shadebook_full_s) + " s, CPU " +
+             fmt(f.shadebook_full_cpu) + " s\n";
       out += "  glslangValidator once per file and target          " + fmt(f.per_invocation_s) + " s" +
              (f.sampled < f.units ? "  (sampled " + std::to_string(f.sampled) + " of " + std::to_string(f.units) + ", scaled)" : "") +
              "\n";

@@ -218,3 +218,23 @@ TEST(Bench, IsATableOfSubcommands) {
 }
 
 }  // namespace
+
+namespace {
+
+// --full-closures: the plain path, every unit the whole closure; the same report as the default.
+TEST_F(Cli, FullClosuresReportsTheSame) {
+  auto fast = run("--format json bad ok");
+  auto full = run("--full-closures --format json bad ok");
+  EXPECT_EQ(fast.rc, 1);
+  EXPECT_EQ(full.rc, 1);
+  auto strip = [](std::string j) {
+    auto v = nlohmann::json::parse(j);
+    for (auto& f : v["files"])
+      for (auto& c : f["checks"]) c.erase("seconds");
+    return v.dump();
+  };
+  EXPECT_EQ(strip(fast.out), strip(full.out));
+  EXPECT_THAT(sbtest::shadebook("validate --help", s.dir.string()).out, HasSubstr("--full-closures"));
+}
+
+}  // namespace

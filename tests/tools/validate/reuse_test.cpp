@@ -197,12 +197,17 @@ TEST(Reuse, ContextThatChangesAnIncludedBody) {
   s.write("lib/broken.glsl", head + "#ifndef SB_BROKEN\n#define SB_BROKEN\n#include \"base.glsl\"\nfloat sb_broken(float x) {\n  return sb_base(x) + vec2(1.0);\n}\n#endif\n");
   s.write("lib/uses_broken.glsl", head + "#include \"broken.glsl\"\nfloat sb_ub(float x) { return sb_broken(x); }\n");
   s.write("lib/uses_uses_broken.glsl", head + "#include \"uses_broken.glsl\"\n#include \"base.glsl\"\nfloat sb_uub(float x) { return sb_ub(x); }\n");
+  // a file included after the body that uses a name it defines: in late_user.glsl's own unit the
+  // macro comes too late to matter; in late_first.glsl it comes first and breaks the body
+  s.write("lib/late_macro.glsl", head + "#ifndef SB_LATE\n#define SB_LATE\n#define acc 2.0\nfloat sb_late(float x) { return x; }\n#endif\n");
+  s.write("lib/late_user.glsl", head + "#ifndef SB_LU\n#define SB_LU\nfloat sb_lu(float x) {\n  float acc = x;\n  return acc;\n}\n#include \"late_macro.glsl\"\n#endif\n");
+  s.write("lib/late_first.glsl", head + "#include \"late_macro.glsl\"\n#include \"late_user.glsl\"\nfloat sb_lf(float x) { return sb_lu(x); }\n");
   // a clean chain, where reuse happens
   s.write("lib/clean_a.glsl", head + "#ifndef SB_CA\n#define SB_CA\n#include \"base.glsl\"\nstruct sb_Pair { float a; float b; };\nfloat sb_ca(sb_Pair p) {\n  return sb_base(p.a) + p.b;\n}\n#endif\n");
   s.write("lib/clean_b.glsl", head + "#include \"clean_a.glsl\"\nfloat sb_cb(float x) { return sb_ca(sb_Pair(x, x)); }\n");
   std::vector<pp::Diagnostic> errs;
   auto files = sv::collect({s.path("lib")}, errs);
-  ASSERT_EQ(files.size(), 14u);
+  ASSERT_EQ(files.size(), 17u);
   sv::Options o;
   auto c = compare(files, o);
   EXPECT_GT(c.failed, 10);
@@ -221,6 +226,8 @@ TEST(Reuse, ContextThatChangesAnIncludedBody) {
   EXPECT_FALSE(passed("switch_on.glsl", "gl330"));
   EXPECT_FALSE(passed("uses_uses_broken.glsl", "es100"));
   EXPECT_TRUE(passed("clean_b.glsl", "vk450"));
+  EXPECT_TRUE(passed("late_user.glsl", "gl330"));
+  EXPECT_FALSE(passed("late_first.glsl", "gl330"));
   bool names_broken = false;
   for (const auto& d : v.at(s.path("lib/uses_uses_broken.glsl") + " gl110").diagnostics)
     names_broken = names_broken || d.find("broken.glsl:7") != std::string::npos;

@@ -59,6 +59,10 @@ struct ReduceStats {
 std::string reduce_included_bodies(const std::string& text, const pp::SourceMap& map, const std::vector<char>& reducible,
                                    const std::function<bool(int, int)>& foreign, ReduceStats* stats);
 
+// The sources (numbers) that first appear after the first line of code of the file `own`
+// (canonical): their declarations are not visible to that file's bodies in its own unit.
+std::vector<int> sources_after_own_code(const std::string& text, const pp::SourceMap& map, const std::string& own);
+
 // Preprocess `in.path` with `pre` (whose host is `host`), compile it with glslang, and for
 // Vulkan generate SPIR-V and validate it. Fills c.compiled and c.diagnostics; `deps` gets the
 // canonical path of every file the unit read.

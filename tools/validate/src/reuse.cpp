@@ -327,4 +327,46 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
   return out;
 }
 
+std::vector<int> sources_after_own_code(const std::string& text, const pp::SourceMap& map, const std::string& own) {
+  const std::string_view s = text;
+  std::vector<char> seen(map.sources.size(), 0);
+  std::vector<int> out;
+  bool in_comment = false, own_code = false;
+  std::size_t i = 0, line_no = 0;
+  while (i < s.size()) {
+    std::size_t eol = s.find('\n', i);
+    if (eol == std::string_view::npos) eol = s.size();
+    const int src = line_no < map.lines.size() ? map.lines[line_no].source : -1;
+    if (src >= 1 && static_cast<std::size_t>(src) < seen.size() && !seen[static_cast<std::size_t>(src)]) {
+      seen[static_cast<std::size_t>(src)] = 1;
+      if (own_code) out.push_back(src);
+    }
+    std::size_t a = i;
+    while (a < eol && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
+    const bool directive = !in_comment && a < eol && s[a] == '#';
+    bool code = false;
+    for (std::size_t k = a; k < eol && !directive;) {
+      if (in_comment) {
+        std::size_t e = s.find("*/", k);
+        if (e == std::string_view::npos || e >= eol) break;
+        in_comment = false;
+        k = e + 2;
+      } else if (s[k] == '/' && k + 1 < eol && s[k + 1] == '/') {
+        break;
+      } else if (s[k] == '/' && k + 1 < eol && s[k + 1] == '*') {
+        in_comment = true;
+        k += 2;
+      } else {
+        if (s[k] != ' ' && s[k] != '\t' && s[k] != '\r') code = true;
+        ++k;
+      }
+    }
+    if (code && src >= 1 && static_cast<std::size_t>(src) < map.sources.size() && map.sources[static_cast<std::size_t>(src)].canonical == own)
+      own_code = true;
+    i = eol < s.size() ? eol + 1 : s.size();
+    ++line_no;
+  }
+  return out;
+}
+
 }  // namespace shadebook::validate

@@ -423,12 +423,18 @@ Report run(const std::vector<std::string>& files, const Options& o) {
   std::vector<std::vector<std::string>> deps(jobs.size());
   std::vector<Prepared> prepared(jobs.size());
   std::vector<double> seconds(jobs.size());
+  // per unit: the files that come after its own first code (see `late` below)
+  std::vector<std::vector<std::string>> late_names(jobs.size());
   std::vector<std::size_t> all(jobs.size());
   for (std::size_t k = 0; k < jobs.size(); ++k) all[k] = k;
   parallel(all, [&](Worker& w, std::size_t k) {
     const Job& j = jobs[k];
     auto t0 = std::chrono::steady_clock::now();
-    prepare_unit(w.host, w.preprocessor(j.target), unit_input(j), rep.files[j.file].checks[j.check], deps[k], prepared[k]);
+    const UnitInput in = unit_input(j);
+    prepare_unit(w.host, w.preprocessor(j.target), in, rep.files[j.file].checks[j.check], deps[k], prepared[k]);
+    if (o.reuse_included_bodies && in.append_main && prepared[k].ok)
+      for (int si : sources_after_own_code(prepared[k].text, prepared[k].map, plan[j.file].canonical))
+        late_names[k].push_back(prepared[k].map.sources[static_cast<std::size_t>(si)].canonical);
     seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   });
 
@@ -456,6 +462,13 @@ Report run(const std::vector<std::string>& files, const Options& o) {
     std::sort(closure[k].begin(), closure[k].end());
     closure[k].erase(std::unique(closure[k].begin(), closure[k].end()), closure[k].end());
     provider.emplace(std::pair{self[k], static_cast<int>(*j.target)}, k);
+  }
+  // Files of a unit's closure that its own bodies cannot see in its own unit (included after its
+  // first code): in an including unit they may come first, so their names count as foreign.
+  std::vector<std::vector<int>> late(jobs.size());
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    for (const auto& c : late_names[k]) late[k].push_back(intern(c));
+    std::sort(late[k].begin(), late[k].end());
   }
   // Levels: a unit runs after every unit it could reuse (include cycles: the later one keeps bodies).
   std::vector<int> level(jobs.size(), -1);  // -2: being computed
@@ -527,7 +540,8 @@ Report run(const std::vector<std::string>& files, const Options& o) {
               if (h >= 0 && h == b) return false;
               const std::size_t q = src_provider[static_cast<std::size_t>(body_src)];
               if (h < 0 || q >= jobs.size()) return true;
-              return !std::binary_search(closure[q].begin(), closure[q].end(), h);
+              return !std::binary_search(closure[q].begin(), closure[q].end(), h) ||
+                     std::binary_search(late[q].begin(), late[q].end(), h);
             };
             ReduceStats st;
             reduced = reduce_included_bodies(p.text, p.map, reducible, foreign, &st);
