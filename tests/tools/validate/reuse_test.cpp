@@ -202,12 +202,18 @@ TEST(Reuse, ContextThatChangesAnIncludedBody) {
   s.write("lib/late_macro.glsl", head + "#ifndef SB_LATE\n#define SB_LATE\n#define acc 2.0\nfloat sb_late(float x) { return x; }\n#endif\n");
   s.write("lib/late_user.glsl", head + "#ifndef SB_LU\n#define SB_LU\nfloat sb_lu(float x) {\n  float acc = x;\n  return acc;\n}\n#include \"late_macro.glsl\"\n#endif\n");
   s.write("lib/late_first.glsl", head + "#include \"late_macro.glsl\"\n#include \"late_user.glsl\"\nfloat sb_lf(float x) { return sb_lu(x); }\n");
+  // a macro two files define: its value at a body depends on the order of inclusion, which the
+  // includer changes (order_user.glsl passes alone; order_first.glsl breaks its body)
+  s.write("lib/order_a.glsl", head + "#ifndef SB_OA\n#define SB_OA\n#undef SB_V\n#define SB_V 1.0\n#endif\n");
+  s.write("lib/order_b.glsl", head + "#ifndef SB_OB\n#define SB_OB\n#undef SB_V\n#define SB_V vec2(1.0)\n#endif\n");
+  s.write("lib/order_user.glsl", head + "#ifndef SB_OU\n#define SB_OU\n#include \"order_b.glsl\"\n#include \"order_a.glsl\"\nfloat sb_ou() {\n  return SB_V;\n}\n#endif\n");
+  s.write("lib/order_first.glsl", head + "#include \"order_a.glsl\"\n#include \"order_b.glsl\"\n#include \"order_user.glsl\"\n");
   // a clean chain, where reuse happens
   s.write("lib/clean_a.glsl", head + "#ifndef SB_CA\n#define SB_CA\n#include \"base.glsl\"\nstruct sb_Pair { float a; float b; };\nfloat sb_ca(sb_Pair p) {\n  return sb_base(p.a) + p.b;\n}\n#endif\n");
   s.write("lib/clean_b.glsl", head + "#include \"clean_a.glsl\"\nfloat sb_cb(float x) { return sb_ca(sb_Pair(x, x)); }\n");
   std::vector<pp::Diagnostic> errs;
   auto files = sv::collect({s.path("lib")}, errs);
-  ASSERT_EQ(files.size(), 17u);
+  ASSERT_EQ(files.size(), 21u);
   sv::Options o;
   auto c = compare(files, o);
   EXPECT_GT(c.failed, 10);
@@ -228,6 +234,8 @@ TEST(Reuse, ContextThatChangesAnIncludedBody) {
   EXPECT_TRUE(passed("clean_b.glsl", "vk450"));
   EXPECT_TRUE(passed("late_user.glsl", "gl330"));
   EXPECT_FALSE(passed("late_first.glsl", "gl330"));
+  EXPECT_TRUE(passed("order_user.glsl", "gl330"));
+  EXPECT_FALSE(passed("order_first.glsl", "gl330"));
   bool names_broken = false;
   for (const auto& d : v.at(s.path("lib/uses_uses_broken.glsl") + " gl110").diagnostics)
     names_broken = names_broken || d.find("broken.glsl:7") != std::string::npos;

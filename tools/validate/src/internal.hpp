@@ -54,10 +54,13 @@ struct ReduceStats {
 // (indexed by source number) replaced by ';' and blank space, so the function becomes a prototype
 // and every line keeps its number. A body stays when it holds a directive, sits inside a
 // conditional other than an include guard, or uses a name (macro or top-level declaration) that
-// a source foreign to it declares: foreign(body_source, declaring_source). When anything about the
+// a source foreign to it declares: foreign(body_source, declaring_source), or a macro that more
+// than one file defines, or follows a #extension, #pragma or precision statement of a foreign source. When anything about the
 // text is unclear (unbalanced braces in a source, a conditional inside braces) nothing changes.
+// `canon` gives each source number's file identity (sources of one file share it).
 std::string reduce_included_bodies(const std::string& text, const pp::SourceMap& map, const std::vector<char>& reducible,
-                                   const std::function<bool(int, int)>& foreign, ReduceStats* stats);
+                                   const std::vector<int>& canon, const std::function<bool(int, int)>& foreign,
+                                   ReduceStats* stats);
 
 // The sources (numbers) that first appear after the first line of code of the file `own`
 // (canonical): their declarations are not visible to that file's bodies in its own unit.

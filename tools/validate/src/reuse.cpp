@@ -18,6 +18,10 @@ namespace {
 bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
+// The name under which #extension, #pragma and default precision statements are declared: they
+// change how every body after them compiles, so any body foreign to them stays.
+constexpr std::string_view kGlobal = "#global";
+
 struct Tok {
   std::size_t at;    // offset in the text
   std::size_t size;
@@ -36,16 +40,19 @@ struct Body {
 }  // namespace
 
 std::string reduce_included_bodies(const std::string& text, const pp::SourceMap& map,
-                                   const std::vector<char>& reducible,
+                                   const std::vector<char>& reducible, const std::vector<int>& canon,
                                    const std::function<bool(int, int)>& foreign, ReduceStats* stats) {
   const std::string_view s = text;
+  auto canon_of = [&](int src) { return src >= 0 && static_cast<std::size_t>(src) < canon.size() ? canon[static_cast<std::size_t>(src)] : -1 - src; };
   // Scratch space, kept per thread between units (no allocation per unit once warm).
   thread_local std::vector<Tok> toks;
   thread_local std::vector<std::pair<std::string_view, int>> decls;  // names declared (macros, top level), by source
   thread_local std::vector<Body> bodies;
+  thread_local std::vector<std::pair<std::string_view, int>> macro_decls;  // #define and #undef only
   thread_local std::vector<std::pair<std::size_t, std::size_t>> comments;  // [from, to) of every comment
   toks.clear();
   decls.clear();
+  macro_decls.clear();
   bodies.clear();
   comments.clear();
   auto declare = [&](std::string_view name, int src) {
@@ -102,8 +109,10 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
         if (body_index >= 0) bodies[static_cast<std::size_t>(body_index)].ok = false;
         // a directive inside a struct or a declaration: fine, it stays as it is
       }
-      if (word == "define" || word == "undef") {
-        if (!name.empty()) declare(name, src);
+      if (word == "extension" || word == "pragma") {
+        declare(kGlobal, src);  // affects how every body after it compiles
+      } else if (word == "define" || word == "undef") {
+        if (!name.empty()) declare(name, src), macro_decls.emplace_back(name, src);
         if (word == "define" && pending_guard >= 0 && name == pending_guard_name)
           conds[static_cast<std::size_t>(pending_guard)] = 1;
       } else if (word == "if" || word == "ifdef" || word == "ifndef") {
@@ -254,6 +263,7 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
         continue;
       }
       if (d != 0 || p != 0 || initializer) continue;
+      if (s.substr(tk.at, tk.size) == "precision") declare(kGlobal, tk.src);  // a default precision statement
       bool decl = t > 0 && toks[t - 1].ident && s.substr(toks[t - 1].at, toks[t - 1].size) == "struct";
       if (!decl && t + 1 < toks.size() && !toks[t + 1].ident && toks[t + 1].size == 1) {
         char n = s[toks[t + 1].at];
@@ -265,6 +275,19 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
 
   std::sort(decls.begin(), decls.end());
   decls.erase(std::unique(decls.begin(), decls.end()), decls.end());
+  std::sort(macro_decls.begin(), macro_decls.end());
+  // A macro that more than one file defines or undefines has a value that depends on the order of
+  // inclusion, which differs between a file's own unit and its includers': bodies using it stay.
+  thread_local std::vector<std::string_view> order_dependent;
+  order_dependent.clear();
+  for (std::size_t x = 0; x < macro_decls.size();) {
+    std::size_t y = x;
+    bool several = false;
+    for (; y < macro_decls.size() && macro_decls[y].first == macro_decls[x].first; ++y)
+      if (canon_of(macro_decls[y].second) != canon_of(macro_decls[x].second)) several = true;
+    if (several) order_dependent.push_back(macro_decls[x].first);
+    x = y;
+  }
   // a quick filter in front of the sorted list: most names in a body (locals, built-ins) are
   // declared nowhere at top level
   auto bucket = [](std::string_view n) {
@@ -293,7 +316,9 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
       auto it = std::lower_bound(decls.begin(), decls.end(), std::pair<std::string_view, int>(name, INT_MIN));
       for (; it != decls.end() && it->first == name; ++it)
         if (it->second != b.src && foreign(b.src, it->second)) clash = true;
+      if (!order_dependent.empty() && std::binary_search(order_dependent.begin(), order_dependent.end(), name)) clash = true;
     };
+    check(kGlobal);
     check(b.name);
     for (std::size_t t = b.open_tok + 1; t < b.close_tok && !clash; ++t)
       if (toks[t].ident) check(s.substr(toks[t].at, toks[t].size));

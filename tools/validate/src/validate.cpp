@@ -544,7 +544,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
                      std::binary_search(late[q].begin(), late[q].end(), h);
             };
             ReduceStats st;
-            reduced = reduce_included_bodies(p.text, p.map, reducible, foreign, &st);
+            reduced = reduce_included_bodies(p.text, p.map, reducible, src_canon, foreign, &st);
             use_reduced = st.reduced > 0;
             c.reused_bodies = st.reduced;
           }
