@@ -208,12 +208,17 @@ TEST(Reuse, ContextThatChangesAnIncludedBody) {
   s.write("lib/order_b.glsl", head + "#ifndef SB_OB\n#define SB_OB\n#undef SB_V\n#define SB_V vec2(1.0)\n#endif\n");
   s.write("lib/order_user.glsl", head + "#ifndef SB_OU\n#define SB_OU\n#include \"order_b.glsl\"\n#include \"order_a.glsl\"\nfloat sb_ou() {\n  return SB_V;\n}\n#endif\n");
   s.write("lib/order_first.glsl", head + "#include \"order_a.glsl\"\n#include \"order_b.glsl\"\n#include \"order_user.glsl\"\n");
+  // an included function named only through a macro of the includer: its prototype must stay
+  s.write("lib/macro_call.glsl", head + "#include \"base.glsl\"\n#define SB_CALL(x) sb_base(x)\nfloat sb_mc(float x) { return SB_CALL(x); }\n");
+  // a macro of the includer that only breaks the signature of an included function nobody calls
+  s.write("lib/sig_only.glsl", head + "#ifndef SB_SO\n#define SB_SO\nfloat sb_so(float sb_unusedP) {\n  return 1.0;\n}\n#endif\n");
+  s.write("lib/sig_macro.glsl", head + "#define sb_unusedP 2.0\n#include \"sig_only.glsl\"\nfloat sb_sm() { return 1.0; }\n");
   // a clean chain, where reuse happens
   s.write("lib/clean_a.glsl", head + "#ifndef SB_CA\n#define SB_CA\n#include \"base.glsl\"\nstruct sb_Pair { float a; float b; };\nfloat sb_ca(sb_Pair p) {\n  return sb_base(p.a) + p.b;\n}\n#endif\n");
   s.write("lib/clean_b.glsl", head + "#include \"clean_a.glsl\"\nfloat sb_cb(float x) { return sb_ca(sb_Pair(x, x)); }\n");
   std::vector<pp::Diagnostic> errs;
   auto files = sv::collect({s.path("lib")}, errs);
-  ASSERT_EQ(files.size(), 21u);
+  ASSERT_EQ(files.size(), 24u);
   sv::Options o;
   auto c = compare(files, o);
   EXPECT_GT(c.failed, 10);
@@ -235,6 +240,8 @@ TEST(Reuse, ContextThatChangesAnIncludedBody) {
   EXPECT_TRUE(passed("late_user.glsl", "gl330"));
   EXPECT_FALSE(passed("late_first.glsl", "gl330"));
   EXPECT_TRUE(passed("order_user.glsl", "gl330"));
+  EXPECT_TRUE(passed("macro_call.glsl", "gl330"));
+  EXPECT_FALSE(passed("sig_macro.glsl", "gl330"));
   EXPECT_FALSE(passed("order_first.glsl", "gl330"));
   bool names_broken = false;
   for (const auto& d : v.at(s.path("lib/uses_uses_broken.glsl") + " gl110").diagnostics)

@@ -47,6 +47,7 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
 struct ReduceStats {
   int reduced = 0;         // bodies replaced by prototypes
   int kept = 0;            // bodies kept
+  int dropped = 0;         // of the reduced, those whose prototype went too (named nowhere else)
   bool ambiguous = false;  // the scanner gave up on the unit: everything kept
 };
 
@@ -55,8 +56,11 @@ struct ReduceStats {
 // and every line keeps its number. A body stays when it holds a directive, sits inside a
 // conditional other than an include guard, or uses a name (macro or top-level declaration) that
 // a source foreign to it declares: foreign(body_source, declaring_source), or a macro that more
-// than one file defines, or follows a #extension, #pragma or precision statement of a foreign source. When anything about the
-// text is unclear (unbalanced braces in a source, a conditional inside braces) nothing changes.
+// than one file defines, or follows a #extension, #pragma or precision statement of a foreign
+// source. A reduced function whose name occurs nowhere else in what is left of the unit (no call,
+// declaration, macro or directive names it) and whose signature no foreign name touches loses its
+// prototype too. When anything about the text is unclear (unbalanced braces in a source, a
+// conditional inside braces) nothing changes.
 // `canon` gives each source number's file identity (sources of one file share it).
 std::string reduce_included_bodies(const std::string& text, const pp::SourceMap& map, const std::vector<char>& reducible,
                                    const std::vector<int>& canon, const std::function<bool(int, int)>& foreign,

@@ -35,6 +35,8 @@ struct Body {
   int src = -1;
   std::string_view name;     // the function's name
   bool ok = true;            // no directive inside, one source, only include guards around it
+  std::size_t sig_tok = 0;   // first token of the definition (return type, qualifiers)
+  bool sig_ok = false;       // the signature is plain: one source, no directive inside it
 };
 
 }  // namespace
@@ -49,10 +51,14 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
   thread_local std::vector<std::pair<std::string_view, int>> decls;  // names declared (macros, top level), by source
   thread_local std::vector<Body> bodies;
   thread_local std::vector<std::pair<std::string_view, int>> macro_decls;  // #define and #undef only
+  thread_local std::vector<std::string_view> dir_idents;  // identifiers in directive lines
+  std::size_t stmt_tok = 0;       // first token of the current top-level statement
+  std::size_t last_directive = 0; // toks.size() at the last directive
   thread_local std::vector<std::pair<std::size_t, std::size_t>> comments;  // [from, to) of every comment
   toks.clear();
   decls.clear();
   macro_decls.clear();
+  dir_idents.clear();
   bodies.clear();
   comments.clear();
   auto declare = [&](std::string_view name, int src) {
@@ -105,6 +111,19 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
         }
       }
       if (d.find("/*") != std::string_view::npos) return fail();  // a comment that may run on
+      last_directive = toks.size();
+      for (std::size_t x = 0; x < d.size();) {
+        if (ident_start(d[x])) {
+          std::size_t e = x;
+          while (e < d.size() && ident_char(d[e])) ++e;
+          dir_idents.push_back(d.substr(x, e - x));
+          x = e;
+        } else if (std::isdigit(static_cast<unsigned char>(d[x]))) {
+          while (x < d.size() && ident_char(d[x])) ++x;
+        } else {
+          ++x;
+        }
+      }
       if (depth != 0 || parens != 0) {
         if (body_index >= 0) bodies[static_cast<std::size_t>(body_index)].ok = false;
         // a directive inside a struct or a declaration: fine, it stays as it is
@@ -199,6 +218,7 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
       }
       toks.push_back({k, 1, src, false});
       const std::size_t t = toks.size() - 1;
+      if (ch == ';' && depth == 0 && parens == 0) stmt_tok = toks.size();
       if (ch == '(') {
         ++parens;
       } else if (ch == ')') {
@@ -219,6 +239,10 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
           Body body;
           body.open_tok = t;
           body.src = src;
+          body.sig_tok = stmt_tok;
+          body.sig_ok = last_directive <= stmt_tok && stmt_tok < t;
+          for (std::size_t x = stmt_tok; x < t && body.sig_ok; ++x)
+            if (toks[x].src != src) body.sig_ok = false;
           if (b > 0 && toks[b - 1].ident) body.name = s.substr(toks[b - 1].at, toks[b - 1].size);
           else body.ok = false;
           for (char c : conds)
@@ -233,6 +257,7 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
           bodies[static_cast<std::size_t>(body_index)].close_tok = t;
           body_index = -1;
         }
+        if (depth == 0) stmt_tok = toks.size();
       }
       ++k;
     }
@@ -304,6 +329,14 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
   thread_local std::vector<std::pair<std::size_t, std::size_t>> drop;  // [from, to)
   thread_local std::vector<char> is_body;
   thread_local std::vector<std::size_t> order;
+  struct Reduced {
+    const Body* body;
+    bool sig_clean;
+  };
+  thread_local std::vector<Reduced> reduced_bodies;
+  thread_local std::vector<char> drop_whole;
+  reduced_bodies.clear();
+  drop_whole.clear();
   drop.clear();
   for (const Body& b : bodies) {
     if (!b.ok || b.src < 0 || static_cast<std::size_t>(b.src) >= reducible.size() || !reducible[static_cast<std::size_t>(b.src)]) {
@@ -326,11 +359,73 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
       if (stats) ++stats->kept;
       continue;
     }
-    drop.push_back({toks[b.open_tok].at, toks[b.close_tok].at + 1});
+    // The prototype itself may go too when nothing else in the unit names the function (below);
+    // its signature must then mean the same here as in its own unit.
+    bool sig_clean = b.sig_ok;
+    if (sig_clean) {
+      for (std::size_t t = b.sig_tok; t < b.open_tok && !clash; ++t)
+        if (toks[t].ident) check(s.substr(toks[t].at, toks[t].size));
+      sig_clean = !clash;
+    }
+    reduced_bodies.push_back({&b, sig_clean});
     if (stats) ++stats->reduced;
   }
-  if (drop.empty()) return text;
+  if (reduced_bodies.empty()) return text;
+
+  // A reduced function whose name appears nowhere else in what is left of the unit (no call, no
+  // other declaration, no macro, no directive) is not needed even as a prototype: nothing can look
+  // it up or conflict with it. Count every remaining occurrence of the candidates' names.
+  thread_local std::vector<std::pair<std::string_view, int>> cand;  // name, occurrences left
+  cand.clear();
+  for (const auto& rb : reduced_bodies)
+    if (rb.sig_clean) cand.push_back({rb.body->name, 0});
+  std::sort(cand.begin(), cand.end());
+  cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+  std::bitset<4096> cand_maybe;
+  for (const auto& c : cand) cand_maybe.set(bucket(c.first));
+  auto count = [&](std::string_view n) {
+    if (n.empty() || !cand_maybe.test(bucket(n))) return;
+    auto it = std::lower_bound(cand.begin(), cand.end(), std::pair<std::string_view, int>(n, INT_MIN));
+    if (it != cand.end() && it->first == n) ++it->second;
+  };
+  if (!cand.empty()) {
+    std::size_t next_body = 0;
+    for (std::size_t t = 0; t < toks.size(); ++t) {
+      while (next_body < reduced_bodies.size() && reduced_bodies[next_body].body->close_tok < t) ++next_body;
+      if (next_body < reduced_bodies.size() && t > reduced_bodies[next_body].body->open_tok &&
+          t < reduced_bodies[next_body].body->close_tok) {
+        t = reduced_bodies[next_body].body->close_tok;  // a body that goes: its names do not count
+        continue;
+      }
+      if (toks[t].ident) count(s.substr(toks[t].at, toks[t].size));
+    }
+    for (auto n : dir_idents) count(n);
+  }
+  // names whose every occurrence is the name of a droppable definition
+  thread_local std::vector<std::pair<std::string_view, int>> sigs;
+  sigs.clear();
+  for (const auto& rb : reduced_bodies)
+    if (rb.sig_clean) sigs.push_back({rb.body->name, 1});
+  std::sort(sigs.begin(), sigs.end());
+  for (const auto& rb : reduced_bodies) {
+    const Body& b = *rb.body;
+    bool whole = false;
+    if (rb.sig_clean) {
+      auto c = std::lower_bound(cand.begin(), cand.end(), std::pair<std::string_view, int>(b.name, INT_MIN));
+      auto r = std::equal_range(sigs.begin(), sigs.end(), std::pair<std::string_view, int>(b.name, 1));
+      whole = c != cand.end() && c->first == b.name && c->second == static_cast<int>(r.second - r.first);
+    }
+    if (whole) {
+      drop.push_back({toks[b.sig_tok].at, toks[b.close_tok].at + 1});
+      if (stats) ++stats->dropped;
+    } else {
+      drop.push_back({toks[b.open_tok].at, toks[b.close_tok].at + 1});
+    }
+    drop_whole.push_back(whole);
+  }
   is_body.assign(drop.size(), 1);
+  for (std::size_t x = 0; x < drop_whole.size(); ++x)
+    if (drop_whole[x]) is_body[x] = 2;  // the whole definition goes: nothing left in its place
   for (const auto& c : comments) drop.push_back(c), is_body.push_back(0);
   order.resize(drop.size());
   for (std::size_t x = 0; x < order.size(); ++x) order[x] = x;
@@ -343,7 +438,7 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
     if (to <= at) continue;  // a comment inside a dropped body
     if (from < at) from = at;
     out.append(s.substr(at, from - at));
-    out += is_body[x] ? ';' : ' ';
+    if (is_body[x] != 2) out += is_body[x] ? ';' : ' ';
     for (std::size_t y = from; y < to; ++y)
       if (s[y] == '\n') out += '\n';
     at = to;
