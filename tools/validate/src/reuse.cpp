@@ -449,7 +449,8 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
 
 std::vector<int> sources_after_own_code(const std::string& text, const pp::SourceMap& map, const std::string& own) {
   const std::string_view s = text;
-  std::vector<char> seen(map.sources.size(), 0);
+  std::vector<char> seen(map.sources.size(), 0), is_own(map.sources.size(), 0);
+  for (std::size_t x = 1; x < map.sources.size(); ++x) is_own[x] = map.sources[x].canonical == own;
   std::vector<int> out;
   bool in_comment = false, own_code = false;
   std::size_t i = 0, line_no = 0;
@@ -460,6 +461,13 @@ std::vector<int> sources_after_own_code(const std::string& text, const pp::Sourc
     if (src >= 1 && static_cast<std::size_t>(src) < seen.size() && !seen[static_cast<std::size_t>(src)]) {
       seen[static_cast<std::size_t>(src)] = 1;
       if (own_code) out.push_back(src);
+    }
+    const bool own_line = src >= 1 && static_cast<std::size_t>(src) < is_own.size() && is_own[static_cast<std::size_t>(src)];
+    if (own_code || !own_line) {  // only the file's own lines matter (a comment ends within its file)
+      in_comment = false;
+      i = eol < s.size() ? eol + 1 : s.size();
+      ++line_no;
+      continue;
     }
     std::size_t a = i;
     while (a < eol && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
@@ -481,8 +489,7 @@ std::vector<int> sources_after_own_code(const std::string& text, const pp::Sourc
         ++k;
       }
     }
-    if (code && src >= 1 && static_cast<std::size_t>(src) < map.sources.size() && map.sources[static_cast<std::size_t>(src)].canonical == own)
-      own_code = true;
+    if (code) own_code = true;
     i = eol < s.size() ? eol + 1 : s.size();
     ++line_no;
   }
