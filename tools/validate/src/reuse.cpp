@@ -15,8 +15,24 @@
 namespace shadebook::validate {
 namespace {
 
-bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+// Character classes by table (std::isalnum goes through the locale: measurable on every byte).
+struct Classes {
+  bool start[256] = {};
+  bool ident[256] = {};
+  bool digit[256] = {};
+  constexpr Classes() {
+    for (int c = 0; c < 256; ++c) {
+      const bool alpha = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+      digit[c] = c >= '0' && c <= '9';
+      start[c] = alpha;
+      ident[c] = alpha || digit[c];
+    }
+  }
+};
+constexpr Classes kClasses;
+inline bool ident_start(char c) { return kClasses.start[static_cast<unsigned char>(c)]; }
+inline bool ident_char(char c) { return kClasses.ident[static_cast<unsigned char>(c)]; }
+inline bool is_digit(char c) { return kClasses.digit[static_cast<unsigned char>(c)]; }
 
 // The name under which #extension, #pragma and default precision statements are declared: they
 // change how every body after them compiles, so any body foreign to them stays.
@@ -118,7 +134,7 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
           while (e < d.size() && ident_char(d[e])) ++e;
           dir_idents.push_back(d.substr(x, e - x));
           x = e;
-        } else if (std::isdigit(static_cast<unsigned char>(d[x]))) {
+        } else if (is_digit(d[x])) {
           while (x < d.size() && ident_char(d[x])) ++x;
         } else {
           ++x;
@@ -200,7 +216,7 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
         k = e;
         continue;
       }
-      if (std::isdigit(static_cast<unsigned char>(ch)) || (ch == '.' && k + 1 < eol && std::isdigit(static_cast<unsigned char>(s[k + 1])))) {
+      if (is_digit(ch) || (ch == '.' && k + 1 < eol && is_digit(s[k + 1]))) {
         std::size_t e = k;
         while (e < eol && (ident_char(s[e]) || s[e] == '.' ||
                            ((s[e] == '+' || s[e] == '-') && (s[e - 1] == 'e' || s[e - 1] == 'E'))))
