@@ -4,22 +4,22 @@
 // core typedefs of GL 1.1 functions.
 #include "shadebook/harness/backend.hpp"
 
-#include <GL/osmesa.h>
+#include "osmesa_api.hpp"  // after backend.hpp: osmesa.h pulls in GL/gl.h
 
 #include <string>
 
 namespace shadebook::harness {
 namespace {
 
-void* osmesa_proc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+void* osmesa_proc(const char* name) { return reinterpret_cast<void*>(osmesa::api().GetProcAddress(name)); }
 
 class OsmesaContext : public Context {
  public:
   explicit OsmesaContext(OSMesaContext ctx) : ctx_(ctx) {}
-  ~OsmesaContext() override { OSMesaDestroyContext(ctx_); }
+  ~OsmesaContext() override { osmesa::api().DestroyContext(ctx_); }
   void init(const ContextRequest& r) {
     request_ = r;
-    if (!OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1)) throw GlError("OSMesaMakeCurrent failed");
+    if (!osmesa::api().MakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1)) throw GlError("OSMesaMakeCurrent failed");
     gl_.load(osmesa_proc);
     info_.backend = "osmesa";
     info_.platform = "osmesa";
@@ -47,7 +47,7 @@ class OsmesaBackend : public Backend {
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                            OSMESA_PROFILE, r.api == Api::gl_core ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, r.major, OSMESA_CONTEXT_MINOR_VERSION, r.minor, 0};
-    OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+    OSMesaContext ctx = osmesa::api().CreateContextAttribs(attribs, nullptr);
     if (!ctx) throw ContextError(where + "OSMesaCreateContextAttribs returned null (version not offered by " + driver_ + ")");
     auto c = std::make_unique<OsmesaContext>(ctx);
     try {

@@ -5,14 +5,14 @@
 #include <EGL/egl.h>
 
 // glcorearb.h first (through render_gl.hpp): osmesa.h pulls in GL/gl.h.
-#include <GL/osmesa.h>
+#include "osmesa_api.hpp"
 
 namespace shadebook::harness {
 
 void RenderGl::load(const Context& c) {
   const bool osmesa = c.info().backend == "osmesa";
   auto proc = [osmesa](const char* name) -> void* {
-    return osmesa ? reinterpret_cast<void*>(OSMesaGetProcAddress(name))
+    return osmesa ? reinterpret_cast<void*>(osmesa::api().GetProcAddress(name))
                   : reinterpret_cast<void*>(eglGetProcAddress(name));
   };
 #define SHADEBOOK_RENDER_GL_LOAD(R, N, A) N = reinterpret_cast<R(APIENTRYP) A>(proc("gl" #N));

@@ -10,3 +10,9 @@ add_custom_command(OUTPUT ${generated}
 shadebook_test(include_cli_test SOURCES include_cli_test.cpp ${generated} LIBS shadebook::preprocess LABELS cli)
 target_include_directories(include_cli_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(include_cli_test shadebook)
+
+# The program starts small: GL drivers (OSMesa pulls in Mesa and LLVM) are opened only by the
+# commands that use them, so `shadebook include` in a build pays nothing for them.
+add_test(NAME cli.no_gl_driver_linked
+  COMMAND sh -c "! ldd '$<TARGET_FILE:shadebook>' | grep -E 'libOSMesa|libLLVM|libGLX_mesa|libEGL_mesa'")
+set_tests_properties(cli.no_gl_driver_linked PROPERTIES LABELS cli)
