@@ -20,40 +20,6 @@ struct Executor::Program {
 
 namespace {
 
-std::string shader_log(const Gl& gl, GLuint s) {
-  GLint n = 0;
-  gl.GetShaderiv(s, GL_INFO_LOG_LENGTH, &n);
-  std::string log(static_cast<std::size_t>(std::max(n, 1)), '\0');
-  gl.GetShaderInfoLog(s, n, nullptr, log.data());
-  log.resize(std::strlen(log.c_str()));
-  return log;
-}
-
-std::string program_log(const Gl& gl, GLuint p) {
-  GLint n = 0;
-  gl.GetProgramiv(p, GL_INFO_LOG_LENGTH, &n);
-  std::string log(static_cast<std::size_t>(std::max(n, 1)), '\0');
-  gl.GetProgramInfoLog(p, n, nullptr, log.data());
-  log.resize(std::strlen(log.c_str()));
-  return log;
-}
-
-GLuint compile(const Gl& gl, GLenum type, const std::string& text, const pp::SourceMap* map, const std::string& what) {
-  GLuint s = gl.CreateShader(type);
-  const char* src = text.c_str();
-  gl.ShaderSource(s, 1, &src, nullptr);
-  gl.CompileShader(s);
-  check_gl(gl, ("compiling " + what).c_str());
-  GLint ok = 0;
-  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    std::string log = shader_log(gl, s);
-    gl.DeleteShader(s);
-    throw CompileError(what + " does not compile:\n" + (map ? map->map_log(log) : log));
-  }
-  return s;
-}
-
 }  // namespace
 
 Executor::Executor(Context& context, std::string glsl_root, Grid grid)
@@ -214,11 +180,11 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   // The library kernel is the stage under test; the other one is the harness's own.
   const bool vert = stage == Stage::vert;
   GLuint vs = 0, fs = 0;
-  vs = vert ? compile(gl, GL_VERTEX_SHADER, r.text, &r.map, what)
-            : compile(gl, GL_VERTEX_SHADER, p->text.other, nullptr, "vertex shader for " + what);
+  vs = vert ? compile_shader(gl, GL_VERTEX_SHADER, r.text, &r.map, what)
+            : compile_shader(gl, GL_VERTEX_SHADER, p->text.other, nullptr, "vertex shader for " + what);
   try {
-    fs = vert ? compile(gl, GL_FRAGMENT_SHADER, p->text.other, nullptr, "fragment shader for " + what)
-              : compile(gl, GL_FRAGMENT_SHADER, r.text, &r.map, what);
+    fs = vert ? compile_shader(gl, GL_FRAGMENT_SHADER, p->text.other, nullptr, "fragment shader for " + what)
+              : compile_shader(gl, GL_FRAGMENT_SHADER, r.text, &r.map, what);
   } catch (...) {
     gl.DeleteShader(vs);
     throw;

@@ -1,6 +1,8 @@
 // harness/src/gl.cpp: loading the GL table and checking errors after every step.
 #include "shadebook/harness/gl.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <string>
 
 namespace shadebook::harness {
@@ -36,6 +38,58 @@ void check_gl(const Gl& gl, const char* step) {
     errors += gl_error_name(e);
   }
   if (!errors.empty()) throw GlError(std::string(step) + ": " + errors);
+}
+
+std::string shader_log(const Gl& gl, GLuint s) {
+  GLint n = 0;
+  gl.GetShaderiv(s, GL_INFO_LOG_LENGTH, &n);
+  std::string log(static_cast<std::size_t>(std::max(n, 1)), '\0');
+  gl.GetShaderInfoLog(s, n, nullptr, log.data());
+  log.resize(std::strlen(log.c_str()));
+  return log;
+}
+
+std::string program_log(const Gl& gl, GLuint p) {
+  GLint n = 0;
+  gl.GetProgramiv(p, GL_INFO_LOG_LENGTH, &n);
+  std::string log(static_cast<std::size_t>(std::max(n, 1)), '\0');
+  gl.GetProgramInfoLog(p, n, nullptr, log.data());
+  log.resize(std::strlen(log.c_str()));
+  return log;
+}
+
+GLuint compile_shader(const Gl& gl, GLenum type, const std::string& text, const pp::SourceMap* map,
+                      const std::string& what) {
+  GLuint s = gl.CreateShader(type);
+  const char* src = text.c_str();
+  gl.ShaderSource(s, 1, &src, nullptr);
+  gl.CompileShader(s);
+  check_gl(gl, ("compiling " + what).c_str());
+  GLint ok = 0;
+  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::string log = shader_log(gl, s);
+    gl.DeleteShader(s);
+    throw CompileError(what + " does not compile:\n" + (map ? map->map_log(log) : log));
+  }
+  return s;
+}
+
+GLuint link_program(const Gl& gl, std::initializer_list<GLuint> shaders,
+                    std::initializer_list<std::pair<GLuint, const char*>> attribs, const std::string& what) {
+  GLuint prog = gl.CreateProgram();
+  for (GLuint s : shaders) gl.AttachShader(prog, s);
+  for (const auto& [i, n] : attribs) gl.BindAttribLocation(prog, i, n);
+  gl.LinkProgram(prog);
+  for (GLuint s : shaders) gl.DeleteShader(s);
+  GLint ok = 0;
+  gl.GetProgramiv(prog, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    std::string log = program_log(gl, prog);
+    gl.DeleteProgram(prog);
+    throw CompileError(what + " does not link:\n" + log);
+  }
+  return prog;
 }
 
 }  // namespace shadebook::harness

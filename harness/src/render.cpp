@@ -31,37 +31,11 @@ struct Gpu {
 };
 
 GLuint compile(const Gl& gl, GLenum type, const std::string& src, const pp::SourceMap* map) {
-  GLuint s = gl.CreateShader(type);
-  const char* p = src.c_str();
-  gl.ShaderSource(s, 1, &p, nullptr);
-  gl.CompileShader(s);
-  GLint ok = 0;
-  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    std::vector<char> log(16384);
-    gl.GetShaderInfoLog(s, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    throw GlError(std::string("render: shader compile failed:\n") + (map ? map->map_log(log.data()) : std::string(log.data())));
-  }
-  return s;
+  return compile_shader(gl, type, src, map, "render: shader");
 }
 
 GLuint link(const Gl& gl, GLuint vs, GLuint fs) {
-  GLuint prog = gl.CreateProgram();
-  gl.AttachShader(prog, vs);
-  gl.AttachShader(prog, fs);
-  gl.BindAttribLocation(prog, 0, "position");
-  gl.BindAttribLocation(prog, 1, "normal");
-  gl.LinkProgram(prog);
-  GLint ok = 0;
-  gl.GetProgramiv(prog, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[8192] = {};
-    gl.GetProgramInfoLog(prog, sizeof log, nullptr, log);
-    throw GlError(std::string("render: link failed: ") + log);
-  }
-  gl.DeleteShader(vs);
-  gl.DeleteShader(fs);
-  return prog;
+  return link_program(gl, {vs, fs}, {{0, "position"}, {1, "normal"}}, "render: program");
 }
 
 // Flattens a shader that includes library files, for GLSL 3.30.

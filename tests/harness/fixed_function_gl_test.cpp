@@ -232,34 +232,12 @@ std::string read_targets(const h::Gl& gl, int w, int hgt) {
 }
 
 GLuint compile(const h::Gl& gl, GLenum type, const std::string& src, const pp::SourceMap* map) {
-  GLuint s = gl.CreateShader(type);
-  const char* p = src.c_str();
-  gl.ShaderSource(s, 1, &p, nullptr);
-  gl.CompileShader(s);
-  GLint ok = 0;
-  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[8192] = {};
-    gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw h::GlError(std::string("shader compile failed:\n") + (map ? map->map_log(log) : std::string(log)));
-  }
-  return s;
+  return h::compile_shader(gl, type, src, map);
 }
 
 GLuint link(const h::Gl& gl, std::initializer_list<GLuint> shaders,
             std::initializer_list<std::pair<GLuint, const char*>> attribs = {}) {
-  GLuint prog = gl.CreateProgram();
-  for (GLuint s : shaders) gl.AttachShader(prog, s);
-  for (auto [i, n] : attribs) gl.BindAttribLocation(prog, i, n);
-  gl.LinkProgram(prog);
-  GLint ok = 0;
-  gl.GetProgramiv(prog, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[8192] = {};
-    gl.GetProgramInfoLog(prog, sizeof log, nullptr, log);
-    throw h::GlError(std::string("link failed: ") + log);
-  }
-  return prog;
+  return h::link_program(gl, shaders, attribs);
 }
 
 GLenum gl_mode(int m) {

@@ -17,12 +17,6 @@
 
 namespace shadebook::harness {
 
-// A kernel that does not preprocess, compile or link; what() holds the mapped log.
-class CompileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 class Executor {
  public:
   // `glsl_root`: the folder library files are included from (the library's glsl/ or a copy).

@@ -5,8 +5,12 @@
 
 #include <GL/glcorearb.h>
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::harness {
 
@@ -53,10 +57,31 @@ class GlError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A shader or program that does not compile or link; what() holds the log, mapped to the user's
+// files when a SourceMap was given.
+class CompileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // "GL_INVALID_OPERATION"
 std::string gl_error_name(GLenum e);
 
 // Throws GlError("<step>: GL_INVALID_ENUM") when glGetError reports anything; drains the queue.
 void check_gl(const Gl& gl, const char* step);
+
+// The info logs of a shader and a program.
+std::string shader_log(const Gl& gl, GLuint shader);
+std::string program_log(const Gl& gl, GLuint program);
+
+// Compiles one shader. A failure throws CompileError("<what> does not compile:" + the log, mapped
+// through `map` to the files the user wrote when given).
+GLuint compile_shader(const Gl& gl, GLenum type, const std::string& text, const pp::SourceMap* map,
+                      const std::string& what = "shader");
+// Links the shaders (binding the attribute locations first) and deletes them; a failure throws
+// CompileError with the program's log.
+GLuint link_program(const Gl& gl, std::initializer_list<GLuint> shaders,
+                    std::initializer_list<std::pair<GLuint, const char*>> attribs = {},
+                    const std::string& what = "program");
 
 }  // namespace shadebook::harness
