@@ -201,3 +201,15 @@ TEST(IncludeCppEmit, TheGeneratedHeaderHoldsTheFlattenedShader) {
 }
 
 }  // namespace
+
+namespace {
+// Writing "atomically" to a device must write into it, not rename a file over it: -o /dev/null
+// once replaced the machine's /dev/null with a regular file.
+TEST_F(IncludeCli, OutputToADeviceWritesIntoIt) {
+  auto r = run("-I inc -o /dev/null -MD -MF /dev/null shaders/main.frag");
+  ASSERT_EQ(r.status, 0) << r.err;
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null is no longer a character device";
+}
+}  // namespace

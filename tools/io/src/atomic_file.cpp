@@ -43,6 +43,16 @@ std::string atomic_write(const std::string& path, std::string_view data) {
   if (!S_ISDIR(st.st_mode)) return "cannot write '" + path + "': '" + dir + "' is not a folder";
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     return "cannot write '" + path + "': it is a folder";
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // A device or a pipe (/dev/null, /dev/stdout, a FIFO): write into it; renaming over it would
+    // replace the device with a file.
+    int fd = ::open(path.c_str(), O_WRONLY);
+    if (fd < 0) return "cannot write '" + path + "': " + std::strerror(errno);
+    const bool ok = write_all(fd, data);
+    const int e = errno;
+    ::close(fd);
+    return ok ? std::string() : "cannot write '" + path + "': " + std::strerror(e);
+  }
 
   std::string tmp = dir + "/." + path.substr(path.find_last_of('/') + 1) + ".tmp.XXXXXX";
   int fd = ::mkstemp(tmp.data());
