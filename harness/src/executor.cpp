@@ -1,6 +1,9 @@
 // harness/src/executor.cpp: compile, upload, draw, read back.
 #include "shadebook/harness/executor.hpp"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -142,7 +145,8 @@ Executor::~Executor() {
 Executor::Program& Executor::program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
                                      int pass) {
   std::string key = fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target)) + "|" +
-                    std::string(stage_name(stage)) + "|" + std::to_string(pass);
+                    std::string(stage_name(stage)) + "|" + std::to_string(pass) +
+                    (includes_ == Includes::driver ? "|driver" : "");
   auto it = programs_.find(key);
   if (it != programs_.end()) return *it->second;
 
@@ -150,6 +154,36 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   auto p = std::make_unique<Program>();
   p->gl = &gl;
   p->text = generate(fn, structs, target, stage, grid_, pass);
+
+  if (includes_ == Includes::driver) {
+    // The driver's own #include: no preprocessor, no SourceMap (its log names its own strings).
+    if (pp::target_is_es(target) || stage != Stage::frag)
+      throw GlError("driver includes: GL_ARB_shading_language_include is for desktop GL fragment kernels here");
+    if (!gl.CompileShaderIncludeARB) throw GlError("driver includes: the context offers no GL_ARB_shading_language_include");
+    register_named_strings();
+    const std::string text = std::string(pp::target_version_line(target)) +
+                             "\n#extension GL_ARB_shading_language_include : require\n" + p->text.wrapper;
+    const std::string what = "driver-included kernel of " + fn.sig.display();
+    GLuint vs = compile_shader(gl, GL_VERTEX_SHADER, p->text.other, nullptr, "vertex shader for " + what);
+    GLuint fs = gl.CreateShader(GL_FRAGMENT_SHADER);
+    const char* src = text.c_str();
+    const char* search = "/.";  // Mesa 22.3 rejects "/" itself (GL_INVALID_VALUE)
+    gl.ShaderSource(fs, 1, &src, nullptr);
+    gl.CompileShaderIncludeARB(fs, 1, &search, nullptr);
+    check_gl(gl, ("compiling " + what).c_str());
+    GLint compiled = 0;
+    gl.GetShaderiv(fs, GL_COMPILE_STATUS, &compiled);
+    if (!compiled) {
+      std::string log = shader_log(gl, fs);
+      gl.DeleteShader(vs);
+      gl.DeleteShader(fs);
+      throw CompileError(what + " does not compile:\n" + log);
+    }
+    p->id = link_program(gl, {vs, fs}, {{0, "sb_harness_pos"}}, what);
+    auto& ref = *p;
+    programs_[key] = std::move(p);
+    return ref;
+  }
 
   pp::FileSystemHost host;
   pp::Options opt;
@@ -208,6 +242,24 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   auto& ref = *p;
   programs_[key] = std::move(p);
   return ref;
+}
+
+void Executor::register_named_strings() {
+  if (named_strings_) return;
+  const Gl& gl = ctx_.gl();
+  // Every library file under its root-relative name: "/shadebook/lighting/phong.glsl".
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root_)) {
+    if (!e.is_regular_file() || e.path().extension() != ".glsl") continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string name = "/" + std::filesystem::relative(e.path(), root_).generic_string();
+    const std::string body = text.str();
+    gl.NamedStringARB(GL_SHADER_INCLUDE_ARB, static_cast<GLint>(name.size()), name.c_str(), static_cast<GLint>(body.size()),
+                      body.c_str());
+  }
+  check_gl(gl, "glNamedStringARB for the library");
+  named_strings_ = true;
 }
 
 std::vector<float> Executor::run(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,

@@ -13,6 +13,9 @@ void Gl::load(ProcLoader loader) {
   if (!N) throw GlError("the GL context offers no gl" #N);
   SHADEBOOK_GL_FUNCTIONS(SHADEBOOK_GL_LOAD)
 #undef SHADEBOOK_GL_LOAD
+  NamedStringARB = reinterpret_cast<PFNGLNAMEDSTRINGARBPROC>(loader("glNamedStringARB"));
+  CompileShaderIncludeARB = reinterpret_cast<PFNGLCOMPILESHADERINCLUDEARBPROC>(loader("glCompileShaderIncludeARB"));
+  if (!NamedStringARB || !CompileShaderIncludeARB) NamedStringARB = nullptr, CompileShaderIncludeARB = nullptr;
 }
 
 std::string gl_error_name(GLenum e) {

@@ -32,6 +32,13 @@ class Executor {
 
   const Grid& grid() const { return grid_; }
 
+  // How the library reaches the driver. flatten (the default): shadebook's preprocessor, as users
+  // get it. driver: every library file as a named string and the kernel compiled with
+  // glCompileShaderIncludeARB (GL_ARB_shading_language_include; desktop GL targets only), so the
+  // driver resolves the #includes itself: results must be bit-identical to flatten's.
+  enum class Includes { flatten, driver };
+  void set_includes(Includes mode) { includes_ = mode; }
+
  private:
   struct Program;
   std::vector<float> run_vertex(const Function& fn, const StructTable& structs, pp::Target target,
@@ -41,6 +48,9 @@ class Executor {
   std::string root_;
   Grid grid_;
   std::map<std::string, std::unique_ptr<Program>> programs_;
+  Includes includes_ = Includes::flatten;
+  bool named_strings_ = false;  // the library is registered with glNamedStringARB
+  void register_named_strings();
   GLuint vao_ = 0, vbo_ = 0;
 };
 

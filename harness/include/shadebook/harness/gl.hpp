@@ -46,7 +46,13 @@ struct Gl {
   SHADEBOOK_GL_FUNCTIONS(SHADEBOOK_GL_MEMBER)
 #undef SHADEBOOK_GL_MEMBER
 
-  // Loads every entry point; throws GlError naming the first one missing.
+  // GL_ARB_shading_language_include, where the context offers it (null otherwise): the driver's
+  // own #include, which the harness uses to cross-check the preprocessor.
+  PFNGLNAMEDSTRINGARBPROC NamedStringARB = nullptr;
+  PFNGLCOMPILESHADERINCLUDEARBPROC CompileShaderIncludeARB = nullptr;
+
+  // Loads every entry point; throws GlError naming the first one missing (the optional ones
+  // above are left null).
   using ProcLoader = void* (*)(const char* name);
   void load(ProcLoader loader);
 };
