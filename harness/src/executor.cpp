@@ -159,25 +159,18 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
     // The driver's own #include: no preprocessor, no SourceMap (its log names its own strings).
     if (pp::target_is_es(target) || stage != Stage::frag)
       throw GlError("driver includes: GL_ARB_shading_language_include is for desktop GL fragment kernels here");
-    if (!gl.CompileShaderIncludeARB) throw GlError("driver includes: the context offers no GL_ARB_shading_language_include");
     register_named_strings();
     const std::string text = std::string(pp::target_version_line(target)) +
                              "\n#extension GL_ARB_shading_language_include : require\n" + p->text.wrapper;
     const std::string what = "driver-included kernel of " + fn.sig.display();
     GLuint vs = compile_shader(gl, GL_VERTEX_SHADER, p->text.other, nullptr, "vertex shader for " + what);
-    GLuint fs = gl.CreateShader(GL_FRAGMENT_SHADER);
-    const char* src = text.c_str();
-    const char* search = "/.";  // Mesa 22.3 rejects "/" itself (GL_INVALID_VALUE)
-    gl.ShaderSource(fs, 1, &src, nullptr);
-    gl.CompileShaderIncludeARB(fs, 1, &search, nullptr);
-    check_gl(gl, ("compiling " + what).c_str());
-    GLint compiled = 0;
-    gl.GetShaderiv(fs, GL_COMPILE_STATUS, &compiled);
-    if (!compiled) {
-      std::string log = shader_log(gl, fs);
+    GLuint fs = 0;
+    try {
+      // Search path "/.": Mesa 22.3 rejects "/" itself (GL_INVALID_VALUE).
+      fs = compile_shader(gl, GL_FRAGMENT_SHADER, text, nullptr, what, "/.");
+    } catch (...) {
       gl.DeleteShader(vs);
-      gl.DeleteShader(fs);
-      throw CompileError(what + " does not compile:\n" + log);
+      throw;
     }
     p->id = link_program(gl, {vs, fs}, {{0, "sb_harness_pos"}}, what);
     auto& ref = *p;
@@ -247,6 +240,7 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
 void Executor::register_named_strings() {
   if (named_strings_) return;
   const Gl& gl = ctx_.gl();
+  if (!gl.NamedStringARB) throw GlError("driver includes: the context offers no GL_ARB_shading_language_include");
   // Every library file under its root-relative name: "/shadebook/lighting/phong.glsl".
   for (const auto& e : std::filesystem::recursive_directory_iterator(root_)) {
     if (!e.is_regular_file() || e.path().extension() != ".glsl") continue;

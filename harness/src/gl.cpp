@@ -62,11 +62,14 @@ std::string program_log(const Gl& gl, GLuint p) {
 }
 
 GLuint compile_shader(const Gl& gl, GLenum type, const std::string& text, const pp::SourceMap* map,
-                      const std::string& what) {
+                      const std::string& what, const char* include_search) {
+  if (include_search && !gl.CompileShaderIncludeARB)
+    throw GlError(what + ": the context offers no GL_ARB_shading_language_include");
   GLuint s = gl.CreateShader(type);
   const char* src = text.c_str();
   gl.ShaderSource(s, 1, &src, nullptr);
-  gl.CompileShader(s);
+  if (include_search) gl.CompileShaderIncludeARB(s, 1, &include_search, nullptr);
+  else gl.CompileShader(s);
   check_gl(gl, ("compiling " + what).c_str());
   GLint ok = 0;
   gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);

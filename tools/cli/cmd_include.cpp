@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::cli {
@@ -207,23 +208,6 @@ std::string cpp_header(const std::string& text, const std::string& symbol, const
   return out;
 }
 
-std::string depfile_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == ' ' || c == '#' || c == '\\') o += '\\';
-    if (c == '$') o += '$';
-    o += c;
-  }
-  return o;
-}
-
-std::string depfile_text(const std::string& target, const std::vector<std::string>& deps) {
-  std::string out = depfile_escape(target) + ":";
-  for (const auto& d : deps) out += " \\\n  " + depfile_escape(d);
-  out += "\n";
-  return out;
-}
-
 // Where --out-dir puts one input: the same relative path under DIR.
 std::optional<std::string> relative_output(const std::string& input) {
   std::string rel = input;
@@ -252,30 +236,6 @@ std::optional<std::string> relative_output(const std::string& input) {
   return out;
 }
 
-bool make_dirs(const std::string& dir, std::string& err) {
-  std::string cur;
-  std::size_t i = 0;
-  while (i <= dir.size()) {
-    std::size_t j = dir.find('/', i);
-    if (j == std::string::npos) j = dir.size();
-    cur = dir.substr(0, j);
-    if (!cur.empty()) {
-      struct stat st {};
-      if (::stat(cur.c_str(), &st) != 0) {
-        if (::mkdir(cur.c_str(), 0777) != 0) {
-          err = "cannot create folder '" + cur + "': " + std::strerror(errno);
-          return false;
-        }
-      } else if (!S_ISDIR(st.st_mode)) {
-        err = "cannot create folder '" + cur + "': a file is in the way";
-        return false;
-      }
-    }
-    i = j + 1;
-  }
-  return true;
-}
-
 int fail(const std::string& message) {
   std::fprintf(stderr, "shadebook include: error: %s\n", message.c_str());
   return 1;
@@ -299,7 +259,7 @@ int one(pp::Preprocessor& pre, const Cli& cli, const std::string& input, const s
     if (auto err = io::atomic_write(cli.map_file, r.map.to_json()); !err.empty()) return fail(err);
   if (cli.depfile) {
     std::string target = !cli.dep_target.empty() ? cli.dep_target : output;
-    if (auto err = io::atomic_write(depfile_name, depfile_text(target, r.dependencies)); !err.empty())
+    if (auto err = io::atomic_write(depfile_name, io::depfile(target, r.dependencies)); !err.empty())
       return fail(err);
   }
   return 0;
@@ -325,8 +285,7 @@ int run(Args args) {
     }
     std::string out = cli.out_dir + "/" + *rel;
     if (cli.emit_cpp) out += ".hpp";
-    std::string err;
-    if (!make_dirs(out.substr(0, out.find_last_of('/')), err)) {
+    if (std::string err = io::make_dirs(out.substr(0, out.find_last_of('/'))); !err.empty()) {
       status = std::max(status, fail(err));
       continue;
     }

@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 #include "shadebook/validate/validate.hpp"
 
@@ -193,18 +194,7 @@ int run(Args args) {
         for (const auto& d : c.dependencies)
           if (std::find(deps.begin(), deps.end(), d) == deps.end()) deps.push_back(d);
     std::string target = !dep_target.empty() ? dep_target : !output.empty() ? output : depfile.substr(0, depfile.size() - (depfile.size() > 2 && depfile.compare(depfile.size() - 2, 2, ".d") == 0 ? 2 : 0));
-    auto esc = [](const std::string& x) {
-      std::string e;
-      for (char ch : x) {
-        if (ch == ' ' || ch == '#' || ch == '\\') e += '\\';
-        if (ch == '$') e += '$';
-        e += ch;
-      }
-      return e;
-    };
-    std::string text = esc(target) + ":";
-    for (const auto& d : deps) text += " \\\n  " + esc(d);
-    text += "\n";
+    const std::string text = io::depfile(target, deps);
     if (auto err = io::atomic_write(depfile, text); !err.empty()) {
       std::fprintf(stderr, "shadebook validate: error: %s\n", err.c_str());
       return 2;

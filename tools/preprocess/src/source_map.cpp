@@ -2,6 +2,7 @@
 // file and line the user wrote.
 #include <charconv>
 
+#include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::pp {
@@ -20,27 +21,7 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-void json_string(std::string& out, std::string_view s) {
-  out += '"';
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  out += '"';
-}
+void json_string(std::string& out, std::string_view s) { out += io::json_quote(s); }
 
 }  // namespace
 

@@ -4,33 +4,13 @@
 #include <map>
 #include <tuple>
 
+#include "shadebook/io/text.hpp"
 #include "shadebook/validate/validate.hpp"
 
 namespace shadebook::validate {
 namespace {
 
-std::string json_str(std::string_view s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    unsigned char c = static_cast<unsigned char>(ch);
-    switch (ch) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\r': o += "\\r"; break;
-      case '\t': o += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof b, "\\u%04x", c);
-          o += b;
-        } else {
-          o += ch;
-        }
-    }
-  }
-  return o + "\"";
-}
+std::string json_str(std::string_view s) { return io::json_quote(s); }
 
 std::string xml(std::string_view s) {
   std::string o;

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/text.hpp"
 #include "shadebook/validate/validate.hpp"
 
 namespace shadebook::validate {
@@ -85,17 +86,9 @@ SyntheticTree synthetic_tree(unsigned count, unsigned depth, unsigned seed) {
 }
 
 std::string write_tree(const SyntheticTree& t, const std::string& dir) {
-  auto mkdirs = [](const std::string& d) -> std::string {
-    for (std::size_t i = 1; i <= d.size(); ++i) {
-      if (i != d.size() && d[i] != '/') continue;
-      std::string p = d.substr(0, i);
-      if (::mkdir(p.c_str(), 0777) != 0 && errno != EEXIST) return "cannot create '" + p + "': " + std::strerror(errno);
-    }
-    return {};
-  };
   for (const auto& [rel, data] : t.files) {
     std::string full = dir + "/" + rel;
-    if (auto e = mkdirs(full.substr(0, full.find_last_of('/'))); !e.empty()) return e;
+    if (auto e = io::make_dirs(full.substr(0, full.find_last_of('/'))); !e.empty()) return e;
     if (auto e = io::atomic_write(full, data); !e.empty()) return e;
   }
   return {};

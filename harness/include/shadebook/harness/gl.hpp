@@ -81,9 +81,10 @@ std::string shader_log(const Gl& gl, GLuint shader);
 std::string program_log(const Gl& gl, GLuint program);
 
 // Compiles one shader. A failure throws CompileError("<what> does not compile:" + the log, mapped
-// through `map` to the files the user wrote when given).
+// through `map` to the files the user wrote when given). With `include_search`, the driver
+// resolves #include itself (glCompileShaderIncludeARB with that one search path).
 GLuint compile_shader(const Gl& gl, GLenum type, const std::string& text, const pp::SourceMap* map,
-                      const std::string& what = "shader");
+                      const std::string& what = "shader", const char* include_search = nullptr);
 // Links the shaders (binding the attribute locations first) and deletes them; a failure throws
 // CompileError with the program's log.
 GLuint link_program(const Gl& gl, std::initializer_list<GLuint> shaders,
