@@ -148,7 +148,7 @@ TEST_F(Cli, NotUtf8) {
   s.write("latin1.glsl", "// caf\xe9\nfloat sb_x;\n");
   auto r = run("latin1.glsl");
   EXPECT_EQ(r.rc, 1);
-  EXPECT_THAT(r.err, HasSubstr("latin1.glsl: error: not UTF-8 text (invalid byte 0xE9 at offset 6)"));
+  EXPECT_THAT(r.err, HasSubstr("latin1.glsl: error: not UTF-8 text (invalid UTF-8, byte 0xE9 at offset 6)"));
 }
 
 TEST_F(Cli, FileOver16MiB) {

@@ -39,10 +39,7 @@ struct LogicalLine {
   bool has_code = false;          // something other than comments and white space
 };
 
-struct EncodingError {
-  std::size_t offset = 0;
-  std::string message;
-};
+using EncodingError = EncodingProblem;
 
 struct FileInfo {
   std::string canonical;
@@ -62,36 +59,6 @@ struct FileInfo {
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v' || c == '\r'; }
 bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_ident(char c) { return is_ident_start(c) || (c >= '0' && c <= '9'); }
-
-std::optional<EncodingError> check_encoding(std::string_view s) {
-  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
-  const std::size_t n = s.size();
-  for (std::size_t i = 0; i < n;) {
-    unsigned char c = p[i];
-    if (c == 0) return EncodingError{i, "NUL byte"};
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    int len = 0;
-    unsigned cp = 0;
-    if ((c & 0xE0) == 0xC0) len = 2, cp = c & 0x1Fu;
-    else if ((c & 0xF0) == 0xE0) len = 3, cp = c & 0x0Fu;
-    else if ((c & 0xF8) == 0xF0) len = 4, cp = c & 0x07u;
-    else return EncodingError{i, "invalid UTF-8"};
-    if (i + static_cast<std::size_t>(len) > n) return EncodingError{i, "invalid UTF-8 (truncated sequence)"};
-    for (int k = 1; k < len; ++k) {
-      if ((p[i + k] & 0xC0) != 0x80) return EncodingError{i, "invalid UTF-8"};
-      cp = (cp << 6) | (p[i + k] & 0x3Fu);
-    }
-    if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF ||
-        (cp >= 0xD800 && cp <= 0xDFFF))
-      return EncodingError{i, "invalid UTF-8 (overlong or out-of-range sequence)"};
-    if (cp == 0xFEFF) return EncodingError{i, "byte-order mark (U+FEFF) inside the file"};
-    i += static_cast<std::size_t>(len);
-  }
-  return std::nullopt;
-}
 
 // Removes comments from one logical line, tracking /* */ across lines. Returns the line with each
 // comment replaced by a space.
@@ -301,6 +268,36 @@ std::string human_size(std::size_t bytes) {
 }
 
 }  // namespace
+
+std::optional<EncodingProblem> check_encoding(std::string_view s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n;) {
+    unsigned char c = p[i];
+    if (c == 0) return EncodingProblem{i, "NUL byte"};
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    int len = 0;
+    unsigned cp = 0;
+    if ((c & 0xE0) == 0xC0) len = 2, cp = c & 0x1Fu;
+    else if ((c & 0xF0) == 0xE0) len = 3, cp = c & 0x0Fu;
+    else if ((c & 0xF8) == 0xF0) len = 4, cp = c & 0x07u;
+    else return EncodingProblem{i, "invalid UTF-8"};
+    if (i + static_cast<std::size_t>(len) > n) return EncodingProblem{i, "invalid UTF-8 (truncated sequence)"};
+    for (int k = 1; k < len; ++k) {
+      if ((p[i + k] & 0xC0) != 0x80) return EncodingProblem{i, "invalid UTF-8"};
+      cp = (cp << 6) | (p[i + k] & 0x3Fu);
+    }
+    if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF ||
+        (cp >= 0xD800 && cp <= 0xDFFF))
+      return EncodingProblem{i, "invalid UTF-8 (overlong or out-of-range sequence)"};
+    if (cp == 0xFEFF) return EncodingProblem{i, "byte-order mark (U+FEFF) inside the file"};
+    i += static_cast<std::size_t>(len);
+  }
+  return std::nullopt;
+}
 
 // --- the preprocessor -------------------------------------------------------------------------
 

@@ -174,20 +174,14 @@ std::string input_problem(const std::string& data, std::size_t max) {
   if (data.size() > max)
     return "file is " + std::to_string(data.size() >> 20) + " MiB, over the " + std::to_string(max >> 20) +
            " MiB limit for a shader";
-  for (std::size_t i = 0; i < data.size(); ++i)
-    if (data[i] == '\0') return "binary file (NUL byte at offset " + std::to_string(i) + "), not GLSL source";
-  std::size_t i = 0;
-  while (i < data.size()) {
-    unsigned char c = static_cast<unsigned char>(data[i]);
-    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
-    bool ok = n != 0 && i + n <= data.size();
-    for (std::size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(data[i + k]) & 0xC0) == 0x80;
-    if (!ok) return "not UTF-8 text (invalid byte 0x" + [&] {
-        char b[8];
-        std::snprintf(b, sizeof b, "%02X", c);
-        return std::string(b);
-      }() + " at offset " + std::to_string(i) + ")";
-    i += n;
+  // The preprocessor's own check (a leading byte-order mark is allowed: it strips it).
+  const std::size_t bom = data.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  if (auto p = pp::check_encoding(std::string_view(data).substr(bom))) {
+    const std::size_t at = p->offset + bom;
+    if (data[at] == '\0') return "binary file (NUL byte at offset " + std::to_string(at) + "), not GLSL source";
+    char b[8];
+    std::snprintf(b, sizeof b, "%02X", static_cast<unsigned>(static_cast<unsigned char>(data[at])));
+    return "not UTF-8 text (" + p->message + ", byte 0x" + b + " at offset " + std::to_string(at) + ")";
   }
   return {};
 }

@@ -219,6 +219,14 @@ class Preprocessor {
   std::unique_ptr<Impl> impl_;
 };
 
+// What makes text unusable as GLSL source: a NUL byte, invalid UTF-8 (overlong and surrogate
+// sequences included), or a byte-order mark anywhere but the start (strip that one first).
+struct EncodingProblem {
+  std::size_t offset = 0;  // of the offending byte
+  std::string message;     // "NUL byte", "invalid UTF-8", ...
+};
+std::optional<EncodingProblem> check_encoding(std::string_view text);
+
 // The library's own glsl/ folder: $SHADEBOOK_GLSL_DIR, else beside the running program
 // (<prefix>/share/shadebook/glsl for an installed one), else the source tree it was built from.
 std::string library_glsl_dir();
