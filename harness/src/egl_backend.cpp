@@ -88,6 +88,8 @@ class EglContext : public Context {
     info.renderer = reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
     info.version = reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
     info.glsl = reinterpret_cast<const char*>(gl_.GetString(GL_SHADING_LANGUAGE_VERSION));
+    const std::string gl_ext = context_extensions(gl_);
+    info.extensions += (info.extensions.empty() || gl_ext.empty() ? "" : " ") + gl_ext;
     info_ = std::move(info);
     check_gl(gl_, "context creation");
   }

@@ -1,14 +1,17 @@
-// harness/src/executor.cpp: compile, upload, draw, read back.
+// harness/src/executor.cpp: compile, upload, draw or dispatch, read back.
 #include "shadebook/harness/executor.hpp"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <sstream>
+
+#include "shadebook/validate/validate.hpp"
 
 namespace shadebook::harness {
 
@@ -23,7 +26,61 @@ struct Executor::Program {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+// Adds the time since it was made (or since the last lap) to one of the Timings.
+class Stopwatch {
+ public:
+  Stopwatch() : t_(Clock::now()) {}
+  void lap(double& into) {
+    const auto now = Clock::now();
+    into += std::chrono::duration<double>(now - t_).count();
+    t_ = now;
+  }
+
+ private:
+  Clock::time_point t_;
+};
+
+// The GL version a context reports ("4.5 (Core Profile) Mesa 22.3.6", "OpenGL ES 3.2 Mesa ...").
+std::pair<int, int> gl_version(const std::string& v) {
+  std::size_t i = v.find_first_of("0123456789");
+  int major = 0, minor = 0;
+  if (i != std::string::npos) std::sscanf(v.c_str() + i, "%d.%d", &major, &minor);
+  return {major, minor};
+}
+
+validate::Stage validator_stage(GLenum type) {
+  return type == GL_COMPUTE_SHADER ? validate::Stage::comp
+         : type == GL_VERTEX_SHADER ? validate::Stage::vert
+                                    : validate::Stage::frag;
+}
+
+// Texel (or element) layout of the inputs: chunk c of sample s of a batch of n samples.
+// sample_major: sample s's floats at s * stride (storage buffers); else chunk-major texels,
+// chunk c of sample s at texel c * stride + s (stride: samples per chunk).
+void pack(const std::vector<float>& inputs, std::size_t base, std::size_t n, std::size_t in_floats,
+          std::size_t stride, std::vector<float>& out, bool sample_major) {
+  std::fill(out.begin(), out.end(), 0.f);
+  for (std::size_t s = 0; s < n; ++s)
+    for (std::size_t f = 0; f < in_floats; ++f) {
+      const std::size_t c = f / 4;
+      const std::size_t at = sample_major ? s * stride + f : (c * stride + s) * 4 + f % 4;
+      out[at] = inputs[(base + s) * in_floats + f];
+    }
+}
+
 }  // namespace
+
+std::string context_unsupported(const ContextInfo& info, pp::Target target, Stage stage) {
+  const auto [major, minor] = gl_version(info.version);
+  const bool es = info.version.find("OpenGL ES") != std::string::npos;
+  if (stage == Stage::comp && !(es ? major > 3 || (major == 3 && minor >= 1) : major > 4 || (major == 4 && minor >= 3)))
+    return "the context (" + info.version + ") has no compute shaders (GL 4.3 / GLES 3.1)";
+  if (target == pp::Target::vk450 && !has_extension(info.extensions, "GL_ARB_gl_spirv"))
+    return "the context (" + info.version + ") offers no GL_ARB_gl_spirv";
+  return "";
+}
 
 Executor::Executor(Context& context, std::string glsl_root, Grid grid)
     : ctx_(context), root_(std::move(glsl_root)), grid_(grid) {
@@ -40,10 +97,239 @@ Executor::Executor(Context& context, std::string glsl_root, Grid grid)
   check_gl(gl, "vertex buffer setup");
 }
 
-// The vertex stage: one point per sample, inputs by gl_VertexID, every output chunk captured by
-// transform feedback (interleaved) into one buffer; nothing is rasterised.
-std::vector<float> Executor::run_vertex(const Function& fn, const StructTable& structs, pp::Target target,
-                                        const std::vector<float>& inputs, std::size_t count) {
+Executor::~Executor() {
+  const Gl& gl = ctx_.gl();
+  programs_.clear();
+  gl.DeleteBuffers(1, &vbo_);
+  gl.DeleteVertexArrays(1, &vao_);
+}
+
+GLuint Executor::shader(const KernelText& k, GLenum type, const std::string& text, const pp::SourceMap* map,
+                        const std::string& what) {
+  const Gl& gl = ctx_.gl();
+  if (!k.spirv) return compile_shader(gl, type, text, map, what);
+  const pp::SourceMap none;
+  validate::Spirv spv = validate::spirv_for_opengl(text, map ? *map : none, validator_stage(type), what);
+  if (!spv.ok()) {
+    std::string log;
+    for (const auto& d : spv.diagnostics) log += pp::format(d);
+    throw CompileError(what + " does not compile to SPIR-V (glslang, OpenGL client):\n" + log);
+  }
+  return spirv_shader(gl, type, spv.words, what);
+}
+
+Executor::Program& Executor::program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
+                                     int pass) {
+  std::string key = fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target)) + "|" +
+                    std::string(stage_name(stage)) + "|" + std::to_string(pass) +
+                    (includes_ == Includes::driver ? "|driver" : "");
+  auto it = programs_.find(key);
+  if (it != programs_.end()) return *it->second;
+
+  Stopwatch watch;
+  const Gl& gl = ctx_.gl();
+  auto p = std::make_unique<Program>();
+  p->gl = &gl;
+  p->text = generate(fn, structs, target, stage, grid_, pass);
+
+  if (includes_ == Includes::driver) {
+    // The driver's own #include: no preprocessor, no SourceMap (its log names its own strings).
+    if (pp::target_is_es(target) || stage != Stage::frag || p->text.spirv)
+      throw GlError("driver includes: GL_ARB_shading_language_include is for desktop GL fragment kernels here");
+    register_named_strings();
+    const std::string text = std::string(pp::target_version_line(target)) +
+                             "\n#extension GL_ARB_shading_language_include : require\n" + p->text.wrapper;
+    const std::string what = "driver-included kernel of " + fn.sig.display();
+    watch.lap(timings_.generate);
+    GLuint vs = compile_shader(gl, GL_VERTEX_SHADER, p->text.other, nullptr, "vertex shader for " + what);
+    GLuint fs = 0;
+    try {
+      // Search path "/.": Mesa 22.3 rejects "/" itself (GL_INVALID_VALUE).
+      fs = compile_shader(gl, GL_FRAGMENT_SHADER, text, nullptr, what, "/.");
+    } catch (...) {
+      gl.DeleteShader(vs);
+      throw;
+    }
+    p->id = link_program(gl, {vs, fs}, {{0, "sb_harness_pos"}}, what);
+    watch.lap(timings_.compile);
+    ++timings_.programs;
+    auto& ref = *p;
+    programs_[key] = std::move(p);
+    return ref;
+  }
+
+  pp::FileSystemHost host;
+  pp::Options opt;
+  opt.include_dirs = {root_};
+  opt.target = target;
+  // No #line directives: Mesa 22.3 applies "#line N S"'s line but prints source 0 in its logs, so
+  // numeric mode would map library errors to the wrapper. Without them, the driver reports the
+  // flattened text's own lines in source 0, which the SourceMap maps to the file the user wrote.
+  opt.lines = pp::LineMode::none;
+  pp::Preprocessor pre(host, opt);
+  const std::string name = "<harness " + fn.sig.name + " " + std::string(pp::target_name(target)) + ">";
+  pp::Result r = pre.run_text(p->text.wrapper, name, root_);
+  if (!r.ok) {
+    std::string log;
+    for (const auto& d : host.diagnostics) log += pp::format(d);
+    throw CompileError("the kernel for " + fn.sig.display() + " does not preprocess:\n" + log);
+  }
+  // ES 3.00 has no compute stage: its kernel runs as ES 3.10, whose language is a superset.
+  constexpr std::string_view kEs300 = "#version 300 es";
+  if (stage == Stage::comp && target == pp::Target::es300 && r.text.compare(0, kEs300.size(), kEs300) == 0)
+    r.text.replace(0, kEs300.size(), "#version 310 es");
+  if (const char* keep = std::getenv("SHADEBOOK_KEEP_KERNELS")) {  // debugging: the exact text compiled
+    std::string path = std::string(keep) + "/" + fn.sig.name + "_" + std::to_string(std::hash<std::string>{}(key) % 100000) +
+                       "_" + std::string(pp::target_name(target)) + "_" + std::string(stage_name(stage)) + "_" +
+                       std::to_string(pass) + ".glsl";
+    if (std::FILE* f = std::fopen(path.c_str(), "w")) {
+      std::fputs(r.text.c_str(), f);
+      std::fclose(f);
+    }
+  }
+  watch.lap(timings_.generate);
+  const std::string what = std::string(stage_name(stage)) + " kernel of " + fn.sig.display() + " for " +
+                           std::string(pp::target_name(target));
+  // The library kernel is the stage under test; the other one is the harness's own.
+  const GLenum kernel_type = stage == Stage::comp ? GL_COMPUTE_SHADER
+                             : stage == Stage::vert ? GL_VERTEX_SHADER
+                                                    : GL_FRAGMENT_SHADER;
+  const GLenum other_type = stage == Stage::vert ? GL_FRAGMENT_SHADER : GL_VERTEX_SHADER;
+  std::vector<GLuint> shaders;
+  try {
+    shaders.push_back(shader(p->text, kernel_type, r.text, &r.map, what));
+    if (!p->text.other.empty())
+      shaders.push_back(shader(p->text, other_type, p->text.other, nullptr, "the harness's shader for " + what));
+  } catch (...) {
+    for (GLuint s : shaders) gl.DeleteShader(s);
+    throw;
+  }
+  p->id = gl.CreateProgram();
+  for (GLuint s : shaders) gl.AttachShader(p->id, s);
+  if (!p->text.spirv)  // SPIR-V carries its locations
+    for (std::size_t i = 0; i < p->text.attributes.size(); ++i)
+      gl.BindAttribLocation(p->id, static_cast<GLuint>(i), p->text.attributes[i].c_str());
+  if (p->text.capture == Capture::transform_feedback) {
+    std::vector<const char*> names;
+    for (const auto& n : p->text.captured) names.push_back(n.c_str());
+    gl.TransformFeedbackVaryings(p->id, static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
+  }
+  gl.LinkProgram(p->id);
+  for (GLuint s : shaders) gl.DeleteShader(s);
+  check_gl(gl, ("linking " + what).c_str());
+  GLint ok = 0;
+  gl.GetProgramiv(p->id, GL_LINK_STATUS, &ok);
+  if (!ok) throw CompileError(what + " does not link:\n" + r.map.map_log(program_log(gl, p->id)));
+  watch.lap(timings_.compile);
+  ++timings_.programs;
+  auto& ref = *p;
+  programs_[key] = std::move(p);
+  return ref;
+}
+
+void Executor::register_named_strings() {
+  if (named_strings_) return;
+  const Gl& gl = ctx_.gl();
+  if (!gl.NamedStringARB) throw GlError("driver includes: the context offers no GL_ARB_shading_language_include");
+  // Every library file under its root-relative name: "/shadebook/lighting/phong.glsl".
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root_)) {
+    if (!e.is_regular_file() || e.path().extension() != ".glsl") continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string name = "/" + std::filesystem::relative(e.path(), root_).generic_string();
+    const std::string body = text.str();
+    gl.NamedStringARB(GL_SHADER_INCLUDE_ARB, static_cast<GLint>(name.size()), name.c_str(), static_cast<GLint>(body.size()),
+                      body.c_str());
+  }
+  check_gl(gl, "glNamedStringARB for the library");
+  named_strings_ = true;
+}
+
+void Executor::compile(const Function& fn, const StructTable& structs, pp::Target target, Stage stage) {
+  const int n = passes(layout_of(fn.sig, structs), target, stage);
+  for (int pass = 0; pass < n; ++pass) program(fn, structs, target, stage, pass);
+}
+
+std::vector<float> Executor::run(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
+                                 const std::vector<float>& inputs, std::size_t count) {
+  if (std::string why = context_unsupported(ctx_.info(), target, stage); !why.empty()) throw GlError(why);
+  timings_.samples += count;
+  if (stage == Stage::comp) return run_compute(fn, structs, target, inputs, count);
+  if (stage == Stage::vert && vertex_capture(target) == VertexCapture::transform_feedback)
+    return run_feedback(fn, structs, target, inputs, count);
+  return run_targets(fn, structs, target, stage, inputs, count);
+}
+
+// The compute stage: inputs and results in storage buffers, one invocation per sample.
+std::vector<float> Executor::run_compute(const Function& fn, const StructTable& structs, pp::Target target,
+                                         const std::vector<float>& inputs, std::size_t count) {
+  const Gl& gl = ctx_.gl();
+  if (!gl.DispatchCompute || !gl.MemoryBarrier) throw GlError("the context offers no glDispatchCompute");
+  const Layout l = layout_of(fn.sig, structs);
+  const std::size_t batch = static_cast<std::size_t>(grid_.width) * static_cast<std::size_t>(grid_.height);
+  const auto in_chunks = static_cast<std::size_t>(std::max(1, l.in_chunks()));
+  const auto out_chunks = static_cast<std::size_t>(l.out_chunks());
+  const auto in_floats = static_cast<std::size_t>(l.in_floats), out_floats = static_cast<std::size_t>(l.out_floats);
+  const std::size_t groups_per_batch = (batch + kComputeGroup - 1) / kComputeGroup;
+  const std::size_t padded = groups_per_batch * kComputeGroup;  // every invocation has its element
+  std::vector<float> out(count * out_floats);
+  Program& p = program(fn, structs, target, Stage::comp, 0);
+  GLuint bufs[2] = {0, 0};
+  gl.GenBuffers(2, bufs);
+  auto cleanup = [&] {
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, 0);
+    gl.DeleteBuffers(2, bufs);
+    gl.UseProgram(0);
+  };
+  try {
+    std::vector<float> elements(padded * in_chunks * 4);
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[1]);
+    gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(padded * out_chunks * 4 * sizeof(float)), nullptr,
+                  GL_STREAM_READ);
+    check_gl(gl, "storage buffer setup");
+    for (std::size_t base = 0; base < count; base += batch) {
+      const std::size_t n = std::min(batch, count - base);
+      Stopwatch watch;
+      pack(inputs, base, n, in_floats, in_chunks * 4, elements, true);
+      gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[0]);
+      gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(elements.size() * sizeof(float)), elements.data(),
+                    GL_STREAM_DRAW);
+      gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, bufs[0]);
+      gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, bufs[1]);
+      check_gl(gl, "uploading the inputs");
+      watch.lap(timings_.upload);
+      gl.UseProgram(p.id);
+      gl.DispatchCompute(static_cast<GLuint>(groups_per_batch), 1, 1);
+      gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+      gl.Finish();
+      check_gl(gl, "dispatching the compute kernel");
+      watch.lap(timings_.execute);
+      gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[1]);
+      const auto bytes = static_cast<GLsizeiptr>(n * out_chunks * 4 * sizeof(float));
+      const auto* mapped = static_cast<const float*>(gl.MapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, bytes, GL_MAP_READ_BIT));
+      check_gl(gl, "mapping the results");
+      if (!mapped) throw GlError("glMapBufferRange returned null for the results");
+      for (std::size_t s = 0; s < n; ++s)
+        std::memcpy(&out[(base + s) * out_floats], mapped + s * out_chunks * 4, out_floats * sizeof(float));
+      gl.UnmapBuffer(GL_SHADER_STORAGE_BUFFER);
+      check_gl(gl, "unmapping the results");
+      watch.lap(timings_.readback);
+    }
+  } catch (...) {
+    cleanup();
+    throw;
+  }
+  cleanup();
+  check_gl(gl, "releasing the storage buffers");
+  return out;
+}
+
+// The vertex stage through transform feedback: one point per sample, inputs by gl_VertexID,
+// every output chunk captured (interleaved) into one buffer; nothing is rasterised.
+std::vector<float> Executor::run_feedback(const Function& fn, const StructTable& structs, pp::Target target,
+                                          const std::vector<float>& inputs, std::size_t count) {
   const Gl& gl = ctx_.gl();
   const Layout l = layout_of(fn.sig, structs);
   const int W = grid_.width, H = grid_.height;
@@ -69,6 +355,8 @@ std::vector<float> Executor::run_vertex(const Function& fn, const StructTable& s
     gl.DeleteVertexArrays(1, &vao);
     gl.DeleteBuffers(1, &buf);
     gl.DeleteTextures(1, &tex);
+    gl.UseProgram(0);
+    gl.BindVertexArray(vao_);
   };
   try {
     gl.ActiveTexture(GL_TEXTURE0);
@@ -89,13 +377,12 @@ std::vector<float> Executor::run_vertex(const Function& fn, const StructTable& s
     std::vector<float> texels(per_draw * static_cast<std::size_t>(in_chunks) * 4);
     for (std::size_t base = 0; base < count; base += per_draw) {
       const std::size_t n = std::min(per_draw, count - base);
-      std::fill(texels.begin(), texels.end(), 0.f);
-      for (std::size_t s = 0; s < n; ++s)
-        for (std::size_t f = 0; f < in_floats; ++f)
-          texels[((f / 4) * per_draw + s) * 4 + f % 4] = inputs[(base + s) * in_floats + f];
+      Stopwatch watch;
+      pack(inputs, base, n, in_floats, per_draw, texels, false);
       gl.BindTexture(GL_TEXTURE_2D, tex);
       gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H * in_chunks, 0, GL_RGBA, GL_FLOAT, texels.data());
       check_gl(gl, "uploading the inputs");
+      watch.lap(timings_.upload);
       gl.UseProgram(p.id);
       GLint loc = gl.GetUniformLocation(p.id, "sb_harness_in");
       if (loc >= 0) gl.Uniform1i(loc, 0);
@@ -111,21 +398,21 @@ std::vector<float> Executor::run_vertex(const Function& fn, const StructTable& s
         gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(m));
         gl.EndTransformFeedback();
         gl.Disable(GL_RASTERIZER_DISCARD);
+        gl.Finish();
         check_gl(gl, "drawing with transform feedback");
+        watch.lap(timings_.execute);
         const auto bytes = static_cast<GLsizeiptr>(m * out_chunks * 4 * sizeof(float));
         const auto* mapped =
             static_cast<const float*>(gl.MapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, GL_MAP_READ_BIT));
         check_gl(gl, "mapping the captured results");
         if (!mapped) throw GlError("glMapBufferRange returned null for the captured results");
         for (std::size_t s = 0; s < m; ++s)
-          for (std::size_t f = 0; f < out_floats; ++f)
-            out[(base + sub + s) * out_floats + f] = mapped[s * out_chunks * 4 + f];
+          std::memcpy(&out[(base + sub + s) * out_floats], mapped + s * out_chunks * 4, out_floats * sizeof(float));
         gl.UnmapBuffer(GL_TRANSFORM_FEEDBACK_BUFFER);
         check_gl(gl, "unmapping the captured results");
+        watch.lap(timings_.readback);
       }
     }
-    gl.UseProgram(0);
-    gl.BindVertexArray(vao_);
   } catch (...) {
     cleanup();
     throw;
@@ -135,129 +422,10 @@ std::vector<float> Executor::run_vertex(const Function& fn, const StructTable& s
   return out;
 }
 
-Executor::~Executor() {
-  const Gl& gl = ctx_.gl();
-  programs_.clear();
-  gl.DeleteBuffers(1, &vbo_);
-  gl.DeleteVertexArrays(1, &vao_);
-}
-
-Executor::Program& Executor::program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
-                                     int pass) {
-  std::string key = fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target)) + "|" +
-                    std::string(stage_name(stage)) + "|" + std::to_string(pass) +
-                    (includes_ == Includes::driver ? "|driver" : "");
-  auto it = programs_.find(key);
-  if (it != programs_.end()) return *it->second;
-
-  const Gl& gl = ctx_.gl();
-  auto p = std::make_unique<Program>();
-  p->gl = &gl;
-  p->text = generate(fn, structs, target, stage, grid_, pass);
-
-  if (includes_ == Includes::driver) {
-    // The driver's own #include: no preprocessor, no SourceMap (its log names its own strings).
-    if (pp::target_is_es(target) || stage != Stage::frag)
-      throw GlError("driver includes: GL_ARB_shading_language_include is for desktop GL fragment kernels here");
-    register_named_strings();
-    const std::string text = std::string(pp::target_version_line(target)) +
-                             "\n#extension GL_ARB_shading_language_include : require\n" + p->text.wrapper;
-    const std::string what = "driver-included kernel of " + fn.sig.display();
-    GLuint vs = compile_shader(gl, GL_VERTEX_SHADER, p->text.other, nullptr, "vertex shader for " + what);
-    GLuint fs = 0;
-    try {
-      // Search path "/.": Mesa 22.3 rejects "/" itself (GL_INVALID_VALUE).
-      fs = compile_shader(gl, GL_FRAGMENT_SHADER, text, nullptr, what, "/.");
-    } catch (...) {
-      gl.DeleteShader(vs);
-      throw;
-    }
-    p->id = link_program(gl, {vs, fs}, {{0, "sb_harness_pos"}}, what);
-    auto& ref = *p;
-    programs_[key] = std::move(p);
-    return ref;
-  }
-
-  pp::FileSystemHost host;
-  pp::Options opt;
-  opt.include_dirs = {root_};
-  opt.target = target;
-  // No #line directives: Mesa 22.3 applies "#line N S"'s line but prints source 0 in its logs, so
-  // numeric mode would map library errors to the wrapper. Without them, the driver reports the
-  // flattened text's own lines in source 0, which the SourceMap maps to the file the user wrote.
-  opt.lines = pp::LineMode::none;
-  pp::Preprocessor pre(host, opt);
-  const std::string name = "<harness " + fn.sig.name + " " + std::string(pp::target_name(target)) + ">";
-  pp::Result r = pre.run_text(p->text.wrapper, name, root_);
-  if (!r.ok) {
-    std::string log;
-    for (const auto& d : host.diagnostics) log += pp::format(d);
-    throw CompileError("the kernel for " + fn.sig.display() + " does not preprocess:\n" + log);
-  }
-  if (const char* keep = std::getenv("SHADEBOOK_KEEP_KERNELS")) {  // debugging: the exact text compiled
-    std::string path = std::string(keep) + "/" + fn.sig.name + "_" + std::to_string(std::hash<std::string>{}(key) % 100000) +
-                       "_" + std::string(pp::target_name(target)) + "_" + std::to_string(pass) + ".frag";
-    if (std::FILE* f = std::fopen(path.c_str(), "w")) {
-      std::fputs(r.text.c_str(), f);
-      std::fclose(f);
-    }
-  }
-    const std::string what = std::string(stage_name(stage)) + " kernel of " + fn.sig.display() + " for " +
-                           std::string(pp::target_name(target));
-  // The library kernel is the stage under test; the other one is the harness's own.
-  const bool vert = stage == Stage::vert;
-  GLuint vs = 0, fs = 0;
-  vs = vert ? compile_shader(gl, GL_VERTEX_SHADER, r.text, &r.map, what)
-            : compile_shader(gl, GL_VERTEX_SHADER, p->text.other, nullptr, "vertex shader for " + what);
-  try {
-    fs = vert ? compile_shader(gl, GL_FRAGMENT_SHADER, p->text.other, nullptr, "fragment shader for " + what)
-              : compile_shader(gl, GL_FRAGMENT_SHADER, r.text, &r.map, what);
-  } catch (...) {
-    gl.DeleteShader(vs);
-    throw;
-  }
-  p->id = gl.CreateProgram();
-  gl.AttachShader(p->id, vs);
-  gl.AttachShader(p->id, fs);
-  gl.BindAttribLocation(p->id, 0, "sb_harness_pos");
-  if (vert) {
-    std::vector<const char*> names;
-    for (const auto& n : p->text.captured) names.push_back(n.c_str());
-    gl.TransformFeedbackVaryings(p->id, static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
-  }
-  gl.LinkProgram(p->id);
-  gl.DeleteShader(vs);
-  gl.DeleteShader(fs);
-  check_gl(gl, ("linking " + what).c_str());
-  GLint ok = 0;
-  gl.GetProgramiv(p->id, GL_LINK_STATUS, &ok);
-  if (!ok) throw CompileError(what + " does not link:\n" + r.map.map_log(program_log(gl, p->id)));
-  auto& ref = *p;
-  programs_[key] = std::move(p);
-  return ref;
-}
-
-void Executor::register_named_strings() {
-  if (named_strings_) return;
-  const Gl& gl = ctx_.gl();
-  if (!gl.NamedStringARB) throw GlError("driver includes: the context offers no GL_ARB_shading_language_include");
-  // Every library file under its root-relative name: "/shadebook/lighting/phong.glsl".
-  for (const auto& e : std::filesystem::recursive_directory_iterator(root_)) {
-    if (!e.is_regular_file() || e.path().extension() != ".glsl") continue;
-    std::ifstream in(e.path(), std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string name = "/" + std::filesystem::relative(e.path(), root_).generic_string();
-    const std::string body = text.str();
-    gl.NamedStringARB(GL_SHADER_INCLUDE_ARB, static_cast<GLint>(name.size()), name.c_str(), static_cast<GLint>(body.size()),
-                      body.c_str());
-  }
-  check_gl(gl, "glNamedStringARB for the library");
-  named_strings_ = true;
-}
-
-std::vector<float> Executor::run(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
-                                 const std::vector<float>& inputs, std::size_t count) {
+// Results in RGBA32F render targets, inputs in a texture: the fragment stage (a triangle covering
+// the viewport) and the vertex stage through varyings (one point per sample, on its pixel).
+std::vector<float> Executor::run_targets(const Function& fn, const StructTable& structs, pp::Target target,
+                                         Stage stage, const std::vector<float>& inputs, std::size_t count) {
   const Gl& gl = ctx_.gl();
   const Layout l = layout_of(fn.sig, structs);
   const int W = grid_.width, H = grid_.height;
@@ -267,18 +435,33 @@ std::vector<float> Executor::run(const Function& fn, const StructTable& structs,
   const auto out_floats = static_cast<std::size_t>(l.out_floats);
   std::vector<float> out(count * out_floats);
   const int npass = passes(l, target, stage);
+  const bool points = stage == Stage::vert;  // one point per sample, which fetches its inputs itself
+  if (points) {
+    GLint units = 0;
+    gl.GetIntegerv(GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS, &units);
+    if (units < 1) throw GlError("the context has no vertex texture units (GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS is 0)");
+  }
 
-  if (stage == Stage::vert) return run_vertex(fn, structs, target, inputs, count);
-  GLuint tex = 0, fbo = 0;
+  GLuint tex = 0, fbo = 0, pvao = 0, pvbo = 0;
   std::vector<GLuint> targets(4);
   gl.GenTextures(1, &tex);
   gl.GenFramebuffers(1, &fbo);
   gl.GenTextures(4, targets.data());
+  if (points) {
+    gl.GenVertexArrays(1, &pvao);
+    gl.GenBuffers(1, &pvbo);
+  }
   auto cleanup = [&] {
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl.DeleteFramebuffers(1, &fbo);
     gl.DeleteTextures(4, targets.data());
     gl.DeleteTextures(1, &tex);
+    if (points) {
+      gl.DeleteBuffers(1, &pvbo);
+      gl.DeleteVertexArrays(1, &pvao);
+    }
+    gl.UseProgram(0);
+    gl.BindVertexArray(vao_);
   };
   try {
     gl.ActiveTexture(GL_TEXTURE0);
@@ -302,24 +485,45 @@ std::vector<float> Executor::run(const Function& fn, const StructTable& structs,
     gl.Disable(GL_DITHER);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    if (points) {
+      // Point s: its pixel's centre in clip space (x, y), then in pixels (the texel it fetches).
+      std::vector<float> vertices(per_draw * 4);
+      for (std::size_t s = 0; s < per_draw; ++s) {
+        const auto x = static_cast<float>(s % static_cast<std::size_t>(W)) + 0.5f;
+        const auto y = static_cast<float>(s / static_cast<std::size_t>(W)) + 0.5f;
+        float* v = &vertices[s * 4];
+        v[0] = 2.f * x / static_cast<float>(W) - 1.f;
+        v[1] = 2.f * y / static_cast<float>(H) - 1.f;
+        v[2] = x;
+        v[3] = y;
+      }
+      gl.BindVertexArray(pvao);
+      gl.BindBuffer(GL_ARRAY_BUFFER, pvbo);
+      gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
+                    GL_STATIC_DRAW);
+      for (GLuint a = 0; a < 2; ++a) {
+        gl.EnableVertexAttribArray(a);
+        gl.VertexAttribPointer(a, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
+                               reinterpret_cast<const void*>(a * 2 * sizeof(float)));
+      }
+      check_gl(gl, "point vertices setup");
+    }
 
     std::vector<float> texels(per_draw * static_cast<std::size_t>(in_chunks) * 4);
     std::vector<float> readback(per_draw * 4);
     for (std::size_t base = 0; base < count; base += per_draw) {
       const std::size_t n = std::min(per_draw, count - base);
-      std::fill(texels.begin(), texels.end(), 0.f);
-      for (std::size_t s = 0; s < n; ++s)
-        for (std::size_t f = 0; f < in_floats; ++f) {
-          std::size_t c = f / 4;
-          texels[(c * per_draw + s) * 4 + f % 4] = inputs[(base + s) * in_floats + f];
-        }
+      Stopwatch watch;
+      pack(inputs, base, n, in_floats, per_draw, texels, false);
       gl.BindTexture(GL_TEXTURE_2D, tex);
       gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H * in_chunks, 0, GL_RGBA, GL_FLOAT, texels.data());
       check_gl(gl, "uploading the inputs");
+      watch.lap(timings_.upload);
       for (int pass = 0; pass < npass; ++pass) {
         Program& p = program(fn, structs, target, stage, pass);
+        watch = Stopwatch();
         gl.UseProgram(p.id);
-        GLint loc = gl.GetUniformLocation(p.id, "sb_harness_in");
+        GLint loc = p.text.spirv ? -1 : gl.GetUniformLocation(p.id, "sb_harness_in");
         if (loc >= 0) gl.Uniform1i(loc, 0);
         check_gl(gl, "binding the kernel");
         std::vector<GLenum> bufs;
@@ -335,9 +539,16 @@ std::vector<float> Executor::run(const Function& fn, const StructTable& structs,
         GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE)
           throw GlError("the RGBA32F framebuffer is incomplete (status 0x" + std::to_string(status) + ")");
-        gl.BindVertexArray(vao_);
-        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+        if (points) {
+          gl.BindVertexArray(pvao);
+          gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(per_draw));
+        } else {
+          gl.BindVertexArray(vao_);
+          gl.DrawArrays(GL_TRIANGLES, 0, 3);
+        }
+        gl.Finish();
         check_gl(gl, "drawing");
+        watch.lap(timings_.execute);
         for (int i = 0; i < p.text.chunks; ++i) {
           gl.ReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
           gl.ReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, readback.data());
@@ -349,9 +560,9 @@ std::vector<float> Executor::run(const Function& fn, const StructTable& structs,
               if (f < out_floats) out[(base + s) * out_floats + f] = readback[s * 4 + j];
             }
         }
+        watch.lap(timings_.readback);
       }
     }
-    gl.UseProgram(0);
   } catch (...) {
     cleanup();
     throw;

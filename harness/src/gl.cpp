@@ -16,6 +16,50 @@ void Gl::load(ProcLoader loader) {
   NamedStringARB = reinterpret_cast<PFNGLNAMEDSTRINGARBPROC>(loader("glNamedStringARB"));
   CompileShaderIncludeARB = reinterpret_cast<PFNGLCOMPILESHADERINCLUDEARBPROC>(loader("glCompileShaderIncludeARB"));
   if (!NamedStringARB || !CompileShaderIncludeARB) NamedStringARB = nullptr, CompileShaderIncludeARB = nullptr;
+  DispatchCompute = reinterpret_cast<PFNGLDISPATCHCOMPUTEPROC>(loader("glDispatchCompute"));
+  MemoryBarrier = reinterpret_cast<PFNGLMEMORYBARRIERPROC>(loader("glMemoryBarrier"));
+  ShaderBinary = reinterpret_cast<PFNGLSHADERBINARYPROC>(loader("glShaderBinary"));
+  SpecializeShaderARB = reinterpret_cast<PFNGLSPECIALIZESHADERARBPROC>(loader("glSpecializeShaderARB"));
+}
+
+std::string context_extensions(const Gl& gl) {
+  GLint n = 0;
+  gl.GetIntegerv(GL_NUM_EXTENSIONS, &n);
+  std::string out;
+  for (GLint i = 0; i < n; ++i)
+    if (const auto* e = reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)))) {
+      if (!out.empty()) out += ' ';
+      out += e;
+    }
+  return out;
+}
+
+bool has_extension(const std::string& extensions, std::string_view name) {
+  std::size_t pos = 0;
+  while ((pos = extensions.find(name, pos)) != std::string::npos) {
+    const std::size_t end = pos + name.size();
+    if ((pos == 0 || extensions[pos - 1] == ' ') && (end == extensions.size() || extensions[end] == ' ')) return true;
+    pos = end;
+  }
+  return false;
+}
+
+GLuint spirv_shader(const Gl& gl, GLenum type, const std::vector<std::uint32_t>& words, const std::string& what) {
+  if (!gl.ShaderBinary || !gl.SpecializeShaderARB) throw GlError(what + ": the context offers no GL_ARB_gl_spirv");
+  GLuint s = gl.CreateShader(type);
+  gl.ShaderBinary(1, &s, GL_SHADER_BINARY_FORMAT_SPIR_V_ARB, words.data(),
+                  static_cast<GLsizei>(words.size() * sizeof(std::uint32_t)));
+  gl.SpecializeShaderARB(s, "main", 0, nullptr, nullptr);
+  GLint ok = 0;
+  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::string log = shader_log(gl, s);
+    gl.DeleteShader(s);
+    check_gl(gl, "glSpecializeShaderARB");
+    throw CompileError(what + " (SPIR-V) does not specialize:\n" + log);
+  }
+  check_gl(gl, ("loading the SPIR-V of " + what).c_str());
+  return s;
 }
 
 std::string gl_error_name(GLenum e) {

@@ -26,6 +26,7 @@ class OsmesaContext : public Context {
     info_.renderer = reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
     info_.version = reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
     info_.glsl = reinterpret_cast<const char*>(gl_.GetString(GL_SHADING_LANGUAGE_VERSION));
+    info_.extensions = context_extensions(gl_);
     check_gl(gl_, "context creation");
   }
 

@@ -22,7 +22,8 @@ namespace shadebook::harness {
 
 using nlohmann::json;
 
-ContextRequest request_for(pp::Target t) {
+ContextRequest request_for(pp::Target t, Stage s) {
+  if (s == Stage::comp && t == pp::Target::es300) return {Api::gles, 3, 1};
   switch (t) {
     case pp::Target::gl110:
     case pp::Target::gl120: return {Api::gl_compat, 3, 0};
@@ -36,10 +37,10 @@ ContextRequest request_for(pp::Target t) {
 }
 
 std::string unsupported_reason(const Config& c, pp::Target t, Stage s) {
-  if (t == pp::Target::vk450) return "vk450 runs through GL_ARB_gl_spirv (issue 6)";
   if (std::string why = stage_unsupported(t, s); !why.empty()) return why;
   if (c.backend == "osmesa" && pp::target_is_es(t)) return "OSMesa makes desktop GL contexts only";
-  if (c.driver == "softpipe" && t == pp::Target::gl450) return "softpipe offers OpenGL 3.3 at most";
+  if (c.driver == "softpipe" && (t == pp::Target::gl450 || t == pp::Target::vk450))
+    return "softpipe offers OpenGL 3.3 at most";
   return "";
 }
 
@@ -144,7 +145,10 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
       std::string ctx_error = backend_error;
       if (why.empty() && backend) {
         try {
-          ctx = backend->create(request_for(t));
+          ctx = backend->create(request_for(t, s));
+          // What this context cannot do (compute, GL_ARB_gl_spirv) is unsupported, not an error.
+          why = context_unsupported(ctx->info(), t, s);
+          if (!why.empty()) ctx.reset();
         } catch (const std::exception& e) {
           ctx_error = e.what();
         }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <set>
 #include <string>
 
 namespace {
@@ -39,6 +40,27 @@ std::string slurp(const fs::path& p) {
 
 const std::string kQuick = "--backend egl --driver llvmpipe --targets gl330,es300 --samples 1024 --filter sb_lerp ";
 
+TEST(CheckCli, StagesAndTheSpirvPathAreSelectable) {
+  const fs::path out = fs::temp_directory_path() / ("sb_check_stages_" + std::to_string(::getpid()) + ".json");
+  CliRun r = run("--backend egl --driver llvmpipe --targets vk450,gl120 --stages vert,comp --samples 512 "
+                 "--filter 'sb_lerp(float,float,float)' --format json -o " + out.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(slurp(out));
+  std::set<std::string> ran, not_applicable;
+  for (const auto& rec : j["results"]) {
+    const std::string cell = rec["stage"].get<std::string>() + " " + rec["target"].get<std::string>();
+    EXPECT_NE(rec["stage"], "frag") << rec.dump();
+    (rec["status"] == "unsupported" ? not_applicable : ran).insert(cell);
+    if (rec["status"] != "unsupported") {
+      EXPECT_EQ(rec["status"], "pass") << rec.dump(2);
+    }
+  }
+  EXPECT_EQ(ran, (std::set<std::string>{"vert vk450", "comp vk450", "vert gl120"}));
+  EXPECT_EQ(not_applicable, (std::set<std::string>{"comp gl120"}));
+  EXPECT_EQ(run("--stages frag,geom").status, 2);
+  fs::remove(out);
+}
+
 TEST(CheckCli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("--driver nouveau").status, 2);
   EXPECT_EQ(run("--format pdf").status, 2);
@@ -56,13 +78,16 @@ TEST(CheckCli, JsonHasOneRecordPerFunctionAndConfiguration) {
   EXPECT_EQ(r.status, 0) << r.out;
   nlohmann::json j = nlohmann::json::parse(slurp(out));
   EXPECT_EQ(j["seed"], 7);
-  ASSERT_EQ(j["results"].size(), 4u * 2u * 2u);  // sb_lerp's four overloads x two targets x frag, vert
+  // sb_lerp's four overloads x two targets x frag, vert, comp (gl330's compute: a not-applicable record)
+  ASSERT_EQ(j["results"].size(), 4u * 2u * 3u);
   for (const auto& rec : j["results"]) {
     for (const char* k : {"function", "file", "backend", "driver", "renderer", "target", "stage", "samples", "max_ulp",
                           "max_abs", "worst_input", "budget_ratio", "pass", "seed"})
       EXPECT_TRUE(rec.contains(k)) << k << " missing in " << rec.dump();
     EXPECT_EQ(rec["driver"], "llvmpipe");
-    EXPECT_TRUE(rec["pass"].get<bool>()) << rec.dump(2);
+    const bool applicable = !(rec["stage"] == "comp" && rec["target"] == "gl330");
+    EXPECT_EQ(rec["status"], applicable ? "pass" : "unsupported") << rec.dump(2);
+    EXPECT_EQ(rec["pass"].get<bool>(), applicable) << rec.dump(2);
   }
   // The same seed gives the same worst inputs; another seed, others.
   const fs::path again = out.string() + ".2";

@@ -137,14 +137,52 @@ TEST(Generator, Es100WritesOneOutputPerPass) {
 }
 
 TEST(Generator, OtherStagesAreNotSilentlyFragment) {
-  LibraryFile f = parse_library_file("/* targets: gl450 */\nfloat sb_f(float a) { return a; }\n", "f.glsl");
-  EXPECT_THROW(generate(f.functions[0], {}, pp::Target::gl450, Stage::comp, {}, 0), std::runtime_error);
-  EXPECT_THROW(generate(f.functions[0], {}, pp::Target::gl120, Stage::vert, {}, 0), std::runtime_error);
-  KernelText v = generate(f.functions[0], {}, pp::Target::gl450, Stage::vert, {}, 0);
+  LibraryFile f = parse_library_file("/* targets: gl120 gl330 gl450 es100 es300 vk450 */\nfloat sb_f(float a) { return a; }\n",
+                                     "f.glsl");
+  const Function& fn = f.functions[0];
+  const std::string call = "float sb_harness_ret = sb_f(sb_harness_a_a);";  // the same call block everywhere
+  // No compute stage before GLSL 4.30 / ES 3.10: an error, not a fragment kernel.
+  EXPECT_THROW(generate(fn, {}, pp::Target::gl330, Stage::comp, {}, 0), std::runtime_error);
+  EXPECT_THROW(generate(fn, {}, pp::Target::es100, Stage::comp, {}, 0), std::runtime_error);
+
+  KernelText v = generate(fn, {}, pp::Target::gl450, Stage::vert, {}, 0);
+  EXPECT_EQ(v.capture, Capture::transform_feedback);
   EXPECT_NE(v.wrapper.find("gl_VertexID"), std::string::npos) << v.wrapper;
-  EXPECT_NE(v.wrapper.find("float sb_harness_ret = sb_f(sb_harness_a_a);"), std::string::npos) << v.wrapper;  // the same call block
+  EXPECT_NE(v.wrapper.find(call), std::string::npos) << v.wrapper;
   ASSERT_EQ(v.captured.size(), 1u);
   EXPECT_EQ(v.captured[0], "sb_harness_out0");
+
+  // Before GLSL 1.30: a point per sample, a vertex texture fetch, a varying to a render target.
+  KernelText old = generate(fn, {}, pp::Target::gl120, Stage::vert, {}, 0);
+  EXPECT_EQ(old.capture, Capture::render_targets);
+  EXPECT_NE(old.wrapper.find("attribute vec2 sb_harness_texel;"), std::string::npos) << old.wrapper;
+  EXPECT_NE(old.wrapper.find("texture2DLod(sb_harness_in"), std::string::npos) << old.wrapper;
+  EXPECT_NE(old.wrapper.find("varying vec4 sb_harness_v0;"), std::string::npos) << old.wrapper;
+  EXPECT_NE(old.wrapper.find("sb_harness_v0 = r0;"), std::string::npos) << old.wrapper;
+  EXPECT_NE(old.wrapper.find(call), std::string::npos) << old.wrapper;
+  EXPECT_NE(old.other.find("gl_FragData[0] = sb_harness_v0;"), std::string::npos) << old.other;
+  EXPECT_EQ(old.wrapper.find("gl_VertexID"), std::string::npos) << old.wrapper;
+
+  // The compute stage: storage buffers in and out, one invocation per sample.
+  KernelText c = generate(fn, {}, pp::Target::es300, Stage::comp, {}, 0);
+  EXPECT_EQ(c.capture, Capture::storage_buffer);
+  EXPECT_TRUE(c.other.empty());
+  EXPECT_NE(c.wrapper.find("layout(local_size_x = 64) in;"), std::string::npos) << c.wrapper;
+  EXPECT_NE(c.wrapper.find("buffer sb_harness_in_block"), std::string::npos) << c.wrapper;
+  EXPECT_NE(c.wrapper.find("gl_GlobalInvocationID.x"), std::string::npos) << c.wrapper;
+  EXPECT_NE(c.wrapper.find(call), std::string::npos) << c.wrapper;
+  EXPECT_NE(c.wrapper.find("precision highp float;"), std::string::npos) << c.wrapper;
+
+  // vk450: SPIR-V for OpenGL, so every location and binding is explicit, in both shaders.
+  KernelText s = generate(fn, {}, pp::Target::vk450, Stage::frag, {}, 0);
+  EXPECT_TRUE(s.spirv);
+  EXPECT_NE(s.wrapper.find("layout(binding = 0) uniform sampler2D sb_harness_in;"), std::string::npos) << s.wrapper;
+  EXPECT_NE(s.other.find("layout(location = 0) in vec2 sb_harness_pos;"), std::string::npos) << s.other;
+  KernelText sv = generate(fn, {}, pp::Target::vk450, Stage::vert, {}, 0);
+  EXPECT_EQ(sv.capture, Capture::render_targets);  // SPIR-V's outputs have no names to capture by
+  EXPECT_NE(sv.wrapper.find("layout(location = 0) out vec4 sb_harness_v0;"), std::string::npos) << sv.wrapper;
+  EXPECT_NE(sv.other.find("layout(location = 0) in vec4 sb_harness_v0;"), std::string::npos) << sv.other;
+  EXPECT_FALSE(generate(fn, {}, pp::Target::gl450, Stage::frag, {}, 0).spirv);
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ std::vector<Cell> cells() {
     for (const auto& b : backend_names())
       for (std::string d : {"llvmpipe", "softpipe"})
         for (auto t : f->contract.targets)
-          for (Stage s : {Stage::frag, Stage::vert})
+          for (Stage s : RunOptions{}.stages)  // the default: every stage
             if (unsupported_reason({b, d}, t, s).empty()) out.push_back({f->sig.key(), f->file, b, d, t, s});
   return out;
 }

@@ -96,11 +96,13 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
   const std::string victim_name = p.victim.substr(0, p.victim.find('('));
   const std::set<std::string> callers = callers_of(tmp / "glsl", victim_name);
   std::size_t victim_cells = 0;
+  std::set<std::string> victim_where;  // "stage target"
   for (const auto& r : j["results"]) {
     Result res = result_from_json(r);
-    if (res.status == Status::unsupported) continue;  // vk450 (issue 6), softpipe gl450
+    if (res.status == Status::unsupported) continue;  // softpipe gl450 / vk450, compute before GLSL 4.30
     if (res.key == p.victim) {
       ++victim_cells;
+      victim_where.insert(res.stage + " " + res.target);
       EXPECT_EQ(res.status, Status::fail) << describe(res);
       EXPECT_GT(res.budget_ratio, 10.0) << describe(res);  // far outside, not a marginal miss
       ASSERT_TRUE(r["worst_input"].is_string()) << r.dump();
@@ -111,9 +113,11 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
       EXPECT_TRUE(res.pass()) << "a function that does not use " << victim_name << " failed:\n" << describe(res);
     }
   }
-  // Fragment: llvmpipe gl110 gl120 gl330 gl450 es100 es300, softpipe the same but gl450 (GL 3.3 at
-  // most); vertex: llvmpipe gl330 gl450 es300, softpipe gl330 es300.
-  EXPECT_EQ(victim_cells, 6u + 5u + 3u + 2u) << "the planted function must run on both drivers, every target and stage";
+  // Fragment and vertex: llvmpipe every target (vk450 as SPIR-V), softpipe all but gl450 and vk450
+  // (GL 3.3 at most); compute: llvmpipe gl450 es300 vk450, softpipe es300 (GLES 3.1).
+  EXPECT_EQ(victim_cells, 2 * (7u + 5u) + 3u + 1u) << "the planted function must run on both drivers, every target and stage";
+  for (const char* where : {"frag vk450", "vert vk450", "comp vk450", "vert gl110", "vert es100", "comp es300", "comp gl450"})
+    EXPECT_TRUE(victim_where.count(where)) << "the planted mistake was not run in " << where;
   const std::string report = slurp(text_out);
   EXPECT_NE(report.find(p.victim.substr(0, p.victim.find('('))), std::string::npos);
   EXPECT_NE(report.find("worst ratio"), std::string::npos) << report;

@@ -35,7 +35,7 @@ std::vector<Cell> cells() {
     for (const auto& b : backend_names())
       for (std::string d : {"llvmpipe", "softpipe"})
         for (auto t : f->contract.targets)
-          for (Stage s : {Stage::frag, Stage::vert})
+          for (Stage s : RunOptions{}.stages)  // the default: every stage
             if (unsupported_reason({b, d}, t, s).empty()) out.push_back({f->sig.key(), f->sig.name, b, d, t, s});
   return out;
 }
@@ -92,6 +92,7 @@ TEST(ToyMustFail, AWrongReferenceFailsThatFunctionOnly) {
   auto results = run_isolated({{"egl", "llvmpipe"}}, lib, o);
   ASSERT_FALSE(results.empty());
   for (const auto& r : results) {
+    if (r.status == Status::unsupported) continue;  // gl330 has no compute stage
     if (r.name == "sb_toyRotate") {
       EXPECT_EQ(r.status, Status::fail) << describe(r);
       EXPECT_GT(r.budget_ratio, 1000.0) << describe(r);

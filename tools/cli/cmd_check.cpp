@@ -34,8 +34,7 @@ options:
   --driver D       llvmpipe|softpipe|vendor|all (default all: llvmpipe and softpipe, and vendor
                    where an EGL device with a hardware driver exists)
   --targets T,...  among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)
-  --stages S,...   frag, vert (transform feedback; gl330 gl450 es300), comp (issue 6)
-                   (default frag,vert)
+  --stages S,...   frag, vert, comp (default: all three, where target and context have them)
   --samples N      random samples per function and configuration, on top of the special values
                    and edges (default 16384)
   --seed S         the seed of the random samples (default 1592635404); printed in every report

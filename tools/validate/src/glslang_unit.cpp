@@ -157,7 +157,7 @@ void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& 
 }
 
 void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const UnitInput& in,
-                  Check& c) {
+                  Check& c, std::vector<std::uint32_t>* spirv_out) {
 
   const EShLanguage lang = language(in.stage);
   EShMessages messages = EShMsgDefault;
@@ -170,9 +170,15 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
   glslang::TShader shader(lang);
   const char* strings[] = {text.c_str()};
   shader.setStrings(strings, 1);
-  if (in.vulkan) {  // only Vulkan has an environment to set; GL stays as a driver sees it
+  const bool to_spirv = in.vulkan || in.opengl_spirv;
+  if (in.vulkan) {  // Vulkan and SPIR-V for OpenGL have an environment to set; GL stays as a driver sees it
     shader.setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientVulkan, 100);
     shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+    shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+  } else if (in.opengl_spirv) {
+    messages = static_cast<EShMessages>(messages | EShMsgSpvRules);
+    shader.setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientOpenGL, 100);
+    shader.setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
   }
   bool ok = shader.parse(GetDefaultResources(), 110, false, messages);
@@ -189,7 +195,7 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
     c.compiled = false;
     return;
   }
-  if (in.vulkan) {
+  if (to_spirv) {
     std::vector<unsigned int> spirv;
     spv::SpvBuildLogger logger;
     glslang::SpvOptions opts;
@@ -198,7 +204,7 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
     glslang::GlslangToSpv(*program.getIntermediate(lang), spirv, &logger, &opts);
     if (std::string m = logger.getAllMessages(); !m.empty())
       c.diagnostics.push_back({pp::Severity::warning, in.path, 0, 0, "SPIR-V generation: " + m, {}, {}});
-    spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
+    spvtools::SpirvTools tools(in.vulkan ? SPV_ENV_VULKAN_1_0 : SPV_ENV_OPENGL_4_5);
     std::vector<std::string> problems;
     tools.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* msg) {
       if (level <= SPV_MSG_ERROR) problems.emplace_back(msg);
@@ -211,8 +217,24 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
       c.compiled = false;
       return;
     }
+    if (spirv_out) spirv_out->assign(spirv.begin(), spirv.end());
   }
   c.compiled = true;
+}
+
+Spirv spirv_for_opengl(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name) {
+  initialize();
+  UnitInput in;
+  in.path = name;
+  in.stage = stage;
+  in.opengl_spirv = true;
+  SourceCache sources;
+  Check c;
+  Spirv out;
+  compile_text(text, map, sources, in, c, &out.words);
+  if (!c.compiled) out.words.clear();
+  out.diagnostics = std::move(c.diagnostics);
+  return out;
 }
 
 }  // namespace shadebook::validate

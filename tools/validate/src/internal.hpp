@@ -24,6 +24,7 @@ struct UnitInput {
   std::string path;
   Stage stage = Stage::frag;
   bool vulkan = false;
+  bool opengl_spirv = false;  // SPIR-V for OpenGL (GL_ARB_gl_spirv) instead of a driver's GLSL check
   bool append_main = false;  // a library file: the generated translation unit gets an empty main
   bool spirv_all_functions = false;
 };
@@ -41,8 +42,9 @@ void prepare_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, const UnitInp
                   std::vector<std::string>& deps, Prepared& out);
 // Compile a prepared unit (glslang; SPIR-V and its validator for Vulkan). Fills c.compiled and
 // appends to c.diagnostics, mapped through `map`.
+// With `spirv_out`, the module (vulkan or opengl_spirv) is kept there.
 void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const UnitInput& in,
-                  Check& c);
+                  Check& c, std::vector<std::uint32_t>* spirv_out = nullptr);
 
 struct ReduceStats {
   int reduced = 0;         // bodies replaced by prototypes

@@ -3,6 +3,8 @@
 // Each kernel is flattened by the preprocessor (the wrapper #includes the library file; the
 // harness never pastes files), compiled and linked with GL errors checked after every step; a
 // compile or link log is mapped to the library's file:line through the preprocessor's SourceMap.
+// vk450 kernels are compiled by glslang to SPIR-V for OpenGL (the validator's own glslang setup)
+// and loaded with glShaderBinary + glSpecializeShaderARB.
 #pragma once
 
 #include <cstddef>
@@ -17,6 +19,22 @@
 
 namespace shadebook::harness {
 
+// Where an executor's time went (seconds, summed over every run() since the last reset).
+struct Timings {
+  double generate = 0;  // kernel text and the preprocessor
+  double compile = 0;   // compile (glslang to SPIR-V included) and link
+  double upload = 0;    // packing the inputs and handing them to GL
+  double execute = 0;   // draws and dispatches, to glFinish
+  double readback = 0;  // reading the results back and unpacking them
+  std::size_t samples = 0;
+  int programs = 0;
+  double total() const { return generate + compile + upload + execute + readback; }
+};
+
+// "" when the context can run this stage and target, else why not (no compute shaders before GL
+// 4.3 / GLES 3.1, no GL_ARB_gl_spirv for vk450).
+std::string context_unsupported(const ContextInfo& info, pp::Target target, Stage stage);
+
 class Executor {
  public:
   // `glsl_root`: the folder library files are included from (the library's glsl/ or a copy).
@@ -30,7 +48,12 @@ class Executor {
   std::vector<float> run(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
                          const std::vector<float>& inputs, std::size_t count);
 
+  // Compiles and links every pass of fn's kernel now (run() does so on first use).
+  void compile(const Function& fn, const StructTable& structs, pp::Target target, Stage stage);
+
   const Grid& grid() const { return grid_; }
+  const Timings& timings() const { return timings_; }
+  void reset_timings() { timings_ = {}; }
 
   // How the library reaches the driver. flatten (the default): shadebook's preprocessor, as users
   // get it. driver: every library file as a named string and the kernel compiled with
@@ -41,9 +64,15 @@ class Executor {
 
  private:
   struct Program;
-  std::vector<float> run_vertex(const Function& fn, const StructTable& structs, pp::Target target,
-                                const std::vector<float>& inputs, std::size_t count);
+  std::vector<float> run_targets(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
+                                 const std::vector<float>& inputs, std::size_t count);
+  std::vector<float> run_feedback(const Function& fn, const StructTable& structs, pp::Target target,
+                                  const std::vector<float>& inputs, std::size_t count);
+  std::vector<float> run_compute(const Function& fn, const StructTable& structs, pp::Target target,
+                                 const std::vector<float>& inputs, std::size_t count);
   Program& program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage, int pass);
+  GLuint shader(const KernelText& k, GLenum type, const std::string& text, const pp::SourceMap* map,
+                const std::string& what);
   Context& ctx_;
   std::string root_;
   Grid grid_;
@@ -52,6 +81,7 @@ class Executor {
   bool named_strings_ = false;  // the library is registered with glNamedStringARB
   void register_named_strings();
   GLuint vao_ = 0, vbo_ = 0;
+  Timings timings_;
 };
 
 }  // namespace shadebook::harness

@@ -6,10 +6,15 @@
 // (several passes when the target has fewer draw buffers than the function has output chunks).
 //
 // The part every stage shares is call_block(): it reads chunks c0..cN, builds the arguments,
-// calls the function and packs the results into vec4s r0..rM. A stage is a wrapper around it:
-// the fragment stage fetches by gl_FragCoord and writes render targets; the vertex stage
-// (transform feedback) and the compute stage (storage buffers) are one more case of
-// generate(), the same call_block() with another fetch and store.
+// calls the function and packs the results into vec4s r0..rM. A stage is a wrapper around it,
+// another fetch and store:
+//   frag                   texel fetch at gl_FragCoord -> RGBA32F render targets
+//   vert, GLSL >= 1.30/ES 3.00  texelFetch at gl_VertexID -> transform feedback
+//   vert, older and SPIR-V attributes of one point per sample -> varyings -> render targets
+//   comp                   storage buffer -> storage buffer (GLSL 4.30 / ES 3.10; es300's kernel
+//                          is compiled as ES 3.10, whose language is a superset)
+// vk450 kernels are the same text with every location and binding explicit, compiled by glslang
+// to SPIR-V for OpenGL (GL_ARB_gl_spirv).
 #pragma once
 
 #include <string>
@@ -37,16 +42,24 @@ struct Layout {
 };
 
 // Throws std::runtime_error for a type the harness cannot flatten (an unknown struct).
-// The vertex stage reads sample gl_VertexID (texelFetch) and writes every output chunk to a
-// varying that transform feedback captures; it needs GLSL 3.30 / ES 3.00 (stage_supported).
 Layout layout_of(const Signature& sig, const StructTable& structs);
 
 // What a stage can write per pass on a target (draw buffers; 1 for es100's gl_FragData[0]).
 int max_outputs(pp::Target t, Stage s);
 
+// Where a kernel's results go.
+enum class Capture { render_targets, transform_feedback, storage_buffer };
+enum class VertexCapture { transform_feedback, varying };
+VertexCapture vertex_capture(pp::Target t);
+bool has_compute(pp::Target t);  // the target's GLSL has a compute stage (gl450, es300 as ES 3.10, vk450)
+constexpr int kComputeGroup = 64;  // local_size_x of compute kernels
+
 struct KernelText {
   std::string wrapper;   // the text that #includes the library file; flattened by the preprocessor
   std::string other;     // the other stage's shader, complete (#version included); empty for compute
+  Capture capture = Capture::render_targets;
+  bool spirv = false;    // vk450: both shaders go through glslang to SPIR-V for OpenGL
+  std::vector<std::string> attributes;  // vertex attributes, bound to locations 0, 1, ...
   std::vector<std::string> captured;  // vertex stage: the varyings transform feedback captures, in order
   int first_chunk = 0;   // output chunks [first_chunk, first_chunk + chunks) are written by this pass
   int chunks = 0;

@@ -5,10 +5,13 @@
 
 #include <GL/glcorearb.h>
 
+#include <cstdint>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "shadebook/preprocess/preprocess.hpp"
 
@@ -16,7 +19,7 @@ namespace shadebook::harness {
 
 // X(type-suffix, name): PFN<NAME>PROC is the pointer type from glcorearb.h.
 #define SHADEBOOK_GL_FUNCTIONS(X)                                                              \
-  X(GETERROR, GetError) X(GETSTRING, GetString) X(GETINTEGERV, GetIntegerv)                    \
+  X(GETERROR, GetError) X(GETSTRING, GetString) X(GETSTRINGI, GetStringi) X(GETINTEGERV, GetIntegerv)                    \
   X(CREATESHADER, CreateShader) X(SHADERSOURCE, ShaderSource) X(COMPILESHADER, CompileShader)  \
   X(GETSHADERIV, GetShaderiv) X(GETSHADERINFOLOG, GetShaderInfoLog)                           \
   X(CREATEPROGRAM, CreateProgram) X(ATTACHSHADER, AttachShader)                                \
@@ -50,6 +53,11 @@ struct Gl {
   // own #include, which the harness uses to cross-check the preprocessor.
   PFNGLNAMEDSTRINGARBPROC NamedStringARB = nullptr;
   PFNGLCOMPILESHADERINCLUDEARBPROC CompileShaderIncludeARB = nullptr;
+  // Compute shaders (GL 4.3, GLES 3.1) and GL_ARB_gl_spirv, where offered (null otherwise).
+  PFNGLDISPATCHCOMPUTEPROC DispatchCompute = nullptr;
+  PFNGLMEMORYBARRIERPROC MemoryBarrier = nullptr;
+  PFNGLSHADERBINARYPROC ShaderBinary = nullptr;
+  PFNGLSPECIALIZESHADERARBPROC SpecializeShaderARB = nullptr;
 
   // Loads every entry point; throws GlError naming the first one missing (the optional ones
   // above are left null).
@@ -85,6 +93,16 @@ std::string program_log(const Gl& gl, GLuint program);
 // resolves #include itself (glCompileShaderIncludeARB with that one search path).
 GLuint compile_shader(const Gl& gl, GLenum type, const std::string& text, const pp::SourceMap* map,
                       const std::string& what = "shader", const char* include_search = nullptr);
+// Creates a shader from a SPIR-V module (GL_ARB_gl_spirv: glShaderBinary, then
+// glSpecializeShaderARB with entry point "main"); a failure throws CompileError with the log.
+GLuint spirv_shader(const Gl& gl, GLenum type, const std::vector<std::uint32_t>& words, const std::string& what);
+
+// The current context's GL extensions (glGetStringi), space-separated.
+std::string context_extensions(const Gl& gl);
+
+// Whether the context's extension string names `name` (a whole word).
+bool has_extension(const std::string& extensions, std::string_view name);
+
 // Links the shaders (binding the attribute locations first) and deletes them; a failure throws
 // CompileError with the program's log.
 GLuint link_program(const Gl& gl, std::initializer_list<GLuint> shaders,

@@ -33,7 +33,7 @@ struct Config {
 struct RunOptions {
   std::string glsl_root;                 // the library (or a copy of it)
   std::vector<pp::Target> targets;       // empty: every target a function claims
-  std::vector<Stage> stages{Stage::frag, Stage::vert};  // vert where the target has it (GLSL 3.30, ES 3.00)
+  std::vector<Stage> stages{Stage::frag, Stage::vert, Stage::comp};  // each where the target and context have it
   std::size_t samples = 16384;           // random samples per function, on top of specials and edges
   std::uint64_t seed = 0x5eedb00c;
   std::vector<std::string> filters;      // globs over names, keys or files; empty: all
@@ -44,8 +44,8 @@ struct RunOptions {
   std::function<void(const std::string& config, const std::string& what)> progress;  // may be empty
 };
 
-// The context a target's kernels run in.
-ContextRequest request_for(pp::Target t);
+// The context a target's kernels run in (the compute stage asks for GL 4.3 / GLES 3.1 at least).
+ContextRequest request_for(pp::Target t, Stage s = Stage::frag);
 // Why (backend, driver) cannot run `t` by design ("softpipe offers GL 3.3 at most"), or "".
 std::string unsupported_reason(const Config& c, pp::Target t, Stage s);
 

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -88,6 +89,17 @@ Report run(const std::vector<std::string>& files, const Options& o);
 
 // glslang's process-wide initialisation, once (thread-safe; run() calls it).
 void initialize();
+
+// SPIR-V for OpenGL (GL_ARB_gl_spirv), for the harness's vk450 kernels: `text`, already
+// flattened (its SourceMap `map`), compiled by glslang as the OpenGL client (GLSL 4.50 semantics,
+// SPIR-V 1.0) and checked by the SPIR-V validator for OpenGL 4.5. On failure `words` is empty and
+// `diagnostics` say why, mapped through `map` to the user's files; `name` names the text itself.
+struct Spirv {
+  std::vector<std::uint32_t> words;
+  std::vector<pp::Diagnostic> diagnostics;
+  bool ok() const { return !words.empty(); }
+};
+Spirv spirv_for_opengl(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name);
 
 // Report formats. Text: "file:line:col: severity: message" plus notes, one block per finding,
 // then a summary line. JSON: one object. JUnit: one testcase per file and target. SARIF 2.1.0.
