@@ -104,19 +104,29 @@ TEST(ToyMustFail, AWrongReferenceFailsThatFunctionOnly) {
 }
 
 TEST(ToyMustFail, AKernelThatDoesNotCompileNamesTheLibraryLine) {
+  // Whichever way the kernel reaches the driver (GLSL in every stage, or SPIR-V that glslang
+  // compiled for vk450), the error names the library file and line.
   const std::string root = SHADEBOOK_SOURCE_DIR "/tests/harness/data/broken";
-  auto r = testing::in_child("llvmpipe", [&] {
-    Library lib = scan_library(root);
-    auto b = open_backend("egl", "llvmpipe");
-    auto ctx = b->create(request_for(pp::Target::gl330));
-    Executor ex(*ctx, root);
-    std::vector<float> in(4, 0.f);
-    ex.run(*lib.functions().at(0), lib.structs, pp::Target::gl330, Stage::frag, in, 1);
-    return std::string("compiled");
-  });
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.output.find("shadebook/broken.glsl:6:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+  const std::pair<pp::Target, Stage> ways[] = {{pp::Target::gl330, Stage::frag}, {pp::Target::gl120, Stage::vert},
+                                               {pp::Target::vk450, Stage::frag}, {pp::Target::vk450, Stage::comp}};
+  for (auto [target, stage] : ways) {
+    SCOPED_TRACE(std::string(pp::target_name(target)) + " " + std::string(stage_name(stage)));
+    auto r = testing::in_child("llvmpipe", [&, target = target, stage = stage] {
+      Library lib = scan_library(root);
+      auto b = open_backend("egl", "llvmpipe");
+      auto ctx = b->create(request_for(target, stage));
+      Executor ex(*ctx, root);
+      std::vector<float> in(4, 0.f);
+      ex.run(*lib.functions().at(0), lib.structs, target, stage, in, 1);
+      return std::string("compiled");
+    });
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.output.find("shadebook/broken.glsl:6:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+    if (target == pp::Target::vk450) {
+      EXPECT_NE(r.output.find("SPIR-V"), std::string::npos) << r.output;
+    }
+  }
 }
 
 TEST(ToyMustFail, AFunctionWithoutReferenceIsAnError) {
