@@ -153,7 +153,7 @@ std::vector<KnownFailure> parse_known_failures(const std::string& text, std::vec
     for (std::string w; ws >> w;) f.push_back(w);
     if (f.empty()) continue;
     if (f.size() != 3) {
-      if (errors) errors->push_back("line " + std::to_string(n) + ": expected CONFIG TARGET FUNCTION-KEY  # why");
+      if (errors) errors->push_back("line " + std::to_string(n) + ": expected CONFIG TARGET[/STAGE] FUNCTION-KEY  # why");
       continue;
     }
     out.push_back({f[0], f[1], f[2], why.empty() ? "listed" : why});
@@ -162,9 +162,11 @@ std::vector<KnownFailure> parse_known_failures(const std::string& text, std::vec
 }
 
 std::string known_reason(const std::vector<KnownFailure>& list, const Result& r) {
-  const std::string config = r.backend + "/" + r.driver;
+  const std::string config = r.backend + "/" + r.driver, cell = r.target + "/" + r.stage;
   for (const auto& k : list)
-    if (fnmatch(k.config.c_str(), config.c_str(), 0) == 0 && fnmatch(k.target.c_str(), r.target.c_str(), 0) == 0 &&
+    // TARGET alone names every stage of the target; TARGET/STAGE one stage.
+    if (fnmatch(k.config.c_str(), config.c_str(), 0) == 0 &&
+        fnmatch(k.target.c_str(), (k.target.find('/') == std::string::npos ? r.target : cell).c_str(), 0) == 0 &&
         fnmatch(k.key.c_str(), r.key.c_str(), 0) == 0)
       return k.why;
   return "";

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "shadebook/harness/registry.hpp"
+#include "shadebook/harness/report.hpp"
 
 namespace shadebook::harness {
 namespace {
@@ -186,6 +187,38 @@ TEST(Registry, AdaptsGlmTypesStructsAndOutParameters) {
   EXPECT_EQ(out[2], 6);
   EXPECT_EQ(out[3], 7);  // the out parameter follows the return value
   EXPECT_EQ(reg.find("sb_scaled(vec3,mat3,float)"), nullptr);
+}
+
+}  // namespace
+}  // namespace shadebook::harness
+
+namespace shadebook::harness {
+namespace {
+
+TEST(KnownDeviations, ATargetNamesEveryStageAndTargetSlashStageOne) {
+  std::vector<std::string> errors;
+  auto list = parse_known_failures(
+      "# comment\negl/llvmpipe es100/frag sb_f(float)  # fp16\n*/softpipe gl330 sb_g(*)  # any stage\nbroken line\n",
+      &errors);
+  ASSERT_EQ(list.size(), 2u);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("line 4"), std::string::npos) << errors[0];
+  Result r;
+  r.backend = "egl";
+  r.driver = "llvmpipe";
+  r.target = "es100";
+  r.key = "sb_f(float)";
+  r.stage = "frag";
+  EXPECT_EQ(known_reason(list, r), "fp16");
+  r.stage = "vert";
+  EXPECT_EQ(known_reason(list, r), "");  // listed for the fragment stage only
+  r.driver = "softpipe";
+  r.target = "gl330";
+  r.key = "sb_g(vec3)";
+  for (const char* stage : {"frag", "vert", "comp"}) {
+    r.stage = stage;
+    EXPECT_EQ(known_reason(list, r), "any stage") << stage;
+  }
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ options:
   --glsl DIR       the library to check (default: the installed or source tree's glsl/)
   --jobs N         worker processes at once (default 2)
   --timeout S      kill a configuration's worker after S seconds: an error, not a hang (default 900)
-  --known FILE     failures listed in FILE ("CONFIG TARGET FUNCTION-KEY  # why", globs) are
+  --known FILE     failures listed in FILE ("CONFIG TARGET[/STAGE] FUNCTION-KEY  # why", globs) are
                    shown as known and do not fail the check (default: the known driver
                    deviations shipped beside the library, harness/known_deviations.txt)
   --strict         known deviations fail the check too

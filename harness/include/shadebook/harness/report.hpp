@@ -28,8 +28,8 @@ struct Summary {
   bool ok() const { return failed == 0 && errors == 0 && cells > unsupported; }
 };
 
-// Known failures: lines "CONFIG TARGET FUNCTION-KEY  # why", each field a glob (CONFIG is
-// backend/driver). Lines that do not parse are returned in `errors`.
+// Known failures: lines "CONFIG TARGET[/STAGE] FUNCTION-KEY  # why", each field a glob (CONFIG is
+// backend/driver; TARGET alone matches every stage). Lines that do not parse are returned in `errors`.
 struct KnownFailure {
   std::string config, target, key, why;
 };
