@@ -238,11 +238,11 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
     w += "layout(local_size_x = " + std::to_string(kComputeGroup) + ") in;\n";
     w += "layout(std430, binding = 0) readonly buffer sb_harness_in_block { vec4 sb_harness_in[]; };\n";
     w += "layout(std430, binding = 1) writeonly buffer sb_harness_out_block { vec4 sb_harness_out[]; };\n";
-    w += "void main() {\n    uint s = gl_GlobalInvocationID.x;\n";
-    w += inputs("sb_harness_in[s * " + IN + " + #u]");
+    w += "void main() {\n    uint sb_harness_s = gl_GlobalInvocationID.x;\n";
+    w += inputs("sb_harness_in[sb_harness_s * " + IN + " + #u]");
     w += call_block(fn, structs, l);
     for (int i = 0; i < k.chunks; ++i)
-      w += "    sb_harness_out[s * " + OUT + " + " + std::to_string(i) + "u] = r" + std::to_string(i) + ";\n";
+      w += "    sb_harness_out[sb_harness_s * " + OUT + " + " + std::to_string(i) + "u] = r" + std::to_string(i) + ";\n";
     w += "}\n";
     k.wrapper = w;
     return k;
