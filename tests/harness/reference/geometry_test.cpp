@@ -19,10 +19,9 @@ TYPED_TEST_SUITE(Geometry, sbtest::Scalars);
 
 namespace {
 
-template <typename T>
-using V3 = glm::vec<3, T>;
-template <typename T>
-using M3 = glm::mat<3, 3, T>;
+using sbtest::V3;
+using sbtest::M3;
+
 
 template <typename T>
 ::testing::AssertionResult orthonormalRightHanded(const M3<T>& F, T eps) {

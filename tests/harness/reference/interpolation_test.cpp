@@ -22,10 +22,9 @@ TYPED_TEST_SUITE(Interpolation, sbtest::Scalars);
 
 namespace {
 
-template <typename T>
-using V2 = glm::vec<2, T>;
-template <typename T>
-using V3 = glm::vec<3, T>;
+using sbtest::V2;
+using sbtest::V3;
+
 
 // Barry-Goldman pyramid for a Catmull-Rom segment p1 -> p2 with knot exponent alpha: an
 // implementation independent of the Hermite form the library uses.

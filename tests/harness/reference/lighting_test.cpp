@@ -20,10 +20,9 @@ TYPED_TEST_SUITE(Lighting, sbtest::Scalars);
 
 namespace {
 
-template <typename T>
-using V3 = glm::vec<3, T>;
-template <typename T>
-using V4 = glm::vec<4, T>;
+using sbtest::V3;
+using sbtest::V4;
+
 
 // a unit vector at angle theta from +z in the xz-plane
 template <typename T>

@@ -13,6 +13,18 @@
 
 namespace sbtest {
 
+// GLM's vectors and matrices of either scalar type, as the tests are typed over float and double.
+template <typename T>
+using V2 = glm::vec<2, T>;
+template <typename T>
+using V3 = glm::vec<3, T>;
+template <typename T>
+using V4 = glm::vec<4, T>;
+template <typename T>
+using M3 = glm::mat<3, 3, T>;
+template <typename T>
+using M4 = glm::mat<4, 4, T>;
+
 // float: what a GPU computes (a few ULPs of unit-scale values); double: the oracle.
 template <typename T>
 constexpr T tol() {

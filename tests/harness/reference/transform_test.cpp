@@ -27,14 +27,11 @@ TYPED_TEST_SUITE(Transform, sbtest::Scalars);
 
 namespace {
 
-template <typename T>
-using V3 = glm::vec<3, T>;
-template <typename T>
-using V4 = glm::vec<4, T>;
-template <typename T>
-using M3 = glm::mat<3, 3, T>;
-template <typename T>
-using M4 = glm::mat<4, 4, T>;
+using sbtest::V3;
+using sbtest::V4;
+using sbtest::M3;
+using sbtest::M4;
+
 
 // The notes' matrices are written row by row; m[col][row] in GLM and GLSL.
 template <typename T>
