@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <utility>
 
 #include "shadebook/validate/validate.hpp"
 
@@ -70,6 +71,60 @@ void pack(const std::vector<float>& inputs, std::size_t base, std::size_t n, std
     }
 }
 
+// A function's sizes in what the executor moves: floats, vec4 chunks, samples per draw.
+struct Sizes {
+  Sizes(const Layout& l, const Grid& g)
+      : in_floats(static_cast<std::size_t>(l.in_floats)),
+        out_floats(static_cast<std::size_t>(l.out_floats)),
+        in_chunks(static_cast<std::size_t>(std::max(1, l.in_chunks()))),
+        out_chunks(static_cast<std::size_t>(l.out_chunks())),
+        per_draw(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height)) {}
+  std::size_t in_floats, out_floats, in_chunks, out_chunks, per_draw;
+};
+
+// Releases a run's GL objects however the run ends; done() releases them now and checks GL.
+class Release {
+ public:
+  Release(const Gl& gl, std::function<void()> f) : gl_(gl), f_(std::move(f)) {}
+  ~Release() {
+    if (f_) f_();
+  }
+  Release(const Release&) = delete;
+  Release& operator=(const Release&) = delete;
+  void done(const char* step) {
+    std::exchange(f_, nullptr)();
+    check_gl(gl_, step);
+  }
+
+ private:
+  const Gl& gl_;
+  std::function<void()> f_;
+};
+
+// Samples [base, base + n) into the RGBA32F input texture `tex`: chunk c of sample s at texel
+// (s % width, s / width + c * height).
+void upload_texture(const Gl& gl, GLuint tex, const Grid& g, const Sizes& z, const std::vector<float>& inputs,
+                    std::size_t base, std::size_t n, std::vector<float>& texels) {
+  texels.resize(z.per_draw * z.in_chunks * 4);
+  pack(inputs, base, n, z.in_floats, z.per_draw, texels, false);
+  gl.BindTexture(GL_TEXTURE_2D, tex);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, g.width, g.height * static_cast<GLsizei>(z.in_chunks), 0, GL_RGBA, GL_FLOAT,
+                texels.data());
+  check_gl(gl, "uploading the inputs");
+}
+
+// Maps the buffer bound to `binding` and copies n samples of results out of it: each sample's
+// out_floats floats from its out_chunks vec4s.
+void read_mapped(const Gl& gl, GLenum binding, std::size_t n, std::size_t out_chunks, std::size_t out_floats, float* out) {
+  const auto bytes = static_cast<GLsizeiptr>(n * out_chunks * 4 * sizeof(float));
+  const auto* mapped = static_cast<const float*>(gl.MapBufferRange(binding, 0, bytes, GL_MAP_READ_BIT));
+  check_gl(gl, "mapping the results");
+  if (!mapped) throw GlError("glMapBufferRange returned null for the results");
+  for (std::size_t s = 0; s < n; ++s) std::memcpy(out + s * out_floats, mapped + s * out_chunks * 4, out_floats * sizeof(float));
+  gl.UnmapBuffer(binding);
+  check_gl(gl, "unmapping the results");
+}
+
 }  // namespace
 
 std::string context_unsupported(const ContextInfo& info, pp::Target target, Stage stage) {
@@ -95,11 +150,21 @@ Executor::Executor(Context& context, std::string glsl_root, Grid grid)
   gl.EnableVertexAttribArray(0);
   gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
   check_gl(gl, "vertex buffer setup");
+  // The inputs' texture, read at texel centres only.
+  gl.GenTextures(1, &inputs_);
+  gl.BindTexture(GL_TEXTURE_2D, inputs_);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+  check_gl(gl, "input texture setup");
 }
 
 Executor::~Executor() {
   const Gl& gl = ctx_.gl();
   programs_.clear();
+  gl.DeleteTextures(1, &inputs_);
   gl.DeleteBuffers(1, &vbo_);
   gl.DeleteVertexArrays(1, &vao_);
 }
@@ -266,33 +331,30 @@ std::vector<float> Executor::run_compute(const Function& fn, const StructTable& 
                                          const std::vector<float>& inputs, std::size_t count) {
   const Gl& gl = ctx_.gl();
   if (!gl.DispatchCompute || !gl.MemoryBarrier) throw GlError("the context offers no glDispatchCompute");
-  const Layout l = layout_of(fn.sig, structs);
-  const std::size_t batch = static_cast<std::size_t>(grid_.width) * static_cast<std::size_t>(grid_.height);
-  const auto in_chunks = static_cast<std::size_t>(std::max(1, l.in_chunks()));
-  const auto out_chunks = static_cast<std::size_t>(l.out_chunks());
-  const auto in_floats = static_cast<std::size_t>(l.in_floats), out_floats = static_cast<std::size_t>(l.out_floats);
+  const Sizes z(layout_of(fn.sig, structs), grid_);
+  const std::size_t batch = z.per_draw;
   const std::size_t groups_per_batch = (batch + kComputeGroup - 1) / kComputeGroup;
   const std::size_t padded = groups_per_batch * kComputeGroup;  // every invocation has its element
-  std::vector<float> out(count * out_floats);
+  std::vector<float> out(count * z.out_floats);
   Program& p = program(fn, structs, target, Stage::comp, 0);
   GLuint bufs[2] = {0, 0};
   gl.GenBuffers(2, bufs);
-  auto cleanup = [&] {
+  Release release(gl, [&] {
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, 0);
     gl.DeleteBuffers(2, bufs);
     gl.UseProgram(0);
-  };
-  try {
-    std::vector<float> elements(padded * in_chunks * 4);
+  });
+  {
+    std::vector<float> elements(padded * z.in_chunks * 4);
     gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[1]);
-    gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(padded * out_chunks * 4 * sizeof(float)), nullptr,
+    gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(padded * z.out_chunks * 4 * sizeof(float)), nullptr,
                   GL_STREAM_READ);
     check_gl(gl, "storage buffer setup");
     for (std::size_t base = 0; base < count; base += batch) {
       const std::size_t n = std::min(batch, count - base);
       Stopwatch watch;
-      pack(inputs, base, n, in_floats, in_chunks * 4, elements, true);
+      pack(inputs, base, n, z.in_floats, z.in_chunks * 4, elements, true);
       gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[0]);
       gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(elements.size() * sizeof(float)), elements.data(),
                     GL_STREAM_DRAW);
@@ -307,22 +369,11 @@ std::vector<float> Executor::run_compute(const Function& fn, const StructTable& 
       check_gl(gl, "dispatching the compute kernel");
       watch.lap(timings_.execute);
       gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[1]);
-      const auto bytes = static_cast<GLsizeiptr>(n * out_chunks * 4 * sizeof(float));
-      const auto* mapped = static_cast<const float*>(gl.MapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, bytes, GL_MAP_READ_BIT));
-      check_gl(gl, "mapping the results");
-      if (!mapped) throw GlError("glMapBufferRange returned null for the results");
-      for (std::size_t s = 0; s < n; ++s)
-        std::memcpy(&out[(base + s) * out_floats], mapped + s * out_chunks * 4, out_floats * sizeof(float));
-      gl.UnmapBuffer(GL_SHADER_STORAGE_BUFFER);
-      check_gl(gl, "unmapping the results");
+      read_mapped(gl, GL_SHADER_STORAGE_BUFFER, n, z.out_chunks, z.out_floats, &out[base * z.out_floats]);
       watch.lap(timings_.readback);
     }
-  } catch (...) {
-    cleanup();
-    throw;
   }
-  cleanup();
-  check_gl(gl, "releasing the storage buffers");
+  release.done("releasing the storage buffers");
   return out;
 }
 
@@ -331,22 +382,16 @@ std::vector<float> Executor::run_compute(const Function& fn, const StructTable& 
 std::vector<float> Executor::run_feedback(const Function& fn, const StructTable& structs, pp::Target target,
                                           const std::vector<float>& inputs, std::size_t count) {
   const Gl& gl = ctx_.gl();
-  const Layout l = layout_of(fn.sig, structs);
-  const int W = grid_.width, H = grid_.height;
-  const std::size_t per_draw = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
-  const int in_chunks = std::max(1, l.in_chunks());
-  const auto in_floats = static_cast<std::size_t>(l.in_floats), out_floats = static_cast<std::size_t>(l.out_floats);
-  const auto out_chunks = static_cast<std::size_t>(l.out_chunks());
-  std::vector<float> out(count * out_floats);
+  const Sizes z(layout_of(fn.sig, structs), grid_);
+  std::vector<float> out(count * z.out_floats);
   Program& p = program(fn, structs, target, Stage::vert, 0);
-  GLuint tex = 0, buf = 0, vao = 0, fbo = 0, rt = 0;
-  gl.GenTextures(1, &tex);
+  GLuint buf = 0, vao = 0, fbo = 0, rt = 0;
   gl.GenBuffers(1, &buf);
   gl.GenVertexArrays(1, &vao);  // no attributes: the sample is gl_VertexID
   // A complete framebuffer even though nothing is rasterised: a surfaceless context has none.
   gl.GenFramebuffers(1, &fbo);
   gl.GenTextures(1, &rt);
-  auto cleanup = [&] {
+  Release release(gl, [&] {
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl.DeleteFramebuffers(1, &fbo);
     gl.DeleteTextures(1, &rt);
@@ -354,15 +399,11 @@ std::vector<float> Executor::run_feedback(const Function& fn, const StructTable&
     gl.Disable(GL_RASTERIZER_DISCARD);
     gl.DeleteVertexArrays(1, &vao);
     gl.DeleteBuffers(1, &buf);
-    gl.DeleteTextures(1, &tex);
     gl.UseProgram(0);
     gl.BindVertexArray(vao_);
-  };
-  try {
+  });
+  {
     gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_2D, tex);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl.BindTexture(GL_TEXTURE_2D, rt);
     gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 1, 1, 0, GL_RGBA, GL_FLOAT, nullptr);
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -371,17 +412,14 @@ std::vector<float> Executor::run_feedback(const Function& fn, const StructTable&
     gl.DrawBuffers(1, &buf0);
     gl.Viewport(0, 0, 1, 1);
     gl.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buf);
-    gl.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(per_draw * out_chunks * 4 * sizeof(float)),
+    gl.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(z.per_draw * z.out_chunks * 4 * sizeof(float)),
                   nullptr, GL_STREAM_READ);
     check_gl(gl, "transform feedback setup");
-    std::vector<float> texels(per_draw * static_cast<std::size_t>(in_chunks) * 4);
-    for (std::size_t base = 0; base < count; base += per_draw) {
-      const std::size_t n = std::min(per_draw, count - base);
+    std::vector<float> texels;
+    for (std::size_t base = 0; base < count; base += z.per_draw) {
+      const std::size_t n = std::min(z.per_draw, count - base);
       Stopwatch watch;
-      pack(inputs, base, n, in_floats, per_draw, texels, false);
-      gl.BindTexture(GL_TEXTURE_2D, tex);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H * in_chunks, 0, GL_RGBA, GL_FLOAT, texels.data());
-      check_gl(gl, "uploading the inputs");
+      upload_texture(gl, inputs_, grid_, z, inputs, base, n, texels);
       watch.lap(timings_.upload);
       gl.UseProgram(p.id);
       GLint loc = gl.GetUniformLocation(p.id, "sb_harness_in");
@@ -401,24 +439,12 @@ std::vector<float> Executor::run_feedback(const Function& fn, const StructTable&
         gl.Finish();
         check_gl(gl, "drawing with transform feedback");
         watch.lap(timings_.execute);
-        const auto bytes = static_cast<GLsizeiptr>(m * out_chunks * 4 * sizeof(float));
-        const auto* mapped =
-            static_cast<const float*>(gl.MapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, GL_MAP_READ_BIT));
-        check_gl(gl, "mapping the captured results");
-        if (!mapped) throw GlError("glMapBufferRange returned null for the captured results");
-        for (std::size_t s = 0; s < m; ++s)
-          std::memcpy(&out[(base + sub + s) * out_floats], mapped + s * out_chunks * 4, out_floats * sizeof(float));
-        gl.UnmapBuffer(GL_TRANSFORM_FEEDBACK_BUFFER);
-        check_gl(gl, "unmapping the captured results");
+        read_mapped(gl, GL_TRANSFORM_FEEDBACK_BUFFER, m, z.out_chunks, z.out_floats, &out[(base + sub) * z.out_floats]);
         watch.lap(timings_.readback);
       }
     }
-  } catch (...) {
-    cleanup();
-    throw;
   }
-  cleanup();
-  check_gl(gl, "releasing the transform feedback buffer");
+  release.done("releasing the transform feedback buffer");
   return out;
 }
 
@@ -428,12 +454,9 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
                                          Stage stage, const std::vector<float>& inputs, std::size_t count) {
   const Gl& gl = ctx_.gl();
   const Layout l = layout_of(fn.sig, structs);
+  const Sizes z(l, grid_);
   const int W = grid_.width, H = grid_.height;
-  const std::size_t per_draw = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
-  const int in_chunks = std::max(1, l.in_chunks());
-  const auto in_floats = static_cast<std::size_t>(l.in_floats);
-  const auto out_floats = static_cast<std::size_t>(l.out_floats);
-  std::vector<float> out(count * out_floats);
+  std::vector<float> out(count * z.out_floats);
   const int npass = passes(l, target, stage);
   const bool points = stage == Stage::vert;  // one point per sample, which fetches its inputs itself
   if (points) {
@@ -442,35 +465,27 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
     if (units < 1) throw GlError("the context has no vertex texture units (GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS is 0)");
   }
 
-  GLuint tex = 0, fbo = 0, pvao = 0, pvbo = 0;
+  GLuint fbo = 0, pvao = 0, pvbo = 0;
   std::vector<GLuint> targets(4);
-  gl.GenTextures(1, &tex);
   gl.GenFramebuffers(1, &fbo);
   gl.GenTextures(4, targets.data());
   if (points) {
     gl.GenVertexArrays(1, &pvao);
     gl.GenBuffers(1, &pvbo);
   }
-  auto cleanup = [&] {
+  Release release(gl, [&] {
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl.DeleteFramebuffers(1, &fbo);
     gl.DeleteTextures(4, targets.data());
-    gl.DeleteTextures(1, &tex);
     if (points) {
       gl.DeleteBuffers(1, &pvbo);
       gl.DeleteVertexArrays(1, &pvao);
     }
     gl.UseProgram(0);
     gl.BindVertexArray(vao_);
-  };
-  try {
+  });
+  {
     gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_2D, tex);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    check_gl(gl, "input texture setup");
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     for (int i = 0; i < 4; ++i) {
       gl.BindTexture(GL_TEXTURE_2D, targets[static_cast<std::size_t>(i)]);
@@ -478,7 +493,7 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
       gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H, 0, GL_RGBA, GL_FLOAT, nullptr);
     }
-    gl.BindTexture(GL_TEXTURE_2D, tex);
+    gl.BindTexture(GL_TEXTURE_2D, inputs_);
     check_gl(gl, "render target setup (RGBA32F)");
     gl.Viewport(0, 0, W, H);
     gl.Disable(GL_BLEND);
@@ -487,8 +502,8 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
     if (points) {
       // Point s: its pixel's centre in clip space (x, y), then in pixels (the texel it fetches).
-      std::vector<float> vertices(per_draw * 4);
-      for (std::size_t s = 0; s < per_draw; ++s) {
+      std::vector<float> vertices(z.per_draw * 4);
+      for (std::size_t s = 0; s < z.per_draw; ++s) {
         const auto x = static_cast<float>(s % static_cast<std::size_t>(W)) + 0.5f;
         const auto y = static_cast<float>(s / static_cast<std::size_t>(W)) + 0.5f;
         float* v = &vertices[s * 4];
@@ -509,15 +524,12 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
       check_gl(gl, "point vertices setup");
     }
 
-    std::vector<float> texels(per_draw * static_cast<std::size_t>(in_chunks) * 4);
-    std::vector<float> readback(per_draw * 4);
-    for (std::size_t base = 0; base < count; base += per_draw) {
-      const std::size_t n = std::min(per_draw, count - base);
+    std::vector<float> texels;
+    std::vector<float> readback(z.per_draw * 4);
+    for (std::size_t base = 0; base < count; base += z.per_draw) {
+      const std::size_t n = std::min(z.per_draw, count - base);
       Stopwatch watch;
-      pack(inputs, base, n, in_floats, per_draw, texels, false);
-      gl.BindTexture(GL_TEXTURE_2D, tex);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H * in_chunks, 0, GL_RGBA, GL_FLOAT, texels.data());
-      check_gl(gl, "uploading the inputs");
+      upload_texture(gl, inputs_, grid_, z, inputs, base, n, texels);
       watch.lap(timings_.upload);
       for (int pass = 0; pass < npass; ++pass) {
         Program& p = program(fn, structs, target, stage, pass);
@@ -541,7 +553,7 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
           throw GlError("the RGBA32F framebuffer is incomplete (status 0x" + std::to_string(status) + ")");
         if (points) {
           gl.BindVertexArray(pvao);
-          gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(per_draw));
+          gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(z.per_draw));
         } else {
           gl.BindVertexArray(vao_);
           gl.DrawArrays(GL_TRIANGLES, 0, 3);
@@ -557,18 +569,14 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
           for (std::size_t s = 0; s < n; ++s)
             for (std::size_t j = 0; j < 4; ++j) {
               std::size_t f = c * 4 + j;
-              if (f < out_floats) out[(base + s) * out_floats + f] = readback[s * 4 + j];
+              if (f < z.out_floats) out[(base + s) * z.out_floats + f] = readback[s * 4 + j];
             }
         }
         watch.lap(timings_.readback);
       }
     }
-  } catch (...) {
-    cleanup();
-    throw;
   }
-  cleanup();
-  check_gl(gl, "releasing the framebuffer");
+  release.done("releasing the framebuffer");
   return out;
 }
 

@@ -80,7 +80,8 @@ class Executor {
   Includes includes_ = Includes::flatten;
   bool named_strings_ = false;  // the library is registered with glNamedStringARB
   void register_named_strings();
-  GLuint vao_ = 0, vbo_ = 0;
+  GLuint vao_ = 0, vbo_ = 0;  // the triangle that covers the viewport
+  GLuint inputs_ = 0;         // the RGBA32F texture of the inputs (fragment and vertex stages)
   Timings timings_;
 };
 
