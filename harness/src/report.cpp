@@ -247,6 +247,10 @@ std::string report_json(const std::vector<Result>& results, const RunInfo& info)
   j["glsl"] = info.glsl_root;
   j["seconds"] = info.seconds;
   j["notes"] = info.notes;
+  if (info.timings) {
+    j["timings"] = to_json(*info.timings);
+    j["timings"]["validate_s"] = info.validate_seconds;
+  }
   j["summary"] = {{"cells", s.cells}, {"passed", s.passed}, {"failed", s.failed}, {"known", s.known}, {"errors", s.errors},
                   {"unsupported", s.unsupported}, {"ok", s.ok()}};
   j["results"] = nlohmann::json::array();

@@ -56,6 +56,20 @@ bool matches(const std::vector<std::string>& filters, const Function& fn) {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+void add(Timings& into, const Timings& t) {
+  into.generate += t.generate;
+  into.compile += t.compile;
+  into.upload += t.upload;
+  into.execute += t.execute;
+  into.readback += t.readback;
+  into.samples += t.samples;
+  into.programs += t.programs;
+}
+
 Result blank(const Function& fn, const Config& c, pp::Target t, Stage s, const RunOptions& o) {
   Result r;
   r.function = fn.sig.display();
@@ -105,7 +119,11 @@ PreparedSet prepare_all(const Library& lib, const RunOptions& o) {
   return set;
 }
 
-std::vector<Result> run_config(const Config& c, const Library& lib, const RunOptions& o, const PreparedSet* pre) {
+std::vector<Result> run_config(const Config& c, const Library& lib, const RunOptions& o, const PreparedSet* pre,
+                               ConfigTimings* timings) {
+  const auto started = Clock::now();
+  ConfigTimings tm;
+  tm.config = c.name();
   std::vector<const Function*> fns;
   for (const Function* f : lib.functions())
     if (matches(o.filters, *f)) fns.push_back(f);
@@ -113,11 +131,13 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
 
   std::unique_ptr<Backend> backend;
   std::string backend_error;
+  auto t0 = Clock::now();
   try {
     backend = open_backend(c.backend, c.driver);
   } catch (const std::exception& e) {
     backend_error = e.what();
   }
+  tm.context += since(t0);
 
   std::map<std::string, Prepared> local;
   auto prepared = [&](const Function& fn) -> const Prepared& {
@@ -143,6 +163,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
       std::string why = unsupported_reason(c, t, s);
       std::unique_ptr<Context> ctx;
       std::string ctx_error = backend_error;
+      t0 = Clock::now();
       if (why.empty() && backend) {
         try {
           ctx = backend->create(request_for(t, s));
@@ -161,6 +182,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
           ctx_error = e.what();
         }
       }
+      tm.context += since(t0);
       for (const Function* f : here) {
         Result r = blank(*f, c, t, s, o);
         if (ctx) {
@@ -183,7 +205,9 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
           } else {
             try {
               auto gpu = ex->run(*f, lib.structs, t, s, p.inputs.values, p.inputs.count);
+              t0 = Clock::now();
               compare(p.layout, p.inputs, p.expected, gpu, r);
+              tm.compare += since(t0);
             } catch (const std::exception& e) {
               r.status = Status::error;
               r.message = e.what();
@@ -192,9 +216,46 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
         }
         results.push_back(std::move(r));
       }
+      if (ex) add(tm.executor, ex->timings());
     }
   }
+  tm.wall = since(started);
+  if (timings) *timings = tm;
   return results;
+}
+
+namespace {
+
+json timings_json(const ConfigTimings& t) {
+  const Timings& e = t.executor;
+  return json{{"config", t.config},       {"wall_s", t.wall},         {"context_s", t.context},
+              {"compare_s", t.compare},   {"generate_s", e.generate}, {"compile_s", e.compile},
+              {"upload_s", e.upload},     {"execute_s", e.execute},   {"readback_s", e.readback},
+              {"programs", e.programs},   {"samples", e.samples}};
+}
+
+ConfigTimings timings_from_json(const json& j) {
+  ConfigTimings t;
+  t.config = j.value("config", "");
+  t.wall = j.value("wall_s", 0.0);
+  t.context = j.value("context_s", 0.0);
+  t.compare = j.value("compare_s", 0.0);
+  t.executor.generate = j.value("generate_s", 0.0);
+  t.executor.compile = j.value("compile_s", 0.0);
+  t.executor.upload = j.value("upload_s", 0.0);
+  t.executor.execute = j.value("execute_s", 0.0);
+  t.executor.readback = j.value("readback_s", 0.0);
+  t.executor.programs = j.value("programs", 0);
+  t.executor.samples = j.value("samples", std::size_t{0});
+  return t;
+}
+
+}  // namespace
+
+json to_json(const RunStats& s) {
+  json configs = json::array();
+  for (const auto& c : s.configs) configs.push_back(timings_json(c));
+  return json{{"prepare_s", s.prepare}, {"wall_s", s.wall}, {"configs", configs}};
 }
 
 json to_json(const Result& r) {
@@ -301,6 +362,7 @@ struct Worker {
   bool timed_out = false;
   std::vector<Result> results;
   bool got_results = false;
+  ConfigTimings timings;
 };
 
 void write_all(int fd, const std::string& s) {
@@ -325,10 +387,11 @@ void write_all(int fd, const std::string& s) {
   };
   int status = 0;
   try {
-    auto results = run_config(c, lib, o, pre);
+    ConfigTimings timings;
+    auto results = run_config(c, lib, o, pre, &timings);
     json arr = json::array();
     for (const auto& r : results) arr.push_back(to_json(r));
-    write_all(fd, json{{"results", arr}}.dump() + "\n");
+    write_all(fd, json{{"results", arr}, {"timings", timings_json(timings)}}.dump() + "\n");
   } catch (const std::exception& e) {
     write_all(fd, json{{"fatal", e.what()}}.dump() + "\n");
     status = 1;
@@ -350,6 +413,7 @@ void consume(Worker& w, const RunOptions& o) {
       if (o.progress) o.progress(w.config.name(), w.last);
     } else if (j.contains("results")) {
       for (const auto& r : j["results"]) w.results.push_back(result_from_json(r));
+      if (j.contains("timings")) w.timings = timings_from_json(j["timings"]);
       w.got_results = true;
     } else if (j.contains("fatal")) {
       w.last = "fatal: " + j["fatal"].get<std::string>();
@@ -359,12 +423,15 @@ void consume(Worker& w, const RunOptions& o) {
 
 }  // namespace
 
-std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o) {
+std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o,
+                                 RunStats* stats) {
+  const auto started = Clock::now();
   std::vector<Worker> workers(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) workers[i].config = configs[i];
   // Inputs and expectations once, in the parent: every worker inherits them.
   if (o.progress) o.progress("reference", "inputs and double-precision references");
   const PreparedSet pre = prepare_all(lib, o);
+  const double prepared = since(started);
   std::size_t next = 0, running = 0;
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, o.jobs));
   std::fflush(nullptr);
@@ -438,6 +505,15 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   std::vector<Result> all;
   for (auto& w : workers)
     for (auto& r : w.results) all.push_back(std::move(r));
+  if (stats) {
+    stats->prepare = prepared;
+    stats->wall = since(started);
+    stats->configs.clear();
+    for (auto& w : workers) {
+      w.timings.config = w.config.name();
+      stats->configs.push_back(w.timings);
+    }
+  }
   return all;
 }
 

@@ -183,9 +183,12 @@ int run_check(Args args) {
   }
   o.glsl_root = glsl;
 
+  double validate_seconds = 0;
   if (validate) {
+    const auto t0 = std::chrono::steady_clock::now();
     int v = validate_first(glsl);
     if (v != 0) return v;
+    validate_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -229,10 +232,13 @@ int run_check(Args args) {
       std::fflush(stderr);
     };
   }
-  std::vector<harness::Result> results = harness::run_isolated(configs, lib, o);
+  harness::RunStats stats;  // where the time went: the JSON report's "timings" (shadebook bench check)
+  std::vector<harness::Result> results = harness::run_isolated(configs, lib, o, &stats);
   if (tty) std::fprintf(stderr, "\r\033[K");
   harness::mark_known(known, results);
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  info.timings = &stats;
+  info.validate_seconds = validate_seconds;
 
   std::string text = format == "json" ? harness::report_json(results, info)
                      : format == "md" ? harness::report_markdown(results, info)

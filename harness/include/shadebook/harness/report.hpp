@@ -14,12 +14,18 @@
 
 namespace shadebook::harness {
 
+struct RunStats;  // runner.hpp
+
 struct RunInfo {
   std::uint64_t seed = 0;
   std::size_t samples = 0;  // random samples per function (specials and edges come on top)
   std::string glsl_root;
   double seconds = 0;
   std::vector<std::string> notes;  // contract warnings, configurations that could not run
+  // Where the time went (JSON only, as "timings"; null: not recorded): the runner's RunStats and
+  // the validator's seconds before the run.
+  const RunStats* timings = nullptr;
+  double validate_seconds = 0;
 };
 
 struct Summary {

@@ -17,6 +17,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "shadebook/harness/backend.hpp"
+#include "shadebook/harness/executor.hpp"
 #include "shadebook/harness/generator.hpp"
 #include "shadebook/harness/kernel.hpp"
 #include "shadebook/harness/oracle.hpp"
@@ -63,14 +64,34 @@ using PreparedSet = std::map<std::string, Prepared>;
 Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o);
 PreparedSet prepare_all(const Library& lib, const RunOptions& o);  // the functions o.filters selects
 
+// Where a run's time went, for `shadebook bench check`: the harness's own work (inputs and
+// references, generation, upload, readback, comparison) against the driver's (contexts, compile,
+// execute). Seconds; a worker's figures are summed over its targets and stages.
+struct ConfigTimings {
+  std::string config;    // "egl/llvmpipe"
+  double wall = 0;       // the worker's run_config, start to end
+  double context = 0;    // opening the backend, making contexts and executors
+  double compare = 0;    // the oracle's comparison of the results
+  Timings executor;      // generate, compile, upload, execute, readback
+};
+struct RunStats {
+  double prepare = 0;    // prepare_all, in the parent before any worker starts
+  double wall = 0;       // run_isolated, start to end (prepare included)
+  std::vector<ConfigTimings> configs;  // in config order; a worker that sent none has zeros
+};
+nlohmann::json to_json(const RunStats& s);
+
 // Runs one configuration in this process (the worker's body; also usable directly when the
 // process has set GALLIUM_DRIVER itself and made no other context).
 // `pre`: prepared inputs (prepare_all), or null to prepare each function here.
+// `timings`, when given, receives where the time went.
 std::vector<Result> run_config(const Config& c, const Library& lib, const RunOptions& o,
-                               const PreparedSet* pre = nullptr);
+                               const PreparedSet* pre = nullptr, ConfigTimings* timings = nullptr);
 
 // Runs each configuration in a worker process, `o.jobs` at a time; results in config order.
-std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o);
+// `stats`, when given, receives where the time went (each worker's ConfigTimings).
+std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o,
+                                 RunStats* stats = nullptr);
 
 // The default configurations: every backend x {llvmpipe, softpipe}, plus egl/vendor where a
 // hardware EGL device exists.
