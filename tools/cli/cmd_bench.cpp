@@ -1,5 +1,4 @@
-// shadebook bench: benchmarks, one subcommand each, in a table (bench validate; bench include
-// and bench check join here).
+// shadebook bench: benchmarks, one subcommand each, in a table.
 #include <cstdio>
 #include <string>
 
@@ -9,6 +8,7 @@ namespace shadebook::cli {
 
 int bench_validate(Args args);  // cmd_bench_validate.cpp
 int bench_include(Args args);   // cmd_bench_include.cpp
+int bench_check(Args args);     // cmd_bench_check.cpp
 
 namespace {
 
@@ -19,6 +19,8 @@ struct Bench {
 };
 
 constexpr Bench kBenches[] = {
+    {"check", "the harness per driver: contexts, compile, samples/s, lighting vs the notes, a full check's time split",
+     bench_check},
     {"include", "shadebook include vs glslc -E and glslangValidator -E over a synthetic tree", bench_include},
     {"validate", "shadebook validate vs glslangValidator over the library and a synthetic tree", bench_validate},
 };
