@@ -16,3 +16,10 @@ add_dependencies(include_cli_test shadebook)
 add_test(NAME cli.no_gl_driver_linked
   COMMAND sh -c "! ldd '$<TARGET_FILE:shadebook>' | grep -E 'libOSMesa|libLLVM|libGLX_mesa|libEGL_mesa'")
 set_tests_properties(cli.no_gl_driver_linked PROPERTIES LABELS cli)
+
+# shadebook bench check --quick: every figure of its JSON report present and positive, for every
+# driver (makes GL contexts, so label gl); never a timed assertion.
+find_package(nlohmann_json CONFIG REQUIRED)
+shadebook_test(bench_check_test SOURCES bench_check_test.cpp LIBS nlohmann_json::nlohmann_json LABELS gl)
+add_dependencies(bench_check_test shadebook)
+target_compile_definitions(bench_check_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
