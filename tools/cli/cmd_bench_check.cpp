@@ -257,11 +257,12 @@ json measure_kernel(harness::Executor& ex, const harness::Library& lib, const Ke
   first.inputs.count = std::min(grid, k.inputs.count);
   first.inputs.values.resize(first.inputs.count * static_cast<std::size_t>(k.layout.in_floats));
   j["first_draw_ms"] = run_once(ex, lib, first, t, s).execute * 1e3;
-  std::vector<double> io, exec;
+  std::vector<double> io, exec, cpu;
   for (int r = 0; r < repeat; ++r) {
     Run run = run_once(ex, lib, k, t, s);
     io.push_back(run.io);
     exec.push_back(run.execute);
+    cpu.push_back(run.cpu);
   }
   const double n = static_cast<double>(k.inputs.count);
   j["samples"] = k.inputs.count;
@@ -271,6 +272,7 @@ json measure_kernel(harness::Executor& ex, const harness::Library& lib, const Ke
   j["samples_per_s"] = n / bench::median(io);
   j["execute_samples_per_s"] = n / bench::median(exec);
   j["ns_per_sample"] = bench::median(io) / n * 1e9;
+  j["cpu_ns_per_sample"] = bench::median(cpu) / n * 1e9;  // what load does not inflate: the relative costs
   return j;
 }
 
@@ -435,7 +437,7 @@ json measure_driver(const harness::Config& c, const std::string& root, const Set
       try {
         Kernel k = kernel_for(*f, lib, scaled(st.function));
         j.update(measure_kernel(ex, lib, k, t, Stage::frag, std::max(1, st.repeat - 2)));
-        if (passthrough_ns > 0) j["relative_to_passthrough"] = j["ns_per_sample"].get<double>() / passthrough_ns;
+        if (passthrough_ns > 0) j["relative_to_passthrough"] = j["cpu_ns_per_sample"].get<double>() / passthrough_ns;
         compile_ms.push_back(j["compile_ms"]);
         first_draw_ms.push_back(j["first_draw_ms"]);
       } catch (const std::exception& e) {
@@ -449,7 +451,7 @@ json measure_driver(const harness::Config& c, const std::string& root, const Set
   json lighting = json::array(), blinn = json::object();
   with_context(*backend, Target::gl330, Stage::frag, errors, [&](harness::Context& ctx) {
     add_passthrough(ctx, Target::gl330, Stage::frag, {});
-    if (!passthrough.empty()) passthrough_ns = passthrough.back()["ns_per_sample"].get<double>();
+    if (!passthrough.empty()) passthrough_ns = passthrough.back()["cpu_ns_per_sample"].get<double>();
     if (osmesa) return;
     add_passthrough(ctx, Target::gl330, Stage::frag, {1024, 1024});
     add_passthrough(ctx, Target::gl330, Stage::vert, {});
@@ -771,7 +773,7 @@ std::string text_report(const json& j) {
         << fmt(num(f, "median_ms")) << " ms, total " << fmt(num(f, "total_s"), 2) << " s\n";
     }
     if (d.contains("functions")) {
-      o << "  library functions, fragment stage (samples/s through Executor::run; cost per sample / pass-through's):\n";
+      o << "  library functions, fragment stage (samples/s through Executor::run; CPU time per sample / pass-through's):\n";
       for (const auto& f : d["functions"]) {
         char line[384];
         if (f.contains("error"))

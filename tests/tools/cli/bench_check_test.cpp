@@ -87,7 +87,7 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
     for (const auto& f : d["functions"]) {
       const std::string where = name + " " + f.value("function", "?");
       EXPECT_FALSE(f.contains("error")) << where << ": " << f["error"];
-      for (const char* k : {"samples_per_s", "ns_per_sample", "relative_to_passthrough", "compile_ms"})
+      for (const char* k : {"samples_per_s", "ns_per_sample", "cpu_ns_per_sample", "relative_to_passthrough", "compile_ms"})
         EXPECT_TRUE(positive(f, k, where));
     }
     ASSERT_EQ(d["lighting"].size(), 10u) << name;
