@@ -363,7 +363,8 @@ std::vector<float> Executor::run_compute(const Function& fn, const StructTable& 
       check_gl(gl, "uploading the inputs");
       watch.lap(timings_.upload);
       gl.UseProgram(p.id);
-      gl.DispatchCompute(static_cast<GLuint>(groups_per_batch), 1, 1);
+      // The groups this batch fills (a short last batch costs what it holds, not a full one).
+      gl.DispatchCompute(static_cast<GLuint>((n + kComputeGroup - 1) / kComputeGroup), 1, 1);
       gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
       gl.Finish();
       check_gl(gl, "dispatching the compute kernel");
@@ -528,6 +529,8 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
     std::vector<float> readback(z.per_draw * 4);
     for (std::size_t base = 0; base < count; base += z.per_draw) {
       const std::size_t n = std::min(z.per_draw, count - base);
+      // Only the rows this batch fills: a short last batch costs what it holds, not a full draw.
+      const auto rows = static_cast<GLsizei>((n + static_cast<std::size_t>(W) - 1) / static_cast<std::size_t>(W));
       Stopwatch watch;
       upload_texture(gl, inputs_, grid_, z, inputs, base, n, texels);
       watch.lap(timings_.upload);
@@ -553,9 +556,10 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
           throw GlError("the RGBA32F framebuffer is incomplete (status 0x" + std::to_string(status) + ")");
         if (points) {
           gl.BindVertexArray(pvao);
-          gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(z.per_draw));
+          gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
         } else {
           gl.BindVertexArray(vao_);
+          gl.Viewport(0, 0, W, rows);  // the triangle covers these rows; gl_FragCoord is unchanged
           gl.DrawArrays(GL_TRIANGLES, 0, 3);
         }
         gl.Finish();
@@ -563,7 +567,7 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
         watch.lap(timings_.execute);
         for (int i = 0; i < p.text.chunks; ++i) {
           gl.ReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
-          gl.ReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, readback.data());
+          gl.ReadPixels(0, 0, W, rows, GL_RGBA, GL_FLOAT, readback.data());
           check_gl(gl, "reading back the results");
           const std::size_t c = static_cast<std::size_t>(p.text.first_chunk + i);
           for (std::size_t s = 0; s < n; ++s)
