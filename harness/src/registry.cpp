@@ -145,6 +145,7 @@ void bind_library(Registry& reg) {
   // lighting/blinn_phong.glsl
   SHADEBOOK_BIND(reg, halfway, v3, v3);
   SHADEBOOK_BIND(reg, blinnPhong, v3, v3, v3, f1);
+  SHADEBOOK_BIND(reg, blinnPhongHalfway, v3, v3, v3, f1);
   SHADEBOOK_BIND(reg, blinnPhongNormalization, f1);
   SHADEBOOK_BIND(reg, blinnPhongNormalized, v3, v3, v3, f1);
   // lighting/lambert.glsl

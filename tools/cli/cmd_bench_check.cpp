@@ -517,6 +517,10 @@ json measure_driver(const harness::Config& c, const std::string& root, const Set
       }
     };
     versus("library", find_key(lib, "sb_blinnPhong(vec3,vec3,vec3,float)"), find_key(lib, "sb_phong(vec3,vec3,vec3,float)"));
+    // H given (sb_halfway once per light: a directional light, a viewer at infinity), the form the
+    // notes' "more computationally efficient" holds for (glsl/README.md, correction 13).
+    versus("library_given_h", find_key(lib, "sb_blinnPhongHalfway(vec3,vec3,vec3,float)"),
+           find_key(lib, "sb_phong(vec3,vec3,vec3,float)"));
     versus("notes", find_name(lib, "sb_benchNotesBlinnPhong"), find_name(lib, "sb_benchNotesPhong"));
     versus("notes_given_h", find_name(lib, "sb_benchNotesBlinnPhongGivenH"), find_name(lib, "sb_benchNotesPhong"));
   });
@@ -706,12 +710,13 @@ json verdicts(const json& drivers, const json& check) {
                        {"target", ">= 10 M/s"}, {"met", v >= kPassthroughTarget}});
     }
   for (const auto& d : drivers)
-    if (d.contains("blinn_phong_vs_phong") && d["blinn_phong_vs_phong"].contains("library")) {
-      const json& b = d["blinn_phong_vs_phong"]["library"];
-      t.push_back(json{{"name", "Blinn-Phong cheaper than Phong, library, " + d.value("driver", "")},
-                       {"value", num(b, "blinn_phong_over_phong")}, {"unit", "cost ratio"}, {"target", "< 1"},
-                       {"met", b.value("blinn_phong_cheaper", false)}});
-    }
+    for (auto [form, what] : {std::pair{"library", "H per sample"}, std::pair{"library_given_h", "H given"}})
+      if (d.contains("blinn_phong_vs_phong") && d["blinn_phong_vs_phong"].contains(form)) {
+        const json& b = d["blinn_phong_vs_phong"][form];
+        t.push_back(json{{"name", std::string("Blinn-Phong (") + what + ") cheaper than Phong, " + d.value("driver", "")},
+                         {"value", num(b, "blinn_phong_over_phong")}, {"unit", "cost ratio"}, {"target", "< 1"},
+                         {"met", b.value("blinn_phong_cheaper", false)}});
+      }
   if (!check.contains("error")) {
     t.push_back(json{{"name", "harness overhead, share of the check's wall time"}, {"value", num(check, "harness_fraction")},
                      {"unit", "fraction"}, {"target", "< 25%"}, {"met", num(check, "harness_fraction") < kOverheadTarget}});

@@ -137,6 +137,22 @@ TYPED_TEST(Lighting, BlinnPhongHandValues) {
   EXPECT_EQ(ref::blinnPhong(N, tilt(T(0.5)), -tilt(T(0.5)), T(16)), T(0));  // V = -L: no H
 }
 
+TYPED_TEST(Lighting, BlinnPhongWithTheHalfwayVectorGiven) {
+  using T = TypeParam;
+  V3<T> N(0, 0, 1);
+  // H at 0.2 from N gives cos(0.2)^16, whatever L and V made it, while L is on the lit side
+  EXPECT_TRUE(nearScalar(ref::blinnPhongHalfway(N, tilt(T(0.6)), tilt(T(0.2)), T(16)), std::pow(std::cos(T(0.2)), T(16)),
+                         T(10) * tol<T>()));
+  EXPECT_EQ(ref::blinnPhongHalfway(N, tilt(T(2.0)), N, T(16)), T(0));  // light behind: 0 even though H = N
+  EXPECT_EQ(ref::blinnPhongHalfway(N, N, tilt(T(0.4)), T(0)), T(1));  // shininess 0 on the lit side
+  // sb_blinnPhong is exactly sb_blinnPhongHalfway of sb_halfway(L, V)
+  sbtest::Rng rng;
+  for (int i = 0; i < 200; ++i) {
+    V3<T> n = rng.unit3<T>(), L = rng.unit3<T>(), V = rng.unit3<T>();
+    EXPECT_EQ(ref::blinnPhong(n, L, V, T(12)), ref::blinnPhongHalfway(n, L, ref::halfway(L, V), T(12)));
+  }
+}
+
 TEST(LightingDouble, NormalizedBlinnPhongConservesEnergyAtNormalIncidence) {
   glm::dvec3 N(0, 0, 1);
   for (double s : {0.0, 1.0, 4.0, 10.0, 60.0}) {

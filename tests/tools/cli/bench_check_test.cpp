@@ -97,7 +97,7 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
         EXPECT_TRUE(positive(l, k, name + " " + l.value("library", "?")));
 
     // Blinn-Phong against Phong: the figures and a verdict, whichever it is.
-    for (const char* which : {"library", "notes", "notes_given_h"}) {
+    for (const char* which : {"library", "library_given_h", "notes", "notes_given_h"}) {
       ASSERT_TRUE(d["blinn_phong_vs_phong"].contains(which)) << name << ": " << which;
       const json& b = d["blinn_phong_vs_phong"][which];
       const std::string where = name + " blinn-phong vs phong " + which;
@@ -130,8 +130,9 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
     EXPECT_TRUE(positive(t, "value", t["name"].get<std::string>()));
   }
   EXPECT_TRUE(names.count("pass-through, llvmpipe, frag (check's 128x128 grid)"));
-  EXPECT_TRUE(names.count("Blinn-Phong cheaper than Phong, library, llvmpipe"));
-  EXPECT_TRUE(names.count("Blinn-Phong cheaper than Phong, library, softpipe"));
+  for (const char* driver : {"llvmpipe", "softpipe"})
+    for (const char* form : {"H per sample", "H given"})
+      EXPECT_TRUE(names.count(std::string("Blinn-Phong (") + form + ") cheaper than Phong, " + driver)) << form << driver;
   EXPECT_TRUE(names.count("harness overhead, share of the check's wall time"));
 }
 

@@ -16,12 +16,16 @@ glm::vec<3, T> halfway(glm::vec<3, T> L, glm::vec<3, T> V) {
 }
 
 template <std::floating_point T>
-T blinnPhong(glm::vec<3, T> N, glm::vec<3, T> L, glm::vec<3, T> V, T shininess) {
+T blinnPhongHalfway(glm::vec<3, T> N, glm::vec<3, T> L, glm::vec<3, T> H, T shininess) {
   if (glm::dot(N, L) <= T(0)) {
     return T(0);
   }
-  glm::vec<3, T> H = safeNormalize(L + V, glm::vec<3, T>(T(0)));
   return safePow(glm::min(glm::dot(N, H), T(1)), shininess);
+}
+
+template <std::floating_point T>
+T blinnPhong(glm::vec<3, T> N, glm::vec<3, T> L, glm::vec<3, T> V, T shininess) {
+  return blinnPhongHalfway(N, L, halfway(L, V), shininess);
 }
 
 template <std::floating_point T>
