@@ -237,4 +237,37 @@ TEST_F(Cli, FullClosuresReportsTheSame) {
   EXPECT_THAT(sbtest::shadebook("validate --help", s.dir.string()).out, HasSubstr("--full-closures"));
 }
 
+// With -j above 1 a thread of its own builds glslang's built-in tables for the planned targets
+// before the compiles need them; with -j 1 the compiles build them as they come. Each run is a
+// fresh process, so each builds them its own way: the verdicts and diagnostics must not differ.
+TEST_F(Cli, BuildingTheBuiltInTablesAheadChangesNoReport) {
+  const char* all = " * targets: gl110 gl120 gl330 gl450 es100 es300 vk450 */\n";
+  s.write("versions/texture.glsl", std::string("/* texture.glsl: texture() is GLSL 1.30 and ES 3.00\n") + all +
+                                       "vec4 sb_fetch(sampler2D s, vec2 uv) { return texture(s, uv); }\n");
+  s.write("versions/twice.glsl", std::string("/* twice.glsl: double is GLSL 4.00 (not 3.30), not ES\n") + all +
+                                     "double sb_twice(double x) { return 2.0 * x; }\n");
+  s.write("versions/own.frag", "#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n");
+  auto strip = [](const std::string& j) {
+    auto v = nlohmann::json::parse(j);
+    for (auto& f : v["files"])
+      for (auto& c : f["checks"]) c.erase("seconds");
+    return v.dump(1);
+  };
+  auto lazy = run("--targets all --format json -j 1 ok bad versions");
+  ASSERT_EQ(lazy.rc, 1);
+  auto v = nlohmann::json::parse(lazy.out);
+  std::string verdicts;  // texture() and double: which targets take them
+  for (const auto& f : v["files"])
+    if (f["path"] == "versions/texture.glsl" || f["path"] == "versions/twice.glsl")
+      for (const auto& c : f["checks"]) verdicts += c["passed"].get<bool>() ? '+' : '-';
+  EXPECT_EQ(verdicts, "--++-++"
+                      "---+--+");
+  for (const char* j : {"2", "4"}) {
+    auto ahead = run(std::string("--targets all --format json -j ") + j + " ok bad versions");
+    EXPECT_EQ(ahead.rc, lazy.rc) << "-j " << j;
+    EXPECT_EQ(strip(ahead.out), strip(lazy.out)) << "-j " << j;
+    EXPECT_EQ(ahead.err, lazy.err) << "-j " << j;
+  }
+}
+
 }  // namespace

@@ -156,9 +156,11 @@ void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& 
   compile_text(p.text, p.map, sources, in, c);
 }
 
-void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const UnitInput& in,
-                  Check& c) {
+namespace {
 
+// The messages and environment of a unit's parse; build_builtin_tables parses with the same, so glslang
+// keys its built-in tables identically (version, profile, SPIR-V/Vulkan version, source).
+EShMessages set_up(glslang::TShader& shader, const UnitInput& in) {
   const EShLanguage lang = language(in.stage);
   EShMessages messages = EShMsgDefault;
   if (in.vulkan) messages = static_cast<EShMessages>(messages | EShMsgSpvRules | EShMsgVulkanRules);
@@ -166,15 +168,46 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
   // glslang otherwise drops what main does not call; the type checks cover every body either way.
   if (in.stage == Stage::lib && in.vulkan && in.spirv_all_functions)
     messages = static_cast<EShMessages>(messages | EShMsgKeepUncalled);
-
-  glslang::TShader shader(lang);
-  const char* strings[] = {text.c_str()};
-  shader.setStrings(strings, 1);
   if (in.vulkan) {  // only Vulkan has an environment to set; GL stays as a driver sees it
     shader.setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientVulkan, 100);
     shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
   }
+  return messages;
+}
+
+}  // namespace
+
+void build_builtin_tables(const std::vector<pp::Target>& targets) {
+  pp::FileSystemHost host;  // the unit is text: nothing is read
+  for (pp::Target t : targets) {
+    // The #version and precision lines the preprocessor writes for t, as in every unit for t; no
+    // user -D or -I, which could only break this empty unit.
+    pp::Options po;
+    po.target = t;
+    po.lines = pp::LineMode::numeric;
+    po.source_table = false;
+    pp::Preprocessor pre(host, po);
+    const pp::Result r = pre.run_text("void main() {}\n", kWrapper, ".");
+    if (!r.ok) continue;  // the real units report whatever is wrong
+    UnitInput in;
+    in.stage = Stage::lib;
+    in.vulkan = t == pp::Target::vk450;
+    glslang::TShader shader(language(in.stage));
+    const char* strings[] = {r.text.c_str()};
+    shader.setStrings(strings, 1);
+    const EShMessages messages = set_up(shader, in);
+    shader.parse(GetDefaultResources(), 110, false, messages);  // the tables are built whatever it says
+  }
+}
+
+void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const UnitInput& in,
+                  Check& c) {
+  const EShLanguage lang = language(in.stage);
+  glslang::TShader shader(lang);
+  const char* strings[] = {text.c_str()};
+  shader.setStrings(strings, 1);
+  const EShMessages messages = set_up(shader, in);
   bool ok = shader.parse(GetDefaultResources(), 110, false, messages);
   take_log(shader.getInfoLog(), map, in, sources, c);
   if (!ok) {

@@ -44,6 +44,11 @@ void prepare_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, const UnitInp
 void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const UnitInput& in,
                   Check& c);
 
+// Parse an empty unit for each target, in this order, so that glslang builds its built-in
+// symbol tables for them now (it builds a target's tables, for every stage, the first time any
+// thread parses a unit for it, under one process-wide lock that every parse takes first).
+void build_builtin_tables(const std::vector<pp::Target>& targets);
+
 struct ReduceStats {
   int reduced = 0;         // bodies replaced by prototypes
   int kept = 0;            // bodies kept

@@ -15,6 +15,7 @@
 #include <thread>
 #include <unordered_map>
 #include <functional>
+#include <future>
 
 #include "internal.hpp"
 #include "shadebook/validate/validate.hpp"
@@ -388,6 +389,33 @@ Report run(const std::vector<std::string>& files, const Options& o) {
   n = static_cast<unsigned>(std::min<std::size_t>(n, std::max<std::size_t>(1, jobs.size())));
   std::vector<std::unique_ptr<Worker>> workers;
   for (unsigned t = 0; t < n; ++t) workers.push_back(std::make_unique<Worker>(o));
+
+  // glslang builds a target's built-in symbol tables (every stage's, about 0.13 s of CPU for the
+  // seven targets) the first time any thread parses a unit for it, under one process-wide lock
+  // that every parse takes first: one table at a time, and no parse starts while one is built.
+  // With more than one thread, one more builds the tables the jobs need at once, while the others
+  // preprocess; the last worker waits for it before it joins in, so no more than n threads work
+  // at a time. It runs no check, and what it builds is what the first unit would have built.
+  std::shared_future<void> tables;
+  if (n > 1) {
+    std::vector<pp::Target> needed;
+    for (pp::Target t : pp::all_targets)
+      if (std::any_of(jobs.begin(), jobs.end(), [&](const Job& j) { return j.target == t; })) needed.push_back(t);
+    // The longest first (ms on the development machine), so that they overlap the preprocessing;
+    // the short ones fit between the first compiles.
+    auto cost = [](pp::Target t) {
+      switch (t) {
+        case pp::Target::gl450: return 52;
+        case pp::Target::vk450: return 51;
+        case pp::Target::gl330: return 17;
+        case pp::Target::es300: return 5;
+        default: return 1;  // gl110 gl120 es100
+      }
+    };
+    std::stable_sort(needed.begin(), needed.end(), [&](pp::Target a, pp::Target b) { return cost(a) > cost(b); });
+    if (!needed.empty())
+      tables = std::async(std::launch::async, [needed = std::move(needed)] { build_builtin_tables(needed); }).share();
+  }
   auto parallel = [&](const std::vector<std::size_t>& list, auto&& fn) {
     std::atomic<std::size_t> next{0};
     auto work = [&](Worker& w) {
@@ -398,7 +426,11 @@ Report run(const std::vector<std::string>& files, const Options& o) {
       work(*workers[0]);
     } else {
       std::vector<std::thread> pool;
-      for (unsigned t = 0; t < m; ++t) pool.emplace_back(work, std::ref(*workers[t]));
+      for (unsigned t = 0; t < m; ++t)
+        pool.emplace_back([&, t] {
+          if (t == n - 1 && tables.valid()) tables.wait();  // its place was the tables' thread
+          work(*workers[t]);
+        });
       for (auto& t : pool) t.join();
     }
   };
@@ -482,9 +514,10 @@ Report run(const std::vector<std::string>& files, const Options& o) {
   for (std::size_t k = 0; k < jobs.size(); ++k) levels = std::max(levels, level_of(k) + 1);
   std::vector<std::vector<std::size_t>> waves(static_cast<std::size_t>(levels));
   for (std::size_t k = 0; k < jobs.size(); ++k) waves[static_cast<std::size_t>(level[k])].push_back(k);
-  // Target by target within a wave: glslang builds a target's built-in symbol table under a global
-  // lock the first time it is needed, so threads that start on the same target overlap the next
-  // target's table with compiling (file-major order would have them queue for seven tables at once).
+  // Target by target within a wave: where a target's built-in tables are not built yet (-j 1, or
+  // the tables' thread is still on them), the first unit that needs them builds them under
+  // glslang's lock, so threads that start on the same target overlap the next target's table with
+  // compiling (file-major order would have them queue for seven tables at once).
   for (auto& w : waves)
     std::stable_sort(w.begin(), w.end(), [&](std::size_t a, std::size_t b) {
       return (jobs[a].target ? static_cast<int>(*jobs[a].target) : -1) < (jobs[b].target ? static_cast<int>(*jobs[b].target) : -1);
