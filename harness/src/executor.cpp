@@ -102,14 +102,21 @@ class Release {
 };
 
 // Samples [base, base + n) into the RGBA32F input texture `tex`: chunk c of sample s at texel
-// (s % width, s / width + c * height).
-void upload_texture(const Gl& gl, GLuint tex, const Grid& g, const Sizes& z, const std::vector<float>& inputs,
-                    std::size_t base, std::size_t n, std::vector<float>& texels) {
+// (s % width, s / width + c * height). `rows` is the texture's height now; it is reallocated only
+// when a function needs another (glTexSubImage2D otherwise): the kernels before GLSL 1.30 address
+// it in normalised coordinates, so its height must be exactly the function's.
+void upload_texture(const Gl& gl, GLuint tex, GLsizei& rows, const Grid& g, const Sizes& z,
+                    const std::vector<float>& inputs, std::size_t base, std::size_t n, std::vector<float>& texels) {
   texels.resize(z.per_draw * z.in_chunks * 4);
   pack(inputs, base, n, z.in_floats, z.per_draw, texels, false);
   gl.BindTexture(GL_TEXTURE_2D, tex);
-  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, g.width, g.height * static_cast<GLsizei>(z.in_chunks), 0, GL_RGBA, GL_FLOAT,
-                texels.data());
+  const GLsizei need = g.height * static_cast<GLsizei>(z.in_chunks);
+  if (need != rows) {
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, g.width, need, 0, GL_RGBA, GL_FLOAT, texels.data());
+    rows = need;
+  } else {
+    gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, g.width, need, GL_RGBA, GL_FLOAT, texels.data());
+  }
   check_gl(gl, "uploading the inputs");
 }
 
@@ -420,7 +427,7 @@ std::vector<float> Executor::run_feedback(const Function& fn, const StructTable&
     for (std::size_t base = 0; base < count; base += z.per_draw) {
       const std::size_t n = std::min(z.per_draw, count - base);
       Stopwatch watch;
-      upload_texture(gl, inputs_, grid_, z, inputs, base, n, texels);
+      upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, n, texels);
       watch.lap(timings_.upload);
       gl.UseProgram(p.id);
       GLint loc = gl.GetUniformLocation(p.id, "sb_harness_in");
@@ -532,7 +539,7 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
       // Only the rows this batch fills: a short last batch costs what it holds, not a full draw.
       const auto rows = static_cast<GLsizei>((n + static_cast<std::size_t>(W) - 1) / static_cast<std::size_t>(W));
       Stopwatch watch;
-      upload_texture(gl, inputs_, grid_, z, inputs, base, n, texels);
+      upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, n, texels);
       watch.lap(timings_.upload);
       for (int pass = 0; pass < npass; ++pass) {
         Program& p = program(fn, structs, target, stage, pass);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -30,10 +31,10 @@ float to_float(double v) { return static_cast<float>(v); }
 
 double ulp32(double r) {
   double a = std::fabs(r);
-  if (!(a >= static_cast<double>(kMinNormal))) return std::ldexp(1.0, -149);
-  int e = 0;
-  std::frexp(a, &e);  // a = m * 2^e, m in [0.5, 1)
-  return std::ldexp(1.0, e - 24);
+  if (!(a >= static_cast<double>(kMinNormal))) return 0x1p-149;
+  // 2^(e - 23) for a = m * 2^e, m in [1, 2): the double's own exponent field, shifted.
+  const auto bits = std::bit_cast<std::uint64_t>(a);
+  return std::bit_cast<double>((bits & 0x7ff0000000000000ull) - (std::uint64_t{23} << 52));
 }
 
 Spec default_spec(const Leaf&) {
@@ -501,37 +502,31 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
 
 void compare(const Layout& l, const Inputs& in, const Expected& e, const std::vector<float>& gpu, Result& r) {
   const auto ni = static_cast<std::size_t>(l.in_floats), no = static_cast<std::size_t>(l.out_floats);
-  std::vector<std::string> out_names(no);
-  for (const auto& leaf : l.outputs)
-    for (int k = 0; k < leaf.size; ++k)
-      out_names[static_cast<std::size_t>(leaf.offset + k)] =
-          leaf.size == 1 ? leaf.path : leaf.path + "[" + std::to_string(k) + "]";
   r.samples = in.count;
   r.in_domain = r.off_domain = r.off_domain_nonfinite = r.failures = 0;
   r.max_ulp = r.max_abs = r.budget_ratio = 0;
   std::size_t ref_nonfinite = 0;
-  auto note = [&](Worst& w, double value, std::size_t s, std::size_t c) {
-    if (w.set && !(value > w.value)) return;
-    w.set = true;
-    w.value = value;
-    w.sample = s;
-    w.output = out_names[c];
-    w.gpu = gpu[s * no + c];
-    w.ref = e.ref[s * no + c];
-    w.budget = e.budget[s * no + c];
-    w.input = format_input(l, in.values.data() + s * ni);
-  };
+  // The worst sample of each measure, by index: the strings (its input in %a, the output's name)
+  // are made once at the end, not each time a worse sample turns up.
+  struct Best {
+    bool set = false;
+    double value = 0, ref = 0;
+    std::size_t s = 0, c = 0;
+    void note(double v, std::size_t sample, std::size_t out, double reference) {
+      if (set && !(v > value)) return;
+      set = true, value = v, s = sample, c = out, ref = reference;
+    }
+  } nonfinite, by_ulp, by_abs, by_ratio;
   for (std::size_t s = 0; s < in.count; ++s) {
+    const float* g_s = gpu.data() + s * no;
     if (!in.in_domain[s]) {
       ++r.off_domain;
-      bool finite = true;
-      std::size_t bad = 0;
       for (std::size_t c = 0; c < no; ++c)
-        if (!std::isfinite(gpu[s * no + c])) { finite = false; bad = c; break; }
-      if (!finite) {
-        ++r.off_domain_nonfinite;
-        if (!r.first_nonfinite.set) note(r.first_nonfinite, 1, s, bad);
-      }
+        if (!std::isfinite(g_s[c])) {
+          ++r.off_domain_nonfinite;
+          if (!nonfinite.set) nonfinite.note(1, s, c, e.ref[s * no + c]);
+          break;
+        }
       continue;
     }
     ++r.in_domain;
@@ -541,23 +536,41 @@ void compare(const Layout& l, const Inputs& in, const Expected& e, const std::ve
     }
     bool failed = false;
     for (std::size_t c = 0; c < no; ++c) {
-      double g = gpu[s * no + c], ref = e.ref[s * no + c], b = e.budget[s * no + c];
-      double err = std::isfinite(g) ? std::fabs(g - ref) : std::numeric_limits<double>::infinity();
-      double alt = e.ref_ftz[s * no + c];
-      if (std::isfinite(g) && !std::isnan(alt) && std::fabs(g - alt) < err) {
+      const std::size_t at = s * no + c;
+      double g = g_s[c], ref = e.ref[at];
+      const double b = e.budget[at];
+      const bool finite = std::isfinite(g);
+      double err = finite ? std::fabs(g - ref) : std::numeric_limits<double>::infinity();
+      const double alt = e.ref_ftz[at];
+      if (finite && !std::isnan(alt) && std::fabs(g - alt) < err) {
         err = std::fabs(g - alt);
         ref = alt;
       }
-      double ulps = err / ulp32(ref);
-      double ratio = err == 0 ? 0 : err / b;
-      if (!std::isfinite(g) && !r.first_nonfinite.set) note(r.first_nonfinite, 1, s, c);
-      note(r.worst_ulp, ulps, s, c);
-      note(r.worst_abs, err, s, c);
-      note(r.worst_ratio, ratio, s, c);
+      if (!finite && !nonfinite.set) nonfinite.note(1, s, c, e.ref[at]);
+      by_ulp.note(err / ulp32(ref), s, c, e.ref[at]);
+      by_abs.note(err, s, c, e.ref[at]);
+      by_ratio.note(err == 0 ? 0 : err / b, s, c, e.ref[at]);
       if (!(err <= b)) failed = true;
     }
     if (failed) ++r.failures;
   }
+  auto finish = [&](const Best& b, Worst& w) {
+    if (!b.set) return;
+    w.set = true;
+    w.value = b.value;
+    w.sample = b.s;
+    for (const auto& leaf : l.outputs)
+      if (static_cast<int>(b.c) >= leaf.offset && static_cast<int>(b.c) < leaf.offset + leaf.size)
+        w.output = leaf.size == 1 ? leaf.path : leaf.path + "[" + std::to_string(static_cast<int>(b.c) - leaf.offset) + "]";
+    w.gpu = gpu[b.s * no + b.c];
+    w.ref = b.ref;
+    w.budget = e.budget[b.s * no + b.c];
+    w.input = format_input(l, in.values.data() + b.s * ni);
+  };
+  finish(nonfinite, r.first_nonfinite);
+  finish(by_ulp, r.worst_ulp);
+  finish(by_abs, r.worst_abs);
+  finish(by_ratio, r.worst_ratio);
   r.max_ulp = r.worst_ulp.value;
   r.max_abs = r.worst_abs.value;
   r.budget_ratio = r.worst_ratio.value;

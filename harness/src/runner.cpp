@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cerrno>
 #include <csignal>
@@ -15,6 +16,7 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "shadebook/harness/executor.hpp"
 
@@ -113,9 +115,23 @@ Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o) {
 }
 
 PreparedSet prepare_all(const Library& lib, const RunOptions& o) {
-  PreparedSet set;
+  std::vector<const Function*> fns;
   for (const Function* f : lib.functions())
-    if (matches(o.filters, *f)) set.emplace(f->file + "|" + f->sig.key(), prepare(*f, lib, o));
+    if (matches(o.filters, *f)) fns.push_back(f);
+  // Each function's inputs and references depend on it and the seed alone: one thread per core,
+  // before any worker forks (threads end here), the same set whatever the thread count.
+  std::vector<Prepared> done(fns.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < fns.size();) done[i] = prepare(*fns[i], lib, o);
+  };
+  const unsigned n = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), static_cast<unsigned>(fns.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < n; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  PreparedSet set;
+  for (std::size_t i = 0; i < fns.size(); ++i) set.emplace(fns[i]->file + "|" + fns[i]->sig.key(), std::move(done[i]));
   return set;
 }
 

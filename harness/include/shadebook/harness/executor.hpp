@@ -82,6 +82,7 @@ class Executor {
   void register_named_strings();
   GLuint vao_ = 0, vbo_ = 0;  // the triangle that covers the viewport
   GLuint inputs_ = 0;         // the RGBA32F texture of the inputs (fragment and vertex stages)
+  GLsizei input_rows_ = 0;    // its height (grid height x the last function's input chunks)
   Timings timings_;
 };
 

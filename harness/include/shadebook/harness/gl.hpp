@@ -28,7 +28,7 @@ namespace shadebook::harness {
   X(USEPROGRAM, UseProgram) X(DELETESHADER, DeleteShader) X(DELETEPROGRAM, DeleteProgram)      \
   X(GETUNIFORMLOCATION, GetUniformLocation) X(UNIFORM1I, Uniform1i)                            \
   X(GENTEXTURES, GenTextures) X(BINDTEXTURE, BindTexture) X(TEXPARAMETERI, TexParameteri)      \
-  X(TEXIMAGE2D, TexImage2D) X(DELETETEXTURES, DeleteTextures) X(ACTIVETEXTURE, ActiveTexture)  \
+  X(TEXIMAGE2D, TexImage2D) X(TEXSUBIMAGE2D, TexSubImage2D) X(DELETETEXTURES, DeleteTextures) X(ACTIVETEXTURE, ActiveTexture)  \
   X(GENFRAMEBUFFERS, GenFramebuffers) X(BINDFRAMEBUFFER, BindFramebuffer)                      \
   X(FRAMEBUFFERTEXTURE2D, FramebufferTexture2D)                                                \
   X(CHECKFRAMEBUFFERSTATUS, CheckFramebufferStatus) X(DELETEFRAMEBUFFERS, DeleteFramebuffers)  \
