@@ -59,16 +59,30 @@ validate::Stage validator_stage(GLenum type) {
 
 // Texel (or element) layout of the inputs: chunk c of sample s of a batch of n samples.
 // sample_major: sample s's floats at s * stride (storage buffers); else chunk-major texels,
-// chunk c of sample s at texel c * stride + s (stride: samples per chunk).
+// chunk c of sample s at texel c * stride + s (stride: samples per chunk). Every float of `out`
+// is written: the inputs, and zeros in the unused lanes and samples.
 void pack(const std::vector<float>& inputs, std::size_t base, std::size_t n, std::size_t in_floats,
           std::size_t stride, std::vector<float>& out, bool sample_major) {
-  std::fill(out.begin(), out.end(), 0.f);
-  for (std::size_t s = 0; s < n; ++s)
-    for (std::size_t f = 0; f < in_floats; ++f) {
-      const std::size_t c = f / 4;
-      const std::size_t at = sample_major ? s * stride + f : (c * stride + s) * 4 + f % 4;
-      out[at] = inputs[(base + s) * in_floats + f];
+  const float* src = inputs.data() + base * in_floats;
+  float* dst = out.data();
+  if (sample_major) {
+    for (std::size_t s = 0; s < n; ++s, dst += stride) {
+      std::memcpy(dst, src + s * in_floats, in_floats * sizeof(float));
+      std::fill(dst + in_floats, dst + stride, 0.f);
     }
+    std::fill(dst, out.data() + out.size(), 0.f);
+    return;
+  }
+  const std::size_t chunks = out.size() / (stride * 4);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    float* texel = out.data() + c * stride * 4;
+    const std::size_t first = 4 * c, lanes = first < in_floats ? std::min<std::size_t>(4, in_floats - first) : 0;
+    for (std::size_t s = 0; s < n; ++s, texel += 4) {
+      const float* from = src + s * in_floats + first;
+      for (std::size_t k = 0; k < 4; ++k) texel[k] = k < lanes ? from[k] : 0.f;
+    }
+    std::fill(texel, out.data() + (c + 1) * stride * 4, 0.f);
+  }
 }
 
 // A function's sizes in what the executor moves: floats, vec4 chunks, samples per draw.
