@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "shadebook/harness/executor.hpp"
+#include "shadebook/io/atomic_file.hpp"
 
 namespace shadebook::harness {
 
@@ -381,19 +382,7 @@ struct Worker {
   ConfigTimings timings;
 };
 
-void write_all(int fd, const std::string& s) {
-  const char* p = s.data();
-  std::size_t n = s.size();
-  while (n > 0) {
-    ssize_t w = ::write(fd, p, n);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return;
-    }
-    p += w;
-    n -= static_cast<std::size_t>(w);
-  }
-}
+using io::write_all;
 
 [[noreturn]] void worker_main(int fd, const Config& c, const Library& lib, RunOptions o, const PreparedSet* pre) {
   if (c.driver == "vendor") ::unsetenv("GALLIUM_DRIVER");

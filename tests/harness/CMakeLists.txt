@@ -1,6 +1,9 @@
 # Tests of harness/: backends, kernels, the oracle, the registry and the conformance runner.
 add_subdirectory(reference)
 
+# worker.hpp (the tests' child processes) writes its pipe with shadebook::io::write_all.
+link_libraries(shadebook::io)
+
 # GL tests make real contexts (Mesa llvmpipe and softpipe, offscreen) and never skip: a context
 # that cannot be made is a failure that says why.
 shadebook_test(harness_backend_test SOURCES backend_test.cpp LIBS shadebook::harness LABELS gl)

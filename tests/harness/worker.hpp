@@ -9,6 +9,8 @@
 #include <functional>
 #include <string>
 
+#include "shadebook/io/atomic_file.hpp"
+
 namespace shadebook::harness::testing {
 
 struct ChildResult {
@@ -32,14 +34,7 @@ inline ChildResult in_child(const std::string& driver, const std::function<std::
       out = e.what();
       code = 3;
     }
-    const char* p = out.data();
-    std::size_t n = out.size();
-    while (n > 0) {
-      ssize_t w = ::write(fds[1], p, n);
-      if (w <= 0) break;
-      p += w;
-      n -= static_cast<std::size_t>(w);
-    }
+    shadebook::io::write_all(fds[1], out);
     ::_exit(code);
   }
   ::close(fds[1]);

@@ -69,4 +69,13 @@ std::string load_average() {
 
 bool on_path(const std::string& program) { return run({program, "--version"}).status == 0; }
 
+std::string scratch_dir(const std::string& what) {
+  std::string tmpl = "/tmp/shadebook-bench-" + what + "-XXXXXX";
+  if (::mkdtemp(tmpl.data()) == nullptr) {
+    std::fprintf(stderr, "shadebook bench %s: error: cannot create a scratch folder\n", what.c_str());
+    return "";
+  }
+  return tmpl;
+}
+
 }  // namespace shadebook::cli::bench

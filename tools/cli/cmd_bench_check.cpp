@@ -47,6 +47,7 @@
 
 #include "bench_support.hpp"
 #include "command.hpp"
+#include "shadebook/io/atomic_file.hpp"
 #include "shadebook/harness/backend.hpp"
 #include "shadebook/harness/executor.hpp"
 #include "shadebook/harness/kernel.hpp"
@@ -593,14 +594,7 @@ json in_child(const harness::Config& c, const std::string& root, const Settings&
     } catch (const std::exception& e) {
       text = json{{"backend", c.backend}, {"driver", c.driver}, {"fatal", e.what()}}.dump();
     }
-    const char* p = text.data();
-    std::size_t n = text.size();
-    while (n > 0) {
-      ssize_t w = ::write(fds[1], p, n);
-      if (w <= 0) break;
-      p += w;
-      n -= static_cast<std::size_t>(w);
-    }
+    io::write_all(fds[1], text);
     ::close(fds[1]);
     ::_exit(0);
   }
@@ -891,12 +885,9 @@ int bench_check(Args args) {
     std::fprintf(stderr, "shadebook bench check: error: the library (glsl/shadebook) is not found\n");
     return 1;
   }
-  char tmpl[] = "/tmp/shadebook-bench-check-XXXXXX";
-  if (::mkdtemp(tmpl) == nullptr) {
-    std::fprintf(stderr, "shadebook bench check: error: cannot create a scratch folder\n");
-    return 1;
-  }
-  const std::string scratch = tmpl, root = scratch + "/glsl";
+  const std::string scratch = bench::scratch_dir("check");
+  if (scratch.empty()) return 1;
+  const std::string root = scratch + "/glsl";
   std::error_code ec;
   fs::create_directories(root + "/shadebook_bench", ec);
   fs::copy(lib + "/shadebook", root + "/shadebook", fs::copy_options::recursive, ec);

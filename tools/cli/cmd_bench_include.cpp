@@ -112,12 +112,9 @@ int bench_include(Args args) {
       return 1;
     }
 
-  char tmpl[] = "/tmp/shadebook-bench-include-XXXXXX";
-  if (::mkdtemp(tmpl) == nullptr) {
-    std::fprintf(stderr, "shadebook bench include: error: cannot create a scratch folder\n");
-    return 1;
-  }
-  const std::string scratch = tmpl, tree = scratch + "/tree";
+  const std::string scratch = bench::scratch_dir("include");
+  if (scratch.empty()) return 1;
+  const std::string tree = scratch + "/tree";
   const validate::SyntheticTree t = validate::synthetic_tree(files, 8, 1);
   std::string err = validate::write_tree(t, tree);
   std::vector<std::string> roots;  // relative to scratch

@@ -187,12 +187,8 @@ int bench_validate(Args args) {
     std::fprintf(stderr, "shadebook bench validate: error: glslangValidator not found (Debian package glslang-tools)\n");
     return 1;
   }
-  char tmpl[] = "/tmp/shadebook-bench-validate-XXXXXX";
-  if (::mkdtemp(tmpl) == nullptr) {
-    std::fprintf(stderr, "shadebook bench validate: error: cannot create a scratch folder\n");
-    return 1;
-  }
-  const std::string scratch = tmpl;
+  const std::string scratch = bench::scratch_dir("validate");
+  if (scratch.empty()) return 1;
   const std::string tree = scratch + "/tree";
   if (auto e = validate::write_tree(validate::synthetic_tree(650, 8, 1), tree); !e.empty()) {
     std::fprintf(stderr, "shadebook bench validate: error: %s\n", e.c_str());

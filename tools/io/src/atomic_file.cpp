@@ -17,18 +17,6 @@ std::string parent_of(const std::string& path) {
   return path.substr(0, slash);
 }
 
-bool write_all(int fd, std::string_view data) {
-  while (!data.empty()) {
-    ssize_t n = ::write(fd, data.data(), data.size());
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    data.remove_prefix(static_cast<std::size_t>(n));
-  }
-  return true;
-}
-
 }  // namespace
 
 std::string atomic_write(const std::string& path, std::string_view data) {
@@ -73,6 +61,16 @@ std::string atomic_write(const std::string& path, std::string_view data) {
     return "cannot write '" + path + "': " + std::strerror(e);
   }
   return {};
+}
+
+bool write_all(int fd, std::string_view data) {
+  while (!data.empty()) {
+    const ssize_t n = ::write(fd, data.data(), data.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    data.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
 }
 
 }  // namespace shadebook::io

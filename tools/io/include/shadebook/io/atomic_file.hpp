@@ -12,4 +12,8 @@ namespace shadebook::io {
 // "-" writes to standard output.
 std::string atomic_write(const std::string& path, std::string_view data);
 
+// Writes all of `data` to the file descriptor (a pipe between processes), through short writes
+// and EINTR; false when the descriptor fails (a reader that went away).
+bool write_all(int fd, std::string_view data);
+
 }  // namespace shadebook::io
