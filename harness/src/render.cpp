@@ -18,6 +18,7 @@
 #include <stb/stb_image_write.h>
 
 #include "shadebook/harness/render_gl.hpp"
+#include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::harness::render {
@@ -734,16 +735,7 @@ void main() {
   return im;
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else o += c;
-  }
-  return o;
-}
+std::string html_escape(const std::string& s) { return io::markup_escape(s); }
 
 }  // namespace
 

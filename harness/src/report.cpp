@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "shadebook/harness/runner.hpp"
+#include "shadebook/io/text.hpp"
 
 namespace shadebook::harness {
 namespace {
@@ -115,17 +116,7 @@ std::string header_line(const std::vector<Result>& results, const RunInfo& info)
   return o.str();
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
+std::string html_escape(const std::string& s) { return io::markup_escape(s); }
 
 std::vector<const Result*> known_list(const std::vector<Result>& results) {
   std::vector<const Result*> p;

@@ -12,22 +12,7 @@ namespace {
 
 std::string json_str(std::string_view s) { return io::json_quote(s); }
 
-std::string xml(std::string_view s) {
-  std::string o;
-  for (char ch : s) {
-    switch (ch) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20 && ch != '\n' && ch != '\t') o += ' ';
-        else o += ch;
-    }
-  }
-  return o;
-}
+std::string xml(std::string_view s) { return io::markup_escape(s); }
 
 const char* sev_name(pp::Severity s) {
   return s == pp::Severity::error ? "error" : s == pp::Severity::warning ? "warning" : "note";

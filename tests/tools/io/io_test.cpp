@@ -1,0 +1,92 @@
+// tests/tools/io/io_test.cpp: shadebook::io, which include, validate, check and the benchmarks
+// share: depfiles, JSON and HTML/XML text, folders, atomic outputs and whole writes to a pipe.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/text.hpp"
+
+namespace shadebook::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Text, DepfileEscapesWhatMakeAndNinjaWouldSplitOn) {
+  EXPECT_EQ(depfile("out/a b.h", {"x#1.glsl", "c:\\d", "$v.glsl"}),
+            "out/a\\ b.h: \\\n  x\\#1.glsl \\\n  c:\\\\d \\\n  $$v.glsl\n");
+}
+
+TEST(Text, JsonQuoteEscapesQuotesBackslashesAndControls) {
+  EXPECT_EQ(json_quote("a\"b\\c\n\t\x01"), "\"a\\\"b\\\\c\\n\\t\\u0001\"");
+}
+
+TEST(Text, MarkupEscapeIsSafeInHtmlAndXmlTextAndAttributes) {
+  EXPECT_EQ(markup_escape("<a href=\"x\">Tom's & Jerry's</a>"),
+            "&lt;a href=&quot;x&quot;&gt;Tom&apos;s &amp; Jerry&apos;s&lt;/a&gt;");
+  EXPECT_EQ(markup_escape(std::string("tab\tnew\nline\x01\x1f\0", 15)), "tab\tnew\nline   ");  // XML 1.0 forbids the rest, NUL too
+  EXPECT_EQ(markup_escape("sb_phong(vec3, vec3) é"), "sb_phong(vec3, vec3) é");             // UTF-8 untouched
+}
+
+TEST(Files, MakeDirsAndAtomicWriteSayWhatIsInTheWay) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_io_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  EXPECT_EQ(make_dirs((tmp / "a/b").string()), "");
+  EXPECT_TRUE(fs::is_directory(tmp / "a/b"));
+  std::ofstream(tmp / "file") << "x";
+  EXPECT_NE(make_dirs((tmp / "file/sub").string()).find("file"), std::string::npos);
+  // A failed write leaves the previous output whole, and no temporary beside it.
+  EXPECT_EQ(atomic_write((tmp / "out.txt").string(), "first"), "");
+  EXPECT_NE(atomic_write((tmp / "missing/out.txt").string(), "second"), "");
+  EXPECT_EQ(slurp(tmp / "out.txt"), "first");
+  EXPECT_EQ(atomic_write((tmp / "out.txt").string(), "second"), "");
+  EXPECT_EQ(slurp(tmp / "out.txt"), "second");
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(tmp)) ++files;
+  EXPECT_EQ(files, 3);  // a, file, out.txt
+  fs::remove_all(tmp);
+}
+
+TEST(Files, WriteAllDeliversEverythingThroughAPipeAndReportsAClosedOne) {
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const std::string big(200000, 'x');  // more than a pipe holds: several short writes
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    ::_exit(write_all(fds[1], big) ? 0 : 1);
+  }
+  ::close(fds[1]);
+  std::string got;
+  char buf[65536];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_EQ(status, 0);
+  EXPECT_EQ(got, big);
+  // No reader: the write fails (EPIPE, with SIGPIPE ignored) and says so.
+  ASSERT_EQ(::pipe(fds), 0);
+  ::close(fds[0]);
+  auto old = ::signal(SIGPIPE, SIG_IGN);
+  EXPECT_FALSE(write_all(fds[1], "lost"));
+  ::signal(SIGPIPE, old);
+  ::close(fds[1]);
+}
+
+}  // namespace
+}  // namespace shadebook::io
