@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "shadebook/harness/executor.hpp"
 #include "shadebook/harness/generator.hpp"
 
 namespace shadebook::harness {
@@ -183,6 +184,29 @@ TEST(Generator, OtherStagesAreNotSilentlyFragment) {
   EXPECT_NE(sv.wrapper.find("layout(location = 0) out vec4 sb_harness_v0;"), std::string::npos) << sv.wrapper;
   EXPECT_NE(sv.other.find("layout(location = 0) in vec4 sb_harness_v0;"), std::string::npos) << sv.other;
   EXPECT_FALSE(generate(fn, {}, pp::Target::gl450, Stage::frag, {}, 0).spirv);
+}
+
+}  // namespace
+}  // namespace shadebook::harness
+
+namespace shadebook::harness {
+namespace {
+
+TEST(ContextSupport, WhatAContextLacksIsNamedNotRun) {
+  ContextInfo gl33{"egl", "surfaceless", "softpipe", "3.3 (Core Profile) Mesa 22.3.6", "3.30", "GL_ARB_gl_spirv_fake GL_X"};
+  ContextInfo gl45{"egl", "surfaceless", "llvmpipe", "4.5 (Core Profile) Mesa 22.3.6", "4.50", "GL_A GL_ARB_gl_spirv GL_B"};
+  ContextInfo es30{"egl", "surfaceless", "softpipe", "OpenGL ES 3.0 Mesa 22.3.6", "3.00", ""};
+  ContextInfo es31{"egl", "surfaceless", "softpipe", "OpenGL ES 3.1 Mesa 22.3.6", "3.10", ""};
+  EXPECT_NE(context_unsupported(gl33, pp::Target::gl330, Stage::comp).find("no compute shaders"), std::string::npos);
+  EXPECT_EQ(context_unsupported(gl33, pp::Target::gl330, Stage::frag), "");
+  EXPECT_EQ(context_unsupported(gl45, pp::Target::gl450, Stage::comp), "");
+  EXPECT_NE(context_unsupported(es30, pp::Target::es300, Stage::comp).find("GLES 3.1"), std::string::npos);
+  EXPECT_EQ(context_unsupported(es31, pp::Target::es300, Stage::comp), "");
+  // GL_ARB_gl_spirv as a whole word only: a longer name that starts with it does not count.
+  EXPECT_NE(context_unsupported(gl33, pp::Target::vk450, Stage::frag).find("GL_ARB_gl_spirv"), std::string::npos);
+  EXPECT_EQ(context_unsupported(gl45, pp::Target::vk450, Stage::vert), "");
+  EXPECT_TRUE(has_extension("GL_A GL_B", "GL_B"));
+  EXPECT_FALSE(has_extension("GL_AB GL_BA", "GL_B"));
 }
 
 }  // namespace
