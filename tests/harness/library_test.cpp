@@ -3,8 +3,7 @@
 // process (all its cells together, in a worker), so ctest runs this binary as one test.
 #include <gtest/gtest.h>
 
-#include <map>
-
+#include "cells.hpp"
 #include "known_failures.hpp"
 #include "shadebook/harness/runner.hpp"
 
@@ -13,51 +12,28 @@ namespace {
 
 const std::string kRoot = SHADEBOOK_SOURCE_DIR "/glsl";
 
-struct Cell {
-  std::string key, file, backend, driver;
-  pp::Target target;
-  Stage stage;
-};
+using testing::Cell;
 
-std::string sanitize(const std::string& s) {
-  std::string o;
-  for (char c : s) o += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return o;
-}
-
-std::vector<Cell> cells() {
-  std::vector<Cell> out;
-  Library lib = scan_library(kRoot);
-  for (const Function* f : lib.functions())
-    for (const auto& b : backend_names())
-      for (std::string d : {"llvmpipe", "softpipe"})
-        for (auto t : f->contract.targets)
-          for (Stage s : RunOptions{}.stages)  // the default: every stage
-            if (unsupported_reason({b, d}, t, s).empty()) out.push_back({f->sig.key(), f->file, b, d, t, s});
-  return out;
-}
-
-const std::vector<Result>& results_for(const std::string& backend, const std::string& driver) {
-  static std::map<std::string, std::vector<Result>> cache;
+const Library& library() {
   static const Library lib = scan_library(kRoot);
-  auto& slot = cache[backend + "/" + driver];
-  if (slot.empty()) {
-    RunOptions o;
-    o.glsl_root = kRoot;
-    slot = run_isolated({{backend, driver}}, lib, o);
-  }
-  return slot;
+  return lib;
+}
+
+const std::vector<Result>& results_for(const Cell& c) {
+  static const RunOptions o = [] {
+    RunOptions r;
+    r.glsl_root = kRoot;
+    return r;
+  }();
+  return testing::run_once(c, library(), o);
 }
 
 class Conformance : public ::testing::TestWithParam<Cell> {};
 
 TEST_P(Conformance, MatchesItsReferenceWithinBudget) {
   const Cell& c = GetParam();
-  const auto& results = results_for(c.backend, c.driver);
-  const Result* r = nullptr;
-  for (const auto& x : results)
-    if (x.key == c.key && x.file == c.file && x.target == pp::target_name(c.target) && x.stage == stage_name(c.stage))
-      r = &x;
+  const auto& results = results_for(c);
+  const Result* r = testing::find_result(results, c);
   ASSERT_NE(r, nullptr) << "no result for " << c.key << " (" << results.size() << " results; first: "
                         << (results.empty() ? "none" : describe(results.front())) << ")";
   ASSERT_NE(r->status, Status::error) << describe(*r);  // a context, compile or reference problem
@@ -72,11 +48,8 @@ TEST_P(Conformance, MatchesItsReferenceWithinBudget) {
   EXPECT_TRUE(r->pass()) << describe(*r);
 }
 
-INSTANTIATE_TEST_SUITE_P(Stages, Conformance, ::testing::ValuesIn(cells()), [](const auto& i) {
-  const Cell& c = i.param;
-  return sanitize(c.key) + "_" + c.backend + "_" + c.driver + "_" + std::string(pp::target_name(c.target)) + "_" +
-         std::string(stage_name(c.stage));
-});
+INSTANTIATE_TEST_SUITE_P(Stages, Conformance, ::testing::ValuesIn(testing::cells_of(library())),
+                         [](const auto& i) { return testing::cell_name(i.param); });
 
 TEST(LibraryCoverage, EveryPublicFunctionHasAReferenceAndAContract) {
   Library lib = scan_library(kRoot);

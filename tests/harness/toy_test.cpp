@@ -3,8 +3,7 @@
 // target x stage; and the cases that must fail: a wrong reference, a kernel that does not compile.
 #include <gtest/gtest.h>
 
-#include <map>
-
+#include "cells.hpp"
 #include "shadebook/harness/executor.hpp"
 #include "shadebook/harness/runner.hpp"
 #include "toy_registry.hpp"
@@ -16,54 +15,32 @@ namespace {
 using testing::toy_registry;
 using testing::toy_root;
 
-struct Cell {
-  std::string key, name, backend, driver;
-  pp::Target target;
-  Stage stage;
-};
+using testing::Cell;
 
-std::string sanitize(std::string s) {
-  std::string o;
-  for (char c : s) o += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return o;
-}
-
-std::vector<Cell> cells() {
-  std::vector<Cell> out;
-  Library lib = scan_library(toy_root());
-  for (const Function* f : lib.functions())
-    for (const auto& b : backend_names())
-      for (std::string d : {"llvmpipe", "softpipe"})
-        for (auto t : f->contract.targets)
-          for (Stage s : RunOptions{}.stages)  // the default: every stage
-            if (unsupported_reason({b, d}, t, s).empty()) out.push_back({f->sig.key(), f->sig.name, b, d, t, s});
-  return out;
+const Library& toy_library() {
+  static const Library lib = scan_library(toy_root());
+  return lib;
 }
 
 // One run per configuration, shared by every cell of it in this process.
-const std::vector<Result>& results_for(const std::string& backend, const std::string& driver) {
-  static std::map<std::string, std::vector<Result>> cache;
+const std::vector<Result>& results_for(const Cell& c) {
   static const Registry reg = toy_registry();
-  static const Library lib = scan_library(toy_root());
-  auto& slot = cache[backend + "/" + driver];
-  if (slot.empty()) {
-    RunOptions o;
-    o.glsl_root = toy_root();
-    o.registry = &reg;
-    o.samples = 16384;
-    slot = run_isolated({{backend, driver}}, lib, o);
-  }
-  return slot;
+  static const RunOptions o = [] {
+    RunOptions r;
+    r.glsl_root = toy_root();
+    r.registry = &reg;
+    r.samples = 16384;
+    return r;
+  }();
+  return testing::run_once(c, toy_library(), o);
 }
 
 class Toy : public ::testing::TestWithParam<Cell> {};
 
 TEST_P(Toy, MatchesItsReferenceWithinBudget) {
   const Cell& c = GetParam();
-  const auto& results = results_for(c.backend, c.driver);
-  const Result* r = nullptr;
-  for (const auto& x : results)
-    if (x.key == c.key && x.target == pp::target_name(c.target) && x.stage == stage_name(c.stage)) r = &x;
+  const auto& results = results_for(c);
+  const Result* r = testing::find_result(results, c);
   std::string all;
   for (const auto& x : results) all += describe(x);
   ASSERT_NE(r, nullptr) << "no result for " << c.key << "; the run gave:\n" << all;
@@ -73,11 +50,8 @@ TEST_P(Toy, MatchesItsReferenceWithinBudget) {
   EXPECT_EQ(r->renderer.rfind(c.driver, 0), 0u) << r->renderer;
 }
 
-INSTANTIATE_TEST_SUITE_P(Stages, Toy, ::testing::ValuesIn(cells()), [](const auto& i) {
-  const Cell& c = i.param;
-  return sanitize(c.key) + "_" + c.backend + "_" + c.driver + "_" + std::string(pp::target_name(c.target)) + "_" +
-         std::string(stage_name(c.stage));
-});
+INSTANTIATE_TEST_SUITE_P(Stages, Toy, ::testing::ValuesIn(testing::cells_of(toy_library())),
+                         [](const auto& i) { return testing::cell_name(i.param); });
 
 TEST(ToyMustFail, AWrongReferenceFailsThatFunctionOnly) {
   // A reference with a dropped term: the GPU is right, the oracle must still notice the mismatch.

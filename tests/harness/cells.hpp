@@ -1,0 +1,57 @@
+// tests/harness/cells.hpp: what the conformance suites (library_test, toy_test) share: one cell
+// per function x backend x driver x claimed target x default stage that the configuration can run
+// by design, its gtest name, and one run per configuration per process whose results every cell
+// of it looks itself up in.
+#pragma once
+
+#include <cctype>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "shadebook/harness/runner.hpp"
+
+namespace shadebook::harness::testing {
+
+struct Cell {
+  std::string key, name, file, backend, driver;
+  pp::Target target;
+  Stage stage;
+};
+
+inline std::vector<Cell> cells_of(const Library& lib) {
+  std::vector<Cell> out;
+  for (const Function* f : lib.functions())
+    for (const auto& b : backend_names())
+      for (std::string d : {"llvmpipe", "softpipe"})
+        for (auto t : f->contract.targets)
+          for (Stage s : RunOptions{}.stages)  // the default: every stage
+            if (unsupported_reason({b, d}, t, s).empty())
+              out.push_back({f->sig.key(), f->sig.name, f->file, b, d, t, s});
+  return out;
+}
+
+// "sb_f_float__egl_llvmpipe_gl330_frag": a gtest name (letters, digits and '_').
+inline std::string cell_name(const Cell& c) {
+  std::string o;
+  for (char ch : c.key) o += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+  return o + "_" + c.backend + "_" + c.driver + "_" + std::string(pp::target_name(c.target)) + "_" +
+         std::string(stage_name(c.stage));
+}
+
+inline const Result* find_result(const std::vector<Result>& results, const Cell& c) {
+  for (const auto& x : results)
+    if (x.key == c.key && x.file == c.file && x.target == pp::target_name(c.target) && x.stage == stage_name(c.stage))
+      return &x;
+  return nullptr;
+}
+
+// run_isolated for one configuration, once per process: `o` and `lib` must be the same on every call.
+inline const std::vector<Result>& run_once(const Cell& c, const Library& lib, const RunOptions& o) {
+  static std::map<std::string, std::vector<Result>> cache;
+  auto& slot = cache[c.backend + "/" + c.driver];
+  if (slot.empty()) slot = run_isolated({{c.backend, c.driver}}, lib, o);
+  return slot;
+}
+
+}  // namespace shadebook::harness::testing
