@@ -244,20 +244,12 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
     return ref;
   }
 
-  pp::FileSystemHost host;
-  pp::Options opt;
-  opt.include_dirs = {root_};
-  opt.target = target;
-  // No #line directives: Mesa 22.3 applies "#line N S"'s line but prints source 0 in its logs, so
-  // numeric mode would map library errors to the wrapper. Without them, the driver reports the
-  // flattened text's own lines in source 0, which the SourceMap maps to the file the user wrote.
-  opt.lines = pp::LineMode::none;
-  pp::Preprocessor pre(host, opt);
   const std::string name = "<harness " + fn.sig.name + " " + std::string(pp::target_name(target)) + ">";
-  pp::Result r = pre.run_text(p->text.wrapper, name, root_);
+  host_.diagnostics.clear();
+  pp::Result r = preprocessor(target).run_text(p->text.wrapper, name, root_);
   if (!r.ok) {
     std::string log;
-    for (const auto& d : host.diagnostics) log += pp::format(d);
+    for (const auto& d : host_.diagnostics) log += pp::format(d);
     throw CompileError("the kernel for " + fn.sig.display() + " does not preprocess:\n" + log);
   }
   // ES 3.00 has no compute stage: its kernel runs as ES 3.10, whose language is a superset.
@@ -311,6 +303,21 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   auto& ref = *p;
   programs_[key] = std::move(p);
   return ref;
+}
+
+pp::Preprocessor& Executor::preprocessor(pp::Target target) {
+  auto& pre = preprocessors_[target];
+  if (!pre) {
+    pp::Options opt;
+    opt.include_dirs = {root_};
+    opt.target = target;
+    // No #line directives: Mesa 22.3 applies "#line N S"'s line but prints source 0 in its logs,
+    // so numeric mode would map library errors to the wrapper. Without them, the driver reports
+    // the flattened text's own lines in source 0, which the SourceMap maps to the file the user wrote.
+    opt.lines = pp::LineMode::none;
+    pre = std::make_unique<pp::Preprocessor>(host_, opt);
+  }
+  return *pre;
 }
 
 void Executor::register_named_strings() {

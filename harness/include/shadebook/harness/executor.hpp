@@ -73,10 +73,15 @@ class Executor {
   Program& program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage, int pass);
   GLuint shader(const KernelText& k, GLenum type, const std::string& text, const pp::SourceMap* map,
                 const std::string& what);
+  pp::Preprocessor& preprocessor(pp::Target target);
   Context& ctx_;
   std::string root_;
   Grid grid_;
   std::map<std::string, std::unique_ptr<Program>> programs_;
+  // One preprocessor per target, kept: it reads and analyses each library file once, not once
+  // per kernel. Its host collects the diagnostics of the current run only.
+  pp::FileSystemHost host_;
+  std::map<pp::Target, std::unique_ptr<pp::Preprocessor>> preprocessors_;
   Includes includes_ = Includes::flatten;
   bool named_strings_ = false;  // the library is registered with glNamedStringARB
   void register_named_strings();
