@@ -42,6 +42,24 @@ TEST(Text, MarkupEscapeIsSafeInHtmlAndXmlTextAndAttributes) {
   EXPECT_EQ(markup_escape("sb_phong(vec3, vec3) é"), "sb_phong(vec3, vec3) é");             // UTF-8 untouched
 }
 
+TEST(Text, Base64RoundTripsEveryByteAndRejectsWhatIsNotBase64) {
+  // RFC 4648's test vectors.
+  const std::pair<const char*, const char*> vectors[] = {{"", ""}, {"f", "Zg=="}, {"fo", "Zm8="}, {"foo", "Zm9v"},
+                                                         {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  for (const auto& [plain, coded] : vectors) {
+    EXPECT_EQ(base64_encode(plain), coded);
+    std::string back;
+    EXPECT_TRUE(base64_decode(coded, back));
+    EXPECT_EQ(back, plain);
+  }
+  std::string all;
+  for (int i = 0; i < 256; ++i) all += static_cast<char>(i);
+  std::string back;
+  EXPECT_TRUE(base64_decode(base64_encode(all + all + "x"), back));
+  EXPECT_EQ(back, all + all + "x");
+  for (const char* bad : {"Zg=", "Zm9v!A==", "Z===", "Zg==Zg==", "Zm 9v"}) EXPECT_FALSE(base64_decode(bad, back)) << bad;
+}
+
 TEST(Files, MakeDirsAndAtomicWriteSayWhatIsInTheWay) {
   const fs::path tmp = fs::temp_directory_path() / ("sb_io_" + std::to_string(::getpid()));
   fs::remove_all(tmp);

@@ -18,6 +18,12 @@ std::string json_quote(std::string_view s);
 // characters XML 1.0 forbids (all below 0x20 but tab, newline, carriage return) as spaces.
 std::string markup_escape(std::string_view s);
 
+// Base64 (RFC 4648, with padding): bytes through text channels (the DevTools protocol's images,
+// float32 arrays sent to and from a browser page). decode accepts no other characters than the
+// alphabet and padding and returns false on anything else.
+std::string base64_encode(std::string_view bytes);
+bool base64_decode(std::string_view text, std::string& bytes);
+
 // Creates `dir` and the folders above it that do not exist; returns "" or why not
 // ("cannot create folder 'out/x': a file is in the way").
 std::string make_dirs(const std::string& dir);

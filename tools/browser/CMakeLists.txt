@@ -1,0 +1,10 @@
+# shadebook::browser: a headless Chromium (Debian's chromium-headless-shell) driven over the
+# DevTools protocol through --remote-debugging-pipe. Used by the harness's WebGL backend and the
+# validator's webgl1/webgl2 targets; independent of both.
+find_package(nlohmann_json CONFIG REQUIRED)
+add_library(shadebook_browser STATIC src/browser.cpp)
+add_library(shadebook::browser ALIAS shadebook_browser)
+shadebook_warnings(shadebook_browser)
+target_include_directories(shadebook_browser PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(shadebook_browser PUBLIC nlohmann_json::nlohmann_json PRIVATE shadebook::io)
+set_target_properties(shadebook_browser PROPERTIES POSITION_INDEPENDENT_CODE ON)
