@@ -9,7 +9,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_library(shadebook_harness STATIC
   src/backend.cpp src/egl_backend.cpp src/osmesa_backend.cpp src/osmesa_api.cpp src/gl.cpp
   src/kernel.cpp src/generator.cpp src/executor.cpp src/oracle.cpp src/registry.cpp src/runner.cpp
-  src/report.cpp)
+  src/report.cpp src/engine.cpp src/gl_engine.cpp src/flatten.cpp src/staging.cpp)
 add_library(shadebook::harness ALIAS shadebook_harness)
 shadebook_warnings(shadebook_harness)
 target_include_directories(shadebook_harness PUBLIC

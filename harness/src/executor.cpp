@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "shadebook/validate/validate.hpp"
+#include "staging.hpp"
 
 namespace shadebook::harness {
 
@@ -28,6 +29,8 @@ struct Executor::Program {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using staging::pack;
+using staging::Sizes;
 
 // Adds the time since it was made (or since the last lap) to one of the Timings.
 class Stopwatch {
@@ -56,45 +59,6 @@ validate::Stage validator_stage(GLenum type) {
          : type == GL_VERTEX_SHADER ? validate::Stage::vert
                                     : validate::Stage::frag;
 }
-
-// Texel (or element) layout of the inputs: chunk c of sample s of a batch of n samples.
-// sample_major: sample s's floats at s * stride (storage buffers); else chunk-major texels,
-// chunk c of sample s at texel c * stride + s (stride: samples per chunk). Every float of `out`
-// is written: the inputs, and zeros in the unused lanes and samples.
-void pack(const std::vector<float>& inputs, std::size_t base, std::size_t n, std::size_t in_floats,
-          std::size_t stride, std::vector<float>& out, bool sample_major) {
-  const float* src = inputs.data() + base * in_floats;
-  float* dst = out.data();
-  if (sample_major) {
-    for (std::size_t s = 0; s < n; ++s, dst += stride) {
-      std::memcpy(dst, src + s * in_floats, in_floats * sizeof(float));
-      std::fill(dst + in_floats, dst + stride, 0.f);
-    }
-    std::fill(dst, out.data() + out.size(), 0.f);
-    return;
-  }
-  const std::size_t chunks = out.size() / (stride * 4);
-  for (std::size_t c = 0; c < chunks; ++c) {
-    float* texel = out.data() + c * stride * 4;
-    const std::size_t first = 4 * c, lanes = first < in_floats ? std::min<std::size_t>(4, in_floats - first) : 0;
-    for (std::size_t s = 0; s < n; ++s, texel += 4) {
-      const float* from = src + s * in_floats + first;
-      for (std::size_t k = 0; k < 4; ++k) texel[k] = k < lanes ? from[k] : 0.f;
-    }
-    std::fill(texel, out.data() + (c + 1) * stride * 4, 0.f);
-  }
-}
-
-// A function's sizes in what the executor moves: floats, vec4 chunks, samples per draw.
-struct Sizes {
-  Sizes(const Layout& l, const Grid& g)
-      : in_floats(static_cast<std::size_t>(l.in_floats)),
-        out_floats(static_cast<std::size_t>(l.out_floats)),
-        in_chunks(static_cast<std::size_t>(std::max(1, l.in_chunks()))),
-        out_chunks(static_cast<std::size_t>(l.out_chunks())),
-        per_draw(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height)) {}
-  std::size_t in_floats, out_floats, in_chunks, out_chunks, per_draw;
-};
 
 // Releases a run's GL objects however the run ends; done() releases them now and checks GL.
 class Release {
@@ -136,12 +100,13 @@ void upload_texture(const Gl& gl, GLuint tex, GLsizei& rows, const Grid& g, cons
 
 // Maps the buffer bound to `binding` and copies n samples of results out of it: each sample's
 // out_floats floats from its out_chunks vec4s.
-void read_mapped(const Gl& gl, GLenum binding, std::size_t n, std::size_t out_chunks, std::size_t out_floats, float* out) {
+void read_mapped(const Gl& gl, GLenum binding, std::size_t base, std::size_t n, std::size_t out_chunks,
+                 std::size_t out_floats, std::vector<float>& out) {
   const auto bytes = static_cast<GLsizeiptr>(n * out_chunks * 4 * sizeof(float));
   const auto* mapped = static_cast<const float*>(gl.MapBufferRange(binding, 0, bytes, GL_MAP_READ_BIT));
   check_gl(gl, "mapping the results");
   if (!mapped) throw GlError("glMapBufferRange returned null for the results");
-  for (std::size_t s = 0; s < n; ++s) std::memcpy(out + s * out_floats, mapped + s * out_chunks * 4, out_floats * sizeof(float));
+  staging::unpack_elements(mapped, base, n, out_chunks, out_floats, out);
   gl.UnmapBuffer(binding);
   check_gl(gl, "unmapping the results");
 }
@@ -159,15 +124,14 @@ std::string context_unsupported(const ContextInfo& info, pp::Target target, Stag
 }
 
 Executor::Executor(Context& context, std::string glsl_root, Grid grid)
-    : ctx_(context), root_(std::move(glsl_root)), grid_(grid) {
+    : ctx_(context), root_(glsl_root), grid_(grid), flattener_(std::move(glsl_root)) {
   const Gl& gl = ctx_.gl();
   // One triangle that covers the viewport.
-  const float tri[] = {-1.f, -1.f, 3.f, -1.f, -1.f, 3.f};
   gl.GenVertexArrays(1, &vao_);
   gl.BindVertexArray(vao_);
   gl.GenBuffers(1, &vbo_);
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo_);
-  gl.BufferData(GL_ARRAY_BUFFER, sizeof tri, tri, GL_STATIC_DRAW);
+  gl.BufferData(GL_ARRAY_BUFFER, sizeof staging::kTriangle, staging::kTriangle, GL_STATIC_DRAW);
   gl.EnableVertexAttribArray(0);
   gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
   check_gl(gl, "vertex buffer setup");
@@ -244,27 +208,7 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
     return ref;
   }
 
-  const std::string name = "<harness " + fn.sig.name + " " + std::string(pp::target_name(target)) + ">";
-  host_.diagnostics.clear();
-  pp::Result r = preprocessor(target).run_text(p->text.wrapper, name, root_);
-  if (!r.ok) {
-    std::string log;
-    for (const auto& d : host_.diagnostics) log += pp::format(d);
-    throw CompileError("the kernel for " + fn.sig.display() + " does not preprocess:\n" + log);
-  }
-  // ES 3.00 has no compute stage: its kernel runs as ES 3.10, whose language is a superset.
-  constexpr std::string_view kEs300 = "#version 300 es";
-  if (stage == Stage::comp && target == pp::Target::es300 && r.text.compare(0, kEs300.size(), kEs300) == 0)
-    r.text.replace(0, kEs300.size(), "#version 310 es");
-  if (const char* keep = std::getenv("SHADEBOOK_KEEP_KERNELS")) {  // debugging: the exact text compiled
-    std::string path = std::string(keep) + "/" + fn.sig.name + "_" + std::to_string(std::hash<std::string>{}(key) % 100000) +
-                       "_" + std::string(pp::target_name(target)) + "_" + std::string(stage_name(stage)) + "_" +
-                       std::to_string(pass) + ".glsl";
-    if (std::FILE* f = std::fopen(path.c_str(), "w")) {
-      std::fputs(r.text.c_str(), f);
-      std::fclose(f);
-    }
-  }
+  const FlatKernel r = flattener_.flatten(fn, p->text, target, stage, pass);
   watch.lap(timings_.generate);
   const std::string what = std::string(stage_name(stage)) + " kernel of " + fn.sig.display() + " for " +
                            std::string(pp::target_name(target));
@@ -303,21 +247,6 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   auto& ref = *p;
   programs_[key] = std::move(p);
   return ref;
-}
-
-pp::Preprocessor& Executor::preprocessor(pp::Target target) {
-  auto& pre = preprocessors_[target];
-  if (!pre) {
-    pp::Options opt;
-    opt.include_dirs = {root_};
-    opt.target = target;
-    // No #line directives: Mesa 22.3 applies "#line N S"'s line but prints source 0 in its logs,
-    // so numeric mode would map library errors to the wrapper. Without them, the driver reports
-    // the flattened text's own lines in source 0, which the SourceMap maps to the file the user wrote.
-    opt.lines = pp::LineMode::none;
-    pre = std::make_unique<pp::Preprocessor>(host_, opt);
-  }
-  return *pre;
 }
 
 void Executor::register_named_strings() {
@@ -398,7 +327,7 @@ std::vector<float> Executor::run_compute(const Function& fn, const StructTable& 
       check_gl(gl, "dispatching the compute kernel");
       watch.lap(timings_.execute);
       gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[1]);
-      read_mapped(gl, GL_SHADER_STORAGE_BUFFER, n, z.out_chunks, z.out_floats, &out[base * z.out_floats]);
+      read_mapped(gl, GL_SHADER_STORAGE_BUFFER, base, n, z.out_chunks, z.out_floats, out);
       watch.lap(timings_.readback);
     }
   }
@@ -468,7 +397,7 @@ std::vector<float> Executor::run_feedback(const Function& fn, const StructTable&
         gl.Finish();
         check_gl(gl, "drawing with transform feedback");
         watch.lap(timings_.execute);
-        read_mapped(gl, GL_TRANSFORM_FEEDBACK_BUFFER, m, z.out_chunks, z.out_floats, &out[(base + sub) * z.out_floats]);
+        read_mapped(gl, GL_TRANSFORM_FEEDBACK_BUFFER, base + sub, m, z.out_chunks, z.out_floats, out);
         watch.lap(timings_.readback);
       }
     }
@@ -531,16 +460,7 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
     if (points) {
       // Point s: its pixel's centre in clip space (x, y), then in pixels (the texel it fetches).
-      std::vector<float> vertices(z.per_draw * 4);
-      for (std::size_t s = 0; s < z.per_draw; ++s) {
-        const auto x = static_cast<float>(s % static_cast<std::size_t>(W)) + 0.5f;
-        const auto y = static_cast<float>(s / static_cast<std::size_t>(W)) + 0.5f;
-        float* v = &vertices[s * 4];
-        v[0] = 2.f * x / static_cast<float>(W) - 1.f;
-        v[1] = 2.f * y / static_cast<float>(H) - 1.f;
-        v[2] = x;
-        v[3] = y;
-      }
+      const std::vector<float> vertices = staging::point_vertices(grid_);
       gl.BindVertexArray(pvao);
       gl.BindBuffer(GL_ARRAY_BUFFER, pvbo);
       gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
@@ -558,7 +478,7 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
     for (std::size_t base = 0; base < count; base += z.per_draw) {
       const std::size_t n = std::min(z.per_draw, count - base);
       // Only the rows this batch fills: a short last batch costs what it holds, not a full draw.
-      const auto rows = static_cast<GLsizei>((n + static_cast<std::size_t>(W) - 1) / static_cast<std::size_t>(W));
+      const auto rows = static_cast<GLsizei>(staging::rows_for(n, grid_));
       Stopwatch watch;
       upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, n, texels);
       watch.lap(timings_.upload);
@@ -597,12 +517,8 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
           gl.ReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
           gl.ReadPixels(0, 0, W, rows, GL_RGBA, GL_FLOAT, readback.data());
           check_gl(gl, "reading back the results");
-          const std::size_t c = static_cast<std::size_t>(p.text.first_chunk + i);
-          for (std::size_t s = 0; s < n; ++s)
-            for (std::size_t j = 0; j < 4; ++j) {
-              std::size_t f = c * 4 + j;
-              if (f < z.out_floats) out[(base + s) * z.out_floats + f] = readback[s * 4 + j];
-            }
+          staging::unpack_chunk(readback.data(), static_cast<std::size_t>(p.text.first_chunk + i), base, n, z.out_floats,
+                                out);
         }
         watch.lap(timings_.readback);
       }

@@ -133,14 +133,17 @@ VertexCapture vertex_capture(pp::Target t) {
                                                                   : VertexCapture::varying;
 }
 
-int max_outputs(pp::Target t, Stage s) {
+std::string_view dialect_name(Dialect d) { return d == Dialect::webgl ? "webgl" : "gl"; }
+
+int max_outputs(pp::Target t, Stage s, Dialect d) {
   if (s == Stage::comp || (s == Stage::vert && vertex_capture(t) == VertexCapture::transform_feedback))
     return 1 << 20;  // buffers: no per-pass limit
-  return t == pp::Target::es100 ? 1 : 4;  // draw buffers; es100 has gl_FragData[0] only
+  // Draw buffers: es100 has gl_FragData[0] only, unless WebGL's draw buffers give it four.
+  return t == pp::Target::es100 && d != Dialect::webgl ? 1 : 4;
 }
 
-int passes(const Layout& l, pp::Target t, Stage s) {
-  int m = max_outputs(t, s);
+int passes(const Layout& l, pp::Target t, Stage s, Dialect d) {
+  int m = max_outputs(t, s, d);
   return std::max(1, (l.out_chunks() + m - 1) / m);
 }
 
@@ -178,11 +181,15 @@ std::string call_block(const Function& fn, const StructTable& structs, const Lay
 }
 
 KernelText generate(const Function& fn, const StructTable& structs, pp::Target target, Stage stage, const Grid& grid,
-                    int pass) {
+                    int pass, Dialect dialect) {
   if (std::string why = stage_unsupported(target, stage); !why.empty()) throw std::runtime_error(why);
   const Layout l = layout_of(fn.sig, structs);
   KernelText k;
-  const int m = max_outputs(target, stage);
+  // Only WebGL 1's es100 differs from the gl dialect (draw buffers); every other kernel is gl's.
+  if (target != pp::Target::es100) dialect = Dialect::gl;
+  k.dialect = dialect;
+  const bool draw_buffers = dialect == Dialect::webgl;  // GL_EXT_draw_buffers: gl_FragData[0..3]
+  const int m = max_outputs(target, stage, dialect);
   k.first_chunk = pass * m;
   k.chunks = std::min(m, l.out_chunks() - k.first_chunk);
   k.spirv = target == pp::Target::vk450;
@@ -191,6 +198,8 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
   const bool spv = k.spirv;
   const std::string version(pp::target_version_line(target));
   const std::string prec = es ? "precision highp float;\nprecision highp int;\n" : "";
+  // In every fragment shader that writes more than gl_FragData[0] (an #extension comes before code).
+  const std::string ext = draw_buffers ? "#extension GL_EXT_draw_buffers : require\n" : "";
   // Declarations in the spelling of each GLSL: SPIR-V needs every location and binding explicit.
   auto loc = [&](int i) { return spv ? "layout(location = " + std::to_string(i) + ") " : std::string(); };
   auto vin = [&](int i, const std::string& type, const std::string& name) {
@@ -217,6 +226,7 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
   // highp, always: the budgets are the spec's highp bounds. The preprocessor's ES 1.00 default
   // falls back to mediump without GL_FRAGMENT_PRECISION_HIGH, and llvmpipe then computes in
   // fp16 (about 11 bits), which would be measured as the library's error.
+  if (stage == Stage::frag) w += ext;
   w += prec;
   w += "#include \"" + fn.file + "\"\n";
   auto inputs = [&](const std::string& from) {
@@ -232,6 +242,7 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
   if (stage == Stage::comp) {
     // One invocation per sample; chunk c of sample s is element s * in_chunks + c.
     k.capture = Capture::storage_buffer;
+    if (target == pp::Target::es300) k.version = "#version 310 es";  // ES 3.00 has no compute stage
     k.first_chunk = 0;
     k.chunks = l.out_chunks();
     const std::string IN = std::to_string(std::max(1, l.in_chunks())) + "u", OUT = std::to_string(l.out_chunks()) + "u";
@@ -296,7 +307,7 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
     k.attributes = {"sb_harness_pos", "sb_harness_texel"};
     w += vin(0, "vec2", "sb_harness_pos") + vin(1, "vec2", "sb_harness_texel");
     w += sampler + fetch("sb_harness_texel", true);
-    std::string f = version + "\n" + prec;
+    std::string f = version + "\n" + ext + prec;
     for (int i = 0; i < k.chunks; ++i) {
       w += vout(i, "sb_harness_v" + std::to_string(i));
       f += fin(i, "sb_harness_v" + std::to_string(i)) + fout(i);

@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "shadebook/harness/executor.hpp"
+#include "shadebook/harness/engine.hpp"
 #include "shadebook/io/atomic_file.hpp"
 
 namespace shadebook::harness {
@@ -37,14 +37,6 @@ ContextRequest request_for(pp::Target t, Stage s) {
     case pp::Target::es300: return {Api::gles, 3, 0};
   }
   return {};
-}
-
-std::string unsupported_reason(const Config& c, pp::Target t, Stage s) {
-  if (std::string why = stage_unsupported(t, s); !why.empty()) return why;
-  if (c.backend == "osmesa" && pp::target_is_es(t)) return "OSMesa makes desktop GL contexts only";
-  if (c.driver == "softpipe" && (t == pp::Target::gl450 || t == pp::Target::vk450))
-    return "softpipe offers OpenGL 3.3 at most";
-  return "";
 }
 
 bool matches(const std::vector<std::string>& filters, const Function& fn) {
@@ -146,13 +138,17 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
     if (matches(o.filters, *f)) fns.push_back(f);
   std::vector<Result> results;
 
-  std::unique_ptr<Backend> backend;
-  std::string backend_error;
+  std::unique_ptr<Engine> engine;
+  std::string engine_error;
   auto t0 = Clock::now();
   try {
-    backend = open_backend(c.backend, c.driver);
+    EngineOptions eo;
+    eo.glsl_root = o.glsl_root;
+    eo.grid = o.grid;
+    eo.kernel_timeout_s = o.kernel_timeout_s;
+    engine = open_engine(c, eo);
   } catch (const std::exception& e) {
-    backend_error = e.what();
+    engine_error = e.what();
   }
   tm.context += since(t0);
 
@@ -178,41 +174,32 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
       }
       if (here.empty()) continue;
       std::string why = unsupported_reason(c, t, s);
-      std::unique_ptr<Context> ctx;
-      std::string ctx_error = backend_error;
+      std::unique_ptr<Session> session;
+      std::string session_error = engine_error;
       t0 = Clock::now();
-      if (why.empty() && backend) {
+      if (why.empty() && engine) {
         try {
-          ctx = backend->create(request_for(t, s));
-          // What this context cannot do (compute, GL_ARB_gl_spirv) is unsupported, not an error.
-          why = context_unsupported(ctx->info(), t, s);
-          if (!why.empty()) ctx.reset();
+          // Null with `why`: what the engine made cannot run this stage (no compute, no
+          // GL_ARB_gl_spirv), which is unsupported, not an error.
+          session = engine->open(t, s, why);
         } catch (const std::exception& e) {
-          ctx_error = e.what();
-        }
-      }
-      std::unique_ptr<Executor> ex;
-      if (ctx) {
-        try {
-          ex = std::make_unique<Executor>(*ctx, o.glsl_root, o.grid);
-        } catch (const std::exception& e) {
-          ctx_error = e.what();
+          session_error = e.what();
         }
       }
       tm.context += since(t0);
       for (const Function* f : here) {
         Result r = blank(*f, c, t, s, o);
-        if (ctx) {
-          r.renderer = ctx->info().renderer;
-          r.platform = ctx->info().platform;
-          r.gl_version = ctx->info().version;
+        if (session) {
+          r.renderer = session->info().renderer;
+          r.platform = session->info().platform;
+          r.gl_version = session->info().version;
         }
         if (!why.empty()) {
           r.status = Status::unsupported;
           r.message = why;
-        } else if (!ex) {
+        } else if (!session) {
           r.status = Status::error;
-          r.message = ctx_error;
+          r.message = session_error;
         } else {
           if (o.progress) o.progress(c.name(), f->sig.name + " " + r.target);
           const Prepared& p = prepared(*f);
@@ -221,7 +208,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
             r.message = p.error;
           } else {
             try {
-              auto gpu = ex->run(*f, lib.structs, t, s, p.inputs.values, p.inputs.count);
+              auto gpu = session->run(*f, lib.structs, p.inputs.values, p.inputs.count);
               t0 = Clock::now();
               compare(p.layout, p.inputs, p.expected, gpu, r);
               tm.compare += since(t0);
@@ -233,7 +220,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
         }
         results.push_back(std::move(r));
       }
-      if (ex) add(tm.executor, ex->timings());
+      if (session) add(tm.executor, session->timings());
     }
   }
   tm.wall = since(started);
@@ -522,17 +509,29 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   return all;
 }
 
-std::vector<Config> default_configs() {
-  std::vector<Config> c;
-  for (const auto& b : backend_names())
-    for (const char* d : {"llvmpipe", "softpipe"}) c.push_back({b, d});
-  // Probed in a child: enumerating EGL devices loads drivers, and workers fork from this process.
+std::vector<Config> default_configs(std::vector<std::string>* notes) {
+  // Probed in a child: enumerating EGL and Vulkan devices loads drivers (and their threads), and
+  // workers fork from this process. Bit 0: a hardware EGL device.
   std::fflush(nullptr);
   pid_t pid = ::fork();
-  if (pid == 0) ::_exit(has_vendor_device() ? 0 : 1);
-  int status = 0;
-  if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
-    c.push_back({"egl", "vendor"});
+  if (pid == 0) {
+    int bits = has_vendor_device() ? 1 : 0;
+    std::fflush(nullptr);
+    ::_exit(bits);
+  }
+  int status = 0, bits = 0;
+  if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status)) bits = WEXITSTATUS(status);
+  std::vector<Config> c;
+  for (const auto& b : engine_backends()) {
+    std::string why = engine_absent(b);
+    if (!why.empty()) {
+      if (notes) notes->push_back(why + ": the " + b + " backend is not run");
+      continue;
+    }
+    for (const auto& d : default_drivers(b)) c.push_back({b, d});
+  }
+  if (bits & 1) c.push_back({"egl", "vendor"});
+  else if (notes) notes->push_back("no hardware EGL device: Mesa's drivers only");
   return c;
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "shadebook/harness/engine.hpp"
 #include "shadebook/harness/report.hpp"
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -30,9 +31,10 @@ double precision, under a per-sample error budget derived from the GLSL spec's p
 Each configuration (backend x driver) runs in its own worker process.
 
 options:
-  --backend B      egl|osmesa|all (default all)
-  --driver D       llvmpipe|softpipe|vendor|all (default all: llvmpipe and softpipe, and vendor
-                   where an EGL device with a hardware driver exists)
+  --backend B      egl|osmesa|vulkan|webgl|all (default all: every backend present)
+  --driver D       llvmpipe|softpipe|vendor|lavapipe|swiftshader|all (default all: llvmpipe and
+                   softpipe for egl and osmesa, and vendor where an EGL device with a hardware
+                   driver exists; lavapipe for vulkan; swiftshader for webgl)
   --targets T,...  among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)
   --stages S,...   frag, vert, comp (default: all three, where target and context have them)
   --samples N      random samples per function and configuration, on top of the special values
@@ -109,12 +111,15 @@ int run_check(Args args) {
       return 0;
     } else if (a == "--backend") {
       if (!value(backend)) return usage_error("check", "--backend needs a value");
-      if (backend != "egl" && backend != "osmesa" && backend != "all")
-        return usage_error("check", "unknown backend '" + backend + "' (egl, osmesa, all)");
+      const auto& known_backends = harness::engine_backends();
+      if (backend != "all" && std::find(known_backends.begin(), known_backends.end(), backend) == known_backends.end())
+        return usage_error("check", "unknown backend '" + backend + "' (egl, osmesa, vulkan, webgl, all)");
     } else if (a == "--driver") {
       if (!value(driver)) return usage_error("check", "--driver needs a value");
-      if (driver != "llvmpipe" && driver != "softpipe" && driver != "vendor" && driver != "all")
-        return usage_error("check", "unknown driver '" + driver + "' (llvmpipe, softpipe, vendor, all)");
+      if (driver != "llvmpipe" && driver != "softpipe" && driver != "vendor" && driver != "lavapipe" &&
+          driver != "swiftshader" && driver != "all")
+        return usage_error("check",
+                           "unknown driver '" + driver + "' (llvmpipe, softpipe, vendor, lavapipe, swiftshader, all)");
     } else if (a == "--targets") {
       if (!value(v)) return usage_error("check", "--targets needs a value");
       for (const auto& t : split_list(v)) {
@@ -211,18 +216,22 @@ int run_check(Args args) {
   if (selected == 0) return usage_error("check", "no library function matches the --filter given");
 
   std::vector<harness::Config> configs;
-  for (const auto& c : harness::default_configs()) {
+  std::vector<std::string> absent;
+  for (const auto& c : harness::default_configs(&absent)) {
     if (backend != "all" && c.backend != backend) continue;
     if (driver != "all" && c.driver != driver) continue;
     configs.push_back(c);
   }
-  if (driver == "vendor" && configs.empty()) {
-    configs.push_back({"egl", "vendor"});  // asked for: its worker says why there is none
+  if (configs.empty()) {
+    // Asked for by name but not on this machine: its worker says why it cannot run.
+    if (driver == "vendor" && (backend == "all" || backend == "egl")) configs.push_back({"egl", "vendor"});
+    if (backend != "all" && backend != "egl" && backend != "osmesa")
+      for (const auto& d : harness::default_drivers(backend))
+        if (driver == "all" || driver == d) configs.push_back({backend, d});
   }
-  if (driver == "all") {
-    std::string name;
-    if (!harness::has_vendor_device(&name)) info.notes.push_back("no hardware EGL device: Mesa's drivers only");
-  }
+  // What the default run leaves out, and why (a machine without a browser, a GPU or lavapipe).
+  if (backend == "all" && driver == "all")
+    for (const auto& n : absent) info.notes.push_back(n);
   if (configs.empty()) return usage_error("check", "no configuration matches --backend " + backend + " --driver " + driver);
 
   const bool tty = ::isatty(2) != 0;

@@ -1,6 +1,7 @@
-// shadebook/harness/executor.hpp: runs a generated kernel on a Context (Amber's executor).
+// shadebook/harness/executor.hpp: runs a generated kernel on a GL Context (Amber's executor): the
+// egl and osmesa engines' Session (engine.hpp) is a Context and an Executor.
 //
-// Each kernel is flattened by the preprocessor (the wrapper #includes the library file; the
+// Each kernel is flattened by the Flattener (the wrapper #includes the library file; the
 // harness never pastes files), compiled and linked with GL errors checked after every step; a
 // compile or link log is mapped to the library's file:line through the preprocessor's SourceMap.
 // vk450 kernels are compiled by glslang to SPIR-V for OpenGL (the validator's own glslang setup)
@@ -15,21 +16,11 @@
 #include <vector>
 
 #include "shadebook/harness/backend.hpp"
+#include "shadebook/harness/engine.hpp"
+#include "shadebook/harness/flatten.hpp"
 #include "shadebook/harness/generator.hpp"
 
 namespace shadebook::harness {
-
-// Where an executor's time went (seconds, summed over every run() since the last reset).
-struct Timings {
-  double generate = 0;  // kernel text and the preprocessor
-  double compile = 0;   // compile (glslang to SPIR-V included) and link
-  double upload = 0;    // packing the inputs and handing them to GL
-  double execute = 0;   // draws and dispatches, to glFinish
-  double readback = 0;  // reading the results back and unpacking them
-  std::size_t samples = 0;
-  int programs = 0;
-  double total() const { return generate + compile + upload + execute + readback; }
-};
 
 // "" when the context can run this stage and target, else why not (no compute shaders before GL
 // 4.3 / GLES 3.1, no GL_ARB_gl_spirv for vk450).
@@ -73,15 +64,11 @@ class Executor {
   Program& program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage, int pass);
   GLuint shader(const KernelText& k, GLenum type, const std::string& text, const pp::SourceMap* map,
                 const std::string& what);
-  pp::Preprocessor& preprocessor(pp::Target target);
   Context& ctx_;
   std::string root_;
   Grid grid_;
   std::map<std::string, std::unique_ptr<Program>> programs_;
-  // One preprocessor per target, kept: it reads and analyses each library file once, not once
-  // per kernel. Its host collects the diagnostics of the current run only.
-  pp::FileSystemHost host_;
-  std::map<pp::Target, std::unique_ptr<pp::Preprocessor>> preprocessors_;
+  Flattener flattener_;
   Includes includes_ = Includes::flatten;
   bool named_strings_ = false;  // the library is registered with glNamedStringARB
   void register_named_strings();

@@ -14,7 +14,12 @@
 //   comp                   storage buffer -> storage buffer (GLSL 4.30 / ES 3.10; es300's kernel
 //                          is compiled as ES 3.10, whose language is a superset)
 // vk450 kernels are the same text with every location and binding explicit, compiled by glslang
-// to SPIR-V for OpenGL (GL_ARB_gl_spirv).
+// to SPIR-V for OpenGL (GL_ARB_gl_spirv) and, unchanged, for Vulkan (the vulkan engine).
+//
+// A Dialect is what the kernel's compiler takes beyond the target's GLSL: WebGL 1 has
+// WEBGL_draw_buffers, so its es100 kernels write four render targets per pass through
+// GL_EXT_draw_buffers where OpenGL ES 2.0's gl_FragData[0] writes one; every other kernel is the
+// same text for every engine that runs its target.
 #pragma once
 
 #include <string>
@@ -44,8 +49,12 @@ struct Layout {
 // Throws std::runtime_error for a type the harness cannot flatten (an unknown struct).
 Layout layout_of(const Signature& sig, const StructTable& structs);
 
-// What a stage can write per pass on a target (draw buffers; 1 for es100's gl_FragData[0]).
-int max_outputs(pp::Target t, Stage s);
+enum class Dialect { gl, webgl };
+std::string_view dialect_name(Dialect d);  // "gl", "webgl"
+
+// What a stage can write per pass on a target (draw buffers; 1 for es100's gl_FragData[0], 4
+// with WebGL's draw buffers).
+int max_outputs(pp::Target t, Stage s, Dialect d = Dialect::gl);
 
 // Where a kernel's results go.
 enum class Capture { render_targets, transform_feedback, storage_buffer };
@@ -63,6 +72,10 @@ struct KernelText {
   std::vector<std::string> captured;  // vertex stage: the varyings transform feedback captures, in order
   int first_chunk = 0;   // output chunks [first_chunk, first_chunk + chunks) are written by this pass
   int chunks = 0;
+  // The #version line the kernel needs when it is not its target's ("#version 310 es": es300's
+  // compute kernels, since ES 3.00 has no compute stage and ES 3.10's language is a superset).
+  std::string version;
+  Dialect dialect = Dialect::gl;
 };
 
 struct Grid {
@@ -71,13 +84,13 @@ struct Grid {
 };
 
 KernelText generate(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
-                    const Grid& grid, int pass);
+                    const Grid& grid, int pass, Dialect dialect = Dialect::gl);
 
 // Whether the generator has this stage for this target ("" if so, else why not).
 std::string stage_unsupported(pp::Target t, Stage s);
 
 // Passes needed to write every output chunk.
-int passes(const Layout& l, pp::Target t, Stage s);
+int passes(const Layout& l, pp::Target t, Stage s, Dialect d = Dialect::gl);
 
 // The shared body: argument construction from c0..c{in_chunks-1}, the call, the results in
 // vec4 r0..r{out_chunks-1}. Exposed for tests and for the other stages.

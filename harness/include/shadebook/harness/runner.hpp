@@ -17,6 +17,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "shadebook/harness/backend.hpp"
+#include "shadebook/harness/engine.hpp"
 #include "shadebook/harness/executor.hpp"
 #include "shadebook/harness/generator.hpp"
 #include "shadebook/harness/kernel.hpp"
@@ -24,12 +25,6 @@
 #include "shadebook/harness/registry.hpp"
 
 namespace shadebook::harness {
-
-struct Config {
-  std::string backend;  // "egl", "osmesa"
-  std::string driver;   // "llvmpipe", "softpipe", "vendor"
-  std::string name() const { return backend + "/" + driver; }
-};
 
 struct RunOptions {
   std::string glsl_root;                 // the library (or a copy of it)
@@ -42,13 +37,13 @@ struct RunOptions {
   Grid grid{};
   int jobs = 2;                          // worker processes at once
   int timeout_s = 900;                   // a worker still running after this is killed (an error row)
+  int kernel_timeout_s = 120;            // one function's run on a Vulkan device or a browser page:
+                                         // past this it is an error row (the browser is restarted)
   std::function<void(const std::string& config, const std::string& what)> progress;  // may be empty
 };
 
 // The context a target's kernels run in (the compute stage asks for GL 4.3 / GLES 3.1 at least).
 ContextRequest request_for(pp::Target t, Stage s = Stage::frag);
-// Why (backend, driver) cannot run `t` by design ("softpipe offers GL 3.3 at most"), or "".
-std::string unsupported_reason(const Config& c, pp::Target t, Stage s);
 
 bool matches(const std::vector<std::string>& filters, const Function& fn);
 
@@ -93,9 +88,10 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
 std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o,
                                  RunStats* stats = nullptr);
 
-// The default configurations: every backend x {llvmpipe, softpipe}, plus egl/vendor where a
-// hardware EGL device exists.
-std::vector<Config> default_configs();
+// The default configurations: every backend present (engine_absent) with its default drivers
+// (egl and osmesa x {llvmpipe, softpipe}, vulkan/lavapipe, webgl/swiftshader), plus egl/vendor
+// where a hardware EGL device exists. `notes`, when given, receives what is not run and why.
+std::vector<Config> default_configs(std::vector<std::string>* notes = nullptr);
 
 nlohmann::json to_json(const Result& r);
 Result result_from_json(const nlohmann::json& j);

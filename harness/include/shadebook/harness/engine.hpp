@@ -1,0 +1,121 @@
+// shadebook/harness/engine.hpp: the one seam between the harness and what runs its kernels.
+//
+// A configuration (backend / driver) opens an Engine; for each target and stage the engine opens a
+// Session, which runs a function's generated kernel (generator.hpp: the same text for every
+// engine that takes that target) over its inputs and returns the floats it computed. Everything
+// above this seam (the runner, the oracle, the reports and the known deviations) is one piece of
+// code for every backend:
+//
+//   egl, osmesa   OpenGL and OpenGL ES on Mesa (llvmpipe, softpipe) or a vendor driver: a
+//                 Backend makes a Context, the Executor compiles, draws and reads back
+//   vulkan        Mesa's lavapipe through the Vulkan API: vk450 kernels compiled by glslang for
+//                 the Vulkan client, in the compute, fragment and vertex stages
+//   webgl         Chromium's WebGL (ANGLE on SwiftShader) in a headless browser: es100 through
+//                 WebGL 1 and es300 through WebGL 2, fragment and vertex stages
+//
+//   auto engine = open_engine({"vulkan", "lavapipe"}, {glsl_root});
+//   std::string why;
+//   auto session = engine->open(pp::Target::vk450, Stage::comp, why);   // null: n/a, `why` says why
+//   std::vector<float> out = session->run(fn, lib.structs, inputs, count);
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "shadebook/harness/generator.hpp"
+#include "shadebook/harness/kernel.hpp"
+
+namespace shadebook::harness {
+
+struct Config {
+  std::string backend;  // "egl", "osmesa", "vulkan", "webgl"
+  std::string driver;   // "llvmpipe", "softpipe", "vendor" (GL); "lavapipe" (Vulkan); "swiftshader" (WebGL)
+  std::string name() const { return backend + "/" + driver; }
+};
+
+// Where an engine's time went (seconds, summed over every run() since the last reset).
+struct Timings {
+  double generate = 0;  // kernel text and the preprocessor
+  double compile = 0;   // compile (glslang to SPIR-V included) and link, or pipeline creation
+  double upload = 0;    // packing the inputs and handing them to the driver (or the page)
+  double execute = 0;   // draws and dispatches, until they are done
+  double readback = 0;  // reading the results back and unpacking them
+  std::size_t samples = 0;
+  int programs = 0;
+  double total() const { return generate + compile + upload + execute + readback; }
+};
+
+// What a Result records of where it ran.
+struct SessionInfo {
+  std::string platform;  // "surfaceless", "osmesa", "lavapipe (Vulkan 1.3.230)", "Chromium 150.0 (WebGL 2)"
+  std::string renderer;  // GL_RENDERER, the Vulkan device name, or WebGL's unmasked renderer
+  std::string version;   // GL_VERSION, the Vulkan API and driver version, or WebGL's VERSION
+};
+
+// A failure of the engine itself (not of a kernel): a device lost, a browser that crashed.
+class EngineError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Kernels of one target in one stage. Throws CompileError (gl.hpp) when a kernel does not compile,
+// with the log mapped to the library's file and line, and EngineError or GlError when running fails.
+class Session {
+ public:
+  virtual ~Session() = default;
+  const SessionInfo& info() const { return info_; }
+  // Compiles every pass of fn's kernel now (run() does so on first use).
+  virtual void compile(const Function& fn, const StructTable& structs) = 0;
+  // Runs fn over `count` samples of layout_of(fn).in_floats floats each; returns count *
+  // out_floats floats, bit for bit what the kernel wrote.
+  virtual std::vector<float> run(const Function& fn, const StructTable& structs, const std::vector<float>& inputs,
+                                 std::size_t count) = 0;
+  virtual const Timings& timings() const = 0;
+  virtual void reset_timings() = 0;
+
+ protected:
+  SessionInfo info_;
+};
+
+struct EngineOptions {
+  std::string glsl_root;   // the library (or a copy of it)
+  Grid grid{};
+  int kernel_timeout_s = 120;  // one run() on a device or page: past this it is an error, not a hang
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  const Config& config() const { return config_; }
+  // What kernels of `t` in stage `s` run in (a context, a device's pipelines, a page's WebGL
+  // context). Null, with `why` set, when what was made cannot run them (a context without compute
+  // shaders or GL_ARB_gl_spirv): not applicable, not an error. Throws when it cannot be made.
+  virtual std::unique_ptr<Session> open(pp::Target t, Stage s, std::string& why) = 0;
+
+ protected:
+  Config config_;
+};
+
+// Opens the engine of a configuration; throws (ContextError, EngineError) with the reason when
+// the backend cannot start (no EGL display, no Vulkan device, no browser). GL backends: call after
+// GALLIUM_DRIVER is set (the runner's workers do).
+std::unique_ptr<Engine> open_engine(const Config& c, const EngineOptions& o);
+
+// Every backend open_engine knows, in the order the default check runs them.
+const std::vector<std::string>& engine_backends();
+// The drivers a backend runs by default ("llvmpipe", "softpipe" for egl and osmesa).
+std::vector<std::string> default_drivers(const std::string& backend);
+
+// Why a backend cannot run on this machine ("no chromium-headless-shell"), or "" when it can:
+// the default check runs every backend present. Opens the engine to see (vulkan: an instance and
+// its device), so call it in a child process when workers will fork from this one.
+std::string engine_absent(const std::string& backend);
+
+// Why configuration `c` cannot run target `t` in stage `s` by design ("softpipe offers OpenGL 3.3
+// at most", "WebGL has no compute stage"), or "".
+std::string unsupported_reason(const Config& c, pp::Target t, Stage s);
+
+}  // namespace shadebook::harness
