@@ -18,7 +18,7 @@
  * ops:      sb_safeAtan: atan 1
  * ops:      sb_safePow: pow(y) 1
  * offdomain: sb_safeNormalize: |v|^2 <= SB_TINY (|v| <= 1e-9) gives fallback
- * offdomain: sb_safeAtan: |x| + |y| <= SB_TINY gives 0
+ * offdomain: sb_safeAtan: |x| + |y| <= SB_TINY gives 0; y = +-0 gives 0 (x > 0) or pi (x < 0), the sign of the zero ignored
  * offdomain: sb_safePow: x <= SB_TINY (zero or negative) gives 0 for y > 0 and 1 for y <= 0 (0^0 = 1), instead of GLSL's undefined pow
  */
 #ifndef SB_COMMON_SAFE_GLSL
@@ -41,8 +41,12 @@ vec4 sb_safeNormalize(vec4 v, vec4 fallback) {
     return l2 > SB_TINY ? v * inversesqrt(l2) : fallback;
 }
 
+// atan(0, 0) is undefined in GLSL, and GLSL does not require signed zeros: a zero y of either
+// sign gives 0 for x > 0 and pi for x < 0, whatever the driver does with -0.0 (SwiftShader, which
+// runs Chrome's WebGL where there is no GPU, returns pi for atan(-0.0, 1.0): a rotation taken
+// apart by sb_eulerXYZFromMat3 came back turned by pi about x).
 float sb_safeAtan(float y, float x) {
-    return abs(x) + abs(y) > SB_TINY ? atan(y, x) : 0.0; // atan(0, 0) is undefined in GLSL
+    return abs(x) + abs(y) > SB_TINY ? (y != 0.0 ? atan(y, x) : (x < 0.0 ? SB_PI : 0.0)) : 0.0;
 }
 
 // max(x, 0)^y with 0^y = 0 for y > 0 and 0^0 = 1: GLSL's pow is undefined for x < 0 and for

@@ -90,6 +90,11 @@ TYPED_TEST(Transform, SafeAtanIsAtanExceptAtTheOrigin) {
   EXPECT_TRUE(sbtest::nearScalar(ref::safeAtan(T(1), T(0)), T(ref::SB_HALF_PI), tol<T>()));
   EXPECT_EQ(ref::safeAtan(T(0), T(0)), T(0));
   EXPECT_EQ(ref::safeAtan(T(-0.0), T(-0.0)), T(0));
+  // The sign of a zero y does not matter (SwiftShader's atan(-0.0, 1.0) is pi): 0 or pi by x.
+  EXPECT_EQ(ref::safeAtan(T(-0.0), T(1)), T(0));
+  EXPECT_FALSE(std::signbit(ref::safeAtan(T(-0.0), T(1))));
+  EXPECT_EQ(ref::safeAtan(T(-0.0), T(-1)), T(ref::SB_PI));
+  EXPECT_EQ(ref::safeAtan(T(0.0), T(-1)), T(ref::SB_PI));
 }
 
 TEST(Constants, AreTheirNamedValues) {

@@ -18,7 +18,8 @@ glm::vec<N, T> safeNormalize(glm::vec<N, T> v, glm::vec<N, T> fallback) {
 
 template <std::floating_point T>
 T safeAtan(T y, T x) {
-  return glm::abs(x) + glm::abs(y) > T(SB_TINY) ? glm::atan(y, x) : T(0);  // atan(0, 0) undefined
+  // atan(0, 0) undefined; a zero y of either sign: 0 or pi by x's sign alone
+  return glm::abs(x) + glm::abs(y) > T(SB_TINY) ? (y != T(0) ? glm::atan(y, x) : (x < T(0) ? T(SB_PI) : T(0))) : T(0);
 }
 
 template <std::floating_point T>
