@@ -5,6 +5,13 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_library(shadebook_browser STATIC src/browser.cpp)
 add_library(shadebook::browser ALIAS shadebook_browser)
 shadebook_warnings(shadebook_browser)
-target_include_directories(shadebook_browser PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(shadebook_browser PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(shadebook_browser PUBLIC nlohmann_json::nlohmann_json PRIVATE shadebook::io)
-set_target_properties(shadebook_browser PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(shadebook_browser PROPERTIES EXPORT_NAME browser POSITION_INDEPENDENT_CODE ON)
+if(SHADEBOOK_INSTALL)
+  # shadebook::validate links it (the webgl1/webgl2 targets), so it is part of the package.
+  install(TARGETS shadebook_browser EXPORT shadebookTargets)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()

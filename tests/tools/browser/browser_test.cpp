@@ -182,6 +182,28 @@ TEST(Page, ScriptsReturnValuesAwaitPromisesAndThrowWithTheirText) {
   EXPECT_EQ(p.evaluate("6 * 7"), 42);  // the page goes on after both
 }
 
+TEST(Page, AFileInputHandsThePageAFilesBytes) {
+  Scratch s;
+  std::string bytes;
+  for (int i = 0; i < 3 << 20; ++i) bytes += static_cast<char>((i * 7 + i / 256) & 255);  // 3 MiB, every byte value
+  const fs::path data = s.dir / "data.bin";
+  std::ofstream(data, std::ios::binary) << bytes;
+  Browser b;
+  Page p = b.new_page();
+  p.evaluate("document.body.innerHTML = '<input type=file id=f>'");
+  p.set_input_files("#f", {data.string()});
+  const auto got = p.evaluate(R"(document.getElementById('f').files[0].arrayBuffer().then((b) => {
+    const u = new Uint8Array(b);
+    let sum = 0;
+    for (let i = 0; i < u.length; ++i) sum = (sum * 31 + u[i]) % 1000000007;
+    return [u.length, sum];
+  }))");
+  long long sum = 0;
+  for (unsigned char c : bytes) sum = (sum * 31 + c) % 1000000007;
+  EXPECT_EQ(got, nlohmann::json::array({static_cast<long long>(bytes.size()), sum}));
+  EXPECT_THROW(p.set_input_files("#nothing", {data.string()}), PageError);
+}
+
 TEST(Browser, AHungScriptTimesOutAndTheBrowserIsStillKilledAndReaped) {
   Browser b;
   const pid_t pid = b.pid();

@@ -89,6 +89,7 @@ struct Page::State {
   std::vector<FailedRequest> failed;
   std::map<std::string, std::string> request_urls;  // Network requestId -> URL
   std::uint64_t loads = 0;                          // Page.loadEventFired so far
+  bool dom = false;                                 // the DOM domain is enabled (set_input_files)
   std::string crashed;                              // why the page is gone, when it is
 };
 
@@ -648,6 +649,25 @@ void Page::click(const std::string& selector, bool wait_for_load, std::optional<
     call("Input.dispatchMouseEvent", {{"type", type}, {"x", x}, {"y", y}, {"button", "left"}, {"clickCount", 1}}, t);
   if (wait_for_load)
     b->wait([&] { return state_->loads > mark; }, deadline, "the page load of a click on '" + selector + "'", state_.get());
+}
+
+void Page::set_input_files(const std::string& selector, const std::vector<std::string>& paths,
+                           std::optional<Duration> timeout) {
+  if (!state_->dom) {
+    call("DOM.enable", json::object(), timeout);
+    state_->dom = true;
+  }
+  const json r = call("Runtime.evaluate", {{"expression", "document.querySelector(" + json(selector).dump() + ")"}}, timeout);
+  const json& o = r.value("result", json::object());
+  if (!o.contains("objectId") || o.value("subtype", "") == "null") throw PageError("no element matches '" + selector + "'");
+  const std::string id = o["objectId"].get<std::string>();
+  try {
+    call("DOM.setFileInputFiles", {{"files", paths}, {"objectId", id}}, timeout);
+  } catch (const ProtocolError& e) {
+    call("Runtime.releaseObject", {{"objectId", id}}, timeout);
+    throw PageError("cannot set the files of '" + selector + "': " + e.what());
+  }
+  call("Runtime.releaseObject", {{"objectId", id}}, timeout);
 }
 
 std::string Page::screenshot(bool full_page, std::optional<Duration> timeout) {

@@ -20,6 +20,7 @@
 //   for (const auto& f : page.failed_requests()) ...           // URLs that did not load (or HTTP >= 400)
 //   nlohmann::json title = page.evaluate("document.title");    // a JS value, by value
 //   page.click("nav a[href='lighting.html']", true);           // a real mouse click, then its page load
+//   page.set_input_files("#upload", {"/abs/data.bin"});        // a file input's files, read by the page
 //   std::string png = page.screenshot();                       // PNG bytes (Page.captureScreenshot)
 //
 // One Browser belongs to one thread at a time; a process may run several. Pages are tabs of their
@@ -125,6 +126,12 @@ class Page {
   // Waits for the next load event after `mark` (load_mark() taken before the action).
   std::uint64_t load_mark() const;
   void wait_for_load(std::uint64_t mark, std::optional<Duration> timeout = {});
+  // Sets the files of the first <input type=file> matching `selector` (DOM.setFileInputFiles),
+  // as a user choosing them would: the page reads them with File / Blob, in binary, without the
+  // protocol carrying their bytes (the fast way to hand a page megabytes). Throws PageError when
+  // nothing matches.
+  void set_input_files(const std::string& selector, const std::vector<std::string>& paths,
+                       std::optional<Duration> timeout = {});
   // A PNG of the viewport, or of the whole page; the bytes, decoded.
   std::string screenshot(bool full_page = false, std::optional<Duration> timeout = {});
   // The viewport's size in CSS pixels (Emulation.setDeviceMetricsOverride).
