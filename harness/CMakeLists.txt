@@ -5,11 +5,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SHADEBOOK_EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(SHADEBOOK_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(nlohmann_json CONFIG REQUIRED)
+# Vulkan's headers only: the loader (libvulkan.so.1) is opened at run time (src/vulkan_engine.cpp).
+find_package(Vulkan REQUIRED)
 
 add_library(shadebook_harness STATIC
   src/backend.cpp src/egl_backend.cpp src/osmesa_backend.cpp src/osmesa_api.cpp src/gl.cpp
   src/kernel.cpp src/generator.cpp src/executor.cpp src/oracle.cpp src/registry.cpp src/runner.cpp
-  src/report.cpp src/engine.cpp src/gl_engine.cpp src/flatten.cpp src/staging.cpp)
+  src/report.cpp src/engine.cpp src/gl_engine.cpp src/vulkan_engine.cpp src/webgl_engine.cpp src/flatten.cpp src/staging.cpp)
 add_library(shadebook::harness ALIAS shadebook_harness)
 shadebook_warnings(shadebook_harness)
 target_include_directories(shadebook_harness PUBLIC
@@ -17,9 +19,16 @@ target_include_directories(shadebook_harness PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(shadebook_harness
   PUBLIC shadebook::preprocess shadebook::reference nlohmann_json::nlohmann_json
-  PRIVATE shadebook::validate shadebook::io PkgConfig::SHADEBOOK_EGL ${CMAKE_DL_LIBS})
+  PRIVATE shadebook::validate shadebook::io shadebook::browser PkgConfig::SHADEBOOK_EGL ${CMAKE_DL_LIBS})
+# The webgl engine's page script, embedded as a string (webgl_page.hpp, generated from webgl_page.js).
+file(READ src/webgl_page.js SHADEBOOK_WEBGL_PAGE_JS)
+configure_file(src/webgl_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/webgl_page.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/webgl_page.js)
+target_include_directories(shadebook_harness PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # OSMesa's header only: the library is opened at run time (src/osmesa_api.cpp), so that Mesa and
 # LLVM are not loaded into every run of the shadebook program.
-target_include_directories(shadebook_harness PRIVATE ${SHADEBOOK_OSMESA_INCLUDE_DIRS})
+target_include_directories(shadebook_harness PRIVATE ${SHADEBOOK_OSMESA_INCLUDE_DIRS} ${Vulkan_INCLUDE_DIRS})
+# Vulkan's idiom: `VkXxxInfo info{VK_STRUCTURE_TYPE_XXX}` zero-initialises every other member.
+set_source_files_properties(src/vulkan_engine.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 set_target_properties(shadebook_harness PROPERTIES EXPORT_NAME harness POSITION_INDEPENDENT_CODE ON)
 include(render.cmake)

@@ -4,33 +4,51 @@
 #include <algorithm>
 
 #include "engines.hpp"
+#include "shadebook/browser/browser.hpp"
 #include "shadebook/harness/backend.hpp"
 
 namespace shadebook::harness {
 
 const std::vector<std::string>& engine_backends() {
-  static const std::vector<std::string> names{"egl", "osmesa"};
+  static const std::vector<std::string> names{"egl", "osmesa", "vulkan", "webgl"};
   return names;
 }
 
 std::vector<std::string> default_drivers(const std::string& backend) {
   if (backend == "egl" || backend == "osmesa") return {"llvmpipe", "softpipe"};
+  if (backend == "vulkan") return {"lavapipe"};
+  if (backend == "webgl") return {"swiftshader"};
   return {};
 }
 
 std::unique_ptr<Engine> open_engine(const Config& c, const EngineOptions& o) {
   if (c.backend == "egl" || c.backend == "osmesa") return open_gl_engine(c, o);
-  throw ContextError("unknown backend '" + c.backend + "' (egl, osmesa)");
+  if (c.backend == "vulkan") return open_vulkan_engine(c, o);
+  if (c.backend == "webgl") return open_webgl_engine(c, o);
+  throw ContextError("unknown backend '" + c.backend + "' (egl, osmesa, vulkan, webgl)");
 }
 
 std::string engine_absent(const std::string& backend) {
   const auto& all = engine_backends();
   if (std::find(all.begin(), all.end(), backend) == all.end()) return "unknown backend '" + backend + "'";
+  if (backend == "vulkan") {
+    try {
+      open_engine({"vulkan", "lavapipe"}, EngineOptions{});
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  }
+  if (backend == "webgl" && browser::find_executable().empty())
+    return "no chromium-headless-shell (Debian package chromium-headless-shell; or SHADEBOOK_CHROMIUM)";
   return "";  // egl and osmesa: their workers say what they cannot make
 }
 
 std::string unsupported_reason(const Config& c, pp::Target t, Stage s) {
   if (std::string why = stage_unsupported(t, s); !why.empty()) return why;
+  if (c.backend == "vulkan" && t != pp::Target::vk450) return "Vulkan runs SPIR-V: the vk450 target only";
+  if (c.backend == "webgl" && t != pp::Target::es100 && t != pp::Target::es300)
+    return "WebGL runs GLSL ES: es100 (WebGL 1) and es300 (WebGL 2) only";
+  if (c.backend == "webgl" && s == Stage::comp) return "WebGL has no compute stage";
   if (c.backend == "osmesa" && pp::target_is_es(t)) return "OSMesa makes desktop GL contexts only";
   if (c.driver == "softpipe" && (t == pp::Target::gl450 || t == pp::Target::vk450))
     return "softpipe offers OpenGL 3.3 at most";

@@ -205,8 +205,16 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
   auto vin = [&](int i, const std::string& type, const std::string& name) {
     return loc(i) + (core ? "in " : "attribute ") + type + " " + name + ";\n";
   };
-  auto vout = [&](int i, const std::string& name) { return loc(i) + (core ? "out" : "varying") + " vec4 " + name + ";\n"; };
-  auto fin = [&](int i, const std::string& name) { return loc(i) + (core ? "in" : "varying") + " vec4 " + name + ";\n"; };
+  // A point's varyings are its vertex's own; `flat` where GLSL has it (vk450, the one core target
+  // whose vertex stage goes through a varying) makes sure nothing interpolates them: lavapipe's
+  // interpolation turned -0.0 into +0.0.
+  const std::string flat = spv ? "flat " : "";
+  auto vout = [&](int i, const std::string& name) {
+    return loc(i) + flat + (core ? "out" : "varying") + " vec4 " + name + ";\n";
+  };
+  auto fin = [&](int i, const std::string& name) {
+    return loc(i) + flat + (core ? "in" : "varying") + " vec4 " + name + ";\n";
+  };
   auto fout = [&](int i) {
     return core ? "layout(location = " + std::to_string(i) + ") out vec4 sb_harness_out" + std::to_string(i) + ";\n"
                 : std::string();

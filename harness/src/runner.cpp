@@ -426,10 +426,19 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   const double prepared = since(started);
   std::size_t next = 0, running = 0;
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, o.jobs));
+  // The longest workers start first, so that the others run beside them rather than after: a
+  // browser's WebGL, then Vulkan, then GL in the given order. Results stay in config order.
+  std::vector<std::size_t> launch(workers.size());
+  for (std::size_t i = 0; i < launch.size(); ++i) launch[i] = i;
+  auto weight = [&](std::size_t i) {
+    const std::string& b = workers[i].config.backend;
+    return b == "webgl" ? 0 : b == "vulkan" ? 1 : 2;
+  };
+  std::stable_sort(launch.begin(), launch.end(), [&](std::size_t a, std::size_t b) { return weight(a) < weight(b); });
   std::fflush(nullptr);
   while (next < workers.size() || running > 0) {
     while (next < workers.size() && running < jobs) {
-      Worker& w = workers[next++];
+      Worker& w = workers[launch[next++]];
       int fds[2];
       if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
       pid_t pid = ::fork();
@@ -511,19 +520,21 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
 
 std::vector<Config> default_configs(std::vector<std::string>* notes) {
   // Probed in a child: enumerating EGL and Vulkan devices loads drivers (and their threads), and
-  // workers fork from this process. Bit 0: a hardware EGL device.
+  // workers fork from this process. Bit 0: a hardware EGL device; bit 1: no Vulkan lavapipe.
   std::fflush(nullptr);
   pid_t pid = ::fork();
   if (pid == 0) {
     int bits = has_vendor_device() ? 1 : 0;
+    if (!engine_absent("vulkan").empty()) bits |= 2;
     std::fflush(nullptr);
     ::_exit(bits);
   }
-  int status = 0, bits = 0;
+  int status = 0, bits = 2;
   if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status)) bits = WEXITSTATUS(status);
   std::vector<Config> c;
   for (const auto& b : engine_backends()) {
-    std::string why = engine_absent(b);
+    std::string why = b == "vulkan" ? ((bits & 2) ? "no Vulkan lavapipe device (Debian package mesa-vulkan-drivers)" : "")
+                                    : engine_absent(b);
     if (!why.empty()) {
       if (notes) notes->push_back(why + ": the " + b + " backend is not run");
       continue;

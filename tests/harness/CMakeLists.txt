@@ -8,6 +8,9 @@ link_libraries(shadebook::io)
 # that cannot be made is a failure that says why.
 shadebook_test(harness_backend_test SOURCES backend_test.cpp LIBS shadebook::harness LABELS gl)
 shadebook_test(harness_kernel_test SOURCES kernel_test.cpp oracle_test.cpp LIBS shadebook::harness)
+# The Vulkan and WebGL engines: bit-exact transfer in every stage, the validation layer, a missing
+# driver, a browser that crashes or hangs.
+shadebook_test(harness_engines_test SOURCES engines_test.cpp LIBS shadebook::harness LABELS gl)
 
 # Conformance suites: one gtest per function x backend x driver x target x stage, but each
 # configuration runs once per process, so ctest runs each binary whole (one ctest entry) rather
@@ -19,7 +22,8 @@ function(harness_suite name)
   target_compile_definitions(${name} PRIVATE SHADEBOOK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHADEBOOK_BINARY_DIR="${PROJECT_BINARY_DIR}" SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
   add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
-  set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 600)
+  # The Vulkan engine runs under VK_LAYER_KHRONOS_validation here: any message it sends fails the run.
+  set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 600 ENVIRONMENT SHADEBOOK_VULKAN_VALIDATION=1)
 endfunction()
 harness_suite(harness_toy_test toy_test.cpp)
 harness_suite(harness_library_test library_test.cpp)

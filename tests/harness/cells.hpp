@@ -1,6 +1,7 @@
 // tests/harness/cells.hpp: what the conformance suites (library_test, toy_test) share: one cell
 // per function x backend x driver x claimed target x default stage that the configuration can run
-// by design, its gtest name, and one run per configuration per process whose results every cell
+// by design (every engine: egl and osmesa on llvmpipe and softpipe, vulkan on lavapipe, webgl on
+// SwiftShader), its gtest name, and one run per configuration per process whose results every cell
 // of it looks itself up in.
 #pragma once
 
@@ -22,8 +23,8 @@ struct Cell {
 inline std::vector<Cell> cells_of(const Library& lib) {
   std::vector<Cell> out;
   for (const Function* f : lib.functions())
-    for (const auto& b : backend_names())
-      for (std::string d : {"llvmpipe", "softpipe"})
+    for (const auto& b : engine_backends())
+      for (const std::string& d : default_drivers(b))
         for (auto t : f->contract.targets)
           for (Stage s : RunOptions{}.stages)  // the default: every stage
             if (unsupported_reason({b, d}, t, s).empty())
@@ -47,6 +48,21 @@ inline const Result* find_result(const std::vector<Result>& results, const Cell&
 }
 
 // run_isolated for one configuration, once per process: `o` and `lib` must be the same on every call.
+// The conformance suites' sample counts: the check's own on Mesa's GL; fewer on the engines whose
+// kernels cost more per sample to run (lavapipe, a browser page), which keeps CI lean.
+inline std::size_t suite_samples(const std::string& backend) {
+  return backend == "vulkan" || backend == "webgl" ? 4096 : 16384;
+}
+
+// Whether a result's renderer is the driver its configuration names: "llvmpipe (LLVM ...)" for
+// llvmpipe and for lavapipe (Mesa's Vulkan device has llvmpipe's name), "ANGLE (Google, Vulkan
+// 1.3.0 (SwiftShader Device ..." for swiftshader.
+inline bool renderer_is(const std::string& driver, const std::string& renderer) {
+  if (driver == "lavapipe") return renderer.rfind("llvmpipe", 0) == 0;
+  if (driver == "swiftshader") return renderer.find("SwiftShader") != std::string::npos;
+  return renderer.rfind(driver, 0) == 0;
+}
+
 inline const std::vector<Result>& run_once(const Cell& c, const Library& lib, const RunOptions& o) {
   static std::map<std::string, std::vector<Result>> cache;
   auto& slot = cache[c.backend + "/" + c.driver];

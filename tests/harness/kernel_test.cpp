@@ -181,8 +181,8 @@ TEST(Generator, OtherStagesAreNotSilentlyFragment) {
   EXPECT_NE(s.other.find("layout(location = 0) in vec2 sb_harness_pos;"), std::string::npos) << s.other;
   KernelText sv = generate(fn, {}, pp::Target::vk450, Stage::vert, {}, 0);
   EXPECT_EQ(sv.capture, Capture::render_targets);  // SPIR-V's outputs have no names to capture by
-  EXPECT_NE(sv.wrapper.find("layout(location = 0) out vec4 sb_harness_v0;"), std::string::npos) << sv.wrapper;
-  EXPECT_NE(sv.other.find("layout(location = 0) in vec4 sb_harness_v0;"), std::string::npos) << sv.other;
+  EXPECT_NE(sv.wrapper.find("layout(location = 0) flat out vec4 sb_harness_v0;"), std::string::npos) << sv.wrapper;
+  EXPECT_NE(sv.other.find("layout(location = 0) flat in vec4 sb_harness_v0;"), std::string::npos) << sv.other;
   EXPECT_FALSE(generate(fn, {}, pp::Target::gl450, Stage::frag, {}, 0).spirv);
 }
 

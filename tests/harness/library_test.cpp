@@ -3,6 +3,8 @@
 // process (all its cells together, in a worker), so ctest runs this binary as one test.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "cells.hpp"
 #include "known_failures.hpp"
 #include "shadebook/harness/runner.hpp"
@@ -19,14 +21,17 @@ const Library& library() {
   return lib;
 }
 
-const std::vector<Result>& results_for(const Cell& c) {
-  static const RunOptions o = [] {
-    RunOptions r;
-    r.glsl_root = kRoot;
-    return r;
-  }();
-  return testing::run_once(c, library(), o);
+const RunOptions& options_for(const Cell& c) {
+  static std::map<std::string, RunOptions> per_backend;
+  auto [it, fresh] = per_backend.try_emplace(c.backend);
+  if (fresh) {
+    it->second.glsl_root = kRoot;
+    it->second.samples = testing::suite_samples(c.backend);
+  }
+  return it->second;
 }
+
+const std::vector<Result>& results_for(const Cell& c) { return testing::run_once(c, library(), options_for(c)); }
 
 class Conformance : public ::testing::TestWithParam<Cell> {};
 
@@ -37,7 +42,8 @@ TEST_P(Conformance, MatchesItsReferenceWithinBudget) {
   ASSERT_NE(r, nullptr) << "no result for " << c.key << " (" << results.size() << " results; first: "
                         << (results.empty() ? "none" : describe(results.front())) << ")";
   ASSERT_NE(r->status, Status::error) << describe(*r);  // a context, compile or reference problem
-  EXPECT_GE(r->samples, 16384u);
+  EXPECT_GE(r->samples, testing::suite_samples(c.backend));
+  EXPECT_TRUE(testing::renderer_is(c.driver, r->renderer)) << r->renderer;
   std::string known = testing::known_reason(*r);
   if (!known.empty()) {
     if (r->pass()) std::printf("fixed: %s %s/%s %s passes; remove it from harness/known_deviations.txt\n", c.key.c_str(),

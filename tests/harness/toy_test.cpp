@@ -3,7 +3,11 @@
 // target x stage; and the cases that must fail: a wrong reference, a kernel that does not compile.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <tuple>
+
 #include "cells.hpp"
+#include "shadebook/harness/engine.hpp"
 #include "shadebook/harness/executor.hpp"
 #include "shadebook/harness/runner.hpp"
 #include "toy_registry.hpp"
@@ -25,14 +29,14 @@ const Library& toy_library() {
 // One run per configuration, shared by every cell of it in this process.
 const std::vector<Result>& results_for(const Cell& c) {
   static const Registry reg = toy_registry();
-  static const RunOptions o = [] {
-    RunOptions r;
-    r.glsl_root = toy_root();
-    r.registry = &reg;
-    r.samples = 16384;
-    return r;
-  }();
-  return testing::run_once(c, toy_library(), o);
+  static std::map<std::string, RunOptions> per_backend;
+  auto [it, fresh] = per_backend.try_emplace(c.backend);
+  if (fresh) {
+    it->second.glsl_root = toy_root();
+    it->second.registry = &reg;
+    it->second.samples = testing::suite_samples(c.backend);
+  }
+  return testing::run_once(c, toy_library(), it->second);
 }
 
 class Toy : public ::testing::TestWithParam<Cell> {};
@@ -45,9 +49,9 @@ TEST_P(Toy, MatchesItsReferenceWithinBudget) {
   for (const auto& x : results) all += describe(x);
   ASSERT_NE(r, nullptr) << "no result for " << c.key << "; the run gave:\n" << all;
   EXPECT_TRUE(r->pass()) << describe(*r);
-  EXPECT_GE(r->samples, 16384u);
-  EXPECT_GT(r->in_domain, 16384u);
-  EXPECT_EQ(r->renderer.rfind(c.driver, 0), 0u) << r->renderer;
+  EXPECT_GE(r->samples, testing::suite_samples(c.backend));
+  EXPECT_GT(r->in_domain, testing::suite_samples(c.backend));
+  EXPECT_TRUE(testing::renderer_is(c.driver, r->renderer)) << r->renderer;
 }
 
 INSTANTIATE_TEST_SUITE_P(Stages, Toy, ::testing::ValuesIn(testing::cells_of(toy_library())),
@@ -100,6 +104,39 @@ TEST(ToyMustFail, AKernelThatDoesNotCompileNamesTheLibraryLine) {
     if (target == pp::Target::vk450) {
       EXPECT_NE(r.output.find("SPIR-V"), std::string::npos) << r.output;
     }
+  }
+}
+
+TEST(ToyMustFail, AKernelThatDoesNotCompileNamesTheLibraryLineOnEveryEngine) {
+  // The other engines compile the same kernels their own way (glslang for the Vulkan client;
+  // ANGLE in the browser): their errors name the library's file and line too.
+  const std::string root = SHADEBOOK_SOURCE_DIR "/tests/harness/data/broken";
+  const std::tuple<Config, pp::Target, Stage, const char*> ways[] = {
+      {{"vulkan", "lavapipe"}, pp::Target::vk450, Stage::comp, "Vulkan client"},
+      {{"vulkan", "lavapipe"}, pp::Target::vk450, Stage::frag, "Vulkan client"},
+      {{"vulkan", "lavapipe"}, pp::Target::vk450, Stage::vert, "Vulkan client"},
+      {{"webgl", "swiftshader"}, pp::Target::es100, Stage::frag, "ANGLE"},
+      {{"webgl", "swiftshader"}, pp::Target::es100, Stage::vert, "ANGLE"},
+      {{"webgl", "swiftshader"}, pp::Target::es300, Stage::frag, "ANGLE"},
+      {{"webgl", "swiftshader"}, pp::Target::es300, Stage::vert, "ANGLE"}};
+  for (const auto& [config, target, stage, says] : ways) {
+    SCOPED_TRACE(config.name() + " " + std::string(pp::target_name(target)) + " " + std::string(stage_name(stage)));
+    auto r = testing::in_child(config.driver, [&, config = config, target = target, stage = stage] {
+      Library lib = scan_library(root);
+      EngineOptions eo;
+      eo.glsl_root = root;
+      auto engine = open_engine(config, eo);
+      std::string why;
+      auto session = engine->open(target, stage, why);
+      if (!session) return "not applicable: " + why;
+      std::vector<float> in(4, 0.f);
+      session->run(*lib.functions().at(0), lib.structs, in, 1);
+      return std::string("compiled");
+    });
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.output.find("shadebook/broken.glsl:6:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << r.output;
   }
 }
 

@@ -23,12 +23,17 @@ constexpr const char* kHelp = R"(usage: shadebook validate [options] PATH...
 
 Checks GLSL files (folders recursively: .glsl .vert .frag .comp .geom .tesc .tese) for every
 target they claim, with glslang linked in: GL targets as an OpenGL driver compiles them, ES with
-the ES profile, vk450 to SPIR-V and through the SPIR-V validator. Includes are resolved by
-shadebook's preprocessor; every message names the file and line you wrote, with the include chain.
+the ES profile, vk450 to SPIR-V and through the SPIR-V validator; webgl1 and webgl2 through ANGLE
+in a headless browser (chromium-headless-shell), which applies WebGL's own rules (GLSL ES 1.00
+Appendix A's loop and indexing limits, reserved webgl_ names, identifier lengths). Includes are
+resolved by shadebook's preprocessor; every message names the file and line you wrote, with the
+include chain.
 
 options:
-  --targets LIST|all|auto  gl110 gl120 gl330 gl450 es100 es300 vk450, comma- or space-separated;
-                           all: every target; auto (default): what a library file's
+  --targets LIST|all|auto  gl110 gl120 gl330 gl450 es100 es300 vk450 webgl1 webgl2, comma- or
+                           space-separated (webgl1: es100 through WebGL 1, webgl2: es300 through
+                           WebGL 2; a file claims them when it claims es100, es300); all: every
+                           target, WebGL's too; auto (default): what a library file's
                            ' * targets:' header line claims, a full shader's own #version
   --stage S                auto (default: by extension; a .glsl without main is a library file)
                            vert frag comp geom tesc tese, or lib: an include file, wrapped in a
@@ -114,11 +119,17 @@ int run(Args args) {
           std::string name = v.substr(p, q - p);
           p = q + 1;
           if (name.empty()) continue;
+          if (auto w = validate::parse_web_target(name)) {
+            if (std::find(o.web_targets.begin(), o.web_targets.end(), *w) == o.web_targets.end()) o.web_targets.push_back(*w);
+            continue;
+          }
           auto t = pp::parse_target(name);
-          if (!t) return usage_error("validate", "unknown target '" + name + "' (gl110 gl120 gl330 gl450 es100 es300 vk450, all, auto)");
+          if (!t)
+            return usage_error("validate", "unknown target '" + name +
+                                               "' (gl110 gl120 gl330 gl450 es100 es300 vk450 webgl1 webgl2, all, auto)");
           if (std::find(o.target_list.begin(), o.target_list.end(), *t) == o.target_list.end()) o.target_list.push_back(*t);
         }
-        if (o.target_list.empty()) return usage_error("validate", "--targets needs at least one target");
+        if (o.target_list.empty() && o.web_targets.empty()) return usage_error("validate", "--targets needs at least one target");
       }
     } else if (a == "--stage") {
       if (!need(a)) return usage_error("validate", "--stage needs a stage");

@@ -3,7 +3,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glslang CONFIG REQUIRED)
 find_package(SPIRV-Tools CONFIG REQUIRED)
-shadebook_test(validate_test SOURCES validate_test.cpp cli_test.cpp reuse_test.cpp
+shadebook_test(validate_test SOURCES validate_test.cpp cli_test.cpp reuse_test.cpp webgl_test.cpp
   LIBS shadebook::validate shadebook::preprocess nlohmann_json::nlohmann_json)
 add_dependencies(validate_test shadebook)
 target_compile_definitions(validate_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")

@@ -260,8 +260,8 @@ TEST_F(Cli, BuildingTheBuiltInTablesAheadChangesNoReport) {
   for (const auto& f : v["files"])
     if (f["path"] == "versions/texture.glsl" || f["path"] == "versions/twice.glsl")
       for (const auto& c : f["checks"]) verdicts += c["passed"].get<bool>() ? '+' : '-';
-  EXPECT_EQ(verdicts, "--++-++"
-                      "---+--+");
+  EXPECT_EQ(verdicts, "--++-++-+"   // the seven, then webgl1 (ES 1.00 has no texture()) and webgl2
+                      "---+--+--");
   for (const char* j : {"2", "4"}) {
     auto ahead = run(std::string("--targets all --format json -j ") + j + " ok bad versions");
     EXPECT_EQ(ahead.rc, lazy.rc) << "-j " << j;

@@ -94,7 +94,7 @@ TEST(Reuse, LibrarySameVerdictsEveryTarget) {
   auto files = sv::collect({pp::library_glsl_dir() + "/shadebook"}, errs);
   ASSERT_GT(files.size(), 20u);
   auto c = compare(files, all_targets());
-  EXPECT_EQ(c.checks, static_cast<int>(files.size()) * 7);
+  EXPECT_EQ(c.checks, static_cast<int>(files.size()) * 9);  // the seven targets, webgl1 and webgl2
   EXPECT_GT(c.reused, 100) << "bodies of included files are reused";
   sv::Options o = all_targets();
   o.spirv_all_functions = true;  // vk450 keeps whole bodies then; the GL targets still reuse

@@ -87,6 +87,8 @@ int column_of(const std::string& message, const std::string* line) {
   return 0;
 }
 
+}  // namespace
+
 void take_log(const char* log, const pp::SourceMap& map, const UnitInput& in, SourceCache& sources, Check& c) {
   std::string_view s = log != nullptr ? log : "";
   std::size_t i = 0;
@@ -117,8 +119,6 @@ void take_log(const char* log, const pp::SourceMap& map, const UnitInput& in, So
     }
   }
 }
-
-}  // namespace
 
 void prepare_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, const UnitInput& in, Check& c,
                   std::vector<std::string>& deps, Prepared& out) {
@@ -255,12 +255,15 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
   c.compiled = true;
 }
 
-Spirv spirv_for_opengl(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name) {
+namespace {
+
+Spirv spirv_for(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name, bool vulkan) {
   initialize();
   UnitInput in;
   in.path = name;
   in.stage = stage;
-  in.opengl_spirv = true;
+  in.vulkan = vulkan;
+  in.opengl_spirv = !vulkan;
   SourceCache sources;
   Check c;
   Spirv out;
@@ -268,6 +271,16 @@ Spirv spirv_for_opengl(const std::string& text, const pp::SourceMap& map, Stage 
   if (!c.compiled) out.words.clear();
   out.diagnostics = std::move(c.diagnostics);
   return out;
+}
+
+}  // namespace
+
+Spirv spirv_for_opengl(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name) {
+  return spirv_for(text, map, stage, name, false);
+}
+
+Spirv spirv_for_vulkan(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name) {
+  return spirv_for(text, map, stage, name, true);
 }
 
 }  // namespace shadebook::validate

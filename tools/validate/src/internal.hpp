@@ -40,6 +40,23 @@ struct Prepared {
 // c.diagnostics, the canonical path of every file read to `deps`.
 void prepare_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, const UnitInput& in, Check& c,
                   std::vector<std::string>& deps, Prepared& out);
+// A compiler's info log (glslang's, ANGLE's: "ERROR: S:L: message") into c.diagnostics, mapped
+// through `map` to the user's files, with a column where the message's quoted token is found.
+void take_log(const char* log, const pp::SourceMap& map, const UnitInput& in, SourceCache& sources, Check& c);
+
+// A prepared unit compiled by ANGLE (webgl.cpp): one of a run's WebGL checks.
+struct WebUnit {
+  const std::string* text = nullptr;
+  const pp::SourceMap* map = nullptr;
+  UnitInput in;
+  WebTarget target = WebTarget::webgl1;
+  Check* check = nullptr;
+};
+// Compiles every unit in one headless browser (WebGL 1 and 2 contexts with every extension it
+// offers enabled), filling each check; a browser that cannot start, crashes or hangs is an error
+// on each check it leaves undone.
+void compile_webgl(std::vector<WebUnit>& units, SourceCache& sources, int timeout_s);
+
 // Compile a prepared unit (glslang; SPIR-V and its validator for Vulkan). Fills c.compiled and
 // appends to c.diagnostics, mapped through `map`.
 // With `spirv_out`, the module (vulkan or opengl_spirv) is kept there.

@@ -183,7 +183,7 @@ std::string format_junit(const Report& r) {
 
 std::string format_sarif(const Report& r) {
   static const char* rules[][2] = {
-      {"compile", "glslang or the SPIR-V validator rejected the file for a target"},
+      {"compile", "glslang, the SPIR-V validator or (webgl1, webgl2) ANGLE rejected the file for a target"},
       {"keyword", "a declared name is a keyword or reserved word in some GLSL / ESSL version"},
       {"reserved-name", "a name contains '__' or starts with gl_ / GL_"},
       {"prefix", "a public name of a library file lacks the sb_ / SB_ prefix"},

@@ -223,6 +223,7 @@ struct Job {
   std::size_t file;
   std::size_t check;
   std::optional<pp::Target> target;  // nullopt: the file's own #version
+  std::optional<WebTarget> web;      // webgl1/webgl2: `target` is its ES target, ANGLE compiles it
 };
 
 struct Planned {
@@ -331,24 +332,31 @@ Report run(const std::vector<std::string>& files, const Options& o) {
       own_only = true;
     }
 
-    auto add = [&](std::optional<pp::Target> t, std::string name, bool is_claimed) {
+    auto add = [&](std::optional<pp::Target> t, std::string name, bool is_claimed,
+                   std::optional<WebTarget> web = std::nullopt) {
       Check c;
       c.target = std::move(name);
       c.claimed = is_claimed;
       fr.checks.push_back(std::move(c));
       if (is_claimed || o.targets == TargetMode::all)
-        jobs.push_back({i, fr.checks.size() - 1, t});
+        jobs.push_back({i, fr.checks.size() - 1, t, web});
     };
     auto is_claimed = [&](pp::Target t) { return std::find(claimed.begin(), claimed.end(), t) != claimed.end(); };
+    // The WebGL targets asked for: webgl1 and webgl2 for `all`, those listed for a list.
+    std::vector<WebTarget> webs;
+    if (o.targets == TargetMode::all && !o.matrix) webs.assign(std::begin(all_web_targets), std::end(all_web_targets));
+    if (o.targets == TargetMode::list) webs = o.web_targets;
 
     if (own_only) {
       std::string name = std::string(version->second ? "es" : "gl") + std::to_string(version->first);
       if (o.targets == TargetMode::list) {
-        for (pp::Target t : o.target_list) {
-          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}});
+        std::vector<std::string> asked;
+        for (pp::Target t : o.target_list) asked.emplace_back(pp::target_name(t));
+        for (WebTarget w : o.web_targets) asked.emplace_back(web_target_name(w));
+        for (const auto& t : asked) {
+          fr.checks.push_back({t, false, false, false, 0, {}, {}});
           fr.checks.back().diagnostics.push_back(
-              {pp::Severity::error, fr.path, 0, 0,
-               "does not claim target " + std::string(pp::target_name(t)) + ": its #version says " + name, {}, {}});
+              {pp::Severity::error, fr.path, 0, 0, "does not claim target " + t + ": its #version says " + name, {}, {}});
         }
       } else {
         add(std::nullopt, name, true);
@@ -372,6 +380,22 @@ Report run(const std::vector<std::string>& files, const Options& o) {
       for (pp::Target t : pp::all_targets) add(t, std::string(pp::target_name(t)), is_claimed(t));
     } else {
       for (pp::Target t : claimed) add(t, std::string(pp::target_name(t)), true);
+    }
+    for (WebTarget w : webs) {
+      const pp::Target base = web_target_base(w);
+      const std::string name(web_target_name(w));
+      if (is_claimed(base) || o.targets == TargetMode::all) {
+        add(base, name, is_claimed(base), w);
+      } else {
+        fr.checks.push_back({name, false, false, false, 0, {}, {}});
+        std::string why = fr.stage == Stage::lib ? "its header claims: " + target_list(claimed)
+                                                 : "its #version means " + target_list(claimed);
+        fr.checks.back().diagnostics.push_back(
+            {pp::Severity::error, fr.path, 0, 0,
+             "does not claim target " + name + " (WebGL " + std::string(name == "webgl1" ? "1 runs es100" : "2 runs es300") +
+                 "; " + why + ")",
+             {}, {}});
+      }
     }
     if (fr.stage != Stage::lib && version && o.targets == TargetMode::automatic) {
       // the full shader's own version: preprocess without --target so its #version line stays as written
@@ -479,7 +503,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const Job& j = jobs[k];
     const UnitInput in = unit_input(j);
-    if (!o.reuse_included_bodies || !in.append_main || !j.target || !prepared[k].ok) continue;
+    if (!o.reuse_included_bodies || !in.append_main || !j.target || j.web || !prepared[k].ok) continue;
     if (in.vulkan && o.spirv_all_functions) continue;  // every function goes into the SPIR-V: keep them whole
     eligible[k] = 1;
     self[k] = intern(plan[j.file].canonical);
@@ -531,6 +555,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
   for (const auto& wave : waves) {
     parallel(wave, [&](Worker& w, std::size_t k) {
       const Job& j = jobs[k];
+      if (j.web) return;  // compiled by ANGLE below, in one browser
       Check& c = rep.files[j.file].checks[j.check];
       Prepared& p = prepared[k];
       auto t0 = std::chrono::steady_clock::now();
@@ -582,6 +607,27 @@ Report run(const std::vector<std::string>& files, const Options& o) {
       c.seconds = seconds[k] + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       c.dependencies = deps[k];
     });
+  }
+
+  // 4. The WebGL checks: the same prepared units, compiled by ANGLE in one headless browser.
+  {
+    std::vector<WebUnit> units;
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      const Job& j = jobs[k];
+      if (!j.web) continue;
+      Check& c = rep.files[j.file].checks[j.check];
+      c.dependencies = deps[k];
+      c.seconds = seconds[k];
+      if (!prepared[k].ok) {
+        c.compiled = false;
+        continue;
+      }
+      units.push_back({&prepared[k].text, &prepared[k].map, unit_input(j), *j.web, &c});
+    }
+    SourceCache sources;
+    compile_webgl(units, sources, o.webgl_timeout_s);
+    for (std::size_t k = 0; k < jobs.size(); ++k)
+      if (jobs[k].web) prepared[k] = Prepared{};
   }
 
   // Not self-contained: a library file fails alone for a target while a file that includes it passes.

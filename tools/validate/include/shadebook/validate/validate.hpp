@@ -2,8 +2,9 @@
 //
 // Each file is flattened by shadebook::pp (so what is checked is what users get), compiled by
 // glslang linked into this process (GL targets as an OpenGL driver would: no setEnv*; ES with the
-// ES profile; vk450 to SPIR-V and through the SPIRV-Tools validator), and linted. Every diagnostic
-// names the file and line the user wrote, with the include chain.
+// ES profile; vk450 to SPIR-V and through the SPIRV-Tools validator) or, for webgl1 and webgl2, by
+// ANGLE in a headless browser, and linted. Every diagnostic names the file and line the user
+// wrote, with the include chain.
 //
 //   shadebook::validate::Options o;
 //   o.targets = shadebook::validate::TargetMode::automatic;
@@ -28,11 +29,23 @@ std::optional<Stage> parse_stage(std::string_view s);
 
 enum class TargetMode { automatic, all, list };
 
+// The WebGL targets: compiled by ANGLE in a headless Chromium (shadebook::browser), which applies
+// rules glslang does not (GLSL ES 1.00 Appendix A's loop and indexing limits, WebGL's reserved
+// webgl_ / _webgl_ names and identifier lengths). webgl1 is es100 through WebGL 1, webgl2 es300
+// through WebGL 2; a file claims one when it claims that ES target. Not in `auto`; in `all`.
+enum class WebTarget { webgl1, webgl2 };
+inline constexpr WebTarget all_web_targets[] = {WebTarget::webgl1, WebTarget::webgl2};
+std::string_view web_target_name(WebTarget t);                 // "webgl1"
+std::optional<WebTarget> parse_web_target(std::string_view s);  // "webgl2" -> WebTarget::webgl2
+pp::Target web_target_base(WebTarget t);                        // es100, es300
+
 struct Options {
   std::vector<std::string> include_dirs;                     // -I, before the library's glsl/
   std::vector<std::pair<std::string, std::string>> defines;  // -D
   TargetMode targets = TargetMode::automatic;
   std::vector<pp::Target> target_list;  // for TargetMode::list
+  std::vector<WebTarget> web_targets;    // for TargetMode::list (TargetMode::all checks both)
+  int webgl_timeout_s = 120;             // the browser's deadline for one batch of WebGL compiles
   Stage stage = Stage::automatic;
   bool werror = false;  // lint warnings become errors
   bool lint = true;
@@ -100,6 +113,10 @@ struct Spirv {
   bool ok() const { return !words.empty(); }
 };
 Spirv spirv_for_opengl(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name);
+// SPIR-V for Vulkan, for the harness's vulkan engine: the same text compiled by glslang as the
+// Vulkan client (Vulkan 1.0 rules, SPIR-V 1.0), as vk450 is validated, and checked by the SPIR-V
+// validator for Vulkan 1.0.
+Spirv spirv_for_vulkan(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name);
 
 // Report formats. Text: "file:line:col: severity: message" plus notes, one block per finding,
 // then a summary line. JSON: one object. JUnit: one testcase per file and target. SARIF 2.1.0.

@@ -1,6 +1,6 @@
 /* shadebook/toy/toy.glsl: functions the harness tests itself on (not part of the library).
  * use:       float sb_toyScale(float x, float k), vec3 sb_toyScale(vec3 x, float k), ...
- * targets:   gl110 gl120 gl330 gl450 es100 es300
+ * targets:   gl110 gl120 gl330 gl450 es100 es300 vk450
  * domain:    sb_toyScale: x [-100, 100]; k [0.5, 4]
  * edges:     sb_toyScale: x = 0; x = -k
  * ops:       sb_toyScale: mul 1, add 1

@@ -1,0 +1,234 @@
+// tests/harness/engines_test.cpp: the engines beyond Mesa's GL (engine.hpp): Vulkan on lavapipe
+// and WebGL in a headless Chromium. Values cross each engine bit for bit in every stage it runs;
+// the Vulkan engine runs under the validation layer and names the VkResult of what fails; a
+// browser that crashes or hangs becomes an error naming the kernel it was running, is reaped, and
+// the next kernel runs in a fresh one.
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cfloat>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "shadebook/harness/engine.hpp"
+#include "shadebook/harness/kernel.hpp"
+#include "worker.hpp"
+
+namespace shadebook::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A one-function library: a vec4 passed through unchanged, for every target the engines take.
+struct PassLibrary {
+  fs::path root;
+  Library lib;
+  PassLibrary() {
+    std::string t = (fs::temp_directory_path() / "sb_engines_test_XXXXXX").string();
+    root = ::mkdtemp(t.data()) ? t : "";
+    fs::create_directories(root / "shadebook/test");
+    std::ofstream(root / "shadebook/test/pass.glsl")
+        << "/* shadebook/test/pass.glsl: a vec4 unchanged, for the engines' transfer test.\n"
+           " * targets:  es100 es300 vk450\n"
+           " * domain:   sb_testPass: x any\n"
+           " * ops:      sb_testPass: add 0 */\n"
+           "vec4 sb_testPass(vec4 x) { return x; }\n";
+    lib = scan_library(root.string());
+  }
+  ~PassLibrary() {
+    std::error_code ec;
+    fs::remove_all(root, ec);
+  }
+  const Function& fn() const { return *lib.functions().at(0); }
+};
+
+// Two draws' worth (16384 + 7 samples) of values that must survive every hop bit for bit:
+// signed zeros, the largest and smallest normal floats, thirds, powers of two, random normals.
+std::vector<float> awkward_values(std::size_t samples) {
+  std::vector<float> v;
+  const float fixed[] = {0.f, -0.f, FLT_MAX, -FLT_MAX, FLT_MIN, -FLT_MIN, 1.f / 3.f, -2.f / 3.f, 1e30f, -1e-30f, 0.5f, 3.f};
+  for (float f : fixed) v.push_back(f);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::uint32_t> bits;
+  while (v.size() < samples * 4) {
+    std::uint32_t b = bits(rng);
+    float f;
+    std::memcpy(&f, &b, 4);
+    if (std::isfinite(f) && std::fpclassify(f) == FP_NORMAL) v.push_back(f);
+  }
+  return v;
+}
+
+std::string first_difference(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size()) return "sizes " + std::to_string(a.size()) + " and " + std::to_string(b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::memcmp(&a[i], &b[i], 4) != 0) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "float %zu: sent %a, got %a", i, static_cast<double>(a[i]), static_cast<double>(b[i]));
+      return buf;
+    }
+  return "";
+}
+
+struct Way {
+  Config config;
+  pp::Target target;
+  Stage stage;
+};
+
+TEST(Engines, EveryValueCrossesEveryEngineAndStageBitForBit) {
+  PassLibrary p;
+  ASSERT_EQ(p.lib.functions().size(), 1u);
+  const std::size_t n = 16384 + 7;
+  const std::vector<float> in = awkward_values(n);
+  const Way ways[] = {{{"vulkan", "lavapipe"}, pp::Target::vk450, Stage::comp}, {{"vulkan", "lavapipe"}, pp::Target::vk450, Stage::frag},
+                      {{"vulkan", "lavapipe"}, pp::Target::vk450, Stage::vert}, {{"webgl", "swiftshader"}, pp::Target::es100, Stage::frag},
+                      {{"webgl", "swiftshader"}, pp::Target::es100, Stage::vert}, {{"webgl", "swiftshader"}, pp::Target::es300, Stage::frag},
+                      {{"webgl", "swiftshader"}, pp::Target::es300, Stage::vert}};
+  for (const auto& w : ways) {
+    SCOPED_TRACE(w.config.name() + " " + std::string(pp::target_name(w.target)) + " " + std::string(stage_name(w.stage)));
+    EngineOptions eo;
+    eo.glsl_root = p.root.string();
+    auto engine = open_engine(w.config, eo);
+    std::string why;
+    auto session = engine->open(w.target, w.stage, why);
+    ASSERT_TRUE(session) << why;
+    EXPECT_EQ(first_difference(in, session->run(p.fn(), p.lib.structs, in, n)), "");
+    EXPECT_GT(session->timings().samples, 0u);
+    EXPECT_GT(session->timings().programs, 0);
+  }
+}
+
+TEST(Engines, WhatAnEngineCannotRunIsNotApplicableWithItsReason) {
+  PassLibrary p;
+  EngineOptions eo;
+  eo.glsl_root = p.root.string();
+  std::string why;
+  auto vk = open_engine({"vulkan", "lavapipe"}, eo);
+  EXPECT_EQ(vk->open(pp::Target::es300, Stage::frag, why), nullptr);
+  EXPECT_NE(why.find("vk450"), std::string::npos) << why;
+  auto web = open_engine({"webgl", "swiftshader"}, eo);
+  EXPECT_EQ(web->open(pp::Target::es300, Stage::comp, why), nullptr);
+  EXPECT_NE(why.find("no compute"), std::string::npos) << why;
+  EXPECT_EQ(web->open(pp::Target::vk450, Stage::frag, why), nullptr);
+  EXPECT_NE(why.find("es100"), std::string::npos) << why;
+  EXPECT_NE(unsupported_reason({"webgl", "swiftshader"}, pp::Target::gl330, Stage::frag), "");
+  EXPECT_NE(unsupported_reason({"vulkan", "lavapipe"}, pp::Target::es100, Stage::vert), "");
+  EXPECT_EQ(unsupported_reason({"vulkan", "lavapipe"}, pp::Target::vk450, Stage::vert), "");
+}
+
+TEST(Vulkan, TheTestsRunUnderTheValidationLayer) {
+  ::setenv("SHADEBOOK_VULKAN_VALIDATION", "1", 1);
+  PassLibrary p;
+  EngineOptions eo;
+  eo.glsl_root = p.root.string();
+  auto engine = open_engine({"vulkan", "lavapipe"}, eo);
+  std::string why;
+  auto session = engine->open(pp::Target::vk450, Stage::frag, why);
+  ASSERT_TRUE(session) << why;
+  EXPECT_NE(session->info().platform.find("VK_LAYER_KHRONOS_validation"), std::string::npos) << session->info().platform;
+  EXPECT_EQ(session->info().renderer.rfind("llvmpipe", 0), 0u) << session->info().renderer;
+  EXPECT_NE(session->info().version.find("Vulkan 1."), std::string::npos) << session->info().version;
+  const std::vector<float> in = awkward_values(64);
+  EXPECT_EQ(first_difference(in, session->run(p.fn(), p.lib.structs, in, 64)), "");  // and it said nothing
+}
+
+TEST(Vulkan, AMachineWithoutItsDriverGetsTheVkResultNamed) {
+  auto r = testing::in_child("llvmpipe", [] {
+    ::setenv("VK_ICD_FILENAMES", "/nonexistent/shadebook_no_icd.json", 1);
+    open_engine({"vulkan", "lavapipe"}, EngineOptions{});
+    return std::string("opened");
+  });
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.output.find("vkCreateInstance"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("VK_ERROR_INCOMPATIBLE_DRIVER"), std::string::npos) << r.output;
+}
+
+// The browsers this process started (its children whose program is Chromium's).
+std::vector<pid_t> browser_children() {
+  std::vector<pid_t> out;
+  DIR* d = ::opendir("/proc");
+  if (!d) return out;
+  while (dirent* e = ::readdir(d)) {
+    const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
+    if (pid <= 0) continue;
+    std::ifstream stat(std::string("/proc/") + e->d_name + "/stat");
+    std::string line;
+    std::getline(stat, line);
+    const auto close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state;
+    pid_t ppid;
+    rest >> state >> ppid;
+    if (ppid == ::getpid() && line.find("(chromium-headle") != std::string::npos && state != 'Z') out.push_back(pid);
+  }
+  ::closedir(d);
+  return out;
+}
+
+TEST(WebGL, ACrashedBrowserIsAnErrorNamingTheKernelAndTheNextKernelRunsInAFreshOne) {
+  PassLibrary p;
+  EngineOptions eo;
+  eo.glsl_root = p.root.string();
+  const std::vector<float> in = awkward_values(100);
+  {
+    auto engine = open_engine({"webgl", "swiftshader"}, eo);
+    std::string why;
+    auto session = engine->open(pp::Target::es300, Stage::frag, why);
+    ASSERT_TRUE(session) << why;
+    EXPECT_EQ(first_difference(in, session->run(p.fn(), p.lib.structs, in, 100)), "");
+    const auto browsers = browser_children();
+    ASSERT_EQ(browsers.size(), 1u);
+    ASSERT_EQ(::kill(browsers[0], SIGKILL), 0);
+    try {
+      session->run(p.fn(), p.lib.structs, in, 100);
+      FAIL() << "a killed browser ran the kernel";
+    } catch (const EngineError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("crashed"), std::string::npos) << m;
+      EXPECT_NE(m.find("vec4 sb_testPass(vec4 x)"), std::string::npos) << m;
+      EXPECT_NE(m.find("es300"), std::string::npos) << m;
+      EXPECT_NE(m.find("killed by signal 9"), std::string::npos) << m;
+    }
+    EXPECT_TRUE(browser_children().empty()) << "the crashed browser was not reaped";
+    EXPECT_EQ(first_difference(in, session->run(p.fn(), p.lib.structs, in, 100)), "");  // a fresh browser
+    EXPECT_EQ(browser_children().size(), 1u);
+  }
+  EXPECT_TRUE(browser_children().empty()) << "the engine left its browser running";
+}
+
+TEST(WebGL, AHungBrowserTimesOutIntoAnErrorAndIsReaped) {
+  PassLibrary p;
+  EngineOptions eo;
+  eo.glsl_root = p.root.string();
+  eo.kernel_timeout_s = 2;
+  const std::vector<float> in = awkward_values(100);
+  auto engine = open_engine({"webgl", "swiftshader"}, eo);
+  std::string why;
+  auto session = engine->open(pp::Target::es100, Stage::vert, why);
+  ASSERT_TRUE(session) << why;
+  const auto browsers = browser_children();
+  ASSERT_EQ(browsers.size(), 1u);
+  ASSERT_EQ(::kill(browsers[0], SIGSTOP), 0);  // it stops answering, as a hung browser would
+  try {
+    session->run(p.fn(), p.lib.structs, in, 100);
+    FAIL() << "a stopped browser answered";
+  } catch (const EngineError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("did not answer"), std::string::npos) << m;
+    EXPECT_NE(m.find("vert kernel of vec4 sb_testPass(vec4 x)"), std::string::npos) << m;
+  }
+  EXPECT_TRUE(browser_children().empty()) << "the hung browser was not killed and reaped";
+  EXPECT_EQ(first_difference(in, session->run(p.fn(), p.lib.structs, in, 100)), "");
+}
+
+}  // namespace
+}  // namespace shadebook::harness
