@@ -72,6 +72,34 @@ std::string cell_text(const Result* r) {
   return "?";
 }
 
+// One function's cells on one configuration, as one cell of the side-by-side table: the worst
+// ratio when every cell that runs passes; FAIL (or known) with the worst failing ratio; ERROR;
+// n/a when nothing applies there; "" when the function claims none of its targets.
+std::string config_cell(const Matrix& m, const std::pair<std::string, std::string>& row, const std::string& cfg) {
+  double worst = 0, worst_fail = 0;
+  bool any = false, ran = false, fail = false, known_only = true, error = false;
+  for (const auto& c : m.columns) {
+    auto it = m.cell.find({row.first + "|" + row.second, cfg, c});
+    if (it == m.cell.end()) continue;
+    const Result& r = *it->second;
+    any = true;
+    if (r.status == Status::unsupported) continue;
+    ran = true;
+    if (r.status == Status::error) error = true;
+    if (r.status == Status::fail) {
+      fail = true;
+      known_only = known_only && !r.known.empty();
+      worst_fail = std::max(worst_fail, r.budget_ratio);
+    }
+    if (r.status == Status::pass) worst = std::max(worst, r.budget_ratio);
+  }
+  if (!any) return "";
+  if (!ran) return "n/a";
+  if (error) return "ERROR";
+  if (fail) return (known_only ? "known " : "FAIL ") + ratio(worst_fail);
+  return ratio(worst);
+}
+
 std::string config_line(const std::vector<Result>& results, const std::string& cfg) {
   std::size_t pass = 0, total = 0, na = 0;
   double worst = 0;
@@ -217,6 +245,28 @@ std::string report_text(const std::vector<Result>& results, const RunInfo& info)
       o << "\n";
     }
   }
+  if (m.configs.size() > 1) {
+    // Every configuration side by side: per function, the worst of its targets and stages there.
+    o << "\nside by side (per function, the worst of every target and stage a configuration runs):\n";
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "  %-*s", static_cast<int>(w), "function");
+    o << buf;
+    for (const auto& cfg : m.configs) {
+      std::snprintf(buf, sizeof buf, " %18s", cfg.c_str());
+      o << buf;
+    }
+    o << "\n";
+    for (const auto& row : m.rows) {
+      std::string name = row.second.size() > w ? row.second.substr(0, w - 3) + "..." : row.second;
+      std::snprintf(buf, sizeof buf, "  %-*s", static_cast<int>(w), name.c_str());
+      o << buf;
+      for (const auto& cfg : m.configs) {
+        std::snprintf(buf, sizeof buf, " %18s", config_cell(m, row, cfg).c_str());
+        o << buf;
+      }
+      o << "\n";
+    }
+  }
   auto p = problems(results);
   if (!p.empty()) {
     o << "\n" << p.size() << " problems:\n";
@@ -257,6 +307,23 @@ std::string report_markdown(const std::vector<Result>& results, const RunInfo& i
   o << "**shadebook check**: " << header_line(results, info) << "\n\n";
   o << "Cells are the worst error-to-budget ratio over every sample (1.00 = at the edge of what the GLSL spec "
        "allows); n/a: the configuration cannot run that target.\n";
+  if (m.configs.size() > 1) {
+    o << "\n#### Every configuration side by side\n\nPer function, the worst of every target and stage a "
+         "configuration runs (each configuration's own table below has them one by one).\n\n| function |";
+    for (const auto& cfg : m.configs) o << " " << cfg << " |";
+    o << "\n|---|";
+    for (std::size_t i = 0; i < m.configs.size(); ++i) o << "---:|";
+    o << "\n";
+    for (const auto& row : m.rows) {
+      o << "| `" << row.second << "` |";
+      for (const auto& cfg : m.configs) {
+        std::string t = config_cell(m, row, cfg);
+        if (t.rfind("FAIL", 0) == 0 || t == "ERROR") t = "**" + t + "**";
+        o << " " << t << " |";
+      }
+      o << "\n";
+    }
+  }
   for (const auto& cfg : m.configs) {
     o << "\n#### " << config_line(results, cfg) << "\n\n| function |";
     for (const auto& c : m.columns) o << " " << column_title(m, c) << " |";
@@ -298,6 +365,23 @@ std::string report_html(const std::vector<Result>& results, const RunInfo& info)
   o << "<h1>shadebook check</h1>\n<p>" << html_escape(header_line(results, info)) << "</p>\n";
   o << "<p>Cells: the worst error-to-budget ratio over every sample (1.00 = at the edge of what the GLSL spec "
        "allows). Hover a cell for its worst input.</p>\n";
+  if (m.configs.size() > 1) {
+    o << "<h2>Every configuration side by side</h2>\n<p>Per function, the worst of every target and stage a "
+         "configuration runs.</p>\n<table><tr><th>function</th>";
+    for (const auto& cfg : m.configs) o << "<th>" << html_escape(cfg) << "</th>";
+    o << "</tr>\n";
+    for (const auto& row : m.rows) {
+      o << "<tr><td><code>" << html_escape(row.second) << "</code></td>";
+      for (const auto& cfg : m.configs) {
+        const std::string t = config_cell(m, row, cfg);
+        const std::string cls = t.empty() || t == "n/a" ? "na" : t.rfind("FAIL", 0) == 0 || t == "ERROR" ? "fail"
+                                : t.rfind("known", 0) == 0 ? "warn" : "pass";
+        o << "<td class=\"r " << cls << "\">" << html_escape(t) << "</td>";
+      }
+      o << "</tr>\n";
+    }
+    o << "</table>\n";
+  }
   for (const auto& cfg : m.configs) {
     o << "<h2>" << html_escape(config_line(results, cfg)) << "</h2>\n<table><tr><th>function</th>";
     for (const auto& c : m.columns) o << "<th>" << html_escape(c) << "</th>";

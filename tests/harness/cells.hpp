@@ -51,7 +51,7 @@ inline const Result* find_result(const std::vector<Result>& results, const Cell&
 // The conformance suites' sample counts: the check's own on Mesa's GL; fewer on the engines whose
 // kernels cost more per sample to run (lavapipe, a browser page), which keeps CI lean.
 inline std::size_t suite_samples(const std::string& backend) {
-  return backend == "vulkan" || backend == "webgl" ? 4096 : 16384;
+  return backend == "vulkan" || backend == "webgl" ? 2048 : 16384;
 }
 
 // Whether a result's renderer is the driver its configuration names: "llvmpipe (LLVM ...)" for

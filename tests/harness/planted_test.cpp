@@ -1,7 +1,8 @@
 // tests/harness/planted_test.cpp: the harness catches real bugs. Each case copies the library to a
 // temporary folder, plants one mistake, runs `shadebook check` on the copy (as a user would, the
 // real program with --glsl) over the function's area, and asserts that the planted function fails
-// in every configuration, far outside its budget, with a report that names it and its worst input,
+// in every configuration (EGL's drivers, Vulkan's lavapipe, Chromium's WebGL), far outside its
+// budget, with a report that names it and its worst input,
 // while every function of the area that does not call it still passes.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -85,24 +86,28 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
   std::ofstream(target, std::ios::binary) << text;
 
   const std::string json_out = (tmp / "report.json").string(), text_out = (tmp / "report.txt").string();
+  // EGL's drivers and every engine beyond Mesa's GL: lavapipe's Vulkan and Chromium's WebGL.
   const std::string common = std::string(SHADEBOOK_EXE) + " check --glsl " + (tmp / "glsl").string() +
-                             " --backend egl --samples 4096 --filter '" + p.filter + "'";
+                             " --backend egl,vulkan,webgl --samples 4096 --filter '" + p.filter + "'";
   int status = std::system((common + " --format json -o " + json_out + " 2>/dev/null").c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1) << "check must exit 1 on the planted mistake";
-  std::system((common + " -o " + text_out + " 2>/dev/null").c_str());
+  // The text report's content, from EGL alone (the JSON run above has every engine's cells).
+  std::system((std::string(SHADEBOOK_EXE) + " check --glsl " + (tmp / "glsl").string() + " --backend egl --driver llvmpipe" +
+               " --no-validate --samples 4096 --filter '" + p.filter + "' -o " + text_out + " 2>/dev/null")
+                  .c_str());
 
   nlohmann::json j = nlohmann::json::parse(slurp(json_out));
   const std::string victim_name = p.victim.substr(0, p.victim.find('('));
   const std::set<std::string> callers = callers_of(tmp / "glsl", victim_name);
   std::size_t victim_cells = 0;
-  std::set<std::string> victim_where;  // "stage target"
+  std::set<std::string> victim_where;  // "backend stage target"
   for (const auto& r : j["results"]) {
     Result res = result_from_json(r);
     if (res.status == Status::unsupported) continue;  // softpipe gl450 / vk450, compute before GLSL 4.30
     if (res.key == p.victim) {
       ++victim_cells;
-      victim_where.insert(res.stage + " " + res.target);
+      victim_where.insert(res.backend + " " + res.stage + " " + res.target);
       EXPECT_EQ(res.status, Status::fail) << describe(res);
       EXPECT_GT(res.budget_ratio, 10.0) << describe(res);  // far outside, not a marginal miss
       ASSERT_TRUE(r["worst_input"].is_string()) << r.dump();
@@ -113,10 +118,14 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
       EXPECT_TRUE(res.pass()) << "a function that does not use " << victim_name << " failed:\n" << describe(res);
     }
   }
-  // Fragment and vertex: llvmpipe every target (vk450 as SPIR-V), softpipe all but gl450 and vk450
-  // (GL 3.3 at most); compute: llvmpipe gl450 es300 vk450, softpipe es300 (GLES 3.1).
-  EXPECT_EQ(victim_cells, 2 * (7u + 5u) + 3u + 1u) << "the planted function must run on both drivers, every target and stage";
-  for (const char* where : {"frag vk450", "vert vk450", "comp vk450", "vert gl110", "vert es100", "comp es300", "comp gl450"})
+  // EGL, fragment and vertex: llvmpipe every target (vk450 as SPIR-V), softpipe all but gl450 and
+  // vk450 (GL 3.3 at most); compute: llvmpipe gl450 es300 vk450, softpipe es300 (GLES 3.1).
+  // Vulkan: vk450 in all three stages. WebGL: es100 and es300, fragment and vertex.
+  EXPECT_EQ(victim_cells, 2 * (7u + 5u) + 3u + 1u + 3u + 4u)
+      << "the planted function must run on every engine and driver, every target and stage";
+  for (const char* where : {"egl frag vk450", "egl vert vk450", "egl comp vk450", "egl vert gl110", "egl vert es100",
+                            "egl comp es300", "egl comp gl450", "vulkan comp vk450", "vulkan frag vk450", "vulkan vert vk450",
+                            "webgl frag es100", "webgl vert es100", "webgl frag es300", "webgl vert es300"})
     EXPECT_TRUE(victim_where.count(where)) << "the planted mistake was not run in " << where;
   const std::string report = slurp(text_out);
   EXPECT_NE(report.find(p.victim.substr(0, p.victim.find('('))), std::string::npos);

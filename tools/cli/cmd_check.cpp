@@ -26,12 +26,15 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: shadebook check [options]
 
-Runs every function of the library on real OpenGL and compares it with its CPU reference in
-double precision, under a per-sample error budget derived from the GLSL spec's precision table.
-Each configuration (backend x driver) runs in its own worker process.
+Runs every function of the library on real OpenGL, Vulkan (lavapipe) and WebGL (Chromium's ANGLE
+on SwiftShader) and compares it with its CPU reference in double precision, under a per-sample
+error budget derived from the GLSL spec's precision table. Each configuration (backend x driver)
+runs in its own worker process.
 
 options:
-  --backend B      egl|osmesa|vulkan|webgl|all (default all: every backend present)
+  --backend B,...  egl, osmesa, vulkan, webgl, or all (default all: every backend present on
+                   this machine; one asked for by name that is not present is an error row
+                   saying why)
   --driver D       llvmpipe|softpipe|vendor|lavapipe|swiftshader|all (default all: llvmpipe and
                    softpipe for egl and osmesa, and vendor where an EGL device with a hardware
                    driver exists; lavapipe for vulkan; swiftshader for webgl)
@@ -46,6 +49,8 @@ options:
   --glsl DIR       the library to check (default: the installed or source tree's glsl/)
   --jobs N         worker processes at once (default 2)
   --timeout S      kill a configuration's worker after S seconds: an error, not a hang (default 900)
+  --kernel-timeout S  one function's run on the Vulkan device or in the browser: past S seconds it
+                   is an error row naming it, and the browser is killed and restarted (default 120)
   --known FILE     failures listed in FILE ("CONFIG TARGET[/STAGE] FUNCTION-KEY  # why", globs) are
                    shown as known and do not fail the check (default: the known driver
                    deviations shipped beside the library, harness/known_deviations.txt)
@@ -112,8 +117,10 @@ int run_check(Args args) {
     } else if (a == "--backend") {
       if (!value(backend)) return usage_error("check", "--backend needs a value");
       const auto& known_backends = harness::engine_backends();
-      if (backend != "all" && std::find(known_backends.begin(), known_backends.end(), backend) == known_backends.end())
-        return usage_error("check", "unknown backend '" + backend + "' (egl, osmesa, vulkan, webgl, all)");
+      for (const auto& b : split_list(backend))
+        if (b != "all" && std::find(known_backends.begin(), known_backends.end(), b) == known_backends.end())
+          return usage_error("check", "unknown backend '" + b + "' (egl, osmesa, vulkan, webgl, all)");
+      if (split_list(backend).empty()) return usage_error("check", "--backend needs a value");
     } else if (a == "--driver") {
       if (!value(driver)) return usage_error("check", "--driver needs a value");
       if (driver != "llvmpipe" && driver != "softpipe" && driver != "vendor" && driver != "lavapipe" &&
@@ -135,7 +142,7 @@ int run_check(Args args) {
         if (!ps) return usage_error("check", "unknown stage '" + s + "' (frag, vert, comp)");
         o.stages.push_back(*ps);
       }
-    } else if (a == "--samples" || a == "--seed" || a == "--jobs" || a == "--timeout") {
+    } else if (a == "--samples" || a == "--seed" || a == "--jobs" || a == "--timeout" || a == "--kernel-timeout") {
       if (!value(v)) return usage_error("check", a + " needs a value");
       char* end = nullptr;
       unsigned long long n = std::strtoull(v.c_str(), &end, 0);
@@ -143,6 +150,10 @@ int run_check(Args args) {
       if (a == "--samples") o.samples = static_cast<std::size_t>(n);
       else if (a == "--seed") o.seed = n;
       else if (a == "--timeout") o.timeout_s = static_cast<int>(std::min<unsigned long long>(n, 86400));
+      else if (a == "--kernel-timeout") {
+        if (n == 0) return usage_error("check", "--kernel-timeout takes 1 second or more");
+        o.kernel_timeout_s = static_cast<int>(std::min<unsigned long long>(n, 86400));
+      }
       else if (n == 0 || n > 64) return usage_error("check", "--jobs takes 1 to 64");
       else o.jobs = static_cast<int>(n);
     } else if (a == "--filter") {
@@ -215,22 +226,30 @@ int run_check(Args args) {
   for (const harness::Function* f : lib.functions()) selected += harness::matches(o.filters, *f);
   if (selected == 0) return usage_error("check", "no library function matches the --filter given");
 
+  // --backend: one, several (egl,webgl), or all; the configurations in the default order.
+  std::vector<std::string> backends = split_list(backend);
+  const bool all_backends = std::find(backends.begin(), backends.end(), "all") != backends.end();
+  auto wanted = [&](const std::string& b) {
+    return all_backends || std::find(backends.begin(), backends.end(), b) != backends.end();
+  };
   std::vector<harness::Config> configs;
   std::vector<std::string> absent;
   for (const auto& c : harness::default_configs(&absent)) {
-    if (backend != "all" && c.backend != backend) continue;
+    if (!wanted(c.backend)) continue;
     if (driver != "all" && c.driver != driver) continue;
     configs.push_back(c);
   }
-  if (configs.empty()) {
-    // Asked for by name but not on this machine: its worker says why it cannot run.
-    if (driver == "vendor" && (backend == "all" || backend == "egl")) configs.push_back({"egl", "vendor"});
-    if (backend != "all" && backend != "egl" && backend != "osmesa")
-      for (const auto& d : harness::default_drivers(backend))
-        if (driver == "all" || driver == d) configs.push_back({backend, d});
-  }
+  // Asked for by name but not on this machine: its worker says why it cannot run.
+  if (configs.empty() && driver == "vendor" && wanted("egl")) configs.push_back({"egl", "vendor"});
+  if (!all_backends)
+    for (const auto& b : backends) {
+      if (b == "egl" || b == "osmesa") continue;
+      if (std::any_of(configs.begin(), configs.end(), [&](const harness::Config& c) { return c.backend == b; })) continue;
+      for (const auto& d : harness::default_drivers(b))
+        if (driver == "all" || driver == d) configs.push_back({b, d});
+    }
   // What the default run leaves out, and why (a machine without a browser, a GPU or lavapipe).
-  if (backend == "all" && driver == "all")
+  if (all_backends && driver == "all")
     for (const auto& n : absent) info.notes.push_back(n);
   if (configs.empty()) return usage_error("check", "no configuration matches --backend " + backend + " --driver " + driver);
 

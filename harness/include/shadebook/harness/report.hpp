@@ -2,8 +2,10 @@
 //
 // Every format carries the same facts: the matrix of functions (one row per overload) against
 // configurations (backend / driver, then target and stage), each cell the error-to-budget ratio
-// (1.0 = at the edge of what the spec allows) or why there is none; then one entry per failure
-// with its worst input in %a. JSON holds one record per function and configuration.
+// (1.0 = at the edge of what the spec allows) or why there is none; with several configurations,
+// every configuration side by side (per function, the worst of its targets and stages on each:
+// GL, Vulkan and WebGL next to one another); then one entry per failure with its worst input in
+// %a. JSON holds one record per function and configuration.
 #pragma once
 
 #include <cstdint>
