@@ -68,7 +68,8 @@ using pp::Target;
 // Targets of issue 6, on this project's 2-core machine.
 constexpr double kPassthroughTarget = 10e6;   // samples per second through the pass-through kernel, llvmpipe frag
 constexpr double kOverheadTarget = 0.25;      // the harness's share of a check's wall time
-constexpr double kCheckTarget = 90;           // seconds for the full default check
+constexpr double kCheckTarget = 90;           // seconds for the full default check (issue 6: Mesa's GL)
+constexpr double kCheckAllTarget = 180;       // ... with every backend, cold (issue 14: Vulkan and WebGL too)
 
 constexpr const char* kIdentity = R"(/* shadebook_bench/identity.glsl: a pass-through kernel, for shadebook bench check only.
  * use:      vec4 sb_benchIdentity(vec4 x)
@@ -576,6 +577,130 @@ json measure_driver(const harness::Config& c, const std::string& root, const Set
   return out;
 }
 
+// --- the engines beyond Mesa's GL (vulkan, webgl), in a forked child too ------------------------
+
+// What a Session costs past compiling, for one run of k.
+Run run_session(harness::Session& ss, const harness::Library& lib, const Kernel& k) {
+  ss.reset_timings();
+  const double c0 = cpu_now();
+  ss.run(*k.fn, lib.structs, k.inputs.values, k.inputs.count);
+  const double cpu = cpu_now() - c0;
+  const harness::Timings& tm = ss.timings();
+  return {tm.upload + tm.execute + tm.readback, tm.execute, cpu};
+}
+
+// The engine's start (Vulkan: the instance and the lavapipe device; WebGL: the browser, its page
+// and the page's script), a session per target and stage (its pipelines' set-up, or the page's
+// WebGL context), the pass-through kernel's compile, first draw and samples per second through
+// Session::run in every stage, and every library function's compile and first draw (one grid) in
+// the fragment stage of vk450 or es300. Compile is glslang for Vulkan with the pipeline, and
+// ANGLE's for WebGL (SwiftShader makes its machine code at the first draw).
+json measure_engine(const harness::Config& c, const std::string& root, const Settings& st) {
+  json out{{"backend", c.backend}, {"driver", c.driver}, {"engine", true}};
+  json errors = json::array();
+  const harness::Library lib = harness::scan_library(root);
+  harness::EngineOptions eo;
+  eo.glsl_root = root;
+  const std::size_t grid = static_cast<std::size_t>(eo.grid.width) * static_cast<std::size_t>(eo.grid.height);
+  auto t0 = Clock::now();
+  std::unique_ptr<harness::Engine> engine = harness::open_engine(c, eo);
+  out["start_ms"] = seconds_since(t0) * 1e3;
+  const harness::Function* identity = find_name(lib, "sb_benchIdentity");
+  if (!identity) throw std::runtime_error("the pass-through kernel did not parse");
+  const bool web = c.backend == "webgl";
+  const std::vector<std::pair<Target, Stage>> ways =
+      web ? std::vector<std::pair<Target, Stage>>{{Target::es100, Stage::frag}, {Target::es100, Stage::vert},
+                                                  {Target::es300, Stage::frag}, {Target::es300, Stage::vert}}
+          : std::vector<std::pair<Target, Stage>>{{Target::vk450, Stage::comp}, {Target::vk450, Stage::frag},
+                                                  {Target::vk450, Stage::vert}};
+  // A browser page moves its samples through a protocol: fewer per run than a Mesa driver.
+  const std::size_t n = std::max(grid, (web ? st.passthrough / 4 : st.passthrough) / grid * grid);
+  json sessions = json::array(), passthrough = json::array();
+  for (auto [t, s] : ways) {
+    const std::string where = std::string(pp::target_name(t)) + " " + std::string(harness::stage_name(s));
+    try {
+      std::string why;
+      t0 = Clock::now();
+      auto session = engine->open(t, s, why);
+      const double open_s = seconds_since(t0);
+      if (!session) {
+        errors.push_back(where + ": " + why);
+        continue;
+      }
+      out["renderer"] = session->info().renderer;
+      out["version"] = session->info().version;
+      sessions.push_back(json{{"target", pp::target_name(t)}, {"stage", harness::stage_name(s)}, {"open_ms", open_s * 1e3}});
+      Kernel k = identity_kernel(*identity, lib, n);
+      json j;
+      session->reset_timings();
+      session->compile(*k.fn, lib.structs);
+      j["compile_ms"] = session->timings().compile * 1e3;
+      Kernel first = identity_kernel(*identity, lib, grid);
+      j["first_draw_ms"] = run_session(*session, lib, first).execute * 1e3;
+      std::vector<double> io, exec;
+      for (int r = 0; r < st.repeat; ++r) {
+        Run run = run_session(*session, lib, k);
+        io.push_back(run.io);
+        exec.push_back(run.execute);
+      }
+      j["stage"] = harness::stage_name(s);
+      j["target"] = pp::target_name(t);
+      j["grid"] = std::to_string(eo.grid.width) + "x" + std::to_string(eo.grid.height);
+      j["through"] = "Session::run";
+      j["samples"] = n;
+      j["runs"] = st.repeat;
+      j["samples_per_s"] = static_cast<double>(n) / bench::median(io);
+      j["execute_samples_per_s"] = static_cast<double>(n) / bench::median(exec);
+      passthrough.push_back(j);
+    } catch (const std::exception& e) {
+      errors.push_back(where + ": " + e.what());
+    }
+  }
+  out["sessions"] = sessions;
+  out["passthrough"] = passthrough;
+
+  // Every library function: compile, then its first draw of one grid of its own inputs.
+  const Target ft = web ? Target::es300 : Target::vk450;
+  json compile_ms = json::array(), first_draw_ms = json::array();
+  try {
+    std::string why;
+    auto session = engine->open(ft, Stage::frag, why);
+    if (!session) throw std::runtime_error(why);
+    std::size_t timed = 0;
+    for (const harness::Function* f : lib.functions()) {
+      if (f->file.rfind("shadebook/", 0) != 0) continue;  // the bench's own files
+      const auto& ts = f->contract.targets;
+      if (std::find(ts.begin(), ts.end(), ft) == ts.end()) continue;
+      if (st.quick && timed >= 16) break;  // --quick: the first sixteen
+      ++timed;
+      try {
+        session->reset_timings();
+        session->compile(*f, lib.structs);
+        compile_ms.push_back(session->timings().compile * 1e3);
+        first_draw_ms.push_back(run_session(*session, lib, kernel_for(*f, lib, grid)).execute * 1e3);
+      } catch (const std::exception& e) {
+        errors.push_back(f->sig.display() + ": " + e.what());
+      }
+    }
+  } catch (const std::exception& e) {
+    errors.push_back(std::string("library functions: ") + e.what());
+  }
+  auto summary = [](const json& ms) {
+    std::vector<double> v;
+    double sum = 0;
+    for (const auto& x : ms) v.push_back(x.get<double>()), sum += x.get<double>();
+    return json{{"kernels", v.size()},
+                {"median_ms", bench::median(v)},
+                {"max_ms", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())},
+                {"total_s", sum / 1e3}};
+  };
+  out["compile"] = summary(compile_ms);
+  out["first_draw"] = summary(first_draw_ms);
+  out["compile_target"] = pp::target_name(ft);
+  out["errors"] = errors;
+  return out;
+}
+
 // Runs measure_driver in a child process (GALLIUM_DRIVER is read once per process) and returns
 // what it sent back, or an object with "fatal".
 json in_child(const harness::Config& c, const std::string& root, const Settings& st) {
@@ -586,11 +711,12 @@ json in_child(const harness::Config& c, const std::string& root, const Settings&
   if (pid == 0) {
     ::close(fds[0]);
     ::alarm(600);  // a hung driver ends as a lost child, never a hung benchmark
-    ::setenv("GALLIUM_DRIVER", c.driver.c_str(), 1);
+    const bool engine = c.backend == "vulkan" || c.backend == "webgl";
+    if (!engine) ::setenv("GALLIUM_DRIVER", c.driver.c_str(), 1);
     ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
     std::string text;
     try {
-      text = measure_driver(c, root, st).dump();
+      text = (engine ? measure_engine(c, root, st) : measure_driver(c, root, st)).dump();
     } catch (const std::exception& e) {
       text = json{{"backend", c.backend}, {"driver", c.driver}, {"fatal", e.what()}}.dump();
     }
@@ -714,9 +840,20 @@ json verdicts(const json& drivers, const json& check) {
   if (!check.contains("error")) {
     t.push_back(json{{"name", "harness overhead, share of the check's wall time"}, {"value", num(check, "harness_fraction")},
                      {"unit", "fraction"}, {"target", "< 25%"}, {"met", num(check, "harness_fraction") < kOverheadTarget}});
-    if (check.value("full", false))
-      t.push_back(json{{"name", "full default check"}, {"value", num(check, "wall_s")}, {"unit", "s"}, {"target", "< 90 s"},
-                       {"met", num(check, "wall_s") < kCheckTarget && check.value("status", -1) == 0}});
+    if (check.value("full", false)) {
+      // Issue 6's target was set for Mesa's GL alone: its workers' share of the run.
+      double gl = 0, all = 0;
+      for (const auto& w : check.value("workers", json::array())) {
+        const std::string cfg = w.value("config", "");
+        all += w.value("wall_s", 0.0);
+        if (cfg.rfind("egl/", 0) == 0 || cfg.rfind("osmesa/", 0) == 0) gl += w.value("wall_s", 0.0);
+      }
+      const double gl_share = all > 0 ? num(check, "wall_s") * gl / all : num(check, "wall_s");
+      t.push_back(json{{"name", "full default check, Mesa's GL workers' share"}, {"value", gl_share}, {"unit", "s"},
+                       {"target", "< 90 s"}, {"met", gl_share < kCheckTarget && check.value("status", -1) == 0}});
+      t.push_back(json{{"name", "full default check, every backend, cold"}, {"value", num(check, "wall_s")}, {"unit", "s"},
+                       {"target", "< 180 s"}, {"met", num(check, "wall_s") < kCheckAllTarget && check.value("status", -1) == 0}});
+    }
   }
   return t;
 }
@@ -743,16 +880,26 @@ std::string text_report(const json& j) {
       continue;
     }
     o << " (" << d.value("renderer", "?") << ")\n";
-    o << "  context creation: first " << fmt(num(d, "first_context_ms")) << " ms, then median " << fmt(num(d, "context_median_ms"))
-      << " ms:";
-    for (const auto& c : d["contexts"]) o << "  " << c["request"].get<std::string>() << " " << fmt(num(c, "median_ms")) << " ms";
-    o << "\n  pass-through kernel (vec4 in, vec4 out):\n";
+    if (d.value("engine", false)) {
+      o << "  start (" << (d["backend"] == "webgl" ? "browser, page and script" : "instance and device") << "): "
+        << fmt(num(d, "start_ms")) << " ms; sessions (" << (d["backend"] == "webgl" ? "a WebGL context" : "pipelines' set-up")
+        << "):";
+      for (const auto& x : d["sessions"])
+        o << "  " << x["target"].get<std::string>() << " " << x["stage"].get<std::string>() << " " << fmt(num(x, "open_ms")) << " ms";
+      o << "\n";
+    } else {
+      o << "  context creation: first " << fmt(num(d, "first_context_ms")) << " ms, then median " << fmt(num(d, "context_median_ms"))
+        << " ms:";
+      for (const auto& c : d["contexts"]) o << "  " << c["request"].get<std::string>() << " " << fmt(num(c, "median_ms")) << " ms";
+      o << "\n";
+    }
+    o << "  pass-through kernel (vec4 in, vec4 out):\n";
     for (const auto& p : d["passthrough"]) {
       char line[256];
       std::snprintf(line, sizeof line,
-                    "    %-4s %-5s grid %-9s %8zu samples  %9s through Executor::run, %9s in the draw; compile %.1f ms, first draw %.1f ms\n",
+                    "    %-4s %-5s grid %-9s %8zu samples  %9s through %s, %9s in the draw; compile %.1f ms, first draw %.1f ms\n",
                     p["stage"].get<std::string>().c_str(), p["target"].get<std::string>().c_str(), p["grid"].get<std::string>().c_str(),
-                    p["samples"].get<std::size_t>(), rate(num(p, "samples_per_s")).c_str(),
+                    p["samples"].get<std::size_t>(), rate(num(p, "samples_per_s")).c_str(), p.value("through", "Executor::run").c_str(),
                     rate(num(p, "execute_samples_per_s")).c_str(), num(p, "compile_ms"), num(p, "first_draw_ms"));
       o << line;
       if (p.contains("one_draw_ms"))
@@ -767,7 +914,9 @@ std::string text_report(const json& j) {
     if (d.contains("compile")) {
       const json& c = d["compile"];
       const json& f = d["first_draw"];
-      o << "  compile (Executor::compile, fragment kernels): " << c["kernels"] << " kernels, median " << fmt(num(c, "median_ms"))
+      o << "  compile (" << (d.value("engine", false) ? "Session::compile, " + d.value("compile_target", std::string()) + " "
+                                                       : std::string("Executor::compile, "))
+        << "fragment kernels): " << c["kernels"] << " kernels, median " << fmt(num(c, "median_ms"))
         << " ms, max " << fmt(num(c, "max_ms")) << " ms, total " << fmt(num(c, "total_s"), 2) << " s; first draw (one grid) median "
         << fmt(num(f, "median_ms")) << " ms, total " << fmt(num(f, "total_s"), 2) << " s\n";
     }
@@ -823,6 +972,9 @@ std::string text_report(const json& j) {
     << ", execute " << fmt(num(w, "execute_s"), 2) << " (driver); generate " << fmt(num(w, "generate_s"), 2) << ", upload "
     << fmt(num(w, "upload_s"), 2) << ", readback " << fmt(num(w, "readback_s"), 2) << ", compare " << fmt(num(w, "compare_s"), 2)
     << " (harness), of " << fmt(num(w, "wall_s"), 2) << "\n"
+    << "  workers (wall, 2 at a time):";
+  for (const auto& wk : c["workers"]) o << " " << wk.value("config", "") << " " << fmt(num(wk, "wall_s")) << " s";
+  o << "\n"
     << "  wall time: harness " << fmt(num(c, "harness_s"), 1) << " s (" << fmt(num(c, "harness_fraction") * 100) << "%), driver "
     << fmt(num(c, "driver_s"), 1) << " s (" << fmt(num(c, "driver_fraction") * 100) << "%), validator "
     << fmt(num(c, "validate_s"), 1) << " s (" << fmt(num(c, "validate_fraction") * 100) << "%)\n";
@@ -840,10 +992,13 @@ constexpr const char* kHelp = R"(usage: shadebook bench check [--format text|jso
 Measures the harness per driver (EGL llvmpipe and softpipe; OSMesa's context creation and
 pass-through kernel): context creation, shader compile time per kernel, samples per second through
 a pass-through kernel in each stage and through every library function, the library's lighting
-functions against the notes' formulas (and Blinn-Phong against Phong), then runs the full default
-`shadebook check --format json` and splits its wall time between the harness and the driver.
-Targets (issue 6): >= 10 M samples/s pass-through on llvmpipe, harness overhead < 25% of a
-check, the full check < 90 s. About three minutes.
+functions against the notes' formulas (and Blinn-Phong against Phong); the Vulkan (lavapipe) and
+WebGL (Chromium, SwiftShader) engines: their start, sessions, compile and first draw per kernel,
+pass-through samples per second in every stage; then runs the full default
+`shadebook check --format json` (every backend, cold: Mesa's shader cache off) and splits its wall
+time between the harness and the drivers. Targets: >= 10 M samples/s pass-through on llvmpipe,
+harness overhead < 25% of a check, Mesa's GL share of the full check < 90 s (issue 6), the full
+check with every backend < 180 s cold (issue 14). About five minutes.
 
 options:
   --format F   text|json (default text)
@@ -907,7 +1062,8 @@ int bench_check(Args args) {
   j["load_average_1min"] = load();
   json drivers = json::array();
   for (const harness::Config& c : std::vector<harness::Config>{{"egl", "llvmpipe"}, {"egl", "softpipe"},
-                                                               {"osmesa", "llvmpipe"}, {"osmesa", "softpipe"}}) {
+                                                               {"osmesa", "llvmpipe"}, {"osmesa", "softpipe"},
+                                                               {"vulkan", "lavapipe"}, {"webgl", "swiftshader"}}) {
     std::fprintf(stderr, "shadebook bench check: %s\n", c.name().c_str());
     const auto t0 = Clock::now();
     drivers.push_back(in_child(c, root, st));
@@ -915,6 +1071,8 @@ int bench_check(Args args) {
   }
   j["drivers"] = drivers;
   std::fprintf(stderr, "shadebook bench check: shadebook check%s\n", st.quick ? " (one file)" : "");
+  // Cold, as a fresh machine's check: Mesa's shader cache off (every browser has a fresh profile).
+  ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   j["check"] = measure_check(scratch, st.quick);
   j["load_average_1min_end"] = load();
   j["targets"] = verdicts(drivers, j["check"]);

@@ -54,11 +54,29 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
   EXPECT_TRUE(j["quick"].get<bool>());
   EXPECT_TRUE(j.contains("load_average_1min"));
 
-  ASSERT_EQ(j["drivers"].size(), 4u);
+  ASSERT_EQ(j["drivers"].size(), 6u);
+  std::set<std::string> engines;
   for (const auto& d : j["drivers"]) {
     const std::string name = d.value("backend", "?") + "/" + d.value("driver", "?");
     ASSERT_FALSE(d.contains("fatal")) << name << ": " << d["fatal"];
     EXPECT_TRUE(d["errors"].empty()) << name << ": " << d["errors"].dump(1);
+    if (d.value("engine", false)) {
+      // Vulkan and WebGL: the engine's start, a session per target and stage, the pass-through
+      // kernel in every stage, every library function's compile and first draw.
+      engines.insert(name);
+      EXPECT_TRUE(positive(d, "start_ms", name));
+      const std::size_t ways = d["backend"] == "webgl" ? 4 : 3;
+      ASSERT_EQ(d["sessions"].size(), ways) << name;
+      for (const auto& x : d["sessions"]) EXPECT_TRUE(positive(x, "open_ms", name + " session"));
+      ASSERT_EQ(d["passthrough"].size(), ways) << name;
+      for (const auto& p : d["passthrough"])
+        for (const char* k : {"samples", "samples_per_s", "execute_samples_per_s", "compile_ms", "first_draw_ms"})
+          EXPECT_TRUE(positive(p, k, name + " pass-through " + p.value("target", "?") + " " + p.value("stage", "?")));
+      EXPECT_EQ(d["compile"]["kernels"].get<int>(), 16) << name;  // --quick: the first sixteen functions
+      EXPECT_TRUE(positive(d["compile"], "median_ms", name + " compile"));
+      EXPECT_TRUE(positive(d["first_draw"], "median_ms", name + " first draw"));
+      continue;
+    }
     EXPECT_TRUE(positive(d, "first_context_ms", name));
     EXPECT_TRUE(positive(d, "context_median_ms", name));
     ASSERT_FALSE(d["contexts"].empty()) << name;
@@ -108,6 +126,8 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
       EXPECT_EQ(b["blinn_phong_cheaper"].get<bool>(), b["verdict"] == "cheaper") << where;
     }
   }
+
+  EXPECT_EQ(engines, (std::set<std::string>{"vulkan/lavapipe", "webgl/swiftshader"}));
 
   // The check, run as a subprocess: its time, split between the harness and the driver.
   const json& c = j["check"];
