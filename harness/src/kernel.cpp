@@ -261,7 +261,7 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
   }
 
   // The contract, from the header lines.
-  static const std::regex key_re(R"(^\s*(?:/\*+|\*|//)?\s*(targets|domain|edges|ops|offdomain)\s*:\s*(.*?)\s*(?:\*/)?\s*$)");
+  static const std::regex key_re(R"(^\s*(?:/\*+|\*|//)?\s*(targets|summary|domain|edges|ops|offdomain)\s*:\s*(.*?)\s*(?:\*/)?\s*$)");
   static const std::regex fn_prefix(R"(^(sb_\w+)\s*:\s*(.*)$)");
   std::map<std::string, std::vector<pp::Target>> fn_targets;
   std::map<std::string, Contract> contracts;
@@ -337,6 +337,8 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
       }
     } else if (key == "offdomain") {
       c.offdomain = body;
+    } else if (key == "summary") {
+      c.summary = body;
     }
   }
 

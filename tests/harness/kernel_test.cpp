@@ -18,6 +18,7 @@ const char* const kFile = R"(/* shadebook/x/y.glsl: test.
  * ops:      sb_attenuation: add 2, mul 2, div 1, max 1
  * ops:      sb_shade: dot 1, pow(8) 1, pow(light.power) 2
  * offdomain: sb_attenuation: all-zero coefficients give 1/SB_EPSILON
+ * summary:  sb_attenuation: distance attenuation (3.1.1)
  * targets:  sb_shade: gl330 */
 #ifndef X
 #define X
@@ -41,7 +42,7 @@ TEST(Kernel, ReadsSignaturesOverloadsAndStructs) {
   EXPECT_TRUE(f.errors.empty()) << f.errors.front();
   ASSERT_EQ(f.functions.size(), 5u);  // the private sb_x_helper is not public
   EXPECT_EQ(f.functions[0].sig.key(), "sb_attenuation(float,float,float,float)");
-  EXPECT_EQ(f.functions[0].sig.line, 13);
+  EXPECT_EQ(f.functions[0].sig.line, 14);
   EXPECT_EQ(f.functions[1].sig.key(), "sb_lerp(vec3,vec3,float)");
   EXPECT_EQ(f.functions[2].sig.key(), "sb_lerp(vec2,vec2,float)");
   EXPECT_EQ(f.functions[3].sig.display(), "void sb_split(mat3 m, out vec3 x, inout float y)");
@@ -73,6 +74,8 @@ TEST(Kernel, ReadsTheContract) {
   ASSERT_EQ(c.ops.size(), 4u);
   EXPECT_EQ(c.ops[2].name, "div");
   EXPECT_NE(c.offdomain.find("1/SB_EPSILON"), std::string::npos);
+  EXPECT_EQ(c.summary, "distance attenuation (3.1.1)");
+  EXPECT_EQ(f.functions[4].contract.summary, "");  // none given
   const Contract& s = f.functions[4].contract;
   ASSERT_EQ(s.targets.size(), 1u);  // its own targets line wins
   EXPECT_EQ(s.domain.at("N").kind, Spec::Kind::unit);

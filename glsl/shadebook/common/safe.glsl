@@ -8,6 +8,9 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      GLSL 4.60 §8.4 (normalize of a zero vector and atan(0, 0) are undefined)
  * mirror:   harness/reference/shadebook/common/safe.hpp
+ * summary:  sb_safeNormalize: v / |v|, or the caller's fallback where v is (nearly) zero, instead of GLSL's NaN
+ * summary:  sb_safeAtan: atan(y, x), 0 at the origin where GLSL leaves it undefined
+ * summary:  sb_safePow: pow(x, y) defined for every x: max(x, 0)^y with 0^0 = 1
  * domain:   sb_safeNormalize: v [-10, 10]; fallback [-1, 1]
  * domain:   sb_safeAtan: y [-10, 10]; x [-10, 10]
  * domain:   sb_safePow: x [0, 1]; y [0, 128]

@@ -8,6 +8,11 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.2.3 (1.2.8) to (1.2.11), (1.2.11) corrected
  * mirror:   harness/reference/shadebook/geometry/finite_difference.hpp
+ * summary:  sb_tangentForward: unit tangent from the forward difference p(t + h) - p(t) (1.2.8), (1.2.9)
+ * summary:  sb_tangentBackward: unit tangent from the backward difference p(t) - p(t - h) (1.2.8), (1.2.10)
+ * summary:  sb_tangentCentral: unit tangent from the central difference p(t + h) - p(t - h): the notes' (1.2.11) corrected
+ * summary:  sb_derivativeCentral: first derivative p'(t) by central differences, not normalised
+ * summary:  sb_secondDerivativeCentral: second derivative p''(t) by central differences
  * domain:   sb_tangentForward: p [-10, 10]; pNext [-10, 10]
  * domain:   sb_tangentBackward: pPrev [-10, 10]; p [-10, 10]
  * domain:   sb_tangentCentral: pPrev [-10, 10]; pNext [-10, 10]

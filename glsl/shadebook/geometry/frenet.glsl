@@ -4,6 +4,7 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.2.3 (1.2.4) to (1.2.7), corrected; do Carmo, Differential Geometry of Curves and Surfaces, §1-5
  * mirror:   harness/reference/shadebook/geometry/frenet.hpp
+ * summary:  sb_frenetFrame: the Frenet frame (T, N, B) of a curve from p' and p'': orthonormal, with a defined fallback
  * domain:   sb_frenetFrame: d1 [-10, 10]; d2 [-10, 10]
  * edges:    sb_frenetFrame: d2 = 0; d2 = d1; d2 = -d1; d1 = 0
  * ops:      sb_frenetFrame: dot 3, inversesqrt 2, mul 6, cross 2, normalize 1, max 1

@@ -5,6 +5,8 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.2.2 (the code there, corrected: sign, grid spacing, normalisation)
  * mirror:   harness/reference/shadebook/geometry/heightfield.hpp
+ * summary:  sb_heightfieldNormal: unit upward normal of a heightfield y = h(x, z) by central differences
+ * summary:  sb_heightfieldNormalForward: unit upward normal of a heightfield by forward differences: the notes' code corrected
  * domain:   sb_heightfieldNormal: hL [-100, 100]; hR [-100, 100]; hD [-100, 100]; hU [-100, 100]; spacing [0.01, 10]
  * domain:   sb_heightfieldNormalForward: h [-100, 100]; hR [-100, 100]; hU [-100, 100]; spacing [0.01, 10]
  * edges:    sb_heightfieldNormal: hR = hL; hU = hD

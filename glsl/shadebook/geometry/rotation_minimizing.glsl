@@ -5,6 +5,8 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      Wang, Juettler, Zheng and Liu, Computation of Rotation Minimizing Frames, ACM TOG 27(1), 2008 (double reflection)
  * mirror:   harness/reference/shadebook/geometry/rotation_minimizing.hpp
+ * summary:  sb_rmfStep: carries a rotation-minimising frame one step along a curve (double reflection)
+ * summary:  sb_rmfFrame: the rotation-minimising frame (t, r, t x r) as a matrix of columns
  * domain:   sb_rmfStep: x0 [-10, 10]; t0 unit; r0 unit; x1 [-10, 10]; t1 unit
  * domain:   sb_rmfFrame: t unit; r unit
  * edges:    sb_rmfStep: x1 = x0; t1 = t0

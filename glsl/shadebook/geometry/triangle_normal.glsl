@@ -5,6 +5,8 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.2.1 (1.2.1) and (1.2.3)
  * mirror:   harness/reference/shadebook/geometry/triangle_normal.hpp
+ * summary:  sb_triangleNormal: unit normal of a counter-clockwise triangle (1.2.1)
+ * summary:  sb_triangleNormalArea: area-weighted normal of a triangle, twice its area long (1.2.3)
  * domain:   sb_triangleNormal: v1 [-10, 10]; v2 [-10, 10]; v3 [-10, 10]
  * domain:   sb_triangleNormalArea: v1 [-10, 10]; v2 [-10, 10]; v3 [-10, 10]
  * edges:    sb_triangleNormal: v2 = v1; v3 = v1

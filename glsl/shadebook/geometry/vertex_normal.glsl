@@ -7,6 +7,7 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.2.1 (1.2.2), with (1.2.1) or (1.2.3) face normals
  * mirror:   harness/reference/shadebook/geometry/vertex_normal.hpp
+ * summary:  sb_vertexNormal: vertex normal: the normalised sum of the face normals around it (1.2.2)
  * domain:   sb_vertexNormal: normalSum [-10, 10]; n1 unit; n2 unit; n3 unit; n4 unit; n5 unit; n6 unit
  * edges:    sb_vertexNormal: normalSum = 0; n2 = -n1
  * ops:      sb_vertexNormal: add 5, dot 1, inversesqrt 1, mul 3

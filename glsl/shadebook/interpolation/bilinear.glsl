@@ -11,6 +11,7 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §2.1.1 (2.1.2) to (2.1.5)
  * mirror:   harness/reference/shadebook/interpolation/bilinear.hpp
+ * summary:  sb_bilinear: bilinear interpolation of four corner values, over the unit square or a rectangle (2.1.2)-(2.1.5)
  * domain:   sb_bilinear: q00 [-100, 100]; q10 [-100, 100]; q01 [-100, 100]; q11 [-100, 100]; t [0, 1]; p [-1, 1]; p0 [-10, -1]; p1 [1, 10]
  * edges:    sb_bilinear: t = 0; q10 = q00; p = p0; p = p1
  * ops:      sb_bilinear: add 9, mul 6, div 2

@@ -14,6 +14,9 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §2.3 (2.3.1); Catmull and Rom (1974); Yuksel, Schaefer and Keyser, Parameterization and applications of Catmull-Rom curves, CAD 43(7), 2011; Barry and Goldman, SIGGRAPH 1988
  * mirror:   harness/reference/shadebook/interpolation/catmull_rom.hpp
+ * summary:  sb_catmullRom: uniform Catmull-Rom spline from p1 (t = 0) to p2 (t = 1) (2.3.1)
+ * summary:  sb_catmullRomTangent: derivative d/dt of the uniform Catmull-Rom spline
+ * summary:  sb_catmullRomCentripetal: centripetal Catmull-Rom spline: no cusps or self-intersections where points crowd
  * domain:   sb_catmullRom: p0 [-10, 10]; p1 [-10, 10]; p2 [-10, 10]; p3 [-10, 10]; t [0, 1]
  * domain:   sb_catmullRomTangent: p0 [-10, 10]; p1 [-10, 10]; p2 [-10, 10]; p3 [-10, 10]; t [0, 1]
  * domain:   sb_catmullRomCentripetal: p0 [-10, 10]; p1 [-10, 10]; p2 [-10, 10]; p3 [-10, 10]; t [0, 1]

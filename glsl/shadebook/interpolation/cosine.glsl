@@ -7,6 +7,7 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §2.2 (2.2.1); Bourke, Interpolation methods (1999)
  * mirror:   harness/reference/shadebook/interpolation/cosine.hpp
+ * summary:  sb_cosineInterp: cosine interpolation: lerp with t replaced by (1 - cos(pi t)) / 2 (2.2.1)
  * domain:   sb_cosineInterp: a [-100, 100]; b [-100, 100]; t [0, 1]
  * edges:    sb_cosineInterp: t = 0; b = a
  * ops:      sb_cosineInterp: cos 1, mul 4, add 3

@@ -7,6 +7,7 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §2.1 (2.1.1)
  * mirror:   harness/reference/shadebook/interpolation/lerp.hpp
+ * summary:  sb_lerp: linear interpolation (1 - t) a + t b (2.1.1), exact at both ends
  * domain:   sb_lerp: a [-100, 100]; b [-100, 100]; t [0, 1]
  * edges:    sb_lerp: t = 0; b = a
  * ops:      sb_lerp: add 2, mul 2

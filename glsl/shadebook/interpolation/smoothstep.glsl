@@ -5,6 +5,8 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §2.4 (2.4.1); Perlin, Improving Noise, SIGGRAPH 2002 (smootherstep)
  * mirror:   harness/reference/shadebook/interpolation/smoothstep.hpp
+ * summary:  sb_smoothstep: cubic smooth step from 0 at a to 1 at b, exactly the notes' (2.4.1), also for a >= b
+ * summary:  sb_smootherstep: quintic smooth step: zero first and second derivatives at both ends
  * domain:   sb_smoothstep: a [-10, 0]; b [0.01, 10]; x [-12, 12]
  * domain:   sb_smootherstep: a [-10, 0]; b [0.01, 10]; x [-12, 12]
  * edges:    sb_smoothstep: b = a; x = a; x = b

@@ -7,6 +7,9 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §3.1.1 (3.1.1), §3.1.2 (3.1.2); OpenGL 2.1 spec §2.14.1; Karis, Real Shading in Unreal Engine 4, SIGGRAPH 2013 course (windowed falloff)
  * mirror:   harness/reference/shadebook/lighting/attenuation.hpp
+ * summary:  sb_attenuation: point-light attenuation over distance 1 / (kc + kl d + kq d^2) (3.1.1)
+ * summary:  sb_spotFactor: spot-light falloff over angle max(<-R, L>, 0)^exponent (3.1.2), with or without a cutoff
+ * summary:  sb_windowedFalloff: inverse-square falloff windowed to reach exactly 0 at a radius
  * domain:   sb_attenuation: d [0, 1000]; kc [0, 10]; kl [0, 10]; kq [0, 10]
  * domain:   sb_spotFactor: L unit; spotDirection unit; exponent [0, 128]; cosCutoff [-1, 1]
  * domain:   sb_windowedFalloff: d [0, 1000]; radius [0.01, 1000]

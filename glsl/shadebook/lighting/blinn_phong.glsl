@@ -8,6 +8,11 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §3.2 (3.2.8), (3.2.9); Blinn, Models of Light Reflection for Computer Synthesized Pictures, SIGGRAPH 1977; Giesen, The Blinn-Phong Normalization Zoo (2009)
  * mirror:   harness/reference/shadebook/lighting/blinn_phong.hpp
+ * summary:  sb_halfway: the halfway vector H = (L + V) / |L + V| (3.2.9)
+ * summary:  sb_blinnPhongHalfway: Blinn-Phong specular term for a given halfway vector (3.2.8): the cheaper form
+ * summary:  sb_blinnPhong: Blinn-Phong specular term max(<N, H>, 0)^shininess on the lit side (3.2.8), (3.2.9)
+ * summary:  sb_blinnPhongNormalization: the factor that makes the Blinn-Phong lobe conserve energy
+ * summary:  sb_blinnPhongNormalized: the energy-normalised Blinn-Phong lobe, a BRDF value
  * domain:   sb_halfway: L unit; V unit
  * domain:   sb_blinnPhong: N unit; L unit; V unit; shininess [0, 128]
  * domain:   sb_blinnPhongHalfway: N unit; L unit; H unit; shininess [0, 128]

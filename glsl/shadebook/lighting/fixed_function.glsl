@@ -20,6 +20,15 @@
  * ref:      OpenGL 2.1 spec §2.14.1 (Lighting), §2.14.2 (Lighting Parameter Specification), §2.14.3 (ColorMaterial);
  *           the notes §3.1, §3.2 (the same model, written for one light)
  * mirror:   harness/reference/shadebook/lighting/fixed_function.hpp
+ * summary:  sb_ffFaceMaterial: the material a face is lit with under two-sided lighting and colour material
+ * summary:  sb_ffFaceNormal: the normal a face is lit with: -N for a back face under two-sided lighting
+ * summary:  sb_ffBegin: the colours before any light: the scene colour and a black secondary colour
+ * summary:  sb_ffAddLight: adds one light's ambient, diffuse and specular terms as OpenGL 2.1 does
+ * summary:  sb_ffSceneColor: the scene colour e_cm + a_cm a_cs (the notes' A_s A_m corrected)
+ * summary:  sb_ffAttenuation: OpenGL's attenuation 1 / (k0 + k1 d + k2 d^2) of a positional light
+ * summary:  sb_ffSpotFactor: OpenGL's spot factor: exponent inside the cone, 0 outside, 1 without a cone
+ * summary:  sb_ffSpotCosCutoff: the cosine of a spot cutoff given in degrees, -1 for 180 (no cone)
+ * summary:  sb_ffTrackColor: glColorMaterial: the vertex colour replaces one material colour
  * domain:   sb_ffFaceMaterial: model.ambient [0, 1]; model.localViewer any; model.twoSide any; model.separateSpecular any; model.colorMaterial [0, 5]; model.colorMaterialFace [1, 3]; front.emission [0, 1]; front.ambient [0, 1]; front.diffuse [0, 1]; front.specular [0, 1]; front.shininess [0, 128]; back.emission [0, 1]; back.ambient [0, 1]; back.diffuse [0, 1]; back.specular [0, 1]; back.shininess [0, 128]; color [0, 1]; frontFacing any
  * domain:   sb_ffFaceNormal: model.ambient [0, 1]; model.localViewer any; model.twoSide any; model.separateSpecular any; model.colorMaterial [0, 5]; model.colorMaterialFace [1, 3]; N unit; frontFacing any
  * domain:   sb_ffBegin: model.ambient [0, 1]; model.localViewer any; model.twoSide any; model.separateSpecular any; model.colorMaterial [0, 5]; model.colorMaterialFace [1, 3]; material.emission [0, 1]; material.ambient [0, 1]; material.diffuse [0, 1]; material.specular [0, 1]; material.shininess [0, 128]

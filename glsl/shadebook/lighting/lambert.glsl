@@ -4,6 +4,7 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §3.2 (3.2.3); OpenGL 2.1 spec §2.14.1
  * mirror:   harness/reference/shadebook/lighting/lambert.hpp
+ * summary:  sb_lambert: Lambert's diffuse term max(<N, L>, 0) (3.2.3)
  * domain:   sb_lambert: N unit; L unit
  * edges:    sb_lambert: L = N; L = -N
  * ops:      sb_lambert: dot 1, max 1

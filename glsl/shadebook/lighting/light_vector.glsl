@@ -7,6 +7,10 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §3.1.3, §3.2 (3.2.4), (3.2.7) corrected; OpenGL 2.1 spec §2.14.1
  * mirror:   harness/reference/shadebook/lighting/light_vector.hpp
+ * summary:  sb_isDirectional: whether a light position is a direction (w = 0) (3.1.3)
+ * summary:  sb_lightVector: unit vector from a point to a positional or directional light (3.2.4)
+ * summary:  sb_lightDistance: distance from a point to a light, 0 for a directional light
+ * summary:  sb_viewVector: unit vector from a point to the eye: the notes' (3.2.7) corrected
  * domain:   sb_isDirectional: lightPosition [-10, 10]
  * domain:   sb_lightVector: lightPosition [-10, 10]; position [-10, 10]
  * domain:   sb_lightDistance: lightPosition [-10, 10]; position [-10, 10]

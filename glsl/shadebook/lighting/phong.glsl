@@ -5,6 +5,8 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §3.2 (3.2.5), (3.2.6) corrected; Phong, Illumination for Computer Generated Pictures, CACM 18(6), 1975
  * mirror:   harness/reference/shadebook/lighting/phong.hpp
+ * summary:  sb_reflectedLight: the reflected light vector R = 2 <N, L> N - L = reflect(-L, N) (3.2.6)
+ * summary:  sb_phong: Phong specular term max(<R, V>, 0)^shininess on the lit side (3.2.5)
  * domain:   sb_reflectedLight: N unit; L unit
  * domain:   sb_phong: N unit; L unit; V unit; shininess [0, 128]
  * edges:    sb_reflectedLight: L = N

@@ -9,6 +9,10 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §3.1, §3.2 (3.2.1) to (3.2.9), (3.2.2) corrected; OpenGL 2.1 spec §2.14.1 (equation 2.4)
  * mirror:   harness/reference/shadebook/lighting/phong_model.hpp
+ * summary:  sb_phongLight: one light's ambient, diffuse and Phong specular terms, attenuated and spot-limited
+ * summary:  sb_blinnPhongLight: one light's ambient, diffuse and Blinn-Phong specular terms, attenuated and spot-limited
+ * summary:  sb_phongShade: the whole Phong equation (3.2.1) for one light: emission, scene ambient, the light's terms
+ * summary:  sb_blinnPhongShade: the whole lighting equation (3.2.1) for one light with the Blinn-Phong specular term
  * domain:   sb_phongLight: light.position [-10, 10]; light.ambient [0, 1]; light.diffuse [0, 1]; light.specular [0, 1]; light.spotDirection unit; light.spotExponent [0, 128]; light.spotCosCutoff [-1, 1]; light.constantAttenuation [0, 10]; light.linearAttenuation [0, 10]; light.quadraticAttenuation [0, 10]; material.emission [0, 1]; material.ambient [0, 1]; material.diffuse [0, 1]; material.specular [0, 1]; material.shininess [0, 128]; position [-10, 10]; N unit
  * domain:   sb_blinnPhongLight: light.position [-10, 10]; light.ambient [0, 1]; light.diffuse [0, 1]; light.specular [0, 1]; light.spotDirection unit; light.spotExponent [0, 128]; light.spotCosCutoff [-1, 1]; light.constantAttenuation [0, 10]; light.linearAttenuation [0, 10]; light.quadraticAttenuation [0, 10]; material.emission [0, 1]; material.ambient [0, 1]; material.diffuse [0, 1]; material.specular [0, 1]; material.shininess [0, 128]; position [-10, 10]; N unit
  * domain:   sb_phongShade: light.position [-10, 10]; light.ambient [0, 1]; light.diffuse [0, 1]; light.specular [0, 1]; light.spotDirection unit; light.spotExponent [0, 128]; light.spotCosCutoff [-1, 1]; light.constantAttenuation [0, 10]; light.linearAttenuation [0, 10]; light.quadraticAttenuation [0, 10]; material.emission [0, 1]; material.ambient [0, 1]; material.diffuse [0, 1]; material.specular [0, 1]; material.shininess [0, 128]; sceneAmbient [0, 1]; position [-10, 10]; N unit

@@ -7,6 +7,10 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.1.3 (TODO there; filled in here); Shoemake, Euler Angle Conversion, Graphics Gems IV (1994); GLM gtx/euler_angles
  * mirror:   harness/reference/shadebook/transform/euler.hpp
+ * summary:  sb_eulerXYZToMat3: rotation matrix Rx Ry Rz from XYZ Euler angles in radians
+ * summary:  sb_eulerXYZFromMat3: XYZ Euler angles of a rotation matrix, gimbal lock defined
+ * summary:  sb_eulerZYXToMat3: rotation matrix Rz Ry Rx from ZYX (yaw-pitch-roll) Euler angles in radians
+ * summary:  sb_eulerZYXFromMat3: ZYX (yaw-pitch-roll) Euler angles of a rotation matrix, gimbal lock defined
  * domain:   sb_eulerXYZToMat3: angles [-3.14, 3.14]
  * domain:   sb_eulerXYZFromMat3: R rotation
  * domain:   sb_eulerZYXToMat3: angles [-3.14, 3.14]

@@ -7,6 +7,8 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.1 and §1.1.1 (OpenGL: +z toward the viewer, texture origin bottom left)
  * mirror:   harness/reference/shadebook/transform/handedness.hpp
+ * summary:  sb_flipHandedness: a vector or matrix converted between right- and left-handed coordinates (z flipped)
+ * summary:  sb_flipTexCoordOrigin: texture coordinates converted between a bottom-left and a top-left origin
  * domain:   sb_flipHandedness: v [-100, 100]; m any
  * domain:   sb_flipTexCoordOrigin: uv [0, 1]
  * ops:      sb_flipHandedness:

@@ -9,6 +9,12 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.1.2 and (1.1.1)
  * mirror:   harness/reference/shadebook/transform/homogeneous.hpp
+ * summary:  sb_homogeneous: the 4x4 homogeneous matrix of the basis x, y, z and the origin p
+ * summary:  sb_rigidInverse: inverse of a rigid transform, whose linear part is orthonormal (1.1.1)
+ * summary:  sb_affineInverse: inverse of any affine transform whose linear part is invertible
+ * summary:  sb_linearPart: the upper-left 3x3 linear part of a 4x4 matrix
+ * summary:  sb_transformPoint: a point (w = 1) transformed by a homogeneous matrix
+ * summary:  sb_transformDirection: a direction (w = 0) transformed by a homogeneous matrix, without its translation
  * domain:   sb_homogeneous: x [-10, 10]; y [-10, 10]; z [-10, 10]; p [-100, 100]
  * domain:   sb_rigidInverse: T rigid
  * domain:   sb_affineInverse: T rigid

@@ -13,6 +13,16 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.1.3 (TODO there; filled in here); Shoemake, Animating Rotation with Quaternion Curves, SIGGRAPH 1985; Shepperd, J. Guidance and Control 1(3), 1978
  * mirror:   harness/reference/shadebook/transform/quaternion.hpp
+ * summary:  sb_quatFromAxisAngle: unit quaternion of a rotation by an angle about an axis
+ * summary:  sb_quatMul: Hamilton product q r: the rotation by r, then by q
+ * summary:  sb_quatConjugate: conjugate (-x, -y, -z, w): the inverse rotation of a unit quaternion
+ * summary:  sb_quatInverse: inverse quaternion q* / |q|^2
+ * summary:  sb_quatNormalize: q / |q|, the identity for a zero quaternion
+ * summary:  sb_quatRotate: a vector rotated by a unit quaternion, without building a matrix
+ * summary:  sb_quatToMat3: rotation matrix of a unit quaternion
+ * summary:  sb_quatFromMat3: unit quaternion of a rotation matrix (Shepperd's method)
+ * summary:  sb_quatNlerp: normalised linear interpolation of two rotations along the shorter arc
+ * summary:  sb_quatSlerp: spherical linear interpolation of two rotations along the shorter arc
  * domain:   sb_quatFromAxisAngle: axis [-1, 1]; a [-6.28, 6.28]
  * domain:   sb_quatMul: q unitquat; r unitquat
  * domain:   sb_quatConjugate: q unitquat

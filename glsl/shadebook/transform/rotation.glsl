@@ -7,6 +7,10 @@
  * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450
  * ref:      the notes §1.1.3 (1.1.2) to (1.1.4); Rodrigues' rotation formula
  * mirror:   harness/reference/shadebook/transform/rotation.hpp
+ * summary:  sb_rotateX: rotation matrix about the x axis by an angle in radians (1.1.2)
+ * summary:  sb_rotateY: rotation matrix about the y axis by an angle in radians (1.1.3)
+ * summary:  sb_rotateZ: rotation matrix about the z axis by an angle in radians (1.1.4)
+ * summary:  sb_rotateAxis: rotation matrix about any axis by an angle in radians
  * domain:   sb_rotateX: a [-6.28, 6.28]
  * domain:   sb_rotateY: a [-6.28, 6.28]
  * domain:   sb_rotateZ: a [-6.28, 6.28]

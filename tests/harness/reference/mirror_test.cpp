@@ -169,6 +169,9 @@ std::vector<std::string> checkFile(const std::string& rel, const std::string& te
     if (!std::regex_search(header, std::regex(R"(\* ops:\s+)" + f.name + ":"))) {
       bad.push_back(rel + ": " + f.name + " has no ops: line");
     }
+    if (!std::regex_search(header, std::regex(R"(\* summary:\s+)" + f.name + R"(:\s*\S)"))) {
+      bad.push_back(rel + ": " + f.name + " has no summary: line");  // the index of shadebook docs
+    }
     std::set<std::string> covered;
     for (const auto& g : findAll(header, R"(\* domain:\s+)" + f.name + R"(:([^\n]*))")) {
       for (const std::string& entry : split(g[1], ';')) {
@@ -208,6 +211,7 @@ const char* kGoodFile = R"(/* shadebook/lighting/x.glsl: an example.
  * targets:  gl110
  * ref:      none
  * mirror:   harness/reference/shadebook/lighting/x.hpp
+ * summary:  sb_x: an example function
  * domain:   sb_x: a [0, 1]; s.f [0, 1]
  * ops:      sb_x: add 1
  */
@@ -238,6 +242,7 @@ TEST(Mirror, TheCheckRejectsWhatIsMissing) {
   };
   EXPECT_FALSE(without("; s.f [0, 1]").empty());                           // a struct field without a domain
   EXPECT_FALSE(without(" * ops:      sb_x: add 1\n").empty());             // no ops
+  EXPECT_FALSE(without(" * summary:  sb_x: an example function\n").empty());  // no summary
   EXPECT_FALSE(without(" * use:      float sb_x(float a, sb_S s)\n").empty());  // no use
   EXPECT_FALSE(without("#ifndef SB_LIGHTING_X_GLSL", "#ifndef X_GLSL").empty());  // guard
   EXPECT_FALSE(without("float sb_x_helper(float a) { return a; }",

@@ -8,6 +8,7 @@
 //    * edges:     sb_f: x = a; x = -b; d = 0
 //    * ops:       sb_f: dot 2, normalize 1, pow(shininess) 1
 //    * offdomain: sb_f: prose (what the function returns outside its domain)
+//    * summary:   sb_f: one line saying what it computes (shadebook docs' index and pages)
 // so adding a library function needs its GLSL, its reference and these lines, no harness code.
 #pragma once
 
@@ -109,6 +110,7 @@ struct Contract {
   std::vector<Edge> edges;
   std::vector<Op> ops;
   std::string offdomain;
+  std::string summary;  // one line, for every overload of the name
   std::vector<std::string> notes;  // what was defaulted ("no ops line: budget from 1 rounding")
 };
 
