@@ -1,6 +1,6 @@
 # harness/render.cmake: shadebook::render, the picture renderer (shadebook render) and the extra GL
 # entry points of the fixed-function proof; included by harness/CMakeLists.txt.
-add_library(shadebook_render STATIC src/render_gl.cpp src/render.cpp)
+add_library(shadebook_render STATIC src/render_gl.cpp src/render.cpp src/render_text.cpp)
 add_library(shadebook::render ALIAS shadebook_render)
 shadebook_warnings(shadebook_render)
 target_include_directories(shadebook_render PUBLIC

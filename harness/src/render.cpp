@@ -17,6 +17,7 @@
 #define STB_IMAGE_WRITE_STATIC
 #include <stb/stb_image_write.h>
 
+#include "render_text.hpp"
 #include "shadebook/harness/render_gl.hpp"
 #include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
@@ -315,7 +316,7 @@ void paste(std::vector<std::uint8_t>& dst, int dw, const std::vector<std::uint8_
                 static_cast<std::size_t>(w * 4));
 }
 
-// ---- the pictures ----------------------------------------------------------------------------
+// ---- the pictures, as data ---------------------------------------------------------------------
 
 const char* kSphereBody = R"(
 void main() {
@@ -352,135 +353,6 @@ void main() {
 }
 )";
 
-Image spheres(Gpu& g, const std::vector<float>& driver_ff) {
-  Image im;
-  im.file = "lighting_spheres.png";
-  im.title = "Phong, Blinn-Phong, energy-normalised Blinn-Phong, and the driver's fixed-function GL";
-  im.functions = "sb_phongShade, sb_blinnPhongShade, sb_blinnPhongNormalized (shadebook/lighting/phong_model.glsl, "
-                 "blinn_phong.glsl), per pixel; the fourth panel is glLight/glMaterial through the driver, per vertex";
-  im.formula = "I = A<sub>s</sub>A<sub>m</sub> + att &middot; spot &middot; (A<sub>l</sub>A<sub>m</sub> + D<sub>l</sub>D<sub>m</sub> "
-               "max(&lang;N,L&rang;,0) + S<sub>l</sub>S<sub>m</sub> max(&lang;R,V&rang;,0)<sup>f</sup>) (3.2.1&ndash;3.2.6); "
-               "Blinn: max(&lang;N,H&rang;,0)<sup>f</sup>, H = (L+V)/&#8214;L+V&#8214; (3.2.8, 3.2.9); normalised: "
-               "&pi; (f+2)(f+4)/(8&pi;(f+2<sup>-f/2</sup>)) &lang;N,H&rang;<sup>f</sup> &lang;N,L&rang;";
-  im.width = 4 * kSphere;
-  im.height = kSphere;
-  im.rgba = draw(g, "#include \"shadebook/lighting/phong_model.glsl\"\n#include \"shadebook/lighting/blinn_phong.glsl\"\n" + scene_glsl(),
-                 kSphereBody, 3 * kSphere, kSphere, "lighting_spheres.frag");
-  std::vector<std::uint8_t> wide(static_cast<std::size_t>(im.width * im.height * 4));
-  paste(wide, im.width, im.rgba, 3 * kSphere, kSphere, 0);
-  std::vector<std::uint8_t> ffp(static_cast<std::size_t>(kSphere * kSphere * 4));
-  for (std::size_t i = 0; i < ffp.size(); ++i) ffp[i] = (i % 4 == 3) ? 255 : unorm8(driver_ff[i]);
-  paste(wide, im.width, ffp, kSphere, kSphere, 3 * kSphere);
-  im.rgba = std::move(wide);
-  return im;
-}
-
-Image ff_difference(const std::vector<float>& driver, const std::vector<float>& shader) {
-  Image im;
-  im.file = "fixed_function_difference.png";
-  im.title = "shadebook's fixed-function shader against the driver's pipeline";
-  im.functions = "sb_fixedFunction_lighting (shadebook/lighting/fixed_function.glsl) in a vertex shader | glLight/glMaterial "
-                 "through the driver | |difference| &times; 2<sup>16</sup> (black where they agree)";
-  im.formula = "c = e<sub>cm</sub> + a<sub>cm</sub>a<sub>cs</sub> + &Sigma;<sub>i</sub> att<sub>i</sub> spot<sub>i</sub> "
-               "(a<sub>cm</sub>a<sub>cli</sub> + (n&#8857;VP<sub>i</sub>) d<sub>cm</sub>d<sub>cli</sub> + f<sub>i</sub> "
-               "(n&#8857;h<sub>i</sub>)<sup>s<sub>rm</sub></sup> s<sub>cm</sub>s<sub>cli</sub>) (OpenGL 2.1 &sect;2.14.1)";
-  im.width = 3 * kSphere;
-  im.height = kSphere;
-  im.rgba.assign(static_cast<std::size_t>(im.width * im.height * 4), 255);
-  double max_abs = 0;
-  std::size_t differ = 0;
-  for (int y = 0; y < kSphere; ++y)
-    for (int x = 0; x < kSphere; ++x) {
-      const std::size_t s = static_cast<std::size_t>((y * kSphere + x) * 4);
-      bool any = false;
-      for (int c = 0; c < 3; ++c) {
-        const float a = shader[s + static_cast<std::size_t>(c)], b = driver[s + static_cast<std::size_t>(c)];
-        const double d = std::abs(double(a) - b);
-        max_abs = std::max(max_abs, d);
-        any |= d != 0;
-        auto at = [&](int panel) { return static_cast<std::size_t>((y * im.width + panel * kSphere + x) * 4 + c); };
-        im.rgba[at(0)] = unorm8(a);
-        im.rgba[at(1)] = unorm8(b);
-        im.rgba[at(2)] = unorm8(static_cast<float>(d * 65536.0));
-      }
-      differ += any;
-    }
-  std::ostringstream note;
-  note << "max |shadebook &minus; driver| = " << max_abs << " over " << kSphere << "&times;" << kSphere << " pixels ("
-       << differ << " differ at all)";
-  im.note = note.str();
-  return im;
-}
-
-const char* kPlotHelpers = R"(
-// data (x in [x0, x1], y in [y0, y1]) to pixels, with a margin
-const vec4 rp_box = vec4(30.0, 20.0, 10.0, 10.0); // left, bottom, right, top margins
-vec2 rp_toPixel(vec2 d, vec2 lo, vec2 hi) {
-    vec2 a = rp_box.xy, b = size - rp_box.zw;
-    return a + (d - lo) / (hi - lo) * (b - a);
-}
-vec3 rp_axes(vec3 c, vec2 lo, vec2 hi) {
-    vec2 o = rp_toPixel(vec2(lo.x, max(lo.y, 0.0)), lo, hi);
-    vec2 e = rp_toPixel(hi, lo, hi);
-    c = rp_ink(c, vec3(0.55), rp_segment(gl_FragCoord.xy, o, vec2(e.x, o.y)), 0.5);
-    c = rp_ink(c, vec3(0.55), rp_segment(gl_FragCoord.xy, rp_toPixel(lo, lo, hi), vec2(rp_toPixel(lo, lo, hi).x, e.y)), 0.5);
-    return c;
-}
-)";
-
-// A plotted curve y = F(x), from F at the pixel column's x and its neighbours (rp_xa, rp_xm, rp_xb,
-// set by rp_columns): the distance to the two segments, in pixels.
-const char* kCurveMacro = R"(
-float rp_xa, rp_xm, rp_xb;
-bool rp_columns(vec2 lo, vec2 hi) {
-    float dx = (hi.x - lo.x) / (size.x - rp_box.x - rp_box.z);
-    rp_xm = lo.x + (gl_FragCoord.x - rp_box.x) * dx;
-    rp_xa = rp_xm - dx;
-    rp_xb = rp_xm + dx;
-    return rp_xm >= lo.x && rp_xm <= hi.x;
-}
-vec3 rp_curve(vec3 c, float ya, float ym, float yb, vec3 ink, vec2 lo, vec2 hi) {
-    vec2 a = rp_toPixel(vec2(rp_xa, ya), lo, hi), m = rp_toPixel(vec2(rp_xm, ym), lo, hi), b = rp_toPixel(vec2(rp_xb, yb), lo, hi);
-    return rp_ink(c, ink, min(rp_segment(gl_FragCoord.xy, a, m), rp_segment(gl_FragCoord.xy, m, b)), 1.0);
-}
-#define RP_CURVE(c, F, ink, lo, hi) if (rp_columns(lo, hi)) c = rp_curve(c, F(rp_xa), F(rp_xm), F(rp_xb), ink, lo, hi);
-)";
-
-Image attenuation_curves(Gpu& g) {
-  Image im;
-  im.file = "attenuation_curves.png";
-  im.title = "Point, spot, windowed and directional falloff";
-  im.functions = "sb_attenuation (red: k = 1, 0.22, 0.2 over d in [0, 10]), sb_spotFactor with cutoff (green: exponent "
-                 "10, cutoff 40&deg;, over the angle 0&ndash;90&deg; mapped onto the same axis), sb_windowedFalloff "
-                 "(orange: radius 8), directional (blue: 1) (shadebook/lighting/attenuation.glsl)";
-  im.formula = "I<sub>P</sub> = C<sub>P</sub> / (k<sub>c</sub> + k<sub>l</sub>d + k<sub>q</sub>d<sup>2</sup>) (3.1.1); "
-               "I<sub>S</sub> = max(&lang;&minus;R,L&rang;,0)<sup>p</sup> / (k<sub>c</sub> + k<sub>l</sub>d + "
-               "k<sub>q</sub>d<sup>2</sup>) C<sub>S</sub> (3.1.2), 0 outside the cone; directional: constant (3.1.3)";
-  im.width = 480;
-  im.height = 240;
-  const std::string body = std::string(kPlotHelpers) + kCurveMacro + R"(
-float rp_point(float d) { return sb_attenuation(d, 1.0, 0.22, 0.2); }
-float rp_spot(float x) {
-    float a = radians(x * 9.0); // x in [0, 10] -> 0..90 degrees
-    vec3 L = vec3(-sin(a), 0.0, cos(a)); // surface to light, the spot points down -z
-    return sb_spotFactor(L, vec3(0.0, 0.0, -1.0), 10.0, cos(radians(40.0)));
-}
-float rp_window(float d) { return sb_windowedFalloff(d, 8.0); }
-float rp_directional(float d) { return 1.0 + 0.0 * d; }
-void main() {
-    vec2 lo = vec2(0.0, 0.0), hi = vec2(10.0, 1.05);
-    vec3 c = rp_axes(vec3(1.0), lo, hi);
-    RP_CURVE(c, rp_directional, vec3(0.2, 0.35, 0.9), lo, hi)
-    RP_CURVE(c, rp_window, vec3(0.95, 0.55, 0.1), lo, hi)
-    RP_CURVE(c, rp_spot, vec3(0.1, 0.65, 0.25), lo, hi)
-    RP_CURVE(c, rp_point, vec3(0.85, 0.1, 0.1), lo, hi)
-    fragColor = vec4(c, 1.0);
-}
-)";
-  im.rgba = draw(g, "#include \"shadebook/lighting/attenuation.glsl\"\n", body, im.width, im.height, "attenuation_curves.frag");
-  return im;
-}
-
 constexpr int kPlane = 192;
 const char* kPlaneBody = R"(
 void main() {
@@ -509,75 +381,7 @@ void main() {
 }
 )";
 
-Image attenuation_planes(Gpu& g) {
-  Image im;
-  im.file = "attenuation_planes.png";
-  im.title = "A plane lit by a point light, a spot light and a directional light";
-  im.functions = "sb_blinnPhongShade with sb_attenuation and sb_spotFactor (shadebook/lighting/phong_model.glsl); "
-                 "outside the spot's cone only the scene's ambient is left";
-  im.formula = "att = 1/(k<sub>c</sub> + k<sub>l</sub>d + k<sub>q</sub>d<sup>2</sup>); spot = max(&lang;&minus;R,L&rang;,0)"
-               "<sup>p</sup> inside the cone, 0 outside; directional lights: att = 1";
-  im.width = 3 * kPlane;
-  im.height = kPlane;
-  im.rgba = draw(g, "#include \"shadebook/lighting/phong_model.glsl\"\n", kPlaneBody, im.width, im.height, "attenuation_planes.frag");
-  return im;
-}
-
-Image interpolation_curves(Gpu& g) {
-  Image im;
-  im.file = "interpolation_curves.png";
-  im.title = "lerp, cosine, smoothstep, smootherstep and Catmull-Rom through the same control values";
-  im.functions = "sb_lerp (black), sb_cosineInterp (blue), sb_smoothstep (green), sb_smootherstep (orange), "
-                 "sb_catmullRom (red) (shadebook/interpolation/*.glsl)";
-  im.formula = "(1&minus;t)a + tb (2.1.1); a + (b&minus;a)(1&minus;cos &pi;t)/2 (2.2.1); t<sup>2</sup>(3&minus;2t) (2.4.1); "
-               "6t<sup>5</sup>&minus;15t<sup>4</sup>+10t<sup>3</sup>; &frac12;(2p<sub>1</sub> + (&minus;p<sub>0</sub>+p<sub>2</sub>)t + "
-               "(2p<sub>0</sub>&minus;5p<sub>1</sub>+4p<sub>2</sub>&minus;p<sub>3</sub>)t<sup>2</sup> + (&minus;p<sub>0</sub>+3p<sub>1</sub>"
-               "&minus;3p<sub>2</sub>+p<sub>3</sub>)t<sup>3</sup>) (2.3.1)";
-  im.width = 480;
-  im.height = 240;
-  const std::string body = std::string(kPlotHelpers) + kCurveMacro + R"(
-float rp_y(int i) {
-    int k = clamp(i, 0, 5);
-    return k == 0 ? 0.2 : k == 1 ? 0.8 : k == 2 ? 0.35 : k == 3 ? 0.9 : k == 4 ? 0.1 : 0.6;
-}
-int rp_seg(float x) { return int(clamp(floor(x), 0.0, 4.0)); }
-float rp_lerp(float x) { int i = rp_seg(x); return sb_lerp(rp_y(i), rp_y(i + 1), x - float(i)); }
-float rp_cos(float x) { int i = rp_seg(x); return sb_cosineInterp(rp_y(i), rp_y(i + 1), x - float(i)); }
-float rp_smooth(float x) { int i = rp_seg(x); return sb_lerp(rp_y(i), rp_y(i + 1), sb_smoothstep(0.0, 1.0, x - float(i))); }
-float rp_smoother(float x) { int i = rp_seg(x); return sb_lerp(rp_y(i), rp_y(i + 1), sb_smootherstep(0.0, 1.0, x - float(i))); }
-float rp_cr(float x) { int i = rp_seg(x); return sb_catmullRom(rp_y(i - 1), rp_y(i), rp_y(i + 1), rp_y(i + 2), x - float(i)); }
-void main() {
-    vec2 lo = vec2(0.0, -0.05), hi = vec2(5.0, 1.05);
-    vec3 c = rp_axes(vec3(1.0), lo, hi);
-    RP_CURVE(c, rp_smoother, vec3(0.95, 0.55, 0.1), lo, hi)
-    RP_CURVE(c, rp_smooth, vec3(0.1, 0.65, 0.25), lo, hi)
-    RP_CURVE(c, rp_cos, vec3(0.2, 0.35, 0.9), lo, hi)
-    RP_CURVE(c, rp_lerp, vec3(0.0), lo, hi)
-    RP_CURVE(c, rp_cr, vec3(0.85, 0.1, 0.1), lo, hi)
-    for (int i = 0; i <= 5; ++i) {
-        c = rp_ink(c, vec3(0.0), length(gl_FragCoord.xy - rp_toPixel(vec2(float(i), rp_y(i)), lo, hi)), 3.0);
-    }
-    fragColor = vec4(c, 1.0);
-}
-)";
-  im.rgba = draw(g,
-                 "#include \"shadebook/interpolation/lerp.glsl\"\n#include \"shadebook/interpolation/cosine.glsl\"\n"
-                 "#include \"shadebook/interpolation/smoothstep.glsl\"\n#include \"shadebook/interpolation/catmull_rom.glsl\"\n",
-                 body, im.width, im.height, "interpolation_curves.frag");
-  return im;
-}
-
-Image catmull_rom_2d(Gpu& g) {
-  Image im;
-  im.file = "catmull_rom.png";
-  im.title = "Catmull-Rom through unevenly spaced points: uniform and centripetal";
-  im.functions = "sb_catmullRom (red, uniform: overshoots and loops where points crowd) and sb_catmullRomCentripetal "
-                 "(blue: no cusps or self-intersections) (shadebook/interpolation/catmull_rom.glsl)";
-  im.formula = "uniform: (2.3.1) with t in [0,1] per segment; centripetal: knots t<sub>i+1</sub> = t<sub>i</sub> + "
-               "&#8214;p<sub>i+1</sub>&minus;p<sub>i</sub>&#8214;<sup>&frac12;</sup> (Barry&ndash;Goldman)";
-  im.width = 360;
-  im.height = 240;
-  const std::string body = R"(
+const char* kCatmullRomBody = R"(
 vec2 rp_p(int i) {
     int k = clamp(i, 0, 5);
     vec2 p = k == 0 ? vec2(0.05, 0.15) : k == 1 ? vec2(0.25, 0.85) : k == 2 ? vec2(0.3, 0.78)
@@ -605,20 +409,8 @@ void main() {
     fragColor = vec4(c, 1.0);
 }
 )";
-  im.rgba = draw(g, "#include \"shadebook/interpolation/catmull_rom.glsl\"\n", body, im.width, im.height, "catmull_rom.frag");
-  return im;
-}
 
-Image bilinear(Gpu& g) {
-  Image im;
-  im.file = "bilinear.png";
-  im.title = "Bilinear interpolation over a 4 x 4 grid of colours";
-  im.functions = "sb_bilinear(q00, q10, q01, q11, t) per cell (shadebook/interpolation/bilinear.glsl)";
-  im.formula = "(1&minus;t<sub>y</sub>)((1&minus;t<sub>x</sub>)q<sub>00</sub> + t<sub>x</sub>q<sub>10</sub>) + "
-               "t<sub>y</sub>((1&minus;t<sub>x</sub>)q<sub>01</sub> + t<sub>x</sub>q<sub>11</sub>) (2.1.2&ndash;2.1.5)";
-  im.width = 240;
-  im.height = 240;
-  const std::string body = R"(
+const char* kBilinearBody = R"(
 vec3 rp_corner(vec2 ij) {
     vec3 k = fract(sin(vec3(ij.x * 12.9898 + ij.y * 78.233, ij.x * 39.346 + ij.y * 11.135, ij.x * 73.156 + ij.y * 52.235)) * 43758.5453);
     return 0.15 + 0.8 * k;
@@ -634,21 +426,8 @@ void main() {
     fragColor = vec4(c, 1.0);
 }
 )";
-  im.rgba = draw(g, "#include \"shadebook/interpolation/bilinear.glsl\"\n", body, im.width, im.height, "bilinear.frag");
-  return im;
-}
 
-Image heightfield(Gpu& g) {
-  Image im;
-  im.file = "heightfield.png";
-  im.title = "A heightfield y = h(x, z) shaded with its computed normals";
-  im.functions = "sb_heightfieldNormal (central differences on a grid of spacing 1/64) and sb_lambert "
-                 "(shadebook/geometry/heightfield.glsl, shadebook/lighting/lambert.glsl); seen from above";
-  im.formula = "N = normalize(&minus;(h<sub>R</sub>&minus;h<sub>L</sub>)/(2&Delta;x), 1, &minus;(h<sub>U</sub>&minus;h<sub>D</sub>)/(2&Delta;z)) "
-               "(1.2.2, corrected); I = max(&lang;N,L&rang;,0) (3.2.3)";
-  im.width = 240;
-  im.height = 240;
-  const std::string body = R"(
+const char* kHeightfieldBody = R"(
 float rp_h(vec2 xz) { return 0.12 * sin(3.0 * xz.x) * cos(2.0 * xz.y) + 0.04 * sin(7.0 * xz.x + 5.0 * xz.y); }
 void main() {
     vec2 xz = gl_FragCoord.xy / size * 4.0 - 2.0;
@@ -661,22 +440,8 @@ void main() {
     fragColor = vec4(base * k, 1.0);
 }
 )";
-  im.rgba = draw(g, "#include \"shadebook/geometry/heightfield.glsl\"\n#include \"shadebook/lighting/lambert.glsl\"\n", body,
-                 im.width, im.height, "heightfield.frag");
-  return im;
-}
 
-Image frames(Gpu& g) {
-  Image im;
-  im.file = "frames.png";
-  im.title = "Frenet frames (top) and rotation-minimising frames (bottom) along a helix (left) and a curve with an inflection point (right)";
-  im.functions = "sb_frenetFrame(d1, d2) and sb_rmfStep / sb_rmfFrame (shadebook/geometry/frenet.glsl, "
-                 "rotation_minimizing.glsl); T red, N (or r) green, B (or s) blue";
-  im.formula = "T = c&prime;/&#8214;c&prime;&#8214;, B = (c&prime;&times;c&Prime;)/&#8214;c&prime;&times;c&Prime;&#8214;, N = B&times;T "
-               "(1.2.4&ndash;1.2.7); RMF: double reflection (Wang et al. 2008): the Frenet N flips at the inflection, the RMF does not";
-  im.width = 480;
-  im.height = 480;
-  const std::string body = R"(
+const char* kFramesBody = R"(
 // curve 0: helix; curve 1: (t, t^3, 0.3 t) with an inflection at t = 0; t in [-1, 1]
 vec3 rp_c(int k, float t) {
     return k == 0 ? vec3(cos(3.0 * t), sin(3.0 * t), 0.8 * t) : vec3(t, 0.8 * t * t * t, 0.3 * t);
@@ -730,14 +495,445 @@ void main() {
     fragColor = vec4(c, 1.0);
 }
 )";
-  im.rgba = draw(g, "#include \"shadebook/geometry/frenet.glsl\"\n#include \"shadebook/geometry/rotation_minimizing.glsl\"\n",
-                 body, im.width, im.height, "frames.frag");
+
+// The curves of the interpolation plot: each interpolant through the same six control values,
+// one segment per unit of x.
+const char* kInterpolationSeries = R"(
+float rp_y(int i) {
+    int k = clamp(i, 0, 5);
+    return k == 0 ? 0.2 : k == 1 ? 0.8 : k == 2 ? 0.35 : k == 3 ? 0.9 : k == 4 ? 0.1 : 0.6;
+}
+int rp_seg(float x) { return int(clamp(floor(x), 0.0, 4.0)); }
+float rp_lerp(float x) { int i = rp_seg(x); return sb_lerp(rp_y(i), rp_y(i + 1), x - float(i)); }
+float rp_cos(float x) { int i = rp_seg(x); return sb_cosineInterp(rp_y(i), rp_y(i + 1), x - float(i)); }
+float rp_smooth(float x) { int i = rp_seg(x); return sb_lerp(rp_y(i), rp_y(i + 1), sb_smoothstep(0.0, 1.0, x - float(i))); }
+float rp_smoother(float x) { int i = rp_seg(x); return sb_lerp(rp_y(i), rp_y(i + 1), sb_smootherstep(0.0, 1.0, x - float(i))); }
+float rp_cr(float x) { int i = rp_seg(x); return sb_catmullRom(rp_y(i - 1), rp_y(i), rp_y(i + 1), rp_y(i + 2), x - float(i)); }
+)";
+
+const char* kAttenuationSeries = R"(
+float rp_point(float d) { return sb_attenuation(d, 1.0, 0.22, 0.2); }
+float rp_pointFar(float d) { return sb_attenuation(d, 1.0, 0.045, 0.0075); }
+float rp_window(float d) { return sb_windowedFalloff(d, 8.0); }
+float rp_directional(float d) { return 1.0 + 0.0 * d; }
+)";
+
+const char* kSpotSeries = R"(
+float rp_spot(float degrees, float exponent) {
+    float a = radians(degrees);
+    vec3 L = vec3(-sin(a), 0.0, cos(a)); // surface to light; the spot points down -z
+    return sb_spotFactor(L, vec3(0.0, 0.0, -1.0), exponent);
+}
+float rp_spotCutoff(float degrees) {
+    float a = radians(degrees);
+    vec3 L = vec3(-sin(a), 0.0, cos(a));
+    return sb_spotFactor(L, vec3(0.0, 0.0, -1.0), 10.0, cos(radians(40.0)));
+}
+float rp_spot10(float degrees) { return rp_spot(degrees, 10.0); }
+float rp_spot2(float degrees) { return rp_spot(degrees, 2.0); }
+)";
+
+constexpr Rgb kRed{0.85f, 0.1f, 0.1f}, kDarkRed{0.55f, 0.05f, 0.3f}, kGreen{0.1f, 0.65f, 0.25f}, kBlue{0.2f, 0.35f, 0.9f};
+constexpr Rgb kOrange{0.95f, 0.55f, 0.1f}, kBlack{0.0f, 0.0f, 0.0f};
+
+std::vector<Picture> make_pictures() {
+  std::vector<Picture> v;
+  {
+    Picture p;
+    p.file = "lighting_spheres.png";
+    p.title = "Phong, Blinn-Phong, energy-normalised Blinn-Phong, and the driver's fixed-function GL";
+    p.alt = "Four red spheres under one white light from the upper right: per-pixel Phong, per-pixel Blinn-Phong "
+            "with a wider highlight, energy-normalised Blinn-Phong with a brighter, tighter highlight, and the "
+            "driver's per-vertex fixed-function lighting";
+    p.caption = "sb_phongShade, sb_blinnPhongShade, sb_blinnPhongNormalized (shadebook/lighting/phong_model.glsl, "
+                "blinn_phong.glsl), per pixel; the fourth panel is glLight/glMaterial through the driver, per vertex";
+    p.formula = "I = A<sub>s</sub>A<sub>m</sub> + att &middot; spot &middot; (A<sub>l</sub>A<sub>m</sub> + D<sub>l</sub>D<sub>m</sub> "
+                "max(&lang;N,L&rang;,0) + S<sub>l</sub>S<sub>m</sub> max(&lang;R,V&rang;,0)<sup>f</sup>) (3.2.1&ndash;3.2.6); "
+                "Blinn: max(&lang;N,H&rang;,0)<sup>f</sup>, H = (L+V)/&#8214;L+V&#8214; (3.2.8, 3.2.9); normalised: "
+                "&pi; (f+2)(f+4)/(8&pi;(f+2<sup>-f/2</sup>)) &lang;N,H&rang;<sup>f</sup> &lang;N,L&rang;";
+    p.shows = {"sb_phongShade", "sb_blinnPhongShade", "sb_blinnPhongNormalized", "sb_lightVector", "sb_viewVector", "sb_lambert"};
+    p.includes = "#include \"shadebook/lighting/phong_model.glsl\"\n#include \"shadebook/lighting/blinn_phong.glsl\"\n" + scene_glsl();
+    p.kind = Kind::spheres;
+    p.glsl = kSphereBody;
+    p.width = 4 * kSphere;
+    p.height = kSphere;
+    v.push_back(p);
+  }
+  {
+    Picture p;
+    p.file = "fixed_function_difference.png";
+    p.title = "shadebook's fixed-function shader against the driver's pipeline";
+    p.alt = "Three spheres: shadebook's fixed-function lighting in a vertex shader, the driver's glLight and glMaterial "
+            "lighting, and their difference magnified 65536 times, which is black where they agree";
+    p.caption = "sb_fixedFunction_lighting (shadebook/lighting/fixed_function.glsl) in a vertex shader | glLight/glMaterial "
+                "through the driver | |difference| &times; 2<sup>16</sup> (black where they agree)";
+    p.formula = "c = e<sub>cm</sub> + a<sub>cm</sub>a<sub>cs</sub> + &Sigma;<sub>i</sub> att<sub>i</sub> spot<sub>i</sub> "
+                "(a<sub>cm</sub>a<sub>cli</sub> + (n&#8857;VP<sub>i</sub>) d<sub>cm</sub>d<sub>cli</sub> + f<sub>i</sub> "
+                "(n&#8857;h<sub>i</sub>)<sup>s<sub>rm</sub></sup> s<sub>cm</sub>s<sub>cli</sub>) (OpenGL 2.1 &sect;2.14.1)";
+    p.shows = {"sb_ffBegin", "sb_ffAddLight", "sb_ffFaceMaterial", "sb_ffFaceNormal", "sb_ffSceneColor"};
+    p.kind = Kind::ff_difference;
+    p.width = 3 * kSphere;
+    p.height = kSphere;
+    v.push_back(p);
+  }
+  {
+    Picture p;
+    p.file = "attenuation_curves.png";
+    p.title = "Point-light attenuation and windowed falloff over distance";
+    p.alt = "A plot of attenuation against distance from 0 to 10: two point-light curves falling from 1, the windowed "
+            "falloff reaching exactly 0 at distance 8, and the directional light's constant 1";
+    p.caption = "sb_attenuation with two sets of coefficients, sb_windowedFalloff with radius 8, and a directional "
+                "light, which is not attenuated (shadebook/lighting/attenuation.glsl)";
+    p.formula = "att = 1 / (k<sub>c</sub> + k<sub>l</sub>d + k<sub>q</sub>d<sup>2</sup>) (3.1.1); windowed: "
+                "clamp(1 &minus; (d/r)<sup>4</sup>, 0, 1)<sup>2</sup> / (d<sup>2</sup> + 1); directional: constant (3.1.3)";
+    p.shows = {"sb_attenuation", "sb_windowedFalloff"};
+    p.includes = "#include \"shadebook/lighting/attenuation.glsl\"\n";
+    p.kind = Kind::plot;
+    p.glsl = kAttenuationSeries;
+    p.plot.x = {"distance d (scene units)", 0, 10, 1};
+    p.plot.y = {"attenuation (fraction of the light's colour)", 0, 1.05, 0.2};
+    p.plot.series = {{"sb_attenuation(d, 1, 0.22, 0.2)", kRed, "rp_point"},
+                     {"sb_attenuation(d, 1, 0.045, 0.0075)", kDarkRed, "rp_pointFar"},
+                     {"sb_windowedFalloff(d, 8)", kOrange, "rp_window"},
+                     {"directional light: 1", kBlue, "rp_directional"}};
+    p.width = 720;
+    p.height = 300;
+    v.push_back(p);
+  }
+  {
+    Picture p;
+    p.file = "spot_falloff.png";
+    p.title = "Spot-light falloff over the angle from the spot's axis";
+    p.alt = "A plot of the spot factor against the angle from the spot's axis, 0 to 90 degrees: exponents 2 and 10 "
+            "fall smoothly from 1, and the cone with a 40 degree cutoff drops to 0 at 40 degrees";
+    p.caption = "sb_spotFactor without a cutoff (exponents 2 and 10) and with a 40&deg; cutoff (exponent 10), the spot "
+                "pointing down &minus;z and L turned away from it (shadebook/lighting/attenuation.glsl)";
+    p.formula = "spot = max(&lang;&minus;R,L&rang;,0)<sup>p</sup> (3.1.2), 0 outside the cone &lang;&minus;R,L&rang; &lt; cos(cutoff)";
+    p.shows = {"sb_spotFactor"};
+    p.includes = "#include \"shadebook/lighting/attenuation.glsl\"\n";
+    p.kind = Kind::plot;
+    p.glsl = kSpotSeries;
+    p.plot.x = {"angle between \u2212L and the spot direction R (degrees)", 0, 90, 15};
+    p.plot.y = {"spot factor", 0, 1.05, 0.2};
+    p.plot.series = {{"sb_spotFactor(L, R, 10, cos 40\u00b0)", kBlue, "rp_spotCutoff"},
+                     {"sb_spotFactor(L, R, 10)", kRed, "rp_spot10"},
+                     {"sb_spotFactor(L, R, 2)", kGreen, "rp_spot2"}};
+    p.width = 720;
+    p.height = 300;
+    v.push_back(p);
+  }
+  {
+    Picture p;
+    p.file = "attenuation_planes.png";
+    p.title = "A plane lit by a point light, a spot light and a directional light";
+    p.alt = "Three square panels of a grey plane: a soft round pool of light under a point light, a sharp-edged disc "
+            "under a spot light with dark surroundings, and an evenly lit plane under a directional light";
+    p.caption = "sb_blinnPhongShade with sb_attenuation and sb_spotFactor (shadebook/lighting/phong_model.glsl); "
+                "outside the spot's cone only the scene's ambient is left";
+    p.formula = "att = 1/(k<sub>c</sub> + k<sub>l</sub>d + k<sub>q</sub>d<sup>2</sup>); spot = max(&lang;&minus;R,L&rang;,0)"
+                "<sup>p</sup> inside the cone, 0 outside; directional lights: att = 1";
+    p.shows = {"sb_blinnPhongShade", "sb_attenuation", "sb_spotFactor", "sb_isDirectional"};
+    p.includes = "#include \"shadebook/lighting/phong_model.glsl\"\n";
+    p.glsl = kPlaneBody;
+    p.width = 3 * kPlane;
+    p.height = kPlane;
+    v.push_back(p);
+  }
+  {
+    Picture p;
+    p.file = "interpolation_curves.png";
+    p.title = "lerp, cosine, smoothstep, smootherstep and Catmull-Rom through the same control values";
+    p.alt = "A plot of five interpolating curves through six control values: straight lerp segments, the flatter "
+            "cosine, smoothstep and smootherstep curves, and the Catmull-Rom spline that overshoots between points";
+    p.caption = "sb_lerp, sb_cosineInterp, sb_lerp with sb_smoothstep and with sb_smootherstep as its weight, and "
+                "sb_catmullRom, one segment per unit of x (shadebook/interpolation/*.glsl)";
+    p.formula = "(1&minus;t)a + tb (2.1.1); a + (b&minus;a)(1&minus;cos &pi;t)/2 (2.2.1); t<sup>2</sup>(3&minus;2t) (2.4.1); "
+                "6t<sup>5</sup>&minus;15t<sup>4</sup>+10t<sup>3</sup>; &frac12;(2p<sub>1</sub> + (&minus;p<sub>0</sub>+p<sub>2</sub>)t + "
+                "(2p<sub>0</sub>&minus;5p<sub>1</sub>+4p<sub>2</sub>&minus;p<sub>3</sub>)t<sup>2</sup> + (&minus;p<sub>0</sub>+3p<sub>1</sub>"
+                "&minus;3p<sub>2</sub>+p<sub>3</sub>)t<sup>3</sup>) (2.3.1)";
+    p.shows = {"sb_lerp", "sb_cosineInterp", "sb_smoothstep", "sb_smootherstep", "sb_catmullRom"};
+    p.includes = "#include \"shadebook/interpolation/lerp.glsl\"\n#include \"shadebook/interpolation/cosine.glsl\"\n"
+                 "#include \"shadebook/interpolation/smoothstep.glsl\"\n#include \"shadebook/interpolation/catmull_rom.glsl\"\n";
+    p.kind = Kind::plot;
+    p.glsl = kInterpolationSeries;
+    p.plot.x = {"x (one segment per unit, control value i at x = i)", 0, 5, 1};
+    p.plot.y = {"interpolated value", -0.05, 1.05, 0.2};
+    p.plot.series = {{"sb_lerp", kBlack, "rp_lerp"},
+                     {"sb_cosineInterp", kBlue, "rp_cos"},
+                     {"sb_lerp with sb_smoothstep(0, 1, t)", kGreen, "rp_smooth"},
+                     {"sb_lerp with sb_smootherstep(0, 1, t)", kOrange, "rp_smoother"},
+                     {"sb_catmullRom", kRed, "rp_cr"}};
+    p.plot.points = {{0, 0.2}, {1, 0.8}, {2, 0.35}, {3, 0.9}, {4, 0.1}, {5, 0.6}};
+    p.plot.points_label = "control values";
+    p.width = 720;
+    p.height = 300;
+    v.push_back(p);
+  }
+  {
+    Picture p;
+    p.file = "catmull_rom.png";
+    p.title = "Catmull-Rom through unevenly spaced points: uniform and centripetal";
+    p.alt = "Two curves through six black points, two of them close together: the red uniform Catmull-Rom spline "
+            "loops and overshoots near the close pair, the blue centripetal one passes them without a loop";
+    p.caption = "sb_catmullRom (red, uniform: overshoots and loops where points crowd) and sb_catmullRomCentripetal "
+                "(blue: no cusps or self-intersections) (shadebook/interpolation/catmull_rom.glsl)";
+    p.formula = "uniform: (2.3.1) with t in [0,1] per segment; centripetal: knots t<sub>i+1</sub> = t<sub>i</sub> + "
+                "&#8214;p<sub>i+1</sub>&minus;p<sub>i</sub>&#8214;<sup>&frac12;</sup> (Barry&ndash;Goldman)";
+    p.shows = {"sb_catmullRom", "sb_catmullRomCentripetal"};
+    p.includes = "#include \"shadebook/interpolation/catmull_rom.glsl\"\n";
+    p.glsl = kCatmullRomBody;
+    p.width = 360;
+    p.height = 240;
+    v.push_back(p);
+  }
+  {
+    Picture p;
+    p.file = "bilinear.png";
+    p.title = "Bilinear interpolation over a 4 x 4 grid of colours";
+    p.alt = "A square divided into a 4 by 4 grid of cells whose colours blend smoothly from corner to corner of each cell";
+    p.caption = "sb_bilinear(q00, q10, q01, q11, t) per cell (shadebook/interpolation/bilinear.glsl)";
+    p.formula = "(1&minus;t<sub>y</sub>)((1&minus;t<sub>x</sub>)q<sub>00</sub> + t<sub>x</sub>q<sub>10</sub>) + "
+                "t<sub>y</sub>((1&minus;t<sub>x</sub>)q<sub>01</sub> + t<sub>x</sub>q<sub>11</sub>) (2.1.2&ndash;2.1.5)";
+    p.shows = {"sb_bilinear"};
+    p.includes = "#include \"shadebook/interpolation/bilinear.glsl\"\n";
+    p.glsl = kBilinearBody;
+    p.width = 240;
+    p.height = 240;
+    v.push_back(p);
+  }
+  {
+    Picture p;
+    p.file = "heightfield.png";
+    p.title = "A heightfield y = h(x, z) shaded with its computed normals";
+    p.alt = "A wavy green and beige terrain seen from above, lit from one side so that its slopes show as light and shade";
+    p.caption = "sb_heightfieldNormal (central differences on a grid of spacing 1/64) and sb_lambert "
+                "(shadebook/geometry/heightfield.glsl, shadebook/lighting/lambert.glsl); seen from above";
+    p.formula = "N = normalize(&minus;(h<sub>R</sub>&minus;h<sub>L</sub>)/(2&Delta;x), 1, &minus;(h<sub>U</sub>&minus;h<sub>D</sub>)/(2&Delta;z)) "
+                "(1.2.2, corrected); I = max(&lang;N,L&rang;,0) (3.2.3)";
+    p.shows = {"sb_heightfieldNormal", "sb_lambert"};
+    p.includes = "#include \"shadebook/geometry/heightfield.glsl\"\n#include \"shadebook/lighting/lambert.glsl\"\n";
+    p.glsl = kHeightfieldBody;
+    p.width = 240;
+    p.height = 240;
+    v.push_back(p);
+  }
+  {
+    Picture p;
+    p.file = "frames.png";
+    p.title = "Frenet frames (top) and rotation-minimising frames (bottom) along a helix (left) and a curve with an inflection point (right)";
+    p.alt = "Four panels of curves with small red, green and blue axis triples along them: on the curve with an "
+            "inflection point the Frenet frame flips its green and blue axes halfway, the rotation-minimising frame does not";
+    p.caption = "sb_frenetFrame(d1, d2) and sb_rmfStep / sb_rmfFrame (shadebook/geometry/frenet.glsl, "
+                "rotation_minimizing.glsl); T red, N (or r) green, B (or s) blue";
+    p.formula = "T = c&prime;/&#8214;c&prime;&#8214;, B = (c&prime;&times;c&Prime;)/&#8214;c&prime;&times;c&Prime;&#8214;, N = B&times;T "
+                "(1.2.4&ndash;1.2.7); RMF: double reflection (Wang et al. 2008): the Frenet N flips at the inflection, the RMF does not";
+    p.shows = {"sb_frenetFrame", "sb_rmfStep", "sb_rmfFrame"};
+    p.includes = "#include \"shadebook/geometry/frenet.glsl\"\n#include \"shadebook/geometry/rotation_minimizing.glsl\"\n";
+    p.glsl = kFramesBody;
+    p.width = 480;
+    p.height = 480;
+    v.push_back(p);
+  }
+  return v;
+}
+
+// ---- plots: the GPU draws the curves, this side the axes, ticks, labels and legend ------------
+
+constexpr double kTickPx = 11, kLabelPx = 12, kLegendPx = 12;
+
+// Where the plot area lies in a picture: margins left, bottom, right, top in pixels.
+struct PlotBox {
+  double left = 0, bottom = 0, right = 0, top = 0;
+};
+
+PlotBox plot_box(const Picture& p) {
+  const Font& f = Font::get();
+  double tick_w = 0;
+  for (double v : p.plot.y.ticks()) tick_w = std::max(tick_w, f.width(p.plot.y.format(v), kTickPx));
+  double legend_w = 0;
+  for (const auto& s : p.plot.series) legend_w = std::max(legend_w, f.width(s.label, kLegendPx));
+  if (!p.plot.points.empty()) legend_w = std::max(legend_w, f.width(p.plot.points_label, kLegendPx));
+  PlotBox b;
+  b.left = std::ceil(8 + kLabelPx + 8 + tick_w + 6);
+  b.bottom = std::ceil(6 + kTickPx + 8 + kLabelPx + 8);
+  b.right = std::ceil(16 + 28 + 8 + legend_w + 8);
+  b.top = 12;
+  return b;
+}
+
+// The plot picture's fragment shader after its includes: the series' functions, the mapping from
+// data to pixels, and a main() that draws every series (the first listed on top) and the points.
+std::string plot_shader(const Picture& p, const PlotBox& b) {
+  auto f = [](double v) { return f9(static_cast<float>(v)); };
+  auto rgb = [&](const Rgb& c) { return "vec3(" + f(c[0]) + ", " + f(c[1]) + ", " + f(c[2]) + ")"; };
+  std::ostringstream s;
+  s << p.glsl << "\nconst vec4 rp_box = vec4(" << f(b.left) << ", " << f(b.bottom) << ", " << f(b.right) << ", " << f(b.top)
+    << "); // left, bottom, right, top margins\n"
+    << R"(vec2 rp_toPixel(vec2 d, vec2 lo, vec2 hi) {
+    vec2 a = rp_box.xy, b = size - rp_box.zw;
+    return a + (d - lo) / (hi - lo) * (b - a);
+}
+// The curve y = F(x) near this pixel: F at the pixel column's x and its neighbours.
+float rp_xa, rp_xm, rp_xb;
+bool rp_columns(vec2 lo, vec2 hi) {
+    float dx = (hi.x - lo.x) / (size.x - rp_box.x - rp_box.z);
+    rp_xm = lo.x + (gl_FragCoord.x - rp_box.x) * dx;
+    rp_xa = rp_xm - dx;
+    rp_xb = rp_xm + dx;
+    return rp_xm >= lo.x && rp_xm <= hi.x;
+}
+vec3 rp_curve(vec3 c, float ya, float ym, float yb, vec3 ink, vec2 lo, vec2 hi) {
+    vec2 a = rp_toPixel(vec2(rp_xa, ya), lo, hi), m = rp_toPixel(vec2(rp_xm, ym), lo, hi), b = rp_toPixel(vec2(rp_xb, yb), lo, hi);
+    return rp_ink(c, ink, min(rp_segment(gl_FragCoord.xy, a, m), rp_segment(gl_FragCoord.xy, m, b)), 1.0);
+}
+void main() {
+)";
+  s << "    vec2 lo = vec2(" << f(p.plot.x.lo) << ", " << f(p.plot.y.lo) << "), hi = vec2(" << f(p.plot.x.hi) << ", "
+    << f(p.plot.y.hi) << ");\n"
+    << "    vec3 c = vec3(1.0);\n"
+    << "    vec2 q = gl_FragCoord.xy;\n"
+    << "    if (q.x >= rp_box.x && q.y >= rp_box.y && q.x <= size.x - rp_box.z && q.y <= size.y - rp_box.w && rp_columns(lo, hi)) {\n";
+  for (auto it = p.plot.series.rbegin(); it != p.plot.series.rend(); ++it)
+    s << "        c = rp_curve(c, " << it->glsl << "(rp_xa), " << it->glsl << "(rp_xm), " << it->glsl << "(rp_xb), "
+      << rgb(it->colour) << ", lo, hi);\n";
+  for (const auto& pt : p.plot.points)
+    s << "        c = rp_ink(c, vec3(0.0), length(q - rp_toPixel(vec2(" << f(pt[0]) << ", " << f(pt[1])
+      << "), lo, hi)), 3.0);\n";
+  s << "    }\n    fragColor = vec4(c, 1.0);\n}\n";
+  return s.str();
+}
+
+// Axes, ticks and their labels, the axis labels and the legend, onto the GPU's curves.
+void annotate_plot(const Picture& p, const PlotBox& b, std::vector<std::uint8_t>& rgba) {
+  const Font& f = Font::get();
+  const Canvas c{p.width, p.height, &rgba};
+  const Rgb ink{0.2f, 0.2f, 0.2f};
+  const double x0 = b.left, x1 = p.width - b.right, y0 = p.height - b.bottom, y1 = b.top;  // rows top first
+  auto px_x = [&](double v) { return x0 + (v - p.plot.x.lo) / (p.plot.x.hi - p.plot.x.lo) * (x1 - x0); };
+  auto px_y = [&](double v) { return y0 - (v - p.plot.y.lo) / (p.plot.y.hi - p.plot.y.lo) * (y0 - y1); };
+  const int ax = static_cast<int>(std::floor(x0)) - 1, ay = static_cast<int>(std::floor(y0));
+  c.fill(ax, static_cast<int>(y1), ax + 1, ay + 1, ink);                      // the y axis
+  c.fill(ax, ay, static_cast<int>(std::ceil(x1)) + 1, ay + 1, ink);             // the x axis
+  for (double v : p.plot.x.ticks()) {
+    const int x = static_cast<int>(std::floor(px_x(v)));
+    c.fill(x, ay + 1, x + 1, ay + 6, ink);
+    f.draw(c, p.plot.x.format(v), x + 0.5, ay + 6 + kTickPx, kTickPx, ink, 0.5);
+  }
+  for (double v : p.plot.y.ticks()) {
+    const int y = static_cast<int>(std::floor(px_y(v)));
+    c.fill(ax - 5, y, ax, y + 1, ink);
+    f.draw(c, p.plot.y.format(v), ax - 8, y + 0.5 + kTickPx * 0.36, kTickPx, ink, 1);
+  }
+  f.draw(c, p.plot.x.label, (x0 + x1) / 2, p.height - 8.0, kLabelPx, ink, 0.5);
+  f.draw(c, p.plot.y.label, 8 + kLabelPx, (y0 + y1) / 2, kLabelPx, ink, 0.5, true);
+  // The legend, to the right of the plot area.
+  double ly = y1 + 10;
+  const double lx = x1 + 16;
+  for (const auto& s : p.plot.series) {
+    c.fill(static_cast<int>(lx), static_cast<int>(ly) - 1, static_cast<int>(lx) + 28, static_cast<int>(ly) + 1, s.colour);
+    f.draw(c, s.label, lx + 36, ly + kLegendPx * 0.36, kLegendPx, ink);
+    ly += kLegendPx + 10;
+  }
+  if (!p.plot.points.empty()) {
+    for (int dy = -3; dy <= 3; ++dy)
+      for (int dx = -3; dx <= 3; ++dx)
+        if (dx * dx + dy * dy <= 10) c.blend(static_cast<int>(lx) + 14 + dx, static_cast<int>(ly) + dy, kBlack, 1);
+    f.draw(c, p.plot.points_label, lx + 36, ly + kLegendPx * 0.36, kLegendPx, ink);
+  }
+}
+
+Image image_of(const Picture& p) {
+  Image im;
+  im.file = p.file;
+  im.title = p.title;
+  im.alt = p.alt;
+  im.functions = p.caption;
+  im.formula = p.formula;
+  im.shows = p.shows;
+  im.width = p.width;
+  im.height = p.height;
+  return im;
+}
+
+Image draw_picture(Gpu& g, const Picture& p, const std::vector<float>& driver_ff, const std::vector<float>& shader_ff) {
+  Image im = image_of(p);
+  const std::string name = p.file.substr(0, p.file.rfind('.')) + ".frag";
+  switch (p.kind) {
+    case Kind::shader:
+      im.rgba = draw(g, p.includes, p.glsl, p.width, p.height, name.c_str());
+      break;
+    case Kind::plot: {
+      const PlotBox b = plot_box(p);
+      im.rgba = draw(g, p.includes, plot_shader(p, b), p.width, p.height, name.c_str());
+      annotate_plot(p, b, im.rgba);
+      break;
+    }
+    case Kind::spheres: {
+      // Three shader panels, then the driver's fixed-function sphere.
+      const std::vector<std::uint8_t> shaded = draw(g, p.includes, p.glsl, 3 * kSphere, kSphere, name.c_str());
+      im.rgba.assign(static_cast<std::size_t>(im.width * im.height * 4), 0);
+      paste(im.rgba, im.width, shaded, 3 * kSphere, kSphere, 0);
+      std::vector<std::uint8_t> ffp(static_cast<std::size_t>(kSphere * kSphere * 4));
+      for (std::size_t i = 0; i < ffp.size(); ++i) ffp[i] = (i % 4 == 3) ? 255 : unorm8(driver_ff[i]);
+      paste(im.rgba, im.width, ffp, kSphere, kSphere, 3 * kSphere);
+      break;
+    }
+    case Kind::ff_difference: {
+      im.rgba.assign(static_cast<std::size_t>(im.width * im.height * 4), 255);
+      double max_abs = 0;
+      std::size_t differ = 0;
+      for (int y = 0; y < kSphere; ++y)
+        for (int x = 0; x < kSphere; ++x) {
+          const std::size_t s = static_cast<std::size_t>((y * kSphere + x) * 4);
+          bool any = false;
+          for (int c = 0; c < 3; ++c) {
+            const float a = shader_ff[s + static_cast<std::size_t>(c)], b = driver_ff[s + static_cast<std::size_t>(c)];
+            const double d = std::abs(double(a) - b);
+            max_abs = std::max(max_abs, d);
+            any |= d != 0;
+            auto at = [&](int panel) { return static_cast<std::size_t>((y * im.width + panel * kSphere + x) * 4 + c); };
+            im.rgba[at(0)] = unorm8(a);
+            im.rgba[at(1)] = unorm8(b);
+            im.rgba[at(2)] = unorm8(static_cast<float>(d * 65536.0));
+          }
+          differ += any;
+        }
+      std::ostringstream note;
+      note << "max |shadebook &minus; driver| = " << max_abs << " over " << kSphere << "&times;" << kSphere << " pixels ("
+           << differ << " differ at all)";
+      im.note = note.str();
+      break;
+    }
+  }
   return im;
 }
 
 std::string html_escape(const std::string& s) { return io::markup_escape(s); }
 
 }  // namespace
+
+std::vector<double> Axis::ticks() const {
+  std::vector<double> t;
+  if (!(step > 0) || !(hi > lo)) return t;
+  const long first = static_cast<long>(std::ceil(lo / step - 1e-9)), last = static_cast<long>(std::floor(hi / step + 1e-9));
+  for (long k = first; k <= last; ++k) t.push_back(static_cast<double>(k) * step);
+  return t;
+}
+
+std::string Axis::format(double v) const {
+  int decimals = 0;
+  while (decimals < 6 && std::abs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) > 1e-9) ++decimals;
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
+  std::string s = b;
+  if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);  // no "-0"
+  return s;
+}
+
+const std::vector<Picture>& pictures() {
+  static const std::vector<Picture> table = make_pictures();
+  return table;
+}
 
 std::vector<Image> render_all(const Context& context) {
   Gpu g{context.gl(), {}};
@@ -749,15 +945,7 @@ std::vector<Image> render_all(const Context& context) {
   const std::vector<float> shader_ff = ff_sphere(g, false);
   g.gl.BindVertexArray(vao);
   std::vector<Image> out;
-  out.push_back(spheres(g, driver_ff));
-  out.push_back(ff_difference(driver_ff, shader_ff));
-  out.push_back(attenuation_curves(g));
-  out.push_back(attenuation_planes(g));
-  out.push_back(interpolation_curves(g));
-  out.push_back(catmull_rom_2d(g));
-  out.push_back(bilinear(g));
-  out.push_back(heightfield(g));
-  out.push_back(frames(g));
+  for (const Picture& p : pictures()) out.push_back(draw_picture(g, p, driver_ff, shader_ff));
   g.gl.DeleteVertexArrays(1, &vao);
   return out;
 }
@@ -785,7 +973,7 @@ std::string index_html(const std::vector<Image>& images, const std::string& matr
        "(flattened by shadebook's preprocessor); the fixed-function panels also through the driver's own pipeline.</p>\n";
   for (const Image& im : images) {
     h << "<figure><img src=\"" << im.file << "\" width=\"" << im.width << "\" height=\"" << im.height << "\" alt=\""
-      << html_escape(im.title) << "\"><figcaption><b>" << html_escape(im.title) << "</b><br>" << im.functions
+      << html_escape(im.alt) << "\"><figcaption><b>" << html_escape(im.title) << "</b><br>" << im.functions
       << "<br><span class=\"f\">" << im.formula << "</span>";
     if (!im.note.empty()) h << "<br><span class=\"n\">" << im.note << "</span>";
     h << "</figcaption></figure>\n";

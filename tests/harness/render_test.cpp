@@ -33,7 +33,8 @@ std::string check_pictures() {
   std::ostringstream fail;
   const std::vector<r::Image> a = render_once();
   const std::vector<r::Image> b = render_once();
-  if (a.size() != b.size() || a.size() < 9) fail << "expected 9 pictures twice, got " << a.size() << " and " << b.size() << "\n";
+  const std::size_t count = r::pictures().size();
+  if (a.size() != b.size() || a.size() != count) fail << "expected " << count << " pictures twice, got " << a.size() << " and " << b.size() << "\n";
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
     if (a[i].rgba != b[i].rgba) fail << a[i].file << ": two renders differ\n";
     if (r::encode_png(a[i]) != r::encode_png(b[i])) fail << a[i].file << ": two PNG encodings differ\n";
@@ -80,12 +81,52 @@ std::string check_pictures() {
   } else {
     fail << "no fixed_function_difference.png\n";
   }
+  // The plots carry axes, tick labels, axis labels and a legend: dark ink under the plot area (the
+  // x axis's labels) and left of it (the y axis's), and each series' colour beside its legend text.
+  for (const r::Picture& p : r::pictures()) {
+    const r::Image* im = find(a, p.file);
+    if (im == nullptr || p.kind != r::Kind::plot) continue;
+    auto px = [&](int x, int y) { return &im->rgba[static_cast<std::size_t>((y * im->width + x) * 4)]; };
+    auto dark = [&](int x, int y) { const std::uint8_t* q = px(x, y); return q[0] < 120 && q[1] < 120 && q[2] < 120; };
+    int below = 0, left = 0;
+    for (int y = im->height - 40; y < im->height; ++y)
+      for (int x = 0; x < im->width; ++x) below += dark(x, y);
+    for (int y = 0; y < im->height; ++y)
+      for (int x = 0; x < 40; ++x) left += dark(x, y);
+    if (below < 200 || left < 100) fail << p.file << ": no axis labels (" << below << " dark pixels below, " << left << " left)\n";
+    for (const r::Series& s : p.plot.series) {
+      bool seen = false;
+      for (int y = 0; y < im->height && !seen; ++y)
+        for (int x = im->width * 2 / 3; x < im->width && !seen; ++x) {
+          const std::uint8_t* q = px(x, y);
+          seen = std::abs(q[0] - std::lround(s.colour[0] * 255)) <= 1 && std::abs(q[1] - std::lround(s.colour[1] * 255)) <= 1 &&
+                 std::abs(q[2] - std::lround(s.colour[2] * 255)) <= 1;
+        }
+      if (!seen) fail << p.file << ": no legend entry in the colour of '" << s.label << "'\n";
+    }
+    if (p.plot.x.label.empty() || p.plot.y.label.empty() || p.plot.x.ticks().size() < 3 || p.plot.y.ticks().size() < 3)
+      fail << p.file << ": an axis without a label or ticks\n";
+  }
+  for (const r::Picture& p : r::pictures())
+    if (p.alt.empty() || p.shows.empty()) fail << p.file << ": no alternative text or no function it shows\n";
   const std::string html = r::index_html(a, "", "No conformance matrix here.");
   for (const auto& im : a)
     if (html.find("src=\"" + im.file + "\"") == std::string::npos) fail << "index.html does not show " << im.file << "\n";
   if (html.find("No conformance matrix here.") == std::string::npos) fail << "index.html does not say the matrix is missing\n";
   if (r::index_html(a, "| f | x |", "").find("| f | x |") == std::string::npos) fail << "index.html drops the matrix\n";
   return fail.str();
+}
+
+TEST(Render, AxesTickAtTheStepsMultiples) {
+  r::Axis x{"x", -0.05, 1.05, 0.2};
+  const std::vector<double> t = x.ticks();
+  ASSERT_EQ(t.size(), 6u);
+  EXPECT_DOUBLE_EQ(t.front(), 0.0);
+  EXPECT_NEAR(t.back(), 1.0, 1e-12);
+  EXPECT_EQ(x.format(t[1]), "0.2");
+  EXPECT_EQ(x.format(-1e-17), "0.0");  // never "-0.0"
+  EXPECT_EQ((r::Axis{"d", 0, 90, 15}).format(45), "45");
+  EXPECT_EQ((r::Axis{"d", 0, 1, 0.25}).format(0.5), "0.50");
 }
 
 TEST(Render, DeterministicAndRight) {

@@ -20,9 +20,11 @@ constexpr const char* kHelp = R"(usage: shadebook render [-o DIR] [--matrix FILE
 Renders a picture of every library function through OpenGL on Mesa llvmpipe (EGL, else OSMesa),
 each from the library's own GLSL: lit spheres (Phong, Blinn-Phong, energy-normalised Blinn-Phong,
 the driver's fixed-function GL) and the difference of shadebook's fixed-function shader against
-the driver's pipeline; attenuation curves and lit planes; interpolation curves; bilinear
-interpolation; a heightfield's normals; Frenet and rotation-minimising frames. Writes the PNGs
-and index.html into DIR, every file atomically. The images are deterministic.
+the driver's pipeline; attenuation over distance and spot falloff over angle, and lit planes;
+interpolation curves; Catmull-Rom in 2D; bilinear interpolation; a heightfield's normals; Frenet
+and rotation-minimising frames. The plots carry axes, ticks, labels and a legend (DejaVu Sans,
+fonts-dejavu-core; $SHADEBOOK_FONT names another .ttf). Writes the PNGs and index.html into DIR,
+every file atomically. The images are deterministic.
 
 options:
   -o DIR           the folder to write into (default: render); it must exist
