@@ -2,4 +2,5 @@
 add_subdirectory(io)
 add_subdirectory(preprocess)
 add_subdirectory(validate)
+add_subdirectory(docs)
 add_subdirectory(cli)

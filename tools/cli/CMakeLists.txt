@@ -4,9 +4,10 @@ add_executable(shadebook main.cpp
   cmd_validate.cpp
   cmd_check.cpp
   cmd_render.cpp
+  cmd_docs.cpp
   cmd_bench.cpp cmd_bench_include.cpp cmd_bench_validate.cpp cmd_bench_check.cpp bench_support.cpp)
 shadebook_warnings(shadebook)
-target_link_libraries(shadebook PRIVATE shadebook::validate shadebook::harness shadebook::render shadebook::preprocess
+target_link_libraries(shadebook PRIVATE shadebook::validate shadebook::harness shadebook::render shadebook::docs shadebook::preprocess
   shadebook::io)
 if(SHADEBOOK_INSTALL)
   install(TARGETS shadebook EXPORT shadebookTargets)
