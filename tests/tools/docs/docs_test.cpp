@@ -378,6 +378,26 @@ TEST(Site, PrecisionTablesShowWhateverBackendsAReportHas) {
   EXPECT_NE(none.site.files.at("interpolation/lerp.html").find("Not measured: no check report was given"), std::string::npos);
 }
 
+TEST(Site, TwoReportsOfTheSameCellsAreBothShownAndSaidApart) {
+  Built b = build();
+  Report second;
+  std::string e;
+  std::string text = kReport;
+  const std::string seven = "\"seed\": 7,", nine = "\"seed\": 9,";
+  for (std::size_t at; (at = text.find(seven)) != std::string::npos;) text.replace(at, seven.size(), nine);
+  ASSERT_TRUE(parse_report(text, "again.json", second, e)) << e;
+  b.in.reports.push_back(second);
+  Site s = build_site(b.in);
+  const std::string& p = s.files.at("interpolation/lerp.html");
+  // The two seeds differ: each cell says its report, seed and samples.
+  EXPECT_NE(p.find("0.25 <span class=\"u\">1.5 ULP</span> <span class=\"rep\">report 1</span> <span class=\"rep\">seed 7, 72 samples</span><br>"
+                   "0.25 <span class=\"u\">1.5 ULP</span> <span class=\"rep\">report 2</span> <span class=\"rep\">seed 9, 72 samples</span>"),
+            std::string::npos) << p.substr(p.find("precision-sb_lerp-float-float-float"), 3000);
+  const std::string& index = s.files.at("index.html");
+  EXPECT_NE(index.find("report 1: <code>check.json</code>"), std::string::npos);
+  EXPECT_NE(index.find("report 2: <code>again.json</code></th><td>9</td>"), std::string::npos);
+}
+
 TEST(Site, TheCopyReadyBlockIsOneCallIntoTheExporterPerTarget) {
   std::vector<std::string> calls;
   Built b = build(kReport, [&](const std::string& name, pp::Target t, std::string& text, std::string& error) {

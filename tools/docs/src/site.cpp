@@ -500,6 +500,8 @@ std::string Builder::formula(const Entry& e) {
   }
   if (col == nullptr) {
     o << "<p>The notes' section: not listed in <code>glsl/README.md</code>'s table of functions.</p>\n";
+  } else if (col->sections.empty() && col->equations.empty() && (col->text == "\u2014" || col->text == "-")) {
+    o << "<p>Not in the notes: a helper shadebook adds (its GLSL below says what it computes).</p>\n";
   } else {
     o << "<p>The notes' section: <span class=\"notes-ref\">" << markdown_inline(col->text) << "</span>";
     std::vector<std::string> titles;
