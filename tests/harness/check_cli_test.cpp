@@ -68,7 +68,7 @@ TEST(CheckCli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("--samples many").status, 2);
   CliRun r = run("--frobnicate");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("unexpected argument '--frobnicate'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unknown option '--frobnicate'"), std::string::npos) << r.out;
   EXPECT_EQ(run("--help").status, 0);
 }
 

@@ -24,6 +24,17 @@ endfunction()
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 run("install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK}/prefix")
+# The bash completion is installed where bash-completion loads it on demand, and is what the
+# installed program generates.
+set(completion "${WORK}/prefix/share/bash-completion/completions/shadebook")
+if(NOT EXISTS "${completion}")
+  message(FATAL_ERROR "consumer_test: no bash completion at ${completion}")
+endif()
+run("shadebook completion bash" "${WORK}/prefix/bin/shadebook" completion bash)
+file(READ "${completion}" installed)
+if(NOT installed STREQUAL out)
+  message(FATAL_ERROR "consumer_test: the installed bash completion is not what 'shadebook completion bash' prints")
+endif()
 file(COPY "${here}/consumer/" DESTINATION "${WORK}/src")
 
 run("configure the consumer" "${CMAKE_COMMAND}" -S "${WORK}/src" -B "${WORK}/build" -G Ninja

@@ -46,7 +46,7 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/harness/backend.hpp"
 #include "shadebook/harness/executor.hpp"
@@ -835,42 +835,16 @@ json load() {
   return v.is_number() ? v : json(nullptr);
 }
 
-constexpr const char* kHelp = R"(usage: shadebook bench check [--format text|json] [--quick] [-o FILE]
+struct BenchCheck {
+  std::string format = "text", output;
+  bool quick = false;
+};
 
-Measures the harness per driver (EGL llvmpipe and softpipe; OSMesa's context creation and
-pass-through kernel): context creation, shader compile time per kernel, samples per second through
-a pass-through kernel in each stage and through every library function, the library's lighting
-functions against the notes' formulas (and Blinn-Phong against Phong), then runs the full default
-`shadebook check --format json` and splits its wall time between the harness and the driver.
-Targets (issue 6): >= 10 M samples/s pass-through on llvmpipe, harness overhead < 25% of a
-check, the full check < 90 s. About three minutes.
-
-options:
-  --format F   text|json (default text)
-  --quick      reduced sample counts and a one-file check instead of the full one (seconds; for tests)
-  -o FILE      write the report to FILE (default: standard output)
-)";
-
-}  // namespace
-
-int bench_check(Args args) {
-  bool json_out = false;
+int bench_check(const BenchCheck& o) {
+  const bool json_out = o.format == "json";
   Settings st;
-  std::string output;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--format" && i + 1 < args.size() && (args[i + 1] == "json" || args[i + 1] == "text")) {
-      json_out = args[++i] == "json";
-    } else if (args[i] == "--quick") {
-      st.quick = true;
-    } else if (args[i] == "-o" && i + 1 < args.size()) {
-      output = args[++i];
-    } else if (args[i] == "-h" || args[i] == "--help") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else {
-      return usage_error("bench", "check: unknown option '" + args[i] + "'");
-    }
-  }
+  st.quick = o.quick;
+  const std::string& output = o.output;
   if (st.quick) {
     st.repeat = 3;
     st.lighting_repeat = 3;
@@ -928,6 +902,25 @@ int bench_check(Args args) {
   bool fatal = false;
   for (const auto& d : drivers) fatal |= d.contains("fatal");
   return fatal || j["check"].contains("error") ? 1 : 0;
+}
+
+}  // namespace
+
+Runner define_bench_check(Definition& d) {
+  auto o = std::make_shared<BenchCheck>();
+  d.usage("shadebook bench check [--format text|json] [--quick] [-o FILE]");
+  d.description(
+      "Measures the harness per driver (EGL llvmpipe and softpipe; OSMesa's context creation and\n"
+      "pass-through kernel): context creation, shader compile time per kernel, samples per second through\n"
+      "a pass-through kernel in each stage and through every library function, the library's lighting\n"
+      "functions against the notes' formulas (and Blinn-Phong against Phong), then runs the full default\n"
+      "`shadebook check --format json` and splits its wall time between the harness and the driver.\n"
+      "Targets (issue 6): >= 10 M samples/s pass-through on llvmpipe, harness overhead < 25% of a\n"
+      "check, the full check < 90 s. About three minutes.");
+  d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
+  d.flag("--quick", o->quick, "reduced sample counts and a one-file check instead of the full one (seconds; for tests)");
+  d.output(o->output, "write the report to FILE (default: standard output)");
+  return [o] { return bench_check(*o); };
 }
 
 }  // namespace shadebook::cli

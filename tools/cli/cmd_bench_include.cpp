@@ -21,12 +21,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "bench_support.hpp"
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/validate/validate.hpp"
 
@@ -72,40 +73,16 @@ std::string json_whole(const Whole& w) {
          ", \"status\": " + std::to_string(w.status) + "}";
 }
 
-}  // namespace
-
-int bench_include(Args args) {
-  bool json = false;
+struct BenchInclude {
+  std::string format = "text";
   unsigned files = 650, repeat = 5, sample = 0;
   bool keep = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    auto number = [&](unsigned& out) {
-      if (i + 1 >= args.size() || std::atoi(args[i + 1].c_str()) <= 0) return false;
-      out = static_cast<unsigned>(std::atoi(args[++i].c_str()));
-      return true;
-    };
-    if (args[i] == "--format" && i + 1 < args.size() && (args[i + 1] == "json" || args[i + 1] == "text")) {
-      json = args[++i] == "json";
-    } else if (args[i] == "--files") {
-      if (!number(files)) return usage_error("bench", "include: --files needs a positive number");
-    } else if (args[i] == "--repeat") {
-      if (!number(repeat)) return usage_error("bench", "include: --repeat needs a positive number");
-    } else if (args[i] == "--sample") {
-      if (!number(sample)) return usage_error("bench", "include: --sample needs a positive number");
-    } else if (args[i] == "--keep") {
-      keep = true;
-    } else if (args[i] == "-h" || args[i] == "--help") {
-      std::puts(
-          "usage: shadebook bench include [--format text|json] [--files N] [--sample N] [--repeat R] [--keep]\n\n"
-          "Flattens every file of a synthetic include tree (N files, default 650) as a root with\n"
-          "shadebook include, glslc -E and glslangValidator -E, once per file (--sample N: only N of the\n"
-          "files, evenly spaced, for the per-file runs), and the whole tree in one process (R runs,\n"
-          "default 5); prints medians, ratios and peak memory. --keep leaves the tree in /tmp and says where.");
-      return 0;
-    } else {
-      return usage_error("bench", "include: unknown option '" + args[i] + "'");
-    }
-  }
+};
+
+int bench_include(const BenchInclude& o) {
+  const bool json = o.format == "json";
+  const unsigned files = o.files, repeat = o.repeat, sample = o.sample;
+  const bool keep = o.keep;
   for (const char* tool : {"glslc", "glslangValidator"})
     if (!bench::on_path(tool)) {
       std::fprintf(stderr, "shadebook bench include: error: %s not found (Debian packages glslc, glslang-tools)\n", tool);
@@ -215,6 +192,24 @@ int bench_include(Args args) {
   }
   std::fputs(out.c_str(), stdout);
   return sb.failures || sb_all.status ? 1 : 0;
+}
+
+}  // namespace
+
+Runner define_bench_include(Definition& d) {
+  auto o = std::make_shared<BenchInclude>();
+  d.usage("shadebook bench include [--format text|json] [--files N] [--sample N] [--repeat R] [--keep]");
+  d.description(
+      "Flattens every file of a synthetic include tree (N files, default 650) as a root with\n"
+      "shadebook include, glslc -E and glslangValidator -E, once per file (--sample N: only N of the\n"
+      "files, evenly spaced, for the per-file runs), and the whole tree in one process (R runs,\n"
+      "default 5); prints medians, ratios and peak memory. --keep leaves the tree in /tmp and says where.");
+  d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
+  d.number("--files", o->files, 1, 100000, "N", "files in the synthetic tree (default 650)");
+  d.number("--sample", o->sample, 1, 100000, "N", "time only N of the files, evenly spaced, once per file");
+  d.number("--repeat", o->repeat, 1, 1000, "R", "runs of the whole tree in one process (default 5)");
+  d.flag("--keep", o->keep, "leave the tree and say where");
+  return [o] { return bench_include(*o); };
 }
 
 }  // namespace shadebook::cli

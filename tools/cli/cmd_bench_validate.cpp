@@ -24,12 +24,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "bench_support.hpp"
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 #include "shadebook/validate/validate.hpp"
@@ -158,29 +159,16 @@ Figures measure(const std::string& name, const std::string& folder, const std::v
 
 std::string fmt(double v, int prec = 3) { return bench::fixed(v, prec); }
 
-}  // namespace
-
-int bench_validate(Args args) {
-  bool json = false;
+struct BenchValidate {
+  std::string format = "text";
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
-  double budget = 120;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--format" && i + 1 < args.size() && (args[i + 1] == "json" || args[i + 1] == "text")) {
-      json = args[++i] == "json";
-    } else if (args[i] == "-j" && i + 1 < args.size() && std::atoi(args[i + 1].c_str()) > 0) {
-      jobs = static_cast<unsigned>(std::atoi(args[++i].c_str()));
-    } else if (args[i] == "--budget" && i + 1 < args.size() && std::atof(args[i + 1].c_str()) > 0) {
-      budget = std::atof(args[++i].c_str());
-    } else if (args[i] == "-h" || args[i] == "--help") {
-      std::puts("usage: shadebook bench validate [--format text|json] [-j N] [--budget SECONDS]\n\n"
-                "Times shadebook validate over the library and a synthetic include tree, all targets, against\n"
-                "glslangValidator once per file and target (sampled and scaled past --budget, default 120 s)\n"
-                "and glslangValidator -t over all GL-target units in one invocation.");
-      return 0;
-    } else {
-      return usage_error("bench", "validate: unknown option '" + args[i] + "'");
-    }
-  }
+  unsigned budget = 120;
+};
+
+int bench_validate(const BenchValidate& o) {
+  const bool json = o.format == "json";
+  const unsigned jobs = o.jobs;
+  const double budget = o.budget;
   int probe = 0;
   run_timed({"glslangValidator", "--version"}, &probe);
   if (probe != 0) {
@@ -252,6 +240,23 @@ int bench_validate(Args args) {
   }
   std::fputs(out.c_str(), stdout);
   return 0;
+}
+
+}  // namespace
+
+Runner define_bench_validate(Definition& d) {
+  auto o = std::make_shared<BenchValidate>();
+  d.usage("shadebook bench validate [--format text|json] [-j N] [--budget SECONDS]");
+  d.description(
+      "Times shadebook validate over the library and a synthetic include tree, all targets, against\n"
+      "glslangValidator once per file and target (sampled and scaled past --budget, default 120 s)\n"
+      "and glslangValidator -t over all GL-target units in one invocation.");
+  d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
+  d.jobs(o->jobs, 1, 1024, "threads of shadebook validate (default: the number of cores)", "the number of threads");
+  d.number("--budget", o->budget, 1, 86400, "SECONDS",
+           "time glslangValidator once per file and target for about this long, then\n"
+           "sample and scale (default 120)");
+  return [o] { return bench_validate(*o); };
 }
 
 }  // namespace shadebook::cli

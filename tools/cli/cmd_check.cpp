@@ -9,11 +9,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/harness/report.hpp"
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -23,51 +24,12 @@
 namespace shadebook::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: shadebook check [options]
-
-Runs every function of the library on real OpenGL and compares it with its CPU reference in
-double precision, under a per-sample error budget derived from the GLSL spec's precision table.
-Each configuration (backend x driver) runs in its own worker process.
-
-options:
-  --backend B      egl|osmesa|all (default all)
-  --driver D       llvmpipe|softpipe|vendor|all (default all: llvmpipe and softpipe, and vendor
-                   where an EGL device with a hardware driver exists)
-  --targets T,...  among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)
-  --stages S,...   frag, vert, comp (default: all three, where target and context have them)
-  --samples N      random samples per function and configuration, on top of the special values
-                   and edges (default 16384)
-  --seed S         the seed of the random samples (default 1592635404); printed in every report
-  --filter GLOB    only functions whose name, signature or file matches (repeatable)
-  --format F       text|json|md|html (default text)
-  -o FILE          write the report to FILE, atomically (default: standard output)
-  --glsl DIR       the library to check (default: the installed or source tree's glsl/)
-  --jobs N         worker processes at once (default 2)
-  --timeout S      kill a configuration's worker after S seconds: an error, not a hang (default 900)
-  --known FILE     failures listed in FILE ("CONFIG TARGET[/STAGE] FUNCTION-KEY  # why", globs) are
-                   shown as known and do not fail the check (default: the known driver
-                   deviations shipped beside the library, harness/known_deviations.txt)
-  --strict         known deviations fail the check too
-  --no-validate    skip the validator (glslang for every claimed target, and the lint)
-  -h, --help       this text
-
-exit status: 0 every cell passes, 1 any failure or error (or nothing could run), 2 usage errors
-)";
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',' || c == ' ') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
+struct Cli {
+  std::string backend = "all", driver = "all", format = "text", output, glsl, known_file;
+  std::vector<std::string> stages;
+  bool strict = false, no_validate = false;
+  harness::RunOptions o;
+};
 
 // The validator first (tools/validate): every library file compiled by glslang for every target
 // it claims, and linted. A library that does not validate is not run on GL: its findings are
@@ -89,77 +51,15 @@ int validate_first(const std::string& glsl_root) {
   return 0;
 }
 
-}  // namespace
 
-int run_check(Args args) {
-  std::string backend = "all", driver = "all", format = "text", output, glsl, known_file;
-  bool strict = false;
-  harness::RunOptions o;
-  bool validate = true;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& into) {
-      if (i + 1 >= args.size()) return false;
-      into = args[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "-h" || a == "--help") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--backend") {
-      if (!value(backend)) return usage_error("check", "--backend needs a value");
-      if (backend != "egl" && backend != "osmesa" && backend != "all")
-        return usage_error("check", "unknown backend '" + backend + "' (egl, osmesa, all)");
-    } else if (a == "--driver") {
-      if (!value(driver)) return usage_error("check", "--driver needs a value");
-      if (driver != "llvmpipe" && driver != "softpipe" && driver != "vendor" && driver != "all")
-        return usage_error("check", "unknown driver '" + driver + "' (llvmpipe, softpipe, vendor, all)");
-    } else if (a == "--targets") {
-      if (!value(v)) return usage_error("check", "--targets needs a value");
-      for (const auto& t : split_list(v)) {
-        auto pt = pp::parse_target(t);
-        if (!pt) return usage_error("check", "unknown target '" + t + "'");
-        o.targets.push_back(*pt);
-      }
-    } else if (a == "--stages") {
-      if (!value(v)) return usage_error("check", "--stages needs a value");
-      o.stages.clear();
-      for (const auto& s : split_list(v)) {
-        auto ps = harness::parse_stage(s);
-        if (!ps) return usage_error("check", "unknown stage '" + s + "' (frag, vert, comp)");
-        o.stages.push_back(*ps);
-      }
-    } else if (a == "--samples" || a == "--seed" || a == "--jobs" || a == "--timeout") {
-      if (!value(v)) return usage_error("check", a + " needs a value");
-      char* end = nullptr;
-      unsigned long long n = std::strtoull(v.c_str(), &end, 0);
-      if (v.empty() || *end != '\0' || v[0] == '-') return usage_error("check", a + " takes a number, not '" + v + "'");
-      if (a == "--samples") o.samples = static_cast<std::size_t>(n);
-      else if (a == "--seed") o.seed = n;
-      else if (a == "--timeout") o.timeout_s = static_cast<int>(std::min<unsigned long long>(n, 86400));
-      else if (n == 0 || n > 64) return usage_error("check", "--jobs takes 1 to 64");
-      else o.jobs = static_cast<int>(n);
-    } else if (a == "--filter") {
-      if (!value(v)) return usage_error("check", "--filter needs a value");
-      o.filters.push_back(v);
-    } else if (a == "--format") {
-      if (!value(format)) return usage_error("check", "--format needs a value");
-      if (format != "text" && format != "json" && format != "md" && format != "html")
-        return usage_error("check", "unknown format '" + format + "' (text, json, md, html)");
-    } else if (a == "-o") {
-      if (!value(output)) return usage_error("check", "-o needs a file");
-    } else if (a == "--glsl") {
-      if (!value(glsl)) return usage_error("check", "--glsl needs a folder");
-    } else if (a == "--known") {
-      if (!value(known_file)) return usage_error("check", "--known needs a file");
-    } else if (a == "--strict") {
-      strict = true;
-    } else if (a == "--no-validate") {
-      validate = false;
-    } else {
-      return usage_error("check", "unexpected argument '" + a + "'");
-    }
+int run_check(Cli& cli) {
+  harness::RunOptions& o = cli.o;
+  const std::string &backend = cli.backend, &driver = cli.driver, &format = cli.format, &output = cli.output;
+  std::string &glsl = cli.glsl, &known_file = cli.known_file;
+  const bool strict = cli.strict, validate = !cli.no_validate;
+  if (!cli.stages.empty()) {
+    o.stages.clear();
+    for (const auto& s : cli.stages) o.stages.push_back(*harness::parse_stage(s));
   }
   if (glsl.empty()) glsl = pp::library_glsl_dir();
   if (known_file.empty() && !strict) {
@@ -257,8 +157,48 @@ int run_check(Args args) {
   return s.ok() ? 0 : 1;
 }
 
-namespace {
-Registration reg{"check", "run the library on real GL against its CPU references", run_check};
+
+Runner define(Definition& d) {
+  auto cli = std::make_shared<Cli>();
+  harness::RunOptions& o = cli->o;
+  d.usage("shadebook check [options]");
+  d.description(
+      "Runs every function of the library on real OpenGL and compares it with its CPU reference in\n"
+      "double precision, under a per-sample error budget derived from the GLSL spec's precision table.\n"
+      "Each configuration (backend x driver) runs in its own worker process.");
+  d.choice("--backend", cli->backend, {"egl", "osmesa", "all"}, "egl|osmesa|all (default all)", "backend", "B");
+  d.choice("--driver", cli->driver, {"llvmpipe", "softpipe", "vendor", "all"},
+           "llvmpipe|softpipe|vendor|all (default all: llvmpipe and softpipe, and vendor\n"
+           "where an EGL device with a hardware driver exists)",
+           "driver", "D");
+  d.targets("--targets,--target", o.targets, "T,...",
+            "among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)");
+  d.list("--stages,--stage", cli->stages, {"frag", "vert", "comp"}, "S,...",
+         "frag, vert, comp (default: all three, where target and context have them)", "stage");
+  d.number("--samples", o.samples, 0, 100000000, "N",
+           "random samples per function and configuration, on top of the special values\n"
+           "and edges (default 16384)");
+  d.number("--seed", o.seed, 0, UINT64_MAX, "S", "the seed of the random samples (default 1592635404); printed in every report");
+  d.texts("--filter", o.filters, "GLOB", "only functions whose name, signature or file matches (repeatable)");
+  d.choice("--format", cli->format, {"text", "json", "md", "html"}, "text|json|md|html (default text)", "format", "F");
+  d.output(cli->output, "write the report to FILE, atomically (default: standard output)");
+  d.text("--glsl", cli->glsl, "DIR", "the library to check (default: the installed or source tree's glsl/)", Complete::dir);
+  d.jobs(o.jobs, 1, 64, "worker processes at once (default 2)", "the number of worker processes");
+  d.number("--timeout", o.timeout_s, 1, 86400, "S",
+           "kill a configuration's worker after S seconds: an error, not a hang (default 900)");
+  d.text("--known", cli->known_file, "FILE",
+         "failures listed in FILE (\"CONFIG TARGET[/STAGE] FUNCTION-KEY  # why\", globs) are\n"
+         "shown as known and do not fail the check (default: the known driver\n"
+         "deviations shipped beside the library, harness/known_deviations.txt)",
+         Complete::file);
+  d.flag("--strict", cli->strict, "known deviations fail the check too");
+  d.flag("--no-validate", cli->no_validate, "skip the validator (glslang for every claimed target, and the lint)");
+  d.footer("exit status: 0 every cell passes, 1 any failure or error (or nothing could run), 2 usage errors");
+  return [cli] { return run_check(*cli); };
 }
+
+Registration reg{"check", "run the library on real GL against its CPU references", define};
+
+}  // namespace
 
 }  // namespace shadebook::cli

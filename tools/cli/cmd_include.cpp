@@ -6,45 +6,18 @@
 #include <cstring>
 #include <iostream>
 #include <iterator>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::cli {
 namespace {
-
-constexpr const char* kHelp = R"(usage: shadebook include [options] FILE|-
-       shadebook include [options] --out-dir DIR FILE...
-
-Flattens FILE and everything it #includes into one shader that any GL driver accepts.
-The library's glsl/ folder is always an include root: #include "shadebook/lighting/phong.glsl".
-
-options:
-  -I DIR               add an include root (searched in order, before the library's)
-  -D NAME[=VALUE]      add '#define NAME VALUE' after #version (VALUE defaults to 1)
-  --target T           gl110|gl120|gl330|gl450|es100|es300|vk450: set #version (or check the
-                       file's) and add what the target needs (ES: a default float precision)
-  --lines MODE         numeric (default): '#line N S' plus a table of source numbers;
-                       google: '#line N "file"' (GL_GOOGLE_cpp_style_line_directive, for glslang);
-                       none: no #line directives
-  --map FILE.json      write the source table and the per-line map as JSON
-  -o FILE              write the result to FILE (atomically; default: standard output)
-  -MD                  write a Make/Ninja depfile listing every file read
-  -MF FILE             the depfile's name (default: the output's name plus .d)
-  -MT TARGET           the depfile's target (default: the output's name)
-  --out-dir DIR        flatten every FILE to the same relative path under DIR, in one process
-  --emit glsl|cpp      cpp: a C++ header holding the shader as a constexpr std::string_view
-  --symbol NAME        the C++ name for --emit cpp (may contain '::')
-  --max-output BYTES   stop when the output would exceed BYTES (default 64 MiB)
-  -h, --help           this text
-
-exit status: 0 written, 1 errors in the input (nothing written), 2 usage errors
-)";
 
 struct Cli {
   pp::Options options;
@@ -56,6 +29,7 @@ struct Cli {
   std::string out_dir;
   bool emit_cpp = false;
   std::string symbol;
+  std::vector<std::string> defines;  // -D NAME[=VALUE], checked after parsing
 };
 
 bool valid_identifier(std::string_view s) {
@@ -76,95 +50,19 @@ bool valid_symbol(std::string_view s) {
   }
 }
 
-// Parses the arguments; returns an exit status when parsing ends the run (usage error, help).
-std::optional<int> parse(Args args, Cli& cli) {
-  auto value = [&](std::size_t& i, std::string_view opt, std::string& out) -> bool {
-    if (i + 1 >= args.size()) return false;
-    out = args[++i];
-    (void)opt;
-    return true;
-  };
-  bool only_files = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    std::string v;
-    auto need = [&](std::string_view opt) -> std::optional<int> {
-      if (!value(i, opt, v)) return usage_error("include", std::string(opt) + " needs a value");
-      return std::nullopt;
-    };
-    if (only_files || a == "-" || a.empty() || a[0] != '-') {
-      cli.inputs.push_back(a);
-    } else if (a == "--") {
-      only_files = true;
-    } else if (a == "-h" || a == "--help") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "-I" || (a.size() > 2 && a.compare(0, 2, "-I") == 0)) {
-      if (a == "-I") {
-        if (auto r = need("-I")) return r;
-      } else {
-        v = a.substr(2);
-      }
-      cli.options.include_dirs.push_back(v);
-    } else if (a == "-D" || (a.size() > 2 && a.compare(0, 2, "-D") == 0)) {
-      if (a == "-D") {
-        if (auto r = need("-D")) return r;
-      } else {
-        v = a.substr(2);
-      }
-      auto eq = v.find('=');
-      std::string name = v.substr(0, eq);
-      if (!valid_identifier(name)) return usage_error("include", "-D " + v + ": '" + name + "' is not a macro name");
-      if (name.compare(0, 3, "GL_") == 0 || name.find("__") != std::string::npos)
-        return usage_error("include", "-D " + name + ": names with GL_ or __ are reserved in GLSL");
-      cli.options.defines.emplace_back(name, eq == std::string::npos ? "1" : v.substr(eq + 1));
-    } else if (a == "--target") {
-      if (auto r = need(a)) return r;
-      auto t = pp::parse_target(v);
-      if (!t) return usage_error("include", "unknown target '" + v + "' (gl110 gl120 gl330 gl450 es100 es300 vk450)");
-      cli.options.target = t;
-    } else if (a == "--lines") {
-      if (auto r = need(a)) return r;
-      if (v == "numeric") cli.options.lines = pp::LineMode::numeric;
-      else if (v == "google") cli.options.lines = pp::LineMode::google;
-      else if (v == "none") cli.options.lines = pp::LineMode::none;
-      else return usage_error("include", "unknown --lines mode '" + v + "' (numeric, google, none)");
-    } else if (a == "--map") {
-      if (auto r = need(a)) return r;
-      cli.map_file = v;
-    } else if (a == "-o") {
-      if (auto r = need(a)) return r;
-      cli.output = v;
-    } else if (a == "-MD") {
-      cli.depfile = true;
-    } else if (a == "-MF") {
-      if (auto r = need(a)) return r;
-      cli.depfile_name = v;
-      cli.depfile = true;
-    } else if (a == "-MT") {
-      if (auto r = need(a)) return r;
-      cli.dep_target = v;
-    } else if (a == "--out-dir") {
-      if (auto r = need(a)) return r;
-      cli.out_dir = v;
-    } else if (a == "--emit") {
-      if (auto r = need(a)) return r;
-      if (v == "cpp") cli.emit_cpp = true;
-      else if (v != "glsl") return usage_error("include", "unknown --emit kind '" + v + "' (glsl, cpp)");
-    } else if (a == "--symbol") {
-      if (auto r = need(a)) return r;
-      if (!valid_symbol(v)) return usage_error("include", "--symbol '" + v + "' is not a C++ name");
-      cli.symbol = v;
-    } else if (a == "--max-output") {
-      if (auto r = need(a)) return r;
-      char* end = nullptr;
-      unsigned long long n = std::strtoull(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n == 0) return usage_error("include", "--max-output needs a positive number of bytes");
-      cli.options.max_output = static_cast<std::size_t>(n);
-    } else {
-      return usage_error("include", "unknown option '" + a + "'");
-    }
+// Checks across options, once they are parsed; returns an exit status when they end the run.
+std::optional<int> check(Cli& cli) {
+  for (const std::string& v : cli.defines) {
+    auto eq = v.find('=');
+    std::string name = v.substr(0, eq);
+    if (!valid_identifier(name)) return usage_error("include", "-D " + v + ": '" + name + "' is not a macro name");
+    if (name.compare(0, 3, "GL_") == 0 || name.find("__") != std::string::npos)
+      return usage_error("include", "-D " + name + ": names with GL_ or __ are reserved in GLSL");
+    cli.options.defines.emplace_back(name, eq == std::string::npos ? "1" : v.substr(eq + 1));
   }
+  if (!cli.symbol.empty() && !valid_symbol(cli.symbol))
+    return usage_error("include", "--symbol '" + cli.symbol + "' is not a C++ name");
+  if (!cli.depfile_name.empty()) cli.depfile = true;
   if (cli.inputs.empty()) return usage_error("include", "no input file (give FILE, or - for standard input)");
   if (cli.out_dir.empty() && cli.inputs.size() > 1) return usage_error("include", "several inputs need --out-dir DIR");
   if (!cli.out_dir.empty() && !cli.output.empty()) return usage_error("include", "-o and --out-dir exclude each other");
@@ -265,9 +163,8 @@ int one(pp::Preprocessor& pre, const Cli& cli, const std::string& input, const s
   return 0;
 }
 
-int run(Args args) {
-  Cli cli;
-  if (auto status = parse(args, cli)) return *status;
+int run(Cli cli) {
+  if (auto status = check(cli)) return *status;
   if (std::string lib = pp::library_glsl_dir(); !lib.empty()) cli.options.include_dirs.push_back(lib);
   pp::FileSystemHost host;
   host.print_to = stderr;
@@ -294,7 +191,44 @@ int run(Args args) {
   return status;
 }
 
-Registration reg{"include", "flatten a shader's #includes into one driver-legal shader", run};
+Runner define(Definition& d) {
+  auto cli = std::make_shared<Cli>();
+  pp::Options& o = cli->options;
+  d.usage("shadebook include [options] FILE|-\nshadebook include [options] --out-dir DIR FILE...");
+  d.description(
+      "Flattens FILE and everything it #includes into one shader that any GL driver accepts.\n"
+      "The library's glsl/ folder is always an include root: #include \"shadebook/lighting/phong.glsl\".");
+  d.texts("-I", o.include_dirs, "DIR", "add an include root (searched in order, before the library's)", Complete::dir);
+  d.texts("-D", cli->defines, "NAME[=VALUE]", "add '#define NAME VALUE' after #version (VALUE defaults to 1)");
+  std::vector<std::pair<std::string, std::optional<pp::Target>>> targets;
+  for (pp::Target t : pp::all_targets) targets.emplace_back(std::string(pp::target_name(t)), t);
+  d.choice("--target", o.target, targets,
+           "gl110|gl120|gl330|gl450|es100|es300|vk450: set #version (or check the\n"
+           "file's) and add what the target needs (ES: a default float precision)",
+           "target", "T");
+  d.choice("--lines", o.lines,
+           {{"numeric", pp::LineMode::numeric}, {"google", pp::LineMode::google}, {"none", pp::LineMode::none}},
+           "numeric (default): '#line N S' plus a table of source numbers;\n"
+           "google: '#line N \"file\"' (GL_GOOGLE_cpp_style_line_directive, for glslang);\n"
+           "none: no #line directives",
+           "--lines mode", "MODE");
+  d.text("--map", cli->map_file, "FILE.json", "write the source table and the per-line map as JSON", Complete::file);
+  d.output(cli->output, "write the result to FILE (atomically; default: standard output)");
+  d.flag("-MD", cli->depfile, "write a Make/Ninja depfile listing every file read");
+  d.text("-MF", cli->depfile_name, "FILE", "the depfile's name (default: the output's name plus .d)", Complete::file);
+  d.text("-MT", cli->dep_target, "TARGET", "the depfile's target (default: the output's name)");
+  d.text("--out-dir", cli->out_dir, "DIR", "flatten every FILE to the same relative path under DIR, in one process",
+         Complete::dir);
+  d.choice("--emit", cli->emit_cpp, {{"glsl", false}, {"cpp", true}},
+           "cpp: a C++ header holding the shader as a constexpr std::string_view", "--emit kind", "glsl|cpp");
+  d.text("--symbol", cli->symbol, "NAME", "the C++ name for --emit cpp (may contain '::')");
+  d.number("--max-output", o.max_output, 1, UINT64_MAX, "BYTES", "stop when the output would exceed BYTES (default 64 MiB)");
+  d.positionals("FILE", cli->inputs);
+  d.footer("exit status: 0 written, 1 errors in the input (nothing written), 2 usage errors");
+  return [cli] { return run(*cli); };
+}
+
+Registration reg{"include", "flatten a shader's #includes into one driver-legal shader", define};
 
 }  // namespace
 }  // namespace shadebook::cli

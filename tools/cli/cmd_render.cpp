@@ -4,10 +4,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/harness/backend.hpp"
 #include "shadebook/harness/render.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -15,38 +16,13 @@
 namespace shadebook::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: shadebook render [-o DIR] [--matrix FILE]
-
-Renders a picture of every library function through OpenGL on Mesa llvmpipe (EGL, else OSMesa),
-each from the library's own GLSL: lit spheres (Phong, Blinn-Phong, energy-normalised Blinn-Phong,
-the driver's fixed-function GL) and the difference of shadebook's fixed-function shader against
-the driver's pipeline; attenuation curves and lit planes; interpolation curves; bilinear
-interpolation; a heightfield's normals; Frenet and rotation-minimising frames. Writes the PNGs
-and index.html into DIR, every file atomically. The images are deterministic.
-
-options:
-  -o DIR           the folder to write into (default: render); it must exist
-  --matrix FILE    the Markdown of 'shadebook check --format md' to show in index.html
-                   (default: DIR/conformance.md; the page says so when there is none)
-  -h, --help       this text
-
-exit status: 0 written, 1 a GL or file error, 2 usage errors
-)";
-
-int run(Args args) {
+struct Options {
   std::string dir = "render", matrix;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-h" || a == "--help") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    }
-    if ((a == "-o" || a == "--matrix") && i + 1 < args.size()) {
-      (a == "-o" ? dir : matrix) = args[++i];
-      continue;
-    }
-    return usage_error("render", a == "-o" || a == "--matrix" ? a + " needs a value" : "unknown option '" + a + "'");
-  }
+};
+
+int run(Options opts) {
+  const std::string& dir = opts.dir;
+  std::string& matrix = opts.matrix;
   if (matrix.empty()) matrix = dir + "/conformance.md";
   // Mesa reads GALLIUM_DRIVER when the first screen is made: the pictures are llvmpipe's.
   ::setenv("GALLIUM_DRIVER", "llvmpipe", 1);
@@ -88,7 +64,26 @@ int run(Args args) {
   return status;
 }
 
-Registration reg{"render", "PNG pictures of every function, rendered by GL, and index.html", run};
+Runner define(Definition& d) {
+  auto o = std::make_shared<Options>();
+  d.usage("shadebook render [-o DIR] [--matrix FILE]");
+  d.description(
+      "Renders a picture of every library function through OpenGL on Mesa llvmpipe (EGL, else OSMesa),\n"
+      "each from the library's own GLSL: lit spheres (Phong, Blinn-Phong, energy-normalised Blinn-Phong,\n"
+      "the driver's fixed-function GL) and the difference of shadebook's fixed-function shader against\n"
+      "the driver's pipeline; attenuation curves and lit planes; interpolation curves; bilinear\n"
+      "interpolation; a heightfield's normals; Frenet and rotation-minimising frames. Writes the PNGs\n"
+      "and index.html into DIR, every file atomically. The images are deterministic.");
+  d.output(o->dir, "the folder to write into (default: render); it must exist", "-o", "DIR");
+  d.text("--matrix", o->matrix, "FILE",
+         "the Markdown of 'shadebook check --format md' to show in index.html\n"
+         "(default: DIR/conformance.md; the page says so when there is none)",
+         Complete::file);
+  d.footer("exit status: 0 written, 1 a GL or file error, 2 usage errors");
+  return [o] { return run(*o); };
+}
+
+Registration reg{"render", "PNG pictures of every function, rendered by GL, and index.html", define};
 
 }  // namespace
 }  // namespace shadebook::cli

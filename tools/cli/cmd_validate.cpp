@@ -5,11 +5,12 @@
 #include <algorithm>
 
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
@@ -18,41 +19,12 @@
 namespace shadebook::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: shadebook validate [options] PATH...
-       shadebook validate --matrix [options] PATH...
-
-Checks GLSL files (folders recursively: .glsl .vert .frag .comp .geom .tesc .tese) for every
-target they claim, with glslang linked in: GL targets as an OpenGL driver compiles them, ES with
-the ES profile, vk450 to SPIR-V and through the SPIR-V validator. Includes are resolved by
-shadebook's preprocessor; every message names the file and line you wrote, with the include chain.
-
-options:
-  --targets LIST|all|auto  gl110 gl120 gl330 gl450 es100 es300 vk450, comma- or space-separated;
-                           all: every target; auto (default): what a library file's
-                           ' * targets:' header line claims, a full shader's own #version
-  --stage S                auto (default: by extension; a .glsl without main is a library file)
-                           vert frag comp geom tesc tese, or lib: an include file, wrapped in a
-                           generated translation unit per target and type-checked
-  -I DIR                   add an include root (before the library's glsl/)
-  -D NAME[=VALUE]          add '#define NAME VALUE' after #version
-  --spirv-all-functions    vk450, library files: every function into the SPIR-V and through
-                           the validator, not only what main calls (slower on large trees)
-  --full-closures          compile every library file's whole include closure, bodies and all
-                           (default: the bodies of included files that pass their own checks in
-                           the same run are reused, as prototypes; the verdicts are the same)
-  --werror                 lint warnings are errors
-  --no-lint                no lint warnings
-  --format F               text (default): file:line:col: severity: message; json; junit; sarif
-  -o FILE                  write the report to FILE (atomically) instead of standard output
-  -MF FILE                 write a Make/Ninja depfile listing every file read (for build systems)
-  -MT TARGET               the depfile's target (default: the -o file, else FILE without .d)
-  -j N                     threads (default: the number of cores)
-  --matrix                 print the portability matrix (file x target: pass / fail / not
-                           claimed) as a Markdown table
-  -h, --help               this text
-
-exit status: 0 all passed, 1 a file failed (or could not be read), 2 usage errors
-)";
+struct Cli {
+  validate::Options o;
+  std::vector<std::string> paths, targets, defines;
+  std::string format = "text", output, depfile, dep_target;
+  bool matrix = false, md = false, full_closures = false, no_lint = false;
+};
 
 bool valid_identifier(std::string_view s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -61,107 +33,29 @@ bool valid_identifier(std::string_view s) {
   return true;
 }
 
-int run(Args args) {
-  validate::Options o;
-  std::vector<std::string> paths;
-  std::string format = "text", output, depfile, dep_target;
-  bool matrix = false, only_paths = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    std::string v;
-    auto need = [&](std::string_view opt) -> bool {
-      if (i + 1 >= args.size()) return false;
-      v = args[++i];
-      (void)opt;
-      return true;
-    };
-    auto joined = [&](std::string_view opt) {  // -Ifoo, -DX=1
-      if (a.size() > opt.size()) {
-        v = a.substr(opt.size());
-        return true;
-      }
-      return need(opt);
-    };
-    if (only_paths || a.empty() || a[0] != '-') {
-      paths.push_back(a);
-    } else if (a == "--") {
-      only_paths = true;
-    } else if (a == "-h" || a == "--help") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a.compare(0, 2, "-I") == 0) {
-      if (!joined("-I")) return usage_error("validate", "-I needs a folder");
-      o.include_dirs.push_back(v);
-    } else if (a.compare(0, 2, "-D") == 0) {
-      if (!joined("-D")) return usage_error("validate", "-D needs NAME[=VALUE]");
-      auto eq = v.find('=');
-      std::string name = v.substr(0, eq);
-      if (!valid_identifier(name)) return usage_error("validate", "-D " + v + ": '" + name + "' is not a macro name");
-      o.defines.emplace_back(name, eq == std::string::npos ? "1" : v.substr(eq + 1));
-    } else if (a == "--targets" || a == "--target") {
-      if (!need(a)) return usage_error("validate", "--targets needs a list, all or auto");
-      if (v == "auto") {
-        o.targets = validate::TargetMode::automatic;
-      } else if (v == "all") {
-        o.targets = validate::TargetMode::all;
-      } else {
-        o.targets = validate::TargetMode::list;
-        o.target_list.clear();
-        std::size_t p = 0;
-        while (p <= v.size()) {
-          std::size_t q = v.find_first_of(", ", p);
-          if (q == std::string::npos) q = v.size();
-          std::string name = v.substr(p, q - p);
-          p = q + 1;
-          if (name.empty()) continue;
-          auto t = pp::parse_target(name);
-          if (!t) return usage_error("validate", "unknown target '" + name + "' (gl110 gl120 gl330 gl450 es100 es300 vk450, all, auto)");
-          if (std::find(o.target_list.begin(), o.target_list.end(), *t) == o.target_list.end()) o.target_list.push_back(*t);
-        }
-        if (o.target_list.empty()) return usage_error("validate", "--targets needs at least one target");
-      }
-    } else if (a == "--stage") {
-      if (!need(a)) return usage_error("validate", "--stage needs a stage");
-      auto s = validate::parse_stage(v);
-      if (!s) return usage_error("validate", "unknown stage '" + v + "' (auto vert frag comp geom tesc tese lib)");
-      o.stage = *s;
-    } else if (a == "--werror") {
-      o.werror = true;
-    } else if (a == "--spirv-all-functions") {
-      o.spirv_all_functions = true;
-    } else if (a == "--full-closures") {
-      o.reuse_included_bodies = false;
-    } else if (a == "--no-lint") {
-      o.lint = false;
-    } else if (a == "--format") {
-      if (!need(a)) return usage_error("validate", "--format needs text, json, junit or sarif");
-      if (v != "text" && v != "json" && v != "junit" && v != "sarif")
-        return usage_error("validate", "unknown format '" + v + "' (text json junit sarif)");
-      format = v;
-    } else if (a == "-o") {
-      if (!need(a)) return usage_error("validate", "-o needs a file name");
-      output = v;
-    } else if (a.compare(0, 2, "-j") == 0) {
-      if (!joined("-j")) return usage_error("validate", "-j needs a number of threads");
-      char* end = nullptr;
-      long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > 1024)
-        return usage_error("validate", "-j " + v + ": the number of threads must be 1 to 1024");
-      o.jobs = static_cast<unsigned>(n);
-    } else if (a == "-MF") {
-      if (!need(a)) return usage_error("validate", "-MF needs a file name");
-      depfile = v;
-    } else if (a == "-MT") {
-      if (!need(a)) return usage_error("validate", "-MT needs a target name");
-      dep_target = v;
-    } else if (a == "-MD") {
-      // accepted for symmetry with shadebook include; -MF names the file
-    } else if (a == "--matrix") {
-      matrix = true;
-    } else {
-      return usage_error("validate", "unknown option '" + a + "'");
-    }
+int run(Cli& cli) {
+  validate::Options& o = cli.o;
+  const std::vector<std::string>& paths = cli.paths;
+  const std::string &format = cli.format, &output = cli.output, &depfile = cli.depfile, &dep_target = cli.dep_target;
+  const bool matrix = cli.matrix;
+  for (const std::string& v : cli.defines) {
+    auto eq = v.find('=');
+    std::string name = v.substr(0, eq);
+    if (!valid_identifier(name)) return usage_error("validate", "-D " + v + ": '" + name + "' is not a macro name");
+    o.defines.emplace_back(name, eq == std::string::npos ? "1" : v.substr(eq + 1));
   }
+  const bool all = std::find(cli.targets.begin(), cli.targets.end(), "all") != cli.targets.end();
+  const bool automatic = std::find(cli.targets.begin(), cli.targets.end(), "auto") != cli.targets.end();
+  if ((all || automatic) && cli.targets.size() > 1)
+    return usage_error("validate", "--targets " + std::string(all ? "all" : "auto") + " stands alone, not in a list");
+  if (all) {
+    o.targets = validate::TargetMode::all;
+  } else if (!automatic && !cli.targets.empty()) {
+    o.targets = validate::TargetMode::list;
+    for (const auto& name : cli.targets) o.target_list.push_back(*pp::parse_target(name));
+  }
+  if (cli.full_closures) o.reuse_included_bodies = false;
+  if (cli.no_lint) o.lint = false;
   if (paths.empty()) return usage_error("validate", "no files or folders to validate");
   if (!output.empty()) {
     // Refuse an output place that cannot be written before spending time on the files.
@@ -232,7 +126,58 @@ int run(Args args) {
   return r.passed() ? 0 : 1;
 }
 
-Registration reg{"validate", "check GLSL files for every target they claim (glslang in-process)", run};
+Runner define(Definition& d) {
+  auto cli = std::make_shared<Cli>();
+  validate::Options& o = cli->o;
+  d.usage("shadebook validate [options] PATH...\nshadebook validate --matrix [options] PATH...");
+  d.description(
+      "Checks GLSL files (folders recursively: .glsl .vert .frag .comp .geom .tesc .tese) for every\n"
+      "target they claim, with glslang linked in: GL targets as an OpenGL driver compiles them, ES with\n"
+      "the ES profile, vk450 to SPIR-V and through the SPIR-V validator. Includes are resolved by\n"
+      "shadebook's preprocessor; every message names the file and line you wrote, with the include chain.");
+  std::vector<std::string> targets;
+  for (pp::Target t : pp::all_targets) targets.emplace_back(pp::target_name(t));
+  targets.insert(targets.end(), {"all", "auto"});
+  d.list("--targets,--target", cli->targets, targets, "LIST|all|auto",
+         "gl110 gl120 gl330 gl450 es100 es300 vk450, comma- or space-separated;\n"
+         "all: every target; auto (default): what a library file's\n"
+         "' * targets:' header line claims, a full shader's own #version",
+         "target");
+  std::vector<std::pair<std::string, validate::Stage>> stages;
+  for (const char* s : {"auto", "vert", "frag", "comp", "geom", "tesc", "tese", "lib"}) stages.emplace_back(s, *validate::parse_stage(s));
+  d.choice("--stage", o.stage, stages,
+           "auto (default: by extension; a .glsl without main is a library file)\n"
+           "vert frag comp geom tesc tese, or lib: an include file, wrapped in a\n"
+           "generated translation unit per target and type-checked",
+           "stage", "S");
+  d.texts("-I", o.include_dirs, "DIR", "add an include root (before the library's glsl/)", Complete::dir);
+  d.texts("-D", cli->defines, "NAME[=VALUE]", "add '#define NAME VALUE' after #version");
+  d.flag("--spirv-all-functions", o.spirv_all_functions,
+         "vk450, library files: every function into the SPIR-V and through\n"
+         "the validator, not only what main calls (slower on large trees)");
+  d.flag("--full-closures", cli->full_closures,
+         "compile every library file's whole include closure, bodies and all\n"
+         "(default: the bodies of included files that pass their own checks in\n"
+         "the same run are reused, as prototypes; the verdicts are the same)");
+  d.flag("--werror", o.werror, "lint warnings are errors");
+  d.flag("--no-lint", cli->no_lint, "no lint warnings");
+  d.choice("--format", cli->format, {"text", "json", "junit", "sarif"},
+           "text (default): file:line:col: severity: message; json; junit; sarif", "format", "F");
+  d.output(cli->output, "write the report to FILE (atomically) instead of standard output");
+  d.text("-MF", cli->depfile, "FILE", "write a Make/Ninja depfile listing every file read (for build systems)",
+         Complete::file);
+  d.text("-MT", cli->dep_target, "TARGET", "the depfile's target (default: the -o file, else FILE without .d)");
+  d.flag("-MD", cli->md, "accepted for symmetry with shadebook include; -MF names the depfile");
+  d.jobs(o.jobs, 1, 1024, "threads (default: the number of cores)", "the number of threads");
+  d.flag("--matrix", cli->matrix,
+         "print the portability matrix (file x target: pass / fail / not\n"
+         "claimed) as a Markdown table");
+  d.positionals("PATH", cli->paths);
+  d.footer("exit status: 0 all passed, 1 a file failed (or could not be read), 2 usage errors");
+  return [cli] { return run(*cli); };
+}
+
+Registration reg{"validate", "check GLSL files for every target they claim (glslang in-process)", define};
 
 }  // namespace
 }  // namespace shadebook::cli

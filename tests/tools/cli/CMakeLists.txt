@@ -23,3 +23,14 @@ find_package(nlohmann_json CONFIG REQUIRED)
 shadebook_test(bench_check_test SOURCES bench_check_test.cpp LIBS nlohmann_json::nlohmann_json LABELS gl)
 add_dependencies(bench_check_test shadebook)
 target_compile_definitions(bench_check_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+
+# The conventions every command shares (tools/cli/cli_support.hpp): --opt=value, -j4, --, the
+# nearest option for a mistyped one, enumerated values in the error, exit status 2, one help layout.
+shadebook_test(cli_conventions_test SOURCES conventions_test.cpp LABELS cli)
+add_dependencies(cli_conventions_test shadebook)
+target_compile_definitions(cli_conventions_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+
+# Bash completion, generated from the same definitions: every option of every command is offered,
+# and enumerated values complete (tests/tools/cli/completion_test.sh sources it in bash).
+add_test(NAME cli.bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:shadebook>)
+set_tests_properties(cli.bash_completion PROPERTIES LABELS cli)
