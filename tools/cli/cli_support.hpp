@@ -26,7 +26,7 @@
 //     auto o = std::make_shared<Options>();
 //     d.usage("shadebook export [options] FILE...");
 //     d.description("Writes ...");
-//     d.targets("--targets", o->targets, "among gl110 ... (default: every target the file claims)");
+//     d.targets("--targets", o->targets, "T,...", "among gl110 ... (default: every target it claims)");
 //     d.choice("--language", o->language, {"hlsl", "msl", "glsl"}, "the language to write");
 //     d.output(o->output, "write to FILE, atomically (default: standard output)");
 //     d.positionals("FILE", o->files);
