@@ -8,13 +8,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/docs/docs.hpp"
 #include "shadebook/harness/backend.hpp"
 #include "shadebook/harness/render.hpp"
@@ -51,28 +50,16 @@ std::string slurp(const std::string& path, std::string& error) {
   return ss.str();
 }
 
-int run(Args args) {
-  CLI::App app{kAbout, "shadebook docs"};
-  app.footer(kFooter);
+struct Options {
   std::string out, notes_path, glsl;
   std::vector<std::string> results;
-  app.add_option("-o,--output", out, "the folder to write the site into (created if missing)")->required()->type_name("DIR");
-  app.add_option("--results", results, "a 'shadebook check --format json' report whose precision the pages show (repeatable)")
-      ->type_name("FILE")
-      ->take_all();
-  app.add_option("--notes", notes_path, "the notes' text (their TeX equations are typeset on the pages); without it the pages "
-                                        "cite the notes' equations by number")
-      ->type_name("FILE");
-  app.add_option("--glsl", glsl, "the library (default: the installed or source tree's glsl/)")->type_name("DIR");
-  try {
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    app.parse(reversed);
-  } catch (const CLI::CallForHelp&) {
-    std::fputs(app.help().c_str(), stdout);
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    return usage_error("docs", e.what());
-  }
+};
+
+int run(const Options& opts) {
+  const std::string& out = opts.out;
+  const std::string& notes_path = opts.notes_path;
+  const std::vector<std::string>& results = opts.results;
+  std::string glsl = opts.glsl;
   if (glsl.empty()) glsl = pp::library_glsl_dir();
   if (glsl.empty()) {
     std::fprintf(stderr, "shadebook docs: error: cannot find the library's glsl/ folder: pass --glsl DIR\n");
@@ -157,7 +144,23 @@ int run(Args args) {
   return 0;
 }
 
-Registration reg{"docs", "the reference site: every function's page, plots, search, measured precision", run};
+Runner define(Definition& d) {
+  auto o = std::make_shared<Options>();
+  d.usage("shadebook docs -o DIR [--results check.json ...] [--notes FILE] [--glsl DIR]");
+  d.description(kAbout);
+  d.output(o->out, "the folder to write the site into (created, with the folders above it, if missing)", "-o,--output", "DIR")
+      ->required();
+  d.texts("--results", o->results, "FILE",
+          "a 'shadebook check --format json' report whose precision the pages show (repeatable)", Complete::file);
+  d.text("--notes", o->notes_path, "FILE",
+         "the notes' text: their TeX equations are typeset on the pages\n(without it the pages cite them by number)",
+         Complete::file);
+  d.text("--glsl", o->glsl, "DIR", "the library (default: the installed or source tree's glsl/)", Complete::dir);
+  d.footer(kFooter);
+  return [o] { return run(*o); };
+}
+
+Registration reg{"docs", "the reference site: every function's page, plots, search, measured precision", define};
 
 }  // namespace
 }  // namespace shadebook::cli
