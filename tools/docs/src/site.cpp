@@ -634,8 +634,8 @@ std::string Builder::entry_section(const Family& f, const Entry& e) {
   o << "<h3>Signatures</h3>\n";
   if (e.overloads.empty()) {
     o << "<pre class=\"sig\"><code>" << code(e.use_text, Language::glsl, f.page) << "</code></pre>\n"
-      << "<p>Declared by the header's <code>use:</code> lines; <code>shadebook check</code> does not run it (see the header's note "
-         "below), so it has no contract or measurements of its own.</p>\n";
+      << "<p>Declared by the header's <code>use:</code> lines only: <code>shadebook check</code> does not run it (its summary says "
+         "why), so it has no contract or measurements of its own.</p>\n";
   } else {
     for (const Function* fn : e.overloads)
       o << "<pre class=\"sig\" id=\"" << overload_id(fn->sig.key()) << "\"><code>" << code(fn->sig.display() + ";", Language::glsl, f.page)
