@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -16,7 +17,9 @@
 #include "shadebook/docs/highlight.hpp"
 #include "shadebook/docs/sources.hpp"
 #include "shadebook/docs/tex.hpp"
+#include "shadebook/harness/generator.hpp"
 #include "shadebook/harness/kernel.hpp"
+#include "shadebook/harness/registry.hpp"
 
 namespace shadebook::docs {
 namespace {
@@ -143,6 +146,45 @@ TEST(Code, EveryPublicFunctionHasItsSourceAndItsMirror) {
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0].text, "// about f\nfloat f(float x) { return x; }");
   EXPECT_EQ(c[1].first_line, 6);
+}
+
+// ---- plots -----------------------------------------------------------------------------------
+
+// Every plot draws library overloads with the inputs they take and finite references over its
+// range; every function of one scalar variable has one, and so do the ones the issue names.
+TEST(Plots, TheTableMatchesTheLibrary) {
+  harness::Library lib = harness::scan_library((kSource / "glsl").string());
+  const harness::Registry& reg = harness::Registry::library();
+  std::set<std::string> plotted, ids;
+  for (const FunctionPlot& p : function_plots()) {
+    EXPECT_TRUE(ids.insert(p.id).second) << p.id;
+    EXPECT_FALSE(p.alt.empty() || p.title.empty() || p.x.label.empty() || p.y.label.empty()) << p.id;
+    EXPECT_GE(p.x.ticks().size(), 3u) << p.id;
+    for (const std::string& n : p.shown_for) plotted.insert(n);
+    for (const Curve& c : p.curves) {
+      const harness::Function* fn = nullptr;
+      for (const harness::Function* f : lib.functions())
+        if (f->sig.key() == c.key) fn = f;
+      ASSERT_NE(fn, nullptr) << p.id << ": " << c.key;
+      const harness::Layout l = harness::layout_of(fn->sig, lib.structs);
+      const harness::Reference ref = reg.find(c.key)->make(fn->sig);
+      for (int k = 0; k <= 10; ++k) {
+        const double x = p.x.lo + (p.x.hi - p.x.lo) * k / 10;
+        const std::vector<float> in = c.inputs(x);
+        ASSERT_EQ(static_cast<int>(in.size()), l.in_floats) << p.id << ": " << c.key;
+        std::vector<double> din(in.begin(), in.end()), out(static_cast<std::size_t>(l.out_floats));
+        ref(din.data(), out.data());
+        EXPECT_TRUE(std::isfinite(out[0])) << p.id << " at " << x;
+        EXPECT_TRUE(out[0] >= p.y.lo - 1e-9 && out[0] <= p.y.hi + 1e-9) << p.id << ": " << out[0] << " at " << x << " is off its axis";
+      }
+    }
+  }
+  for (const harness::Function* fn : lib.functions())
+    if (fn->sig.params.size() == 1 && fn->sig.params[0].type.name == "float" && fn->sig.ret.name == "float") {
+      EXPECT_TRUE(plotted.count(fn->sig.name)) << fn->sig.display() << " is a function of one variable without a plot";
+    }
+  for (const char* n : {"sb_smoothstep", "sb_smootherstep", "sb_lerp", "sb_cosineInterp", "sb_attenuation", "sb_spotFactor", "sb_catmullRom"})
+    EXPECT_TRUE(plotted.count(n)) << n;
 }
 
 // ---- glsl/README.md --------------------------------------------------------------------------
