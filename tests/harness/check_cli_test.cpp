@@ -66,6 +66,13 @@ TEST(CheckCli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("--format pdf").status, 2);
   EXPECT_EQ(run("--targets gl999").status, 2);
   EXPECT_EQ(run("--samples many").status, 2);
+  CliRun b = run("--backend egl,metal");
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.out.find("unknown backend 'metal' (egl osmesa vulkan webgl all)"), std::string::npos) << b.out;
+  CliRun k = run("--kernel-timeout 0");
+  EXPECT_EQ(k.status, 2);
+  EXPECT_NE(k.out.find("--kernel-timeout takes a number (1 to 86400), not '0'"), std::string::npos) << k.out;
+  EXPECT_EQ(run("--backend egl --driver lavapipe").status, 2);  // no such configuration
   CliRun r = run("--frobnicate");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("unknown option '--frobnicate'"), std::string::npos) << r.out;

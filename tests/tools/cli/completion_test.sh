@@ -98,6 +98,13 @@ expect auto shadebook validate --targets a
 expect google shadebook include --lines g
 expect frag,comp shadebook check --stages frag,c
 expect softpipe shadebook check --driver ""
+expect lavapipe shadebook check --driver l
+expect swiftshader shadebook check --driver s
+expect webgl shadebook check --backend w
+expect egl,vulkan shadebook check --backend egl,v
+expect webgl1 shadebook validate --targets w
+expect es100,webgl2 shadebook validate --targets es100,webgl2
+expect --kernel-timeout shadebook check --kern
 expect cpp shadebook include --emit ""
 
 # Files: operands and file-valued options; nothing for an option that takes a free value.
