@@ -31,4 +31,6 @@ add_dependencies(harness_check_cli_test shadebook)
 # The fixed-function proof (issue 7): Mesa's fixed-function pipeline against shadebook's GLSL.
 shadebook_test(fixed_function_gl_test SOURCES fixed_function_gl_test.cpp LIBS shadebook::render LABELS gl)
 shadebook_test(render_test SOURCES render_test.cpp LIBS shadebook::render LABELS gl)
+add_dependencies(render_test shadebook)
+target_compile_definitions(render_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
 shadebook_test(harness_driver_include_test SOURCES driver_include_test.cpp LIBS shadebook::harness LABELS gl)

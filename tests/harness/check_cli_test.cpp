@@ -114,9 +114,24 @@ TEST(CheckCli, TextMarkdownAndHtmlShowTheMatrix) {
 }
 
 TEST(CheckCli, AFailedWriteLeavesTheOldFileAndExitsOne) {
-  CliRun r = run(kQuick + "-o /nonexistent-folder/report.txt");
+  // A folder that cannot be made (a file in its way), for root and for anyone else.
+  const fs::path blocker = fs::temp_directory_path() / ("sb_check_blocker_" + std::to_string(::getpid()));
+  std::ofstream(blocker) << "a file, not a folder";
+  CliRun r = run(kQuick + "-o " + blocker.string() + "/report.txt");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("nonexistent-folder"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("a file is in the way"), std::string::npos) << r.out;
+  fs::remove(blocker);
+}
+
+TEST(CheckCli, AReportInAFolderThatDoesNotExistMakesIt) {
+  const fs::path dir = fs::temp_directory_path() / ("sb_check_new_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  CliRun r = run("--no-validate --backend egl --driver llvmpipe --targets gl330 --stages frag --samples 64 "
+                 "--filter 'sb_lerp(float,float,float)' --format md -o " + (dir / "reports/check.md").string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("shadebook check: created folder '" + (dir / "reports").string() + "'"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(dir / "reports/check.md").find("sb_lerp"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(CheckCli, ALibraryThatDoesNotValidateIsNotRunOnGl) {

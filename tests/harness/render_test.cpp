@@ -3,8 +3,15 @@
 // the spot's cone), and index.html shows every one of them.
 #include "shadebook/harness/render.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -92,6 +99,27 @@ TEST(Render, DeterministicAndRight) {
   auto res = h::testing::in_child("llvmpipe", [] { return check_pictures(); });
   ASSERT_TRUE(res.ok) << res.output;
   EXPECT_EQ(res.output, "");
+}
+
+// The README's own command on a fresh clone: `shadebook render -o out/` makes the folder and says so.
+TEST(Render, TheReadmesCommandMakesItsOutputFolder) {
+  char tmpl[4096];
+  std::snprintf(tmpl, sizeof tmpl, "%s/shadebook-render-XXXXXX", std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp");
+  ASSERT_NE(::mkdtemp(tmpl), nullptr);
+  const std::string dir = tmpl;
+  const std::string cmd = "cd '" + dir + "' && '" SHADEBOOK_EXE "' render -o out/ >stdout.txt 2>stderr.txt";
+  const int st = std::system(cmd.c_str());
+  auto slurp = [&](const std::string& f) {
+    std::ifstream in(dir + "/" + f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << slurp("stderr.txt");
+  EXPECT_NE(slurp("stderr.txt").find("shadebook render: created folder 'out/'"), std::string::npos) << slurp("stderr.txt");
+  EXPECT_NE(slurp("out/index.html").find("<img"), std::string::npos);
+  EXPECT_NE(slurp("out/lighting_spheres.png").rfind("\x89PNG", 0), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -895,7 +895,7 @@ int bench_check(const BenchCheck& o) {
   fs::remove_all(scratch, ec);
 
   const std::string text = json_out ? j.dump(2) + "\n" : text_report(j);
-  if (std::string err = io::atomic_write(output.empty() ? "-" : output, text); !err.empty()) {
+  if (std::string err = io::write_output(output.empty() ? "-" : output, text, "shadebook bench check"); !err.empty()) {
     std::fprintf(stderr, "shadebook bench check: error: %s\n", err.c_str());
     return 1;
   }

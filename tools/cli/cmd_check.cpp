@@ -144,7 +144,7 @@ int run_check(Cli& cli) {
                      : format == "md" ? harness::report_markdown(results, info)
                      : format == "html" ? harness::report_html(results, info)
                                         : harness::report_text(results, info);
-  std::string err = io::atomic_write(output.empty() ? "-" : output, text);
+  std::string err = io::write_output(output.empty() ? "-" : output, text, "shadebook check");
   if (!err.empty()) {
     std::fprintf(stderr, "shadebook check: error: %s\n", err.c_str());
     return 1;

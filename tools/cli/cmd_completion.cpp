@@ -19,7 +19,7 @@ Runner define_bash(Definition& d) {
       "from a build:  source <(build/tools/cli/shadebook completion bash)");
   d.output(*output, "write the script to FILE, atomically (default: standard output)");
   return [output] {
-    const std::string err = io::atomic_write(output->empty() ? "-" : *output, program().bash_completion());
+    const std::string err = io::write_output(output->empty() ? "-" : *output, program().bash_completion(), "shadebook completion bash");
     if (err.empty()) return 0;
     std::fprintf(stderr, "shadebook completion bash: error: %s\n", err.c_str());
     return 1;

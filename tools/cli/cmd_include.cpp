@@ -152,12 +152,12 @@ int one(pp::Preprocessor& pre, const Cli& cli, const std::string& input, const s
   if (!r.ok) return 1;
   const std::string shown = output.empty() ? "-" : output;
   const std::string data = cli.emit_cpp ? cpp_header(r.text, cli.symbol, input) : r.text;
-  if (auto err = io::atomic_write(shown, data); !err.empty()) return fail(err);
+  if (auto err = io::write_output(shown, data, "shadebook include"); !err.empty()) return fail(err);
   if (!cli.map_file.empty())
-    if (auto err = io::atomic_write(cli.map_file, r.map.to_json()); !err.empty()) return fail(err);
+    if (auto err = io::write_output(cli.map_file, r.map.to_json(), "shadebook include"); !err.empty()) return fail(err);
   if (cli.depfile) {
     std::string target = !cli.dep_target.empty() ? cli.dep_target : output;
-    if (auto err = io::atomic_write(depfile_name, io::depfile(target, r.dependencies)); !err.empty())
+    if (auto err = io::write_output(depfile_name, io::depfile(target, r.dependencies), "shadebook include"); !err.empty())
       return fail(err);
   }
   return 0;
@@ -182,7 +182,7 @@ int run(Cli cli) {
     }
     std::string out = cli.out_dir + "/" + *rel;
     if (cli.emit_cpp) out += ".hpp";
-    if (std::string err = io::make_dirs(out.substr(0, out.find_last_of('/'))); !err.empty()) {
+    if (std::string err = io::make_output_dir(io::parent_folder(out), "shadebook include"); !err.empty()) {
       status = std::max(status, fail(err));
       continue;
     }

@@ -24,6 +24,10 @@ int run(Options opts) {
   const std::string& dir = opts.dir;
   std::string& matrix = opts.matrix;
   if (matrix.empty()) matrix = dir + "/conformance.md";
+  if (std::string err = io::make_output_dir(dir, "shadebook render"); !err.empty()) {
+    std::fprintf(stderr, "shadebook render: error: -o %s: %s\n", dir.c_str(), err.c_str());
+    return 1;
+  }
   // Mesa reads GALLIUM_DRIVER when the first screen is made: the pictures are llvmpipe's.
   ::setenv("GALLIUM_DRIVER", "llvmpipe", 1);
   std::vector<harness::render::Image> images;
@@ -74,7 +78,7 @@ Runner define(Definition& d) {
       "the driver's pipeline; attenuation curves and lit planes; interpolation curves; bilinear\n"
       "interpolation; a heightfield's normals; Frenet and rotation-minimising frames. Writes the PNGs\n"
       "and index.html into DIR, every file atomically. The images are deterministic.");
-  d.output(o->dir, "the folder to write into (default: render); it must exist", "-o", "DIR");
+  d.output(o->dir, "the folder to write into (default: render; made if missing)", "-o", "DIR");
   d.text("--matrix", o->matrix, "FILE",
          "the Markdown of 'shadebook check --format md' to show in index.html\n"
          "(default: DIR/conformance.md; the page says so when there is none)",

@@ -57,15 +57,15 @@ int run(Cli& cli) {
   if (cli.full_closures) o.reuse_included_bodies = false;
   if (cli.no_lint) o.lint = false;
   if (paths.empty()) return usage_error("validate", "no files or folders to validate");
-  if (!output.empty()) {
-    // Refuse an output place that cannot be written before spending time on the files.
-    std::string dir = output.find('/') == std::string::npos ? "." : output.substr(0, output.find_last_of('/'));
-    if (dir.empty()) dir = "/";
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-      return usage_error("validate", "-o " + output + ": folder '" + dir + "' does not exist");
+  for (const std::string* out : {&output, &depfile}) {
+    // The folder made where missing, and refused when it cannot be written, before spending time
+    // on the files.
+    if (out->empty()) continue;
+    const std::string dir = io::parent_folder(*out);
+    if (std::string err = io::make_output_dir(dir, "shadebook validate"); !err.empty())
+      return usage_error("validate", (out == &output ? "-o " : "-MF ") + *out + ": " + err);
     if (::access(dir.c_str(), W_OK) != 0)
-      return usage_error("validate", "-o " + output + ": folder '" + dir + "' is not writable");
+      return usage_error("validate", (out == &output ? "-o " : "-MF ") + *out + ": folder '" + dir + "' is not writable");
   }
   o.matrix = matrix;
 
@@ -89,7 +89,7 @@ int run(Cli& cli) {
           if (std::find(deps.begin(), deps.end(), d) == deps.end()) deps.push_back(d);
     std::string target = !dep_target.empty() ? dep_target : !output.empty() ? output : depfile.substr(0, depfile.size() - (depfile.size() > 2 && depfile.compare(depfile.size() - 2, 2, ".d") == 0 ? 2 : 0));
     const std::string text = io::depfile(target, deps);
-    if (auto err = io::atomic_write(depfile, text); !err.empty()) {
+    if (auto err = io::write_output(depfile, text, "shadebook validate"); !err.empty()) {
       std::fprintf(stderr, "shadebook validate: error: %s\n", err.c_str());
       return 2;
     }
@@ -112,12 +112,12 @@ int run(Cli& cli) {
     if (output.empty()) {
       std::fputs(diags.c_str(), stderr);  // findings to stderr, the result to stdout
       std::fputs(summary.c_str(), stdout);
-    } else if (auto err = io::atomic_write(output, diags + summary); !err.empty()) {
+    } else if (auto err = io::write_output(output, diags + summary, "shadebook validate"); !err.empty()) {
       std::fprintf(stderr, "shadebook validate: error: %s\n", err.c_str());
       return 2;
     }
   } else {
-    if (auto err = io::atomic_write(output.empty() ? "-" : output, report); !err.empty()) {
+    if (auto err = io::write_output(output.empty() ? "-" : output, report, "shadebook validate"); !err.empty()) {
       std::fprintf(stderr, "shadebook validate: error: %s\n", err.c_str());
       return 2;
     }

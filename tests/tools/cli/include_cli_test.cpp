@@ -100,11 +100,32 @@ TEST_F(IncludeCli, WritesTheOutputAtomicallyAndLeavesItAloneOnFailure) {
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_THAT(e.path().filename().string(), Not(HasSubstr(".tmp.")));
 }
 
-TEST_F(IncludeCli, AnOutputInAFolderThatDoesNotExist) {
-  auto r = run("-I inc -o nowhere/out.frag shaders/main.frag");
-  EXPECT_EQ(r.status, 1);
-  EXPECT_THAT(r.err, HasSubstr("folder 'nowhere' does not exist"));
+// Outputs in folders that do not exist yet: the folders are made, and said on stderr; an input
+// with errors makes none; a file in the way is an error that names it.
+TEST_F(IncludeCli, AnOutputInAFolderThatDoesNotExistIsMadeAndSaid) {
+  auto r = run("-I inc -o new/dir/out.frag --map maps/out.json -MD -MF deps/out.d shaders/main.frag");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(slurp(dir / "new/dir/out.frag"), HasSubstr("float a()"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "maps/out.json"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "deps/out.d"));
+  EXPECT_THAT(r.err, HasSubstr("shadebook include: created folder 'new/dir'\n"));
+  EXPECT_THAT(r.err, HasSubstr("shadebook include: created folder 'maps'\n"));
+  EXPECT_THAT(r.err, HasSubstr("shadebook include: created folder 'deps'\n"));
+  auto again = run("-I inc -o new/dir/out.frag shaders/main.frag");  // there now: nothing said
+  EXPECT_EQ(again.status, 0);
+  EXPECT_THAT(again.err, Not(HasSubstr("created folder")));
+  write(dir / "bad.frag", "#include \"missing.glsl\"\n");
+  auto bad = run("-o nowhere/out.frag bad.frag");
+  EXPECT_EQ(bad.status, 1);
   EXPECT_FALSE(fs::exists(dir / "nowhere"));
+  write(dir / "afile", "x");
+  auto blocked = run("-I inc -o afile/out.frag shaders/main.frag");
+  EXPECT_EQ(blocked.status, 1);
+  EXPECT_THAT(blocked.err, HasSubstr("cannot write 'afile/out.frag': cannot create folder 'afile': a file is in the way"));
+  auto many = run("-I inc --out-dir flat/tree shaders/main.frag");
+  ASSERT_EQ(many.status, 0) << many.err;
+  EXPECT_THAT(many.err, HasSubstr("shadebook include: created folder 'flat/tree/shaders'\n"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "flat/tree/shaders/main.frag"));
 }
 
 TEST_F(IncludeCli, UnknownOptionsAreUsageErrors) {
@@ -133,9 +154,7 @@ TEST_F(IncludeCli, DepfilesListEveryFileRead) {
   const std::string root = fs::canonical(dir).string();
   EXPECT_EQ(d, "out.frag: \\\n  " + root + "/shaders/main.frag \\\n  " + root + "/shaders/common/a.glsl \\\n  " + root +
                    "/inc/b.glsl\n");
-  ASSERT_EQ(run("-I inc -o out.frag -MD -MF deps/x.d -MT 'my target' shaders/main.frag").status, 1);  // no deps/
-  fs::create_directories(dir / "deps");
-  ASSERT_EQ(run("-I inc -o out.frag -MD -MF deps/x.d -MT 'my target' shaders/main.frag").status, 0);
+  ASSERT_EQ(run("-I inc -o out.frag -MD -MF deps/x.d -MT 'my target' shaders/main.frag").status, 0);  // makes deps/
   EXPECT_EQ(slurp(dir / "deps/x.d").rfind("my\\ target: \\\n", 0), 0u);
 }
 

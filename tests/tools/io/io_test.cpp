@@ -1,10 +1,12 @@
 // tests/tools/io/io_test.cpp: shadebook::io, which include, validate, check and the benchmarks
 // share: depfiles, JSON and HTML/XML text, folders, atomic outputs and whole writes to a pipe.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdio>
 
 #include <filesystem>
 #include <fstream>
@@ -58,6 +60,51 @@ TEST(Files, MakeDirsAndAtomicWriteSayWhatIsInTheWay) {
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(tmp)) ++files;
   EXPECT_EQ(files, 3);  // a, file, out.txt
+  fs::remove_all(tmp);
+}
+
+// What `body` writes on stderr (fd 2 sent to a file meanwhile).
+template <class F>
+std::string stderr_of(const fs::path& file, F&& body) {
+  std::fflush(stderr);
+  const int saved = ::dup(2);
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  ::dup2(fd, 2);
+  ::close(fd);
+  body();
+  std::fflush(stderr);
+  ::dup2(saved, 2);
+  ::close(saved);
+  return slurp(file);
+}
+
+// Every command's outputs (include, validate, check, render, bench check, completion) go through
+// these: the missing folders are made, and said once on stderr; nothing else is made.
+TEST(Files, OutputsInNewFoldersMakeThemAndSaySo) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_io_out_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const fs::path log = tmp / "stderr.txt";
+  std::string err;
+  std::string said = stderr_of(log, [&] { err = write_output((tmp / "a/b/report.json").string(), "{}", "shadebook test"); });
+  EXPECT_EQ(err, "");
+  EXPECT_EQ(slurp(tmp / "a/b/report.json"), "{}");
+  EXPECT_EQ(said, "shadebook test: created folder '" + (tmp / "a/b").string() + "'\n");
+  said = stderr_of(log, [&] { err = write_output((tmp / "a/b/report.json").string(), "{ }", "shadebook test"); });
+  EXPECT_EQ(err, "");
+  EXPECT_EQ(said, "");  // nothing made, nothing said
+  said = stderr_of(log, [&] { err = make_output_dir((tmp / "render/").string(), "shadebook render"); });
+  EXPECT_EQ(err, "");
+  EXPECT_TRUE(fs::is_directory(tmp / "render"));
+  EXPECT_EQ(said, "shadebook render: created folder '" + (tmp / "render/").string() + "'\n");
+  std::ofstream(tmp / "file") << "x";
+  said = stderr_of(log, [&] { err = write_output((tmp / "file/sub/x.txt").string(), "x", "shadebook test"); });
+  EXPECT_EQ(err, "cannot write '" + (tmp / "file/sub/x.txt").string() + "': cannot create folder '" + (tmp / "file").string() +
+                     "': a file is in the way");
+  EXPECT_EQ(said, "");
+  EXPECT_EQ(parent_folder("out/x.glsl"), "out");
+  EXPECT_EQ(parent_folder("x.glsl"), ".");
+  EXPECT_EQ(parent_folder("/x.glsl"), "/");
   fs::remove_all(tmp);
 }
 

@@ -77,9 +77,17 @@ TEST_F(Cli, OutputIsAtomicAndUnwritablePlacesAreRefused) {
   auto r = run("--format json -o report.json ok");
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_TRUE(nlohmann::json::accept(sbtest::slurp(s.path("report.json"))));
-  r = run("-o no/such/folder/report.json ok");
+  // A folder that is not there is made (and said); one that cannot be is refused before any work.
+  r = run("--format json -o no/such/folder/report.json -MF deps/report.d ok");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("shadebook validate: created folder 'no/such/folder'\n"));
+  EXPECT_THAT(r.err, HasSubstr("shadebook validate: created folder 'deps'\n"));
+  EXPECT_TRUE(nlohmann::json::accept(sbtest::slurp(s.path("no/such/folder/report.json"))));
+  EXPECT_THAT(sbtest::slurp(s.path("deps/report.d")), HasSubstr("clean.glsl"));
+  s.write("afile", "x");
+  r = run("-o afile/report.json ok");
   EXPECT_EQ(r.rc, 2);
-  EXPECT_THAT(r.err, HasSubstr("folder 'no/such/folder' does not exist"));
+  EXPECT_THAT(r.err, HasSubstr("cannot create folder 'afile': a file is in the way"));
   std::filesystem::create_directories(s.path("ro"));
   std::filesystem::permissions(s.path("ro"), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
   if (::geteuid() != 0) {

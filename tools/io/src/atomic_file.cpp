@@ -1,5 +1,7 @@
 #include "shadebook/io/atomic_file.hpp"
 
+#include "shadebook/io/text.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -8,16 +10,29 @@
 #include <unistd.h>
 
 namespace shadebook::io {
-namespace {
 
-std::string parent_of(const std::string& path) {
+std::string parent_folder(const std::string& path) {
   auto slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";
   if (slash == 0) return "/";
   return path.substr(0, slash);
 }
 
-}  // namespace
+std::string make_output_dir(const std::string& dir, std::string_view who) {
+  if (dir.empty() || dir == "." || dir == "/") return {};
+  bool created = false;
+  std::string err = make_dirs(dir, &created);
+  if (created)
+    std::fprintf(stderr, "%.*s: created folder '%s'\n", static_cast<int>(who.size()), who.data(), dir.c_str());
+  return err;
+}
+
+std::string write_output(const std::string& path, std::string_view data, std::string_view who) {
+  if (path != "-")
+    if (std::string err = make_output_dir(parent_folder(path), who); !err.empty())
+      return "cannot write '" + path + "': " + err;
+  return atomic_write(path, data);
+}
 
 std::string atomic_write(const std::string& path, std::string_view data) {
   if (path == "-") {
@@ -25,7 +40,7 @@ std::string atomic_write(const std::string& path, std::string_view data) {
       return "cannot write to standard output: " + std::string(std::strerror(errno));
     return {};
   }
-  const std::string dir = parent_of(path);
+  const std::string dir = parent_folder(path);
   struct stat st {};
   if (::stat(dir.c_str(), &st) != 0) return "cannot write '" + path + "': folder '" + dir + "' does not exist";
   if (!S_ISDIR(st.st_mode)) return "cannot write '" + path + "': '" + dir + "' is not a folder";

@@ -66,14 +66,17 @@ std::string markup_escape(std::string_view s) {
   return o;
 }
 
-std::string make_dirs(const std::string& dir) {
+std::string make_dirs(const std::string& dir, bool* created) {
+  if (created) *created = false;
   for (std::size_t i = 1; i <= dir.size(); ++i) {
     if (i != dir.size() && dir[i] != '/') continue;
     const std::string p = dir.substr(0, i);
     struct stat st {};
     if (::stat(p.c_str(), &st) == 0) {
       if (!S_ISDIR(st.st_mode)) return "cannot create folder '" + p + "': a file is in the way";
-    } else if (::mkdir(p.c_str(), 0777) != 0 && errno != EEXIST) {
+    } else if (::mkdir(p.c_str(), 0777) == 0) {
+      if (created) *created = true;
+    } else if (errno != EEXIST) {
       return "cannot create folder '" + p + "': " + std::strerror(errno);
     }
   }

@@ -12,6 +12,18 @@ namespace shadebook::io {
 // "-" writes to standard output.
 std::string atomic_write(const std::string& path, std::string_view data);
 
+// What a command does before it writes into an output folder: makes `dir` and the folders above
+// it where missing and, when it made any, says so on stderr ("shadebook render: created folder
+// 'out'", `who` being "shadebook render"). Returns "" or why the folder cannot be had.
+std::string make_output_dir(const std::string& dir, std::string_view who);
+
+// A command's output file: the folders above `path` made where missing (make_output_dir), then
+// atomic_write. Every command that writes a file the user names goes through this.
+std::string write_output(const std::string& path, std::string_view data, std::string_view who);
+
+// The folder a file `path` goes into: "out" for "out/x.glsl", "." for "x.glsl", "/" for "/x".
+std::string parent_folder(const std::string& path);
+
 // Writes all of `data` to the file descriptor (a pipe between processes), through short writes
 // and EINTR; false when the descriptor fails (a reader that went away).
 bool write_all(int fd, std::string_view data);

@@ -19,7 +19,8 @@ std::string json_quote(std::string_view s);
 std::string markup_escape(std::string_view s);
 
 // Creates `dir` and the folders above it that do not exist; returns "" or why not
-// ("cannot create folder 'out/x': a file is in the way").
-std::string make_dirs(const std::string& dir);
+// ("cannot create folder 'out/x': a file is in the way"). `created`, when given, is set to whether
+// any folder was made.
+std::string make_dirs(const std::string& dir, bool* created = nullptr);
 
 }  // namespace shadebook::io
