@@ -598,13 +598,21 @@ std::string describe(const Result& r) {
   o << "  samples " << r.samples << " (" << r.in_domain << " in domain, " << r.off_domain << " off domain, "
     << r.off_domain_nonfinite << " of those not finite)\n";
   char buf[256];
-  std::snprintf(buf, sizeof buf, "  max ulp %.3g, max abs %.3g (%a), budget ratio %.3g\n", r.max_ulp, r.max_abs,
-                r.max_abs, r.budget_ratio);
-  o << buf;
+  // An error is "not finite" when the GPU gave NaN or Inf (never printf's "inf" where a number is meant).
+  auto error_text = [](double v, const char* format) {
+    if (!std::isfinite(v)) return std::string("not finite");
+    char b[64];
+    std::snprintf(b, sizeof b, format, v);
+    return std::string(b);
+  };
+  auto value_text = [](double v) { return std::isnan(v) ? std::string("NaN") : std::isinf(v) ? std::string(v > 0 ? "+Inf" : "-Inf") : hex(v); };
+  o << "  max ulp " << error_text(r.max_ulp, "%.3g") << ", max abs " << error_text(r.max_abs, "%.3g");
+  if (std::isfinite(r.max_abs)) o << " (" << hex(r.max_abs) << ")";
+  o << ", budget ratio " << error_text(r.budget_ratio, "%.3g") << "\n";
   auto show = [&](const char* what, const Worst& w) {
     if (!w.set) return;
-    std::snprintf(buf, sizeof buf, "%s: %s = %a (gpu) vs %a (reference), budget %a, at ", what, w.output.c_str(),
-                  static_cast<double>(w.gpu), w.ref, w.budget);
+    std::snprintf(buf, sizeof buf, "%s: %s = %s (gpu) vs %s (reference), budget %s, at ", what, w.output.c_str(),
+                  value_text(static_cast<double>(w.gpu)).c_str(), value_text(w.ref).c_str(), value_text(w.budget).c_str());
     o << "  " << buf << w.input << "\n";
   };
   show("worst ratio", r.worst_ratio);

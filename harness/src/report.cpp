@@ -4,11 +4,13 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/text.hpp"
@@ -53,7 +55,11 @@ std::string column_title(const Matrix& m, const std::string& c) {
   return stages.size() > 1 ? c : c.substr(0, c.find(' '));
 }
 
-std::string ratio(double v) {
+// A cell's error-to-budget ratio as text: "0.12", "3.4e+03"; "NaN/Inf" where the GPU gave a value
+// that is not finite (the ratio is then unbounded: never printed as "inf").
+std::string ratio(const Result& r) {
+  const double v = r.budget_ratio;
+  if (!std::isfinite(v)) return r.first_nonfinite.set ? "NaN/Inf" : "unbounded";
   char buf[32];
   if (v >= 100) std::snprintf(buf, sizeof buf, "%.3g", v);
   else std::snprintf(buf, sizeof buf, "%.2f", v);
@@ -64,29 +70,44 @@ std::string ratio(double v) {
 std::string cell_text(const Result* r) {
   if (!r) return "";
   switch (r->status) {
-    case Status::pass: return ratio(r->budget_ratio);
-    case Status::fail: return (r->known.empty() ? "FAIL " : "known ") + ratio(r->budget_ratio);
+    case Status::pass: return ratio(*r);
+    case Status::fail: return (r->known.empty() ? "FAIL " : "known ") + ratio(*r);
     case Status::error: return "ERROR";
     case Status::unsupported: return "n/a";
   }
   return "?";
 }
 
+bool is_known(const Result& r) { return r.status == Status::fail && !r.known.empty(); }
+
+// Orders cells by budget ratio, largest first (ties by configuration, target, stage, function).
+bool closer_to_budget(const Result* a, const Result* b) {
+  if (a->budget_ratio != b->budget_ratio) return a->budget_ratio > b->budget_ratio;
+  return std::tie(a->backend, a->driver, a->target, a->stage, a->file, a->function) <
+         std::tie(b->backend, b->driver, b->target, b->stage, b->file, b->function);
+}
+
+// "egl/llvmpipe (llvmpipe ...): 1806/1819 pass, worst budget ratio 0.88, 13 known deviations (worst
+// ratio NaN/Inf), 503 not applicable": the known deviations' ratio apart from the others'.
 std::string config_line(const std::vector<Result>& results, const std::string& cfg) {
-  std::size_t pass = 0, total = 0, na = 0;
-  double worst = 0;
+  std::size_t pass = 0, total = 0, na = 0, known = 0;
+  const Result *worst = nullptr, *worst_known = nullptr;
   std::string renderer;
   for (const auto& r : results) {
     if (r.backend + "/" + r.driver != cfg) continue;
     if (r.status == Status::unsupported) { ++na; continue; }
     ++total;
     pass += r.pass();
-    worst = std::max(worst, r.budget_ratio);
     if (renderer.empty() && !r.renderer.empty()) renderer = r.renderer;
+    if (r.status == Status::error) continue;
+    const Result*& w = is_known(r) ? worst_known : worst;
+    known += is_known(r);
+    if (!w || closer_to_budget(&r, w)) w = &r;
   }
   std::ostringstream o;
-  o << cfg << " (" << (renderer.empty() ? "no context" : renderer) << "): " << pass << "/" << total
-    << " pass, worst budget ratio " << ratio(worst);
+  o << cfg << " (" << (renderer.empty() ? "no context" : renderer) << "): " << pass << "/" << total << " pass";
+  if (worst) o << ", worst budget ratio " << ratio(*worst);
+  if (known) o << ", " << known << " known deviation" << (known == 1 ? "" : "s") << " (worst ratio " << ratio(*worst_known) << ")";
   if (na) o << ", " << na << " not applicable";
   return o.str();
 }
@@ -182,11 +203,47 @@ Summary summarize(const std::vector<Result>& results) {
   return s;
 }
 
-std::string report_text(const std::vector<Result>& results, const RunInfo& info) {
+std::string report_text(const std::vector<Result>& results, const RunInfo& info, bool verbose) {
   Matrix m = build(results);
+  const Summary sum = summarize(results);
   std::ostringstream o;
-  o << "shadebook check: " << header_line(results, info) << "\n";
+  // The verdict first, then what needs a look: failures, known deviations with their reasons, the
+  // cells closest to their budget. The whole matrix only when asked (and in json, md, html).
+  o << "shadebook check: " << (sum.ok() ? "PASSED" : "FAILED") << ": " << header_line(results, info) << "\n";
   for (const auto& n : info.notes) o << "note: " << n << "\n";
+  o << "\n";
+  for (const auto& cfg : m.configs) o << "  " << config_line(results, cfg) << "\n";
+  auto p = problems(results);
+  if (!p.empty()) {
+    o << "\n" << p.size() << " problem" << (p.size() == 1 ? "" : "s") << ":\n";
+    for (const Result* r : p) o << describe(*r);
+  }
+  auto k = known_list(results);
+  if (!k.empty()) {
+    o << "\n" << k.size() << " known failures (driver deviations, not counted against the check):\n";
+    for (const Result* r : k)
+      o << "  " << r->backend << "/" << r->driver << " " << r->target << "/" << r->stage << " " << r->key << " (ratio "
+        << ratio(*r) << "): " << r->known << "\n";
+  }
+  std::vector<const Result*> passing;
+  for (const auto& r : results)
+    if (r.status == Status::pass) passing.push_back(&r);
+  std::sort(passing.begin(), passing.end(), closer_to_budget);
+  const std::size_t shown = std::min<std::size_t>(passing.size(), 10);
+  if (shown > 0) {
+    o << "\nthe " << shown << " passing cells closest to their budget (1.00 = the edge of what the spec allows):\n";
+    for (std::size_t i = 0; i < shown; ++i) {
+      const Result& r = *passing[i];
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "  %6s  %-16s %-11s", ratio(r).c_str(), (r.backend + "/" + r.driver).c_str(),
+                    (r.target + " " + r.stage).c_str());
+      o << buf << r.function << "  [" << r.file << "]\n";
+    }
+  }
+  if (!verbose) {
+    o << "\nthe whole matrix (function x target x stage): --verbose, or --format md|html|json\n";
+    return o.str();
+  }
   std::size_t w = 8;
   for (const auto& row : m.rows) w = std::max(w, row.second.size());
   w = std::min<std::size_t>(w, 72);
@@ -216,17 +273,6 @@ std::string report_text(const std::vector<Result>& results, const RunInfo& info)
       }
       o << "\n";
     }
-  }
-  auto p = problems(results);
-  if (!p.empty()) {
-    o << "\n" << p.size() << " problems:\n";
-    for (const Result* r : p) o << describe(*r);
-  }
-  auto k = known_list(results);
-  if (!k.empty()) {
-    o << "\n" << k.size() << " known failures (not counted against the check):\n";
-    for (const Result* r : k)
-      o << "  " << r->backend << "/" << r->driver << " " << r->target << " " << r->key << ": " << r->known << "\n";
   }
   return o.str();
 }

@@ -168,6 +168,15 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
     return it->second;
   };
 
+  // Every function run (function x target x stage) this configuration makes, for the progress.
+  Progress progress{c.name(), "", 0, 0};
+  for (pp::Target t : pp::all_targets)
+    if (o.targets.empty() || std::find(o.targets.begin(), o.targets.end(), t) != o.targets.end())
+      for (const Function* f : fns) {
+        auto ts = targets_of(*f, o);
+        if (std::find(ts.begin(), ts.end(), t) != ts.end()) progress.total += o.stages.size();
+      }
+
   for (pp::Target t : pp::all_targets) {
     if (!o.targets.empty() && std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) continue;
     for (Stage s : o.stages) {
@@ -214,7 +223,10 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
           r.status = Status::error;
           r.message = ctx_error;
         } else {
-          if (o.progress) o.progress(c.name(), f->sig.name + " " + r.target);
+          if (o.progress) {
+            progress.what = f->sig.name + " " + r.target + " " + r.stage;
+            o.progress(progress);
+          }
           const Prepared& p = prepared(*f);
           if (!p.error.empty()) {
             r.status = Status::error;
@@ -232,6 +244,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
           }
         }
         results.push_back(std::move(r));
+        ++progress.done;
       }
       if (ex) add(tm.executor, ex->timings());
     }
@@ -387,8 +400,8 @@ using io::write_all;
 [[noreturn]] void worker_main(int fd, const Config& c, const Library& lib, RunOptions o, const PreparedSet* pre) {
   if (c.driver == "vendor") ::unsetenv("GALLIUM_DRIVER");
   else ::setenv("GALLIUM_DRIVER", c.driver.c_str(), 1);
-  o.progress = [fd](const std::string&, const std::string& what) {
-    write_all(fd, json{{"progress", what}}.dump() + "\n");
+  o.progress = [fd](const Progress& p) {
+    write_all(fd, json{{"progress", p.what}, {"done", p.done}, {"total", p.total}}.dump() + "\n");
   };
   int status = 0;
   try {
@@ -415,7 +428,7 @@ void consume(Worker& w, const RunOptions& o) {
     if (j.is_discarded()) continue;
     if (j.contains("progress")) {
       w.last = j["progress"].get<std::string>();
-      if (o.progress) o.progress(w.config.name(), w.last);
+      if (o.progress) o.progress({w.config.name(), w.last, j.value("done", std::size_t{0}), j.value("total", std::size_t{0})});
     } else if (j.contains("results")) {
       for (const auto& r : j["results"]) w.results.push_back(result_from_json(r));
       if (j.contains("timings")) w.timings = timings_from_json(j["timings"]);
@@ -434,7 +447,7 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   std::vector<Worker> workers(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) workers[i].config = configs[i];
   // Inputs and expectations once, in the parent: every worker inherits them.
-  if (o.progress) o.progress("reference", "inputs and double-precision references");
+  if (o.progress) o.progress({"reference", "inputs and double-precision references", 0, 0});
   const PreparedSet pre = prepare_all(lib, o);
   const double prepared = since(started);
   std::size_t next = 0, running = 0;

@@ -1,7 +1,15 @@
 // tests/harness/check_cli_test.cpp: `shadebook check` as a user runs it: exit statuses, the four
 // formats, -o written atomically, the seed reproducing the inputs.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <pty.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <regex>
+#include <tuple>
 
 #include <cstdio>
 #include <filesystem>
@@ -98,12 +106,93 @@ TEST(CheckCli, JsonHasOneRecordPerFunctionAndConfiguration) {
   fs::remove(again);
 }
 
+// `shadebook check ARGS` with stderr on a terminal (a pseudo-terminal): what the terminal shows,
+// and the report on stdout.
+struct TerminalRun {
+  int status = -1;
+  std::string terminal, out;
+};
+TerminalRun run_on_terminal(const std::string& args) {
+  TerminalRun t;
+  int master = -1, slave = -1;
+  if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) {
+    ADD_FAILURE() << "openpty failed";
+    return t;
+  }
+  int out[2];
+  if (::pipe(out) != 0) return t;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(master);
+    ::close(out[0]);
+    ::dup2(slave, 2);
+    ::dup2(out[1], 1);
+    ::execl("/bin/sh", "sh", "-c", (std::string(SHADEBOOK_EXE) + " check " + args).c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(slave);
+  ::close(out[1]);
+  ::fcntl(master, F_SETFL, O_NONBLOCK);
+  ::fcntl(out[0], F_SETFL, O_NONBLOCK);
+  char buf[4096];
+  for (bool open_out = true, open_tty = true; open_out || open_tty;) {
+    bool got = false;
+    for (auto [fd, into, open] : {std::tuple{out[0], &t.out, &open_out}, std::tuple{master, &t.terminal, &open_tty}}) {
+      if (!*open) continue;
+      const ssize_t n = ::read(fd, buf, sizeof buf);
+      if (n > 0) into->append(buf, static_cast<std::size_t>(n)), got = true;
+      else if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) *open = false;  // EIO: the terminal closed
+    }
+    if (!got) ::usleep(20000);
+  }
+  ::close(master);
+  ::close(out[0]);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  t.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return t;
+}
+
+// Progress on a terminal only: the configuration, its function runs done of their total and the
+// time since the start, redrawn on one line and erased at the end; none with --quiet or when
+// stderr is not a terminal. The report is the same either way.
+TEST(CheckCli, ProgressShowsOnATerminalOnly) {
+  TerminalRun t = run_on_terminal(kQuick);
+  EXPECT_EQ(t.status, 0) << t.terminal << t.out;
+  EXPECT_NE(t.terminal.find("shadebook check 0:0"), std::string::npos) << t.terminal;
+  EXPECT_NE(t.terminal.find("validating the library"), std::string::npos) << t.terminal;
+  EXPECT_TRUE(std::regex_search(t.terminal, std::regex("egl/llvmpipe [0-9]+/24 functions \\(sb_lerp (gl330|es300) (frag|vert|comp)\\)")))
+      << t.terminal;
+  EXPECT_EQ(t.terminal.substr(t.terminal.size() - 4), "\r\033[K") << "the line is not erased at the end";
+  EXPECT_NE(t.out.find("shadebook check: PASSED"), std::string::npos) << t.out;
+  TerminalRun quiet = run_on_terminal(kQuick + "--quiet");
+  EXPECT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.terminal, "");
+  const std::regex seconds(", [0-9.]+ s\\)");  // the report is the same but for its time
+  EXPECT_EQ(std::regex_replace(quiet.out, seconds, ""), std::regex_replace(t.out, seconds, ""));
+  CliRun piped = run(kQuick);  // stderr into a pipe
+  EXPECT_EQ(piped.out.find("\033[K"), std::string::npos);
+  EXPECT_EQ(piped.out.find("functions ("), std::string::npos) << piped.out;
+}
+
+// The text report: the verdict, a line per configuration, and the cells closest to their budget;
+// the whole matrix only with --verbose (and always in md, html).
 TEST(CheckCli, TextMarkdownAndHtmlShowTheMatrix) {
   CliRun text = run(kQuick);
   EXPECT_EQ(text.status, 0) << text.out;
+  EXPECT_EQ(text.out.rfind("shadebook check: PASSED: 20 of 20 cells pass, 4 not applicable (seed", 0), 0u) << text.out;
   EXPECT_NE(text.out.find("egl/llvmpipe (llvmpipe"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("vec3 sb_lerp(vec3 a, vec3 b, float t)"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("gl330"), std::string::npos);
+  EXPECT_NE(text.out.find("the 10 passing cells closest to their budget"), std::string::npos) << text.out;
+  EXPECT_TRUE(std::regex_search(text.out, std::regex("\n    [0-9.]+  egl/llvmpipe +(gl330|es300) (frag|vert|comp) +[a-z0-9]+ sb_lerp\\(")))
+      << text.out;
+  EXPECT_NE(text.out.find("--verbose, or --format md|html|json"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("  function "), std::string::npos) << "the matrix without --verbose:\n" << text.out;
+  EXPECT_LT(std::count(text.out.begin(), text.out.end(), '\n'), 25) << text.out;
+  CliRun verbose = run(kQuick + "--verbose");
+  EXPECT_EQ(verbose.status, 0);
+  EXPECT_NE(verbose.out.find("  function "), std::string::npos) << verbose.out;
+  EXPECT_NE(verbose.out.find("vec3 sb_lerp(vec3 a, vec3 b, float t)"), std::string::npos) << verbose.out;
+  EXPECT_NE(verbose.out.find("gl330"), std::string::npos);
   CliRun md = run(kQuick + "--format md");
   EXPECT_NE(md.out.find("| `vec3 sb_lerp(vec3 a, vec3 b, float t)` |"), std::string::npos) << md.out;
   CliRun html = run(kQuick + "--format html");
@@ -149,7 +238,7 @@ TEST(CheckCli, ALibraryThatDoesNotValidateIsNotRunOnGl) {
   EXPECT_NE(r.out.find("does not validate"), std::string::npos) << r.out;
   CliRun skipped = run("--glsl " + (tmp / "glsl").string() + " --filter sb_lerp --no-validate --targets gl330");
   EXPECT_EQ(skipped.status, 1);
-  EXPECT_NE(skipped.out.find("ERROR"), std::string::npos) << skipped.out;  // the GL compile names it instead
+  EXPECT_NE(skipped.out.find("does not compile"), std::string::npos) << skipped.out;  // the GL compile names it instead
   fs::remove_all(tmp);
 }
 
@@ -163,8 +252,55 @@ TEST(CheckCli, KnownFailuresAreShownButDoNotFailTheCheck) {
     EXPECT_EQ(known.status, 0) << known.out;
     EXPECT_NE(known.out.find("1 known failures"), std::string::npos) << known.out;
     EXPECT_NE(known.out.find("llvmpipe es100 fp16 return"), std::string::npos) << known.out;
+    // The known deviation's ratio is given apart from the passing cells' worst.
+    EXPECT_TRUE(std::regex_search(known.out, std::regex("1/2 pass, worst budget ratio 0[.][0-9]+, 1 known deviation \\(worst ratio [0-9.e+]+\\)")))
+        << known.out;
   }
   EXPECT_EQ(run(cell + "--known /nonexistent.txt").status, 2);
+}
+
+// A GPU result that is not finite makes the cell's ratio unbounded: every report says "NaN/Inf"
+// (JSON: null), never printf's "inf", and a known deviation's ratio stays apart from the others'.
+TEST(CheckCli, NoInfWhereANumberIsMeant) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_nonfinite_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  fs::copy(SHADEBOOK_SOURCE_DIR "/glsl", tmp / "glsl", fs::copy_options::recursive);
+  const fs::path f = tmp / "glsl/shadebook/interpolation/lerp.glsl";
+  std::string text = slurp(f);
+  const std::string body = "return (1.0 - t) * a + t * b;";
+  ASSERT_NE(text.find(body), std::string::npos);
+  text.replace(text.find(body), body.size(), "return (1.0 - t) * a + t * b + 1.0 / (t - t);");  // +-Inf or NaN
+  std::ofstream(f) << text;
+  const std::string cell = "--no-validate --glsl " + (tmp / "glsl").string() +
+                           " --backend egl --driver llvmpipe --targets gl330 --stages frag --samples 256 --filter 'sb_lerp' ";
+  std::ofstream(tmp / "known.txt") << "egl/llvmpipe gl330 sb_lerp(float,float,float)  # planted: divides by zero\n";
+  const std::regex inf("\\binf\\b");
+  for (const std::string format : {"text", "md", "html"}) {
+    CliRun r = run(cell + "--verbose --format " + format);
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_FALSE(std::regex_search(r.out, inf)) << format << ":\n" << r.out;
+    EXPECT_NE(r.out.find("FAIL NaN/Inf"), std::string::npos) << format << ":\n" << r.out;
+    CliRun known = run(cell + "--verbose --format " + format + " --known " + (tmp / "known.txt").string());
+    EXPECT_EQ(known.status, 0) << known.out;
+    EXPECT_FALSE(std::regex_search(known.out, inf)) << format << ":\n" << known.out;
+    EXPECT_NE(known.out.find("known NaN/Inf"), std::string::npos) << format << ":\n" << known.out;
+    EXPECT_NE(known.out.find(", 1 known deviation (worst ratio NaN/Inf)"), std::string::npos) << format << ":\n" << known.out;
+    EXPECT_TRUE(std::regex_search(known.out, std::regex("pass, worst budget ratio 0[.][0-9]+, 1 known deviation"))) << known.out;
+  }
+  CliRun text_report = run(cell);
+  EXPECT_NE(text_report.out.find("budget ratio not finite"), std::string::npos) << text_report.out;
+  const fs::path json = tmp / "r.json";
+  run(cell + "--format json -o " + json.string());
+  nlohmann::json j = nlohmann::json::parse(slurp(json));
+  bool found = false;
+  for (const auto& rec : j["results"])
+    if (rec["key"] == "sb_lerp(float,float,float)") {
+      found = true;
+      EXPECT_TRUE(rec["budget_ratio"].is_null()) << rec.dump(2);
+    }
+  EXPECT_TRUE(found);
+  fs::remove_all(tmp);
 }
 
 TEST(CheckCli, AHungWorkerIsKilledAndReported) {

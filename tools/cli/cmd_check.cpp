@@ -2,6 +2,7 @@
 // every library function on real GL (Mesa llvmpipe and softpipe through EGL and OSMesa, a vendor
 // driver through EGL's device platform where there is one) and compares it with its CPU
 // reference under error budgets derived from the GLSL spec (harness/README.md).
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,8 +28,63 @@ namespace {
 struct Cli {
   std::string backend = "all", driver = "all", format = "text", output, glsl, known_file;
   std::vector<std::string> stages;
-  bool strict = false, no_validate = false;
+  bool strict = false, no_validate = false, quiet = false, verbose = false;
   harness::RunOptions o;
+};
+
+// On a terminal, one line on stderr redrawn as the check runs: the phase or, per configuration,
+// the function runs done of its total, the running one, and the time since the start.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool on) : on_(on), start_(std::chrono::steady_clock::now()) {}
+  ~ProgressLine() { clear(); }
+  void phase(const std::string& what) {
+    phase_ = what;
+    draw();
+  }
+  void update(const harness::Progress& p) {
+    if (p.config == "reference") {
+      phase(p.what);
+      return;
+    }
+    phase_.clear();
+    auto it = std::find_if(configs_.begin(), configs_.end(), [&](const auto& c) { return c.config == p.config; });
+    if (it == configs_.end()) configs_.push_back(p);
+    else *it = p;
+    draw();
+  }
+  void clear() {
+    if (on_ && drawn_) std::fputs("\r\033[K", stderr), std::fflush(stderr);
+    drawn_ = false;
+  }
+
+ private:
+  void draw() {
+    if (!on_) return;
+    const long s = static_cast<long>(std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    char clock[32];
+    std::snprintf(clock, sizeof clock, "%ld:%02ld", s / 60, s % 60);
+    std::string line = std::string("shadebook check ") + clock + "  ";
+    if (!phase_.empty()) {
+      line += phase_;
+    } else {
+      for (const auto& c : configs_) {
+        line += c.config + " " + std::to_string(c.done) + "/" + std::to_string(c.total) + " functions";
+        if (c.done < c.total) line += " (" + c.what + ")";
+        line += "  ";
+      }
+    }
+    struct winsize ws {};
+    const std::size_t width = ::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1 ? ws.ws_col - 1u : 79u;
+    if (line.size() > width) line.resize(width);
+    std::fprintf(stderr, "\r\033[K%s", line.c_str());
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  bool on_, drawn_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::string phase_;
+  std::vector<harness::Progress> configs_;
 };
 
 // The validator first (tools/validate): every library file compiled by glslang for every target
@@ -57,6 +113,8 @@ int run_check(Cli& cli) {
   const std::string &backend = cli.backend, &driver = cli.driver, &format = cli.format, &output = cli.output;
   std::string &glsl = cli.glsl, &known_file = cli.known_file;
   const bool strict = cli.strict, validate = !cli.no_validate;
+  // Progress only for a person watching: stderr a terminal, and not --quiet.
+  ProgressLine progress(!cli.quiet && ::isatty(2) != 0);
   if (!cli.stages.empty()) {
     o.stages.clear();
     for (const auto& s : cli.stages) o.stages.push_back(*harness::parse_stage(s));
@@ -86,7 +144,9 @@ int run_check(Cli& cli) {
   double validate_seconds = 0;
   if (validate) {
     const auto t0 = std::chrono::steady_clock::now();
+    progress.phase("validating the library (glslang, every target each file claims)");
     int v = validate_first(glsl);
+    progress.clear();
     if (v != 0) return v;
     validate_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -125,16 +185,10 @@ int run_check(Cli& cli) {
   }
   if (configs.empty()) return usage_error("check", "no configuration matches --backend " + backend + " --driver " + driver);
 
-  const bool tty = ::isatty(2) != 0;
-  if (tty) {
-    o.progress = [](const std::string& config, const std::string& what) {
-      std::fprintf(stderr, "\r\033[K[%s] %s", config.c_str(), what.c_str());
-      std::fflush(stderr);
-    };
-  }
+  o.progress = [&progress](const harness::Progress& p) { progress.update(p); };
   harness::RunStats stats;  // where the time went: the JSON report's "timings" (shadebook bench check)
   std::vector<harness::Result> results = harness::run_isolated(configs, lib, o, &stats);
-  if (tty) std::fprintf(stderr, "\r\033[K");
+  progress.clear();
   harness::mark_known(known, results);
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.timings = &stats;
@@ -143,14 +197,14 @@ int run_check(Cli& cli) {
   std::string text = format == "json" ? harness::report_json(results, info)
                      : format == "md" ? harness::report_markdown(results, info)
                      : format == "html" ? harness::report_html(results, info)
-                                        : harness::report_text(results, info);
+                                        : harness::report_text(results, info, cli.verbose);
   std::string err = io::write_output(output.empty() ? "-" : output, text, "shadebook check");
   if (!err.empty()) {
     std::fprintf(stderr, "shadebook check: error: %s\n", err.c_str());
     return 1;
   }
   harness::Summary s = harness::summarize(results);
-  if (!output.empty() || format != "text") {
+  if (!cli.quiet && (!output.empty() || format != "text")) {
     std::fprintf(stderr, "shadebook check: %zu of %zu cells pass, %zu fail, %zu known failures, %zu errors (seed %llu)\n",
                  s.passed, s.cells - s.unsupported, s.failed, s.known, s.errors, static_cast<unsigned long long>(o.seed));
   }
@@ -193,6 +247,10 @@ Runner define(Definition& d) {
          Complete::file);
   d.flag("--strict", cli->strict, "known deviations fail the check too");
   d.flag("--no-validate", cli->no_validate, "skip the validator (glslang for every claimed target, and the lint)");
+  d.flag("-v,--verbose", cli->verbose,
+         "the text report with the whole matrix (function x target x stage per\n"
+         "configuration; json, md and html always have it)");
+  d.flag("-q,--quiet", cli->quiet, "no progress on the terminal, no summary line on stderr");
   d.footer("exit status: 0 every cell passes, 1 any failure or error (or nothing could run), 2 usage errors");
   return [cli] { return run_check(*cli); };
 }

@@ -3,7 +3,8 @@
 // Every format carries the same facts: the matrix of functions (one row per overload) against
 // configurations (backend / driver, then target and stage), each cell the error-to-budget ratio
 // (1.0 = at the edge of what the spec allows) or why there is none; then one entry per failure
-// with its worst input in %a. JSON holds one record per function and configuration.
+// with its worst input in %a. JSON holds one record per function and configuration. The text
+// report puts the verdict and what needs a look first and carries the matrix only when verbose.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +47,10 @@ std::string known_reason(const std::vector<KnownFailure>& list, const Result& r)
 void mark_known(const std::vector<KnownFailure>& list, std::vector<Result>& results);
 Summary summarize(const std::vector<Result>& results);
 
-std::string report_text(const std::vector<Result>& results, const RunInfo& info);
+// The text report: the verdict, a line per configuration (the known deviations' worst ratio apart),
+// the problems, the known failures with their reasons, and the 10 passing cells closest to their
+// budget; with `verbose`, the whole matrix too (json, md and html always carry it).
+std::string report_text(const std::vector<Result>& results, const RunInfo& info, bool verbose = false);
 std::string report_json(const std::vector<Result>& results, const RunInfo& info);
 std::string report_markdown(const std::vector<Result>& results, const RunInfo& info);
 std::string report_html(const std::vector<Result>& results, const RunInfo& info);

@@ -31,6 +31,14 @@ struct Config {
   std::string name() const { return backend + "/" + driver; }
 };
 
+// What a run is doing, for a progress display: `config` ("egl/llvmpipe", or "reference" while the
+// parent makes inputs and references), `what` ("sb_lerp gl330 frag"), and how many of the
+// configuration's function runs (one function on one target and stage) are done of `total`.
+struct Progress {
+  std::string config, what;
+  std::size_t done = 0, total = 0;
+};
+
 struct RunOptions {
   std::string glsl_root;                 // the library (or a copy of it)
   std::vector<pp::Target> targets;       // empty: every target a function claims
@@ -42,7 +50,7 @@ struct RunOptions {
   Grid grid{};
   int jobs = 2;                          // worker processes at once
   int timeout_s = 900;                   // a worker still running after this is killed (an error row)
-  std::function<void(const std::string& config, const std::string& what)> progress;  // may be empty
+  std::function<void(const Progress&)> progress;  // may be empty
 };
 
 // The context a target's kernels run in (the compute stage asks for GL 4.3 / GLES 3.1 at least).
