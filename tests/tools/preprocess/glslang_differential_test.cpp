@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -33,17 +34,18 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// glslang's side: "x" beside the including file, then the roots; <x> the roots only.
+// glslang's side: "x" beside the including file, then the roots; <x> the roots only. As
+// glslangValidator's DirStackFileIncluder (glslang/StandAlone) does, '\\' in a name is a '/'.
 class Includer : public glslang::TShader::Includer {
  public:
   explicit Includer(std::vector<fs::path> roots) : roots_(std::move(roots)) {}
   IncludeResult* includeLocal(const char* name, const char* includer, size_t) override {
     fs::path dir = fs::path(includer).parent_path();
-    return open(dir / name);
+    return open(dir / slashes(name));
   }
   IncludeResult* includeSystem(const char* name, const char*, size_t) override {
     for (const auto& r : roots_)
-      if (auto* res = open(r / name)) return res;
+      if (auto* res = open(r / slashes(name))) return res;
     return nullptr;
   }
   void releaseInclude(IncludeResult* r) override {
@@ -53,6 +55,10 @@ class Includer : public glslang::TShader::Includer {
   }
 
  private:
+  static std::string slashes(std::string name) {
+    std::replace(name.begin(), name.end(), '\\', '/');
+    return name;
+  }
   IncludeResult* open(const fs::path& p) {
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) return nullptr;

@@ -87,6 +87,28 @@ TEST(Preprocess, QuotedIncludesLookBesideTheIncluderFirstAngledOnlyInRoots) {
   EXPECT_THAT(r.text, Not(HasSubstr("// y beside")));
 }
 
+// glslang's own include test writes `#include "inc2\bar.h"`: '\' separates folders, beside the
+// includer and in the roots, and the file is the same file as with '/' (included once).
+TEST(Preprocess, BackslashesInIncludeNamesSeparateFolders) {
+  Tree t;
+  t.host.add("/src/main.frag",
+             "#include \"inc2\\bar.h\"\n#include <deep\\er\\x.glsl>\n#include \"inc2/bar.h\"\nvoid main() {}\n");
+  t.host.add("/src/inc2/bar.h", "#pragma once\nfloat bar() { return 1.0; }\n");
+  t.host.add("/lib/deep/er/x.glsl", "// x in lib\n");
+  auto r = t.run("/src/main.frag");
+  ASSERT_TRUE(r.ok) << t.errors();
+  EXPECT_THAT(r.text, HasSubstr("float bar() { return 1.0; }"));
+  EXPECT_EQ(r.text.find("float bar()"), r.text.rfind("float bar()"));  // once
+  EXPECT_THAT(r.text, HasSubstr("// x in lib"));
+  EXPECT_THAT(r.dependencies, ::testing::Contains("/src/inc2/bar.h"));
+  // A name that is not there is quoted as written.
+  Tree u;
+  u.host.add("/src/main.frag", "#include \"inc2\\nope.h\"\n");
+  EXPECT_FALSE(u.run("/src/main.frag").ok);
+  EXPECT_EQ(first_error(u).message, "cannot find 'inc2\\nope.h'");
+  EXPECT_THAT(u.errors(), HasSubstr("searched: /src/inc2/nope.h"));
+}
+
 TEST(Preprocess, RootsAreSearchedInOrder) {
   Tree t;
   t.options.include_dirs = {"/first", "/second"};

@@ -14,6 +14,12 @@ find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 shadebook_test(glslang_differential_test SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/preprocess/glslang_differential_test.cpp
   LIBS shadebook::preprocess glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
   SPIRV-Tools-opt SPIRV-Tools-static)
+# The corpus's backslash.frag (include names written with '\\', as glslang's own Test/include.vert)
+# compiles with glslangValidator's own includer too: the differential's includer does as glslang does.
+add_test(NAME preprocess.glslang_own_includer_takes_backslashes
+  COMMAND glslangValidator -V --target-env vulkan1.0 -o ${CMAKE_CURRENT_BINARY_DIR}/backslash.spv
+          ${PROJECT_SOURCE_DIR}/tests/tools/preprocess/data/differential/backslash.frag)
+set_tests_properties(preprocess.glslang_own_includer_takes_backslashes PROPERTIES LABELS validate)
 
 # The installed package used by a consumer project (tests/install/): configures and builds a tiny
 # project, so it runs serially and takes some seconds.

@@ -560,12 +560,16 @@ class Run {
   // -- include resolution
   FileInfo* resolve_include(const FileInfo& from, const LogicalLine& ll, const std::string& name, bool angled) {
     const int line = ll.first + 1;
+    // '\' separates folders in an include name, as in glslang's own includer and the Windows
+    // tools that write such names: "inc2\bar.h" is inc2/bar.h (messages quote the name as written).
+    std::string path = name;
+    std::replace(path.begin(), path.end(), '\\', '/');
     std::vector<std::string> candidates;
-    if (!name.empty() && name[0] == '/') {
-      candidates.push_back(name);
+    if (!path.empty() && path[0] == '/') {
+      candidates.push_back(path);
     } else {
-      if (!angled) candidates.push_back(dir_of(from.canonical) + "/" + name);
-      for (const auto& r : roots_) candidates.push_back((r == "/" ? "" : r) + "/" + name);
+      if (!angled) candidates.push_back(dir_of(from.canonical) + "/" + path);
+      for (const auto& r : roots_) candidates.push_back((r == "/" ? "" : r) + "/" + path);
     }
     std::vector<std::string> searched;
     std::set<std::string> tried;
