@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 extern char** environ;
 
@@ -70,7 +71,8 @@ std::string load_average() {
 bool on_path(const std::string& program) { return run({program, "--version"}).status == 0; }
 
 std::string scratch_dir(const std::string& what) {
-  std::string tmpl = "/tmp/shadebook-bench-" + what + "-XXXXXX";
+  const char* tmp = std::getenv("TMPDIR");
+  std::string tmpl = std::string(tmp && *tmp ? tmp : "/tmp") + "/shadebook-bench-" + what + "-XXXXXX";
   if (::mkdtemp(tmpl.data()) == nullptr) {
     std::fprintf(stderr, "shadebook bench %s: error: cannot create a scratch folder\n", what.c_str());
     return "";

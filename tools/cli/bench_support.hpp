@@ -23,7 +23,7 @@ std::string fixed(double v, int decimals = 3);
 std::string self_exe();            // this program, for timing it as a separate process
 std::string load_average();        // 1-minute load, "?" when unknown
 bool on_path(const std::string& program);
-// A fresh folder "/tmp/shadebook-bench-<what>-XXXXXX" for a benchmark's files; "" if it cannot be
+// A fresh folder "$TMPDIR/shadebook-bench-<what>-XXXXXX" (/tmp without TMPDIR) for a benchmark's files; "" if it cannot be
 // made, after printing "shadebook bench <what>: error: cannot create a scratch folder".
 std::string scratch_dir(const std::string& what);
 

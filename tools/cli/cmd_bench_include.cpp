@@ -203,7 +203,8 @@ Runner define_bench_include(Definition& d) {
       "Flattens every file of a synthetic include tree (N files, default 650) as a root with\n"
       "shadebook include, glslc -E and glslangValidator -E, once per file (--sample N: only N of the\n"
       "files, evenly spaced, for the per-file runs), and the whole tree in one process (R runs,\n"
-      "default 5); prints medians, ratios and peak memory. --keep leaves the tree in /tmp and says where.");
+      "default 5); prints medians, ratios and peak memory. --keep leaves the tree in $TMPDIR (else /tmp)\n"
+      "and says where.");
   d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
   d.number("--files", o->files, 1, 100000, "N", "files in the synthetic tree (default 650)");
   d.number("--sample", o->sample, 1, 100000, "N", "time only N of the files, evenly spaced, once per file");

@@ -42,8 +42,8 @@ class IncludeCli : public ::testing::Test {
  protected:
   fs::path dir;
   void SetUp() override {
-    char tmpl[] = "/tmp/shadebook-cli-XXXXXX";
-    dir = ::mkdtemp(tmpl);
+    std::string tmpl = (fs::temp_directory_path() / "shadebook-cli-XXXXXX").string();  // $TMPDIR, else /tmp
+    dir = ::mkdtemp(tmpl.data());
     write(dir / "shaders/main.frag", "#version 330 core\nout vec4 c;\n#include \"common/a.glsl\"\nvoid main() { c = vec4(a()); }\n");
     write(dir / "shaders/common/a.glsl", "#ifndef A_GLSL\n#define A_GLSL\n#include <b.glsl>\nfloat a() { return b(); }\n#endif\n");
     write(dir / "inc/b.glsl", "#pragma once\nfloat b() { return 2.0; }\n");
