@@ -162,6 +162,7 @@ CLI::Option* Definition::add(const std::string& names, const std::string& metava
   } else {
     opt = app_.add_flag_function(
         join(cli_names, ","), [set](std::int64_t count) { set(count > 0 ? "1" : ""); }, help);
+    opt->disable_flag_override();  // "--strict=banana" is a usage error, not a value to convert
   }
   n.options.emplace_back(opt, std::move(info));
   return opt;
@@ -414,7 +415,16 @@ int Program::run(std::vector<std::string> args) {
     if (colon != std::string::npos && m.size() > 8 && m.compare(m.size() - 8, 8, " missing") == 0 &&
         m.find(" required ") != std::string::npos)
       m = shown_name(n, m.substr(0, colon)) + " needs a value";
+    // "strict was given a disallowed flag override": a flag given a value.
+    const std::string override_text = " was given a disallowed flag override";
+    if (const std::size_t at = m.find(override_text); at != std::string::npos) {
+      std::string flag = m.substr(0, at);
+      if (flag.rfind("-", 0) != 0) flag = (flag.size() == 1 ? "-" : "--") + flag;
+      m = shown_name(n, flag) + " takes no value";
+    }
     return usage_failure(n, m);
+  } catch (const std::exception& e) {  // what CLI11 lets through (a conversion it could not make)
+    return usage_failure(deepest(), e.what());
   }
 
   // Words no option took: the first one is the error, with the nearest name when it looks mistyped.

@@ -111,6 +111,10 @@ TEST_F(Conventions, EnumeratedValuesAreListedInTheError) {
   auto v = run("check --format");
   EXPECT_EQ(v.rc, 2);
   EXPECT_THAT(v.err, HasSubstr("shadebook check: error: --format needs a value"));
+  auto flag = run("check --strict=banana");
+  EXPECT_EQ(flag.rc, 2);
+  EXPECT_THAT(flag.err, HasSubstr("shadebook check: error: --strict takes no value"));
+  EXPECT_EQ(run("include -MD=1 -o x.frag main.frag").rc, 2);
   auto mf = run("include main.frag -MF");
   EXPECT_EQ(mf.rc, 2);
   EXPECT_THAT(mf.err, HasSubstr("-MF needs a value"));
