@@ -24,6 +24,10 @@ int run(Options opts) {
   const std::string& dir = opts.dir;
   std::string& matrix = opts.matrix;
   if (matrix.empty()) matrix = dir + "/conformance.md";
+  if (std::string err = io::make_output_dir(dir, "shadebook render"); !err.empty()) {
+    std::fprintf(stderr, "shadebook render: error: -o %s: %s\n", dir.c_str(), err.c_str());
+    return 1;
+  }
   // Mesa reads GALLIUM_DRIVER when the first screen is made: the pictures are llvmpipe's.
   ::setenv("GALLIUM_DRIVER", "llvmpipe", 1);
   std::vector<harness::render::Image> images;
@@ -76,7 +80,7 @@ Runner define(Definition& d) {
       "and rotation-minimising frames. The plots carry axes, ticks, labels and a legend (DejaVu Sans,\n"
       "fonts-dejavu-core; $SHADEBOOK_FONT names another .ttf). Writes the PNGs and index.html into DIR,\n"
       "every file atomically. The images are deterministic.");
-  d.output(o->dir, "the folder to write into (default: render); it must exist", "-o", "DIR");
+  d.output(o->dir, "the folder to write into (default: render; made if missing)", "-o", "DIR");
   d.text("--matrix", o->matrix, "FILE",
          "the Markdown of 'shadebook check --format md' to show in index.html\n"
          "(default: DIR/conformance.md; the page says so when there is none)",

@@ -5,7 +5,8 @@
 // (1.0 = at the edge of what the spec allows) or why there is none; with several configurations,
 // every configuration side by side (per function, the worst of its targets and stages on each:
 // GL, Vulkan and WebGL next to one another); then one entry per failure with its worst input in
-// %a. JSON holds one record per function and configuration.
+// %a. JSON holds one record per function and configuration. The text report puts the verdict and
+// what needs a look first and carries the matrix only when verbose.
 #pragma once
 
 #include <cstdint>
@@ -48,7 +49,10 @@ std::string known_reason(const std::vector<KnownFailure>& list, const Result& r)
 void mark_known(const std::vector<KnownFailure>& list, std::vector<Result>& results);
 Summary summarize(const std::vector<Result>& results);
 
-std::string report_text(const std::vector<Result>& results, const RunInfo& info);
+// The text report: the verdict, a line per configuration (the known deviations' worst ratio apart),
+// the problems, the known failures with their reasons, and the 10 passing cells closest to their
+// budget; with `verbose`, the whole matrix too (json, md and html always carry it).
+std::string report_text(const std::vector<Result>& results, const RunInfo& info, bool verbose = false);
 std::string report_json(const std::vector<Result>& results, const RunInfo& info);
 std::string report_markdown(const std::vector<Result>& results, const RunInfo& info);
 std::string report_html(const std::vector<Result>& results, const RunInfo& info);
