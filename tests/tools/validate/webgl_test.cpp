@@ -35,7 +35,8 @@ const char* kLoopFrag =
     "void main() { gl_FragColor = vec4(sb_sumTo(n)); }\n";
 
 struct WebGL : ::testing::Test {
-  Scratch s{"validate-webgl"};
+  // A folder per test: ctest runs the tests of this fixture in parallel processes.
+  Scratch s{std::string("validate-webgl-") + ::testing::UnitTest::GetInstance()->current_test_info()->name()};
   void SetUp() override {
     s.write("inc/loop.glsl", kLoopLib);
     s.write("loop.frag", kLoopFrag);
