@@ -87,6 +87,66 @@ bool closer_to_budget(const Result* a, const Result* b) {
          std::tie(b->backend, b->driver, b->target, b->stage, b->file, b->function);
 }
 
+// One function's cells on one configuration, as one cell of the side-by-side table: the worst
+// ratio when every cell that runs passes; FAIL (or known) with the worst failing ratio; ERROR;
+// n/a when nothing applies there; "" when the function claims none of its targets.
+std::string config_cell(const Matrix& m, const std::pair<std::string, std::string>& row, const std::string& cfg) {
+  const Result *worst = nullptr, *worst_fail = nullptr;
+  bool any = false, known_only = true, error = false;
+  for (const auto& c : m.columns) {
+    auto it = m.cell.find({row.first + "|" + row.second, cfg, c});
+    if (it == m.cell.end()) continue;
+    const Result& r = *it->second;
+    any = true;
+    if (r.status == Status::error) error = true;
+    if (r.status == Status::fail) {
+      known_only = known_only && !r.known.empty();
+      if (!worst_fail || closer_to_budget(&r, worst_fail)) worst_fail = &r;
+    }
+    if (r.status == Status::pass && (!worst || closer_to_budget(&r, worst))) worst = &r;
+  }
+  if (!any) return "";
+  if (error) return "ERROR";
+  if (worst_fail) return (known_only ? "known " : "FAIL ") + ratio(*worst_fail);
+  if (!worst) return "n/a";
+  return ratio(*worst);
+}
+
+// A row of config_cell's that needs a look: a failure, a known deviation or an error somewhere.
+bool row_needs_a_look(const Matrix& m, const std::pair<std::string, std::string>& row) {
+  for (const auto& cfg : m.configs) {
+    const std::string t = config_cell(m, row, cfg);
+    if (t.rfind("FAIL", 0) == 0 || t.rfind("known", 0) == 0 || t == "ERROR") return true;
+  }
+  return false;
+}
+
+// The text report's side-by-side table: one row per function of `rows`, one column per
+// configuration (GL, Vulkan and WebGL next to one another), each the worst of its targets and stages.
+void side_by_side_text(std::ostringstream& o, const Matrix& m,
+                       const std::vector<std::pair<std::string, std::string>>& rows, std::size_t w) {
+  std::vector<int> width;
+  for (const auto& cfg : m.configs) width.push_back(static_cast<int>(std::max<std::size_t>(cfg.size(), 13)));
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "  %-*s", static_cast<int>(w), "function");
+  o << buf;
+  for (std::size_t i = 0; i < m.configs.size(); ++i) {
+    std::snprintf(buf, sizeof buf, " %*s", width[i], m.configs[i].c_str());
+    o << buf;
+  }
+  o << "\n";
+  for (const auto& row : rows) {
+    std::string name = row.second.size() > w ? row.second.substr(0, w - 3) + "..." : row.second;
+    std::snprintf(buf, sizeof buf, "  %-*s", static_cast<int>(w), name.c_str());
+    o << buf;
+    for (std::size_t i = 0; i < m.configs.size(); ++i) {
+      std::snprintf(buf, sizeof buf, " %*s", width[i], config_cell(m, row, m.configs[i]).c_str());
+      o << buf;
+    }
+    o << "\n";
+  }
+}
+
 // "egl/llvmpipe (llvmpipe ...): 1806/1819 pass, worst budget ratio 0.88, 13 known deviations (worst
 // ratio NaN/Inf), 503 not applicable": the known deviations' ratio apart from the others'.
 std::string config_line(const std::vector<Result>& results, const std::string& cfg) {
@@ -213,6 +273,21 @@ std::string report_text(const std::vector<Result>& results, const RunInfo& info,
   for (const auto& n : info.notes) o << "note: " << n << "\n";
   o << "\n";
   for (const auto& cfg : m.configs) o << "  " << config_line(results, cfg) << "\n";
+  std::size_t w = 8;
+  for (const auto& row : m.rows) w = std::max(w, row.second.size());
+  w = std::min<std::size_t>(w, 72);
+  if (m.configs.size() > 1 && !verbose) {
+    // Where a function does not pass everywhere, every configuration side by side: a function
+    // that fails on WebGL alone, or on every stack, reads at a glance.
+    std::vector<std::pair<std::string, std::string>> look;
+    for (const auto& row : m.rows)
+      if (row_needs_a_look(m, row)) look.push_back(row);
+    if (!look.empty()) {
+      o << "\nthe " << look.size() << " function" << (look.size() == 1 ? "" : "s")
+        << " not passing everywhere, every configuration side by side (the worst of its targets and stages):\n";
+      side_by_side_text(o, m, look, w);
+    }
+  }
   auto p = problems(results);
   if (!p.empty()) {
     o << "\n" << p.size() << " problem" << (p.size() == 1 ? "" : "s") << ":\n";
@@ -235,18 +310,20 @@ std::string report_text(const std::vector<Result>& results, const RunInfo& info,
     for (std::size_t i = 0; i < shown; ++i) {
       const Result& r = *passing[i];
       char buf[128];
-      std::snprintf(buf, sizeof buf, "  %6s  %-16s %-11s", ratio(r).c_str(), (r.backend + "/" + r.driver).c_str(),
+      std::snprintf(buf, sizeof buf, "  %6s  %-17s %-11s", ratio(r).c_str(), (r.backend + "/" + r.driver).c_str(),
                     (r.target + " " + r.stage).c_str());
       o << buf << r.function << "  [" << r.file << "]\n";
     }
   }
   if (!verbose) {
-    o << "\nthe whole matrix (function x target x stage): --verbose, or --format md|html|json\n";
+    o << "\nthe whole matrix (function x target x stage" << (m.configs.size() > 1 ? ", and every configuration side by side" : "")
+      << "): --verbose, or --format md|html|json\n";
     return o.str();
   }
-  std::size_t w = 8;
-  for (const auto& row : m.rows) w = std::max(w, row.second.size());
-  w = std::min<std::size_t>(w, 72);
+  if (m.configs.size() > 1) {
+    o << "\nevery configuration side by side (per function, the worst of every target and stage each runs):\n";
+    side_by_side_text(o, m, m.rows, w);
+  }
   for (const auto& cfg : m.configs) {
     o << "\n" << config_line(results, cfg) << "\n";
     char buf[512];
@@ -303,6 +380,23 @@ std::string report_markdown(const std::vector<Result>& results, const RunInfo& i
   o << "**shadebook check**: " << header_line(results, info) << "\n\n";
   o << "Cells are the worst error-to-budget ratio over every sample (1.00 = at the edge of what the GLSL spec "
        "allows); n/a: the configuration cannot run that target.\n";
+  if (m.configs.size() > 1) {
+    o << "\n#### Every configuration side by side\n\nPer function, the worst of every target and stage a "
+         "configuration runs (each configuration's own table below has them one by one).\n\n| function |";
+    for (const auto& cfg : m.configs) o << " " << cfg << " |";
+    o << "\n|---|";
+    for (std::size_t i = 0; i < m.configs.size(); ++i) o << "---:|";
+    o << "\n";
+    for (const auto& row : m.rows) {
+      o << "| `" << row.second << "` |";
+      for (const auto& cfg : m.configs) {
+        std::string t = config_cell(m, row, cfg);
+        if (t.rfind("FAIL", 0) == 0 || t == "ERROR") t = "**" + t + "**";
+        o << " " << t << " |";
+      }
+      o << "\n";
+    }
+  }
   for (const auto& cfg : m.configs) {
     o << "\n#### " << config_line(results, cfg) << "\n\n| function |";
     for (const auto& c : m.columns) o << " " << column_title(m, c) << " |";
@@ -344,6 +438,23 @@ std::string report_html(const std::vector<Result>& results, const RunInfo& info)
   o << "<h1>shadebook check</h1>\n<p>" << html_escape(header_line(results, info)) << "</p>\n";
   o << "<p>Cells: the worst error-to-budget ratio over every sample (1.00 = at the edge of what the GLSL spec "
        "allows). Hover a cell for its worst input.</p>\n";
+  if (m.configs.size() > 1) {
+    o << "<h2>Every configuration side by side</h2>\n<p>Per function, the worst of every target and stage a "
+         "configuration runs.</p>\n<table><tr><th>function</th>";
+    for (const auto& cfg : m.configs) o << "<th>" << html_escape(cfg) << "</th>";
+    o << "</tr>\n";
+    for (const auto& row : m.rows) {
+      o << "<tr><td><code>" << html_escape(row.second) << "</code></td>";
+      for (const auto& cfg : m.configs) {
+        const std::string t = config_cell(m, row, cfg);
+        const std::string cls = t.empty() || t == "n/a" ? "na" : t.rfind("FAIL", 0) == 0 || t == "ERROR" ? "fail"
+                                : t.rfind("known", 0) == 0 ? "warn" : "pass";
+        o << "<td class=\"r " << cls << "\">" << html_escape(t) << "</td>";
+      }
+      o << "</tr>\n";
+    }
+    o << "</table>\n";
+  }
   for (const auto& cfg : m.configs) {
     o << "<h2>" << html_escape(config_line(results, cfg)) << "</h2>\n<table><tr><th>function</th>";
     for (const auto& c : m.columns) o << "<th>" << html_escape(c) << "</th>";

@@ -52,7 +52,14 @@ int run(Cli& cli) {
     o.targets = validate::TargetMode::all;
   } else if (!automatic && !cli.targets.empty()) {
     o.targets = validate::TargetMode::list;
-    for (const auto& name : cli.targets) o.target_list.push_back(*pp::parse_target(name));
+    for (const auto& name : cli.targets) {
+      if (auto w = validate::parse_web_target(name)) {
+        if (std::find(o.web_targets.begin(), o.web_targets.end(), *w) == o.web_targets.end()) o.web_targets.push_back(*w);
+      } else if (auto t = pp::parse_target(name);
+                 std::find(o.target_list.begin(), o.target_list.end(), *t) == o.target_list.end()) {
+        o.target_list.push_back(*t);
+      }
+    }
   }
   if (cli.full_closures) o.reuse_included_bodies = false;
   if (cli.no_lint) o.lint = false;
@@ -133,14 +140,20 @@ Runner define(Definition& d) {
   d.description(
       "Checks GLSL files (folders recursively: .glsl .vert .frag .comp .geom .tesc .tese) for every\n"
       "target they claim, with glslang linked in: GL targets as an OpenGL driver compiles them, ES with\n"
-      "the ES profile, vk450 to SPIR-V and through the SPIR-V validator. Includes are resolved by\n"
-      "shadebook's preprocessor; every message names the file and line you wrote, with the include chain.");
+      "the ES profile, vk450 to SPIR-V and through the SPIR-V validator; webgl1 and webgl2 through ANGLE\n"
+      "in a headless browser (chromium-headless-shell), which applies WebGL's own rules (GLSL ES 1.00\n"
+      "Appendix A's loop and indexing limits, reserved webgl_ names, identifier lengths). Includes are\n"
+      "resolved by shadebook's preprocessor; every message names the file and line you wrote, with the\n"
+      "include chain.");
   std::vector<std::string> targets;
   for (pp::Target t : pp::all_targets) targets.emplace_back(pp::target_name(t));
+  for (validate::WebTarget w : validate::all_web_targets) targets.emplace_back(validate::web_target_name(w));
   targets.insert(targets.end(), {"all", "auto"});
   d.list("--targets,--target", cli->targets, targets, "LIST|all|auto",
-         "gl110 gl120 gl330 gl450 es100 es300 vk450, comma- or space-separated;\n"
-         "all: every target; auto (default): what a library file's\n"
+         "gl110 gl120 gl330 gl450 es100 es300 vk450 webgl1 webgl2, comma- or\n"
+         "space-separated (webgl1: es100 through WebGL 1, webgl2: es300 through\n"
+         "WebGL 2; a file claims them when it claims es100, es300); all: every\n"
+         "target, WebGL's too; auto (default): what a library file's\n"
          "' * targets:' header line claims, a full shader's own #version",
          "target");
   std::vector<std::pair<std::string, validate::Stage>> stages;
