@@ -1,5 +1,8 @@
-// harness/src/kernel.cpp: reading signatures, structs and contracts out of a library file.
+// harness/src/kernel.cpp: reading signatures, structs and contracts out of a library file (the
+// declarations and the header as shadebook::syntax reads them).
 #include "shadebook/harness/kernel.hpp"
+
+#include "shadebook/syntax/syntax.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -41,45 +44,10 @@ std::optional<double> parse_number(std::string_view s) {
   return v;
 }
 
-// Comments and preprocessor lines blanked (newlines kept, so offsets keep their line numbers).
-std::string code_only(std::string_view text) {
-  std::string s(text);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '/' && i + 1 < s.size() && s[i + 1] == '*') {
-      std::size_t e = s.find("*/", i + 2);
-      e = e == std::string::npos ? s.size() : e + 2;
-      for (std::size_t j = i; j < e; ++j)
-        if (s[j] != '\n') s[j] = ' ';
-      i = e - 1;
-    } else if (s[i] == '/' && i + 1 < s.size() && s[i + 1] == '/') {
-      while (i < s.size() && s[i] != '\n') s[i++] = ' ';
-    }
-  }
-  std::size_t line_start = 0;
-  for (std::size_t i = 0; i <= s.size(); ++i)
-    if (i == s.size() || s[i] == '\n') {
-      std::size_t j = line_start;
-      while (j < i && (s[j] == ' ' || s[j] == '\t')) ++j;
-      if (j < i && s[j] == '#') {  // a directive, with its continuation lines
-        std::size_t k = line_start;
-        for (; k < s.size(); ++k) {
-          if (s[k] == '\n' && (k == 0 || s[k - 1] != '\\')) break;
-          if (s[k] != '\n') s[k] = ' ';
-        }
-        i = k;
-      }
-      line_start = i + 1;
-    }
-  return s;
-}
-
-int line_of(std::string_view text, std::size_t offset) {
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-}
-
+// sb_lowerCamel: a public function ("sb_<family>_<helper>" is a private helper).
 bool is_public_name(const std::string& n) {
-  static const std::regex re("sb_[a-z][A-Za-z0-9]*");
-  return std::regex_match(n, re);
+  if (n.size() < 4 || n.compare(0, 3, "sb_") != 0 || !(n[3] >= 'a' && n[3] <= 'z')) return false;
+  return std::all_of(n.begin() + 4, n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; });
 }
 
 Type type_or_struct(const std::string& name) {
@@ -201,77 +169,57 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
     lf.errors.push_back(file + ":" + std::to_string(line) + ": error: " + msg);
   };
 
-  // Structs and functions from the code.
-  const std::string code = code_only(text);
-  static const std::regex struct_re(R"(\bstruct\s+(\w+)\s*\{([^}]*)\}\s*;)");
-  for (auto it = std::sregex_iterator(code.begin(), code.end(), struct_re); it != std::sregex_iterator(); ++it) {
+  // Structs and functions from the code, as shadebook::syntax reads its top-level declarations.
+  const syntax::Unit unit = syntax::parse(text);
+  for (const auto& d : unit.decls) {
+    // "struct NAME { fields };" (no declarators after it)
+    if (d.kind != syntax::DeclKind::structure || d.name.empty() || d.names.size() != 1) continue;
     StructDef sd;
-    sd.name = (*it)[1];
-    for (const auto& decl : split((*it)[2].str(), ';')) {
-      std::vector<std::string> words;
-      std::istringstream ws(decl);
-      for (std::string w; ws >> w;) words.push_back(w);
-      std::size_t i = 0;
-      while (i < words.size() && (words[i] == "highp" || words[i] == "mediump" || words[i] == "lowp")) ++i;
-      if (i + 1 >= words.size()) continue;
-      Type t = type_or_struct(words[i]);
-      std::string rest;
-      for (std::size_t j = i + 1; j < words.size(); ++j) rest += words[j];
-      for (const auto& n : split(rest, ',')) sd.fields.push_back({t, n});
-    }
+    sd.name = d.name;
+    for (const auto& f : d.fields)
+      if (!f.type.empty() && !f.name.empty()) sd.fields.push_back({type_or_struct(f.type), f.name + f.array});
     lf.structs.push_back(std::move(sd));
   }
 
-  static const std::regex fn_re(R"(\b(\w+)\s+(sb_\w+)\s*\(([^()]*)\)\s*\{)");
-  for (auto it = std::sregex_iterator(code.begin(), code.end(), fn_re); it != std::sregex_iterator(); ++it) {
-    auto pos = static_cast<std::size_t>(it->position(0));
-    int depth = 0;
-    for (std::size_t i = 0; i < pos; ++i) depth += code[i] == '{' ? 1 : code[i] == '}' ? -1 : 0;
-    if (depth != 0) continue;
+  for (const auto& d : unit.decls) {
+    if (d.kind != syntax::DeclKind::function || !is_public_name(d.name)) continue;
     Function f;
     f.file = file;
-    f.sig.name = (*it)[2];
-    if (!is_public_name(f.sig.name)) continue;
-    f.sig.ret = type_or_struct((*it)[1]);
-    f.sig.line = line_of(code, pos);
-    std::string params = trim((*it)[3].str());
-    if (params != "void") {
-      for (const auto& p : split(params, ',')) {
-        std::vector<std::string> words;
-        std::istringstream ws(p);
-        for (std::string w; ws >> w;) words.push_back(w);
-        Param prm;
-        std::vector<std::string> rest;
-        for (const auto& w : words) {
-          if (w == "in" || w == "const" || w == "highp" || w == "mediump" || w == "lowp") continue;
-          if (w == "out") { prm.dir = Dir::out; continue; }
-          if (w == "inout") { prm.dir = Dir::inout; continue; }
-          rest.push_back(w);
-        }
-        if (rest.size() != 2) {
-          error(f.sig.line, "cannot read parameter '" + p + "' of " + f.sig.name);
-          continue;
-        }
-        prm.type = type_or_struct(rest[0]);
-        prm.name = rest[1];
-        f.sig.params.push_back(prm);
+    f.sig.name = d.name;
+    f.sig.ret = type_or_struct(d.return_type);
+    f.sig.line = d.line;
+    for (const auto& p : d.params) {
+      Param prm;
+      std::string written;  // the parameter as written, for the error
+      bool readable = !p.type.empty() && !p.name.empty();
+      for (const auto& q : p.qualifiers) {
+        written += q + " ";
+        if (q == "out") prm.dir = Dir::out;
+        else if (q == "inout") prm.dir = Dir::inout;
+        else if (q != "in" && q != "const" && q != "highp" && q != "mediump" && q != "lowp") readable = false;
       }
+      written += p.type + (p.name.empty() ? "" : " " + p.name) + p.array;
+      if (!readable) {
+        error(f.sig.line, "cannot read parameter '" + written + "' of " + f.sig.name);
+        continue;
+      }
+      prm.type = type_or_struct(p.type);
+      prm.name = p.name + p.array;
+      f.sig.params.push_back(prm);
     }
     lf.functions.push_back(std::move(f));
   }
 
-  // The contract, from the header lines.
-  static const std::regex key_re(R"(^\s*(?:/\*+|\*|//)?\s*(targets|domain|edges|ops|offdomain)\s*:\s*(.*?)\s*(?:\*/)?\s*$)");
+  // The contract, from the header's lines (shadebook::syntax reads the header).
   static const std::regex fn_prefix(R"(^(sb_\w+)\s*:\s*(.*)$)");
   std::map<std::string, std::vector<pp::Target>> fn_targets;
   std::map<std::string, Contract> contracts;
-  std::istringstream lines{std::string(text)};
-  int lineno = 0;
-  for (std::string line; std::getline(lines, line);) {
-    ++lineno;
-    std::smatch m;
-    if (!std::regex_match(line, m, key_re)) continue;
-    const std::string key = m[1], value = m[2];
+  const syntax::Header header = syntax::header(text, unit.tokens);
+  for (const auto& line : header.entries) {
+    const std::string& key = line.key;
+    if (key != "targets" && key != "domain" && key != "edges" && key != "ops" && key != "offdomain") continue;
+    const int lineno = line.line;
+    const std::string& value = line.value;
     std::smatch fm;
     bool per_fn = std::regex_match(value, fm, fn_prefix);
     auto parse_targets = [&](const std::string& v) {

@@ -1,4 +1,5 @@
 # tests of tools/
+add_subdirectory(syntax)
 add_subdirectory(preprocess)
 add_subdirectory(cli)
 add_subdirectory(entry)

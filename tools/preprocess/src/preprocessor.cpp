@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "shadebook/preprocess/preprocess.hpp"
+#include "shadebook/syntax/syntax.hpp"
 
 namespace shadebook::pp {
 
@@ -21,22 +22,11 @@ namespace {
 
 enum class Kind { text, include, version, drop_extension, pragma_once, if_open, if_else, if_close, other };
 
-struct PhysLine {
-  std::size_t offset = 0;  // into FileInfo::text
-  std::size_t length = 0;  // without the line terminator
-  std::size_t eol = 0;     // 0 (last line, none), 1 (\n) or 2 (\r\n)
-};
+using PhysLine = syntax::PhysLine;
 
-struct LogicalLine {
+// A logical line (shadebook::syntax reads them) and what the preprocessor makes of it.
+struct LogicalLine : syntax::LogicalLine {
   Kind kind = Kind::text;
-  int first = 0;   // index of its first physical line
-  int count = 1;   // physical lines joined by backslash-newline
-  int column = 1;  // of the directive's '#'
-  std::string keyword;  // the directive's name ("include", "define", ...)
-  std::string rest;     // directive text after the keyword, comments removed, continuations joined
-  bool opens_comment = false;     // the line ends inside a /* comment */
-  bool starts_in_comment = false; // the line begins inside a /* comment */
-  bool has_code = false;          // something other than comments and white space
 };
 
 using EncodingError = EncodingProblem;
@@ -57,93 +47,22 @@ struct FileInfo {
 };
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v' || c == '\r'; }
-bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool is_ident(char c) { return is_ident_start(c) || (c >= '0' && c <= '9'); }
-
-// Removes comments from one logical line, tracking /* */ across lines. Returns the line with each
-// comment replaced by a space.
-std::string strip_comments(std::string_view s, bool& in_block) {
-  std::string out;
-  out.reserve(s.size());
-  for (std::size_t i = 0; i < s.size();) {
-    if (in_block) {
-      std::size_t end = s.find("*/", i);
-      if (end == std::string_view::npos) return out;
-      in_block = false;
-      out += ' ';
-      i = end + 2;
-    } else if (s.compare(i, 2, "/*") == 0) {
-      in_block = true;
-      i += 2;
-    } else if (s.compare(i, 2, "//") == 0) {
-      return out;
-    } else {
-      out += s[i++];
-    }
-  }
-  return out;
-}
+bool is_ident(char c) { return syntax::ident_char(c); }
 
 void analyse(FileInfo& f) {
   f.analysed = true;
-  const std::string& t = f.text;
-  for (std::size_t i = 0; i < t.size() || (i == t.size() && f.phys.empty());) {
-    PhysLine pl;
-    pl.offset = i;
-    std::size_t nl = t.find('\n', i);
-    if (nl == std::string::npos) {
-      pl.length = t.size() - i;
-      pl.eol = 0;
-      i = t.size() + 1;
-    } else {
-      pl.length = nl - i;
-      pl.eol = 1;
-      if (pl.length > 0 && t[nl - 1] == '\r') --pl.length, pl.eol = 2;
-      i = nl + 1;
-    }
-    if (pl.length == 0 && pl.eol == 0 && pl.offset == t.size() && !f.phys.empty()) break;
-    f.phys.push_back(pl);
-    if (i > t.size()) break;
-  }
-
-  bool in_block = false;
+  syntax::Lines ls = syntax::lines(f.text);
+  f.phys = std::move(ls.phys);
   std::vector<int> if_stack;  // logical line indices
   int first_significant = -1;
   bool anything_after_guard_close = false;
-  for (int p = 0; p < static_cast<int>(f.phys.size());) {
+  f.lines.reserve(ls.logical.size());
+  for (auto& sl : ls.logical) {
     LogicalLine ll;
-    ll.first = p;
-    std::string joined;
-    while (true) {
-      const PhysLine& pl = f.phys[static_cast<std::size_t>(p)];
-      std::string_view body(t.data() + pl.offset, pl.length);
-      ++p;
-      if (!body.empty() && body.back() == '\\' && p < static_cast<int>(f.phys.size())) {
-        joined.append(body.substr(0, body.size() - 1));
-        continue;
-      }
-      joined.append(body);
-      break;
-    }
-    ll.count = p - ll.first;
-    const bool started_in_comment = in_block;
-    std::string code = strip_comments(joined, in_block);
-    ll.opens_comment = in_block;
-    ll.starts_in_comment = started_in_comment;
-    std::size_t k = 0;
-    while (k < code.size() && is_space(code[k])) ++k;
-    const bool blank = k == code.size();
-    ll.has_code = !blank;
-    if (!started_in_comment && !blank && code[k] == '#') {
-      ll.column = static_cast<int>(k) + 1;
-      std::size_t j = k + 1;
-      while (j < code.size() && is_space(code[j])) ++j;
-      std::size_t w = j;
-      while (w < code.size() && is_ident(code[w])) ++w;
-      std::string word = code.substr(j, w - j);
-      std::string rest = code.substr(w);
-      ll.rest = rest;
-      ll.keyword = word;
+    static_cast<syntax::LogicalLine&>(ll) = std::move(sl);
+    if (ll.directive) {
+      const std::string& word = ll.keyword;
+      const std::string& rest = ll.rest;
       auto trimmed = [&] {
         std::string r = rest;
         while (!r.empty() && is_space(r.front())) r.erase(r.begin());
@@ -192,12 +111,12 @@ void analyse(FileInfo& f) {
       if (f.guard_close >= 0 && idx > f.guard_close) anything_after_guard_close = true;
     } else {
       ll.kind = Kind::text;
-      if (!blank) {
+      if (ll.has_code) {
         if (first_significant < 0) first_significant = static_cast<int>(f.lines.size());
         if (f.guard_close >= 0) anything_after_guard_close = true;
       }
     }
-    f.lines.push_back(ll);
+    f.lines.push_back(std::move(ll));
   }
   if (f.guard && (f.guard_close < 0 || anything_after_guard_close)) f.guard.reset();
 }
@@ -207,13 +126,10 @@ void analyse(FileInfo& f) {
 void confirm_guard(FileInfo& f) {
   if (!f.guard) return;
   int i = f.guard_open + 1;
-  bool in_block = false;
   for (; i < static_cast<int>(f.lines.size()); ++i) {
     const auto& ll = f.lines[static_cast<std::size_t>(i)];
     if (ll.kind != Kind::text) break;
-    const PhysLine& pl = f.phys[static_cast<std::size_t>(ll.first)];
-    std::string code = strip_comments(std::string_view(f.text.data() + pl.offset, pl.length), in_block);
-    if (code.find_first_not_of(" \t\r\f\v") != std::string::npos) {
+    if (ll.has_code) {
       f.guard.reset();
       return;
     }
@@ -524,7 +440,6 @@ class Run {
 
   // -- #version in the root
   void find_version(FileInfo& root) {
-    bool in_block = false;
     for (std::size_t i = 0; i < root.lines.size(); ++i) {
       const LogicalLine& ll = root.lines[i];
       const PhysLine& pl = root.phys[static_cast<std::size_t>(ll.first)];
@@ -551,8 +466,7 @@ class Run {
         version_index_ = static_cast<int>(i);
         return;
       }
-      std::string code = strip_comments(std::string_view(root.text.data() + pl.offset, pl.length), in_block);
-      if (code.find_first_not_of(" \t\r\f\v") != std::string::npos) return;  // code before any #version
+      if (ll.has_code) return;  // code before any #version
     }
   }
   int version_index_ = -1;

@@ -1,8 +1,8 @@
 // Reuse of included bodies: a library file's translation unit with the function bodies of the files
 // it includes replaced by prototypes, when those files are checked on their own in the same run.
 //
-// The scan works on the flattened text, line by line, with the SourceMap telling which inclusion
-// (source number) each line came from. It is deliberately small and conservative: whenever the
+// The scan works on the flattened text's tokens (shadebook::syntax), with the SourceMap telling
+// which inclusion (source number) each line came from. It is deliberately small and conservative: whenever the
 // text is not plain top-level GLSL it can follow, it keeps bodies in full.
 #include <algorithm>
 #include <bitset>
@@ -11,28 +11,14 @@
 #include <climits>
 
 #include "internal.hpp"
+#include "shadebook/syntax/syntax.hpp"
 
 namespace shadebook::validate {
 namespace {
 
-// Character classes by table (std::isalnum goes through the locale: measurable on every byte).
-struct Classes {
-  bool start[256] = {};
-  bool ident[256] = {};
-  bool digit[256] = {};
-  constexpr Classes() {
-    for (int c = 0; c < 256; ++c) {
-      const bool alpha = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-      digit[c] = c >= '0' && c <= '9';
-      start[c] = alpha;
-      ident[c] = alpha || digit[c];
-    }
-  }
-};
-constexpr Classes kClasses;
-inline bool ident_start(char c) { return kClasses.start[static_cast<unsigned char>(c)]; }
-inline bool ident_char(char c) { return kClasses.ident[static_cast<unsigned char>(c)]; }
-inline bool is_digit(char c) { return kClasses.digit[static_cast<unsigned char>(c)]; }
+using syntax::ident_char;
+using syntax::ident_start;
+inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // The name under which #extension, #pragma and default precision statements are declared: they
 // change how every body after them compiles, so any body foreign to them stays.
@@ -87,32 +73,23 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
   std::string_view pending_guard_name;
   int depth = 0, parens = 0;
   int body_index = -1;                   // the function body being scanned, if any
-  bool in_comment = false;
   int prev_src = -2;
-  std::size_t line_no = 0;               // 0-based output line
-  std::size_t i = 0;
   auto fail = [&]() {
     if (stats) stats->ambiguous = true;
     return text;
   };
-
-  while (i < s.size()) {
-    std::size_t eol = s.find('\n', i);
-    if (eol == std::string_view::npos) eol = s.size();
-    const int src = line_no < map.lines.size() ? map.lines[line_no].source : -1;
-    std::size_t a = i;
-    while (a < eol && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
-    const bool directive = !in_comment && a < eol && s[a] == '#';
-    if (directive) {
+  auto src_of = [&](std::uint32_t line) { return line < map.lines.size() ? map.lines[line].source : -1; };
+  // The tokens of the unit (shadebook::syntax): what is kept of them below is this scan's own.
+  thread_local std::vector<syntax::Token> lexed;
+  syntax::tokenize(s, lexed);
+  std::uint32_t checked_line = static_cast<std::uint32_t>(-1);  // the last line whose source was compared with the body's
+  for (std::size_t x = 0; x < lexed.size(); ++x) {
+    const syntax::Token& t = lexed[x];
+    if (t.in_directive) continue;  // read with their directive
+    const int src = src_of(t.line);
+    if (t.kind == syntax::TokenKind::directive) {
       // a directive, with its continuation lines
-      std::size_t end = eol;
-      std::size_t lines = 1;
-      while (end > i && end <= s.size() && s[end - 1] == '\\' && end < s.size()) {
-        std::size_t n = s.find('\n', end + 1);
-        end = n == std::string_view::npos ? s.size() : n;
-        ++lines;
-      }
-      std::string_view d = s.substr(a + 1, end - a - 1);
+      std::string_view d = s.substr(t.offset + 1, t.size - 1);
       std::size_t p = d.find_first_not_of(" \t");
       std::string_view word, name;
       if (p != std::string_view::npos) {
@@ -128,16 +105,16 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
       }
       if (d.find("/*") != std::string_view::npos) return fail();  // a comment that may run on
       last_directive = toks.size();
-      for (std::size_t x = 0; x < d.size();) {
-        if (ident_start(d[x])) {
-          std::size_t e = x;
+      for (std::size_t y = 0; y < d.size();) {
+        if (ident_start(d[y])) {
+          std::size_t e = y;
           while (e < d.size() && ident_char(d[e])) ++e;
-          dir_idents.push_back(d.substr(x, e - x));
-          x = e;
-        } else if (is_digit(d[x])) {
-          while (x < d.size() && ident_char(d[x])) ++x;
+          dir_idents.push_back(d.substr(y, e - y));
+          y = e;
+        } else if (is_digit(d[y])) {
+          while (y < d.size() && ident_char(d[y])) ++y;
         } else {
-          ++x;
+          ++y;
         }
       }
       if (depth != 0 || parens != 0) {
@@ -156,8 +133,6 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
         if (word == "ifndef" && !name.empty()) {
           pending_guard = static_cast<int>(conds.size()) - 1;
           pending_guard_name = name;
-          i = end < s.size() ? end + 1 : s.size();
-          line_no += lines;
           continue;  // pending_guard survives only up to the next directive
         }
       } else if (word == "elif" || word == "else") {
@@ -168,121 +143,96 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
         if (!conds.empty()) conds.pop_back();
       }
       pending_guard = -1;
-      i = end < s.size() ? end + 1 : s.size();
-      line_no += lines;
       continue;
     }
-    std::size_t k = i;
-    while (k < eol) {
-      char ch = s[k];
-      if (in_comment) {
-        std::size_t e = s.find("*/", k);
-        if (e == std::string_view::npos || e >= eol) {
-          k = eol;
-          break;
-        }
-        in_comment = false;
-        k = e + 2;
-        continue;
-      }
-      if (ch == '/' && k + 1 < eol && s[k + 1] == '/') {
-        std::size_t e = eol;
-        while (e > k && s[e - 1] == '\r') --e;
-        if (e > k && s[e - 1] == '\\') return fail();  // a comment continued on the next line
-        comments.push_back({k, eol});
-        break;
-      }
-      if (ch == '/' && k + 1 < eol && s[k + 1] == '*') {
-        std::size_t e = s.find("*/", k + 2);
-        if (e == std::string_view::npos) return fail();
-        comments.push_back({k, e + 2});
-        in_comment = true;
-        k += 2;
-        continue;
-      }
-      if (ch == '"' || ch == '\'' || ch == '\\') return fail();  // GLSL has no strings
-      if (ch == ' ' || ch == '\t' || ch == '\r') {
-        ++k;
-        continue;
-      }
-      if (src != prev_src) {
-        if (depth != 0 || parens != 0) return fail();
-        prev_src = src;
-      }
-      if (ident_start(ch)) {
-        std::size_t e = k;
-        while (e < eol && ident_char(s[e])) ++e;
-        toks.push_back({k, e - k, src, true});
-        k = e;
-        continue;
-      }
-      if (is_digit(ch) || (ch == '.' && k + 1 < eol && is_digit(s[k + 1]))) {
-        std::size_t e = k;
-        while (e < eol && (ident_char(s[e]) || s[e] == '.' ||
-                           ((s[e] == '+' || s[e] == '-') && (s[e - 1] == 'e' || s[e - 1] == 'E'))))
-          ++e;
-        if (depth == 0) toks.push_back({k, e - k, src, false});
-        k = e;
-        continue;
-      }
-      // Inside braces only identifiers and braces are kept (the rest serves top-level scans only).
-      if (depth != 0 && ch != '{' && ch != '}') {
-        if (ch == '(') ++parens;
-        else if (ch == ')' && --parens < 0) return fail();
-        ++k;
-        continue;
-      }
-      toks.push_back({k, 1, src, false});
-      const std::size_t t = toks.size() - 1;
-      if (ch == ';' && depth == 0 && parens == 0) stmt_tok = toks.size();
-      if (ch == '(') {
-        ++parens;
-      } else if (ch == ')') {
-        if (--parens < 0) return fail();
-      } else if (ch == '{') {
-        if (depth == 0 && parens == 0 && t > 0 && s[toks[t - 1].at] == ')' && toks[t - 1].size == 1) {
-          // a function definition: find its name, the identifier before the matching '('
-          int level = 0;
-          std::size_t b = t - 1;
-          for (;; --b) {
-            char c = s[toks[b].at];
-            if (!toks[b].ident && toks[b].size == 1) {
-              if (c == ')') ++level;
-              else if (c == '(' && --level == 0) break;
-            }
-            if (b == 0) return fail();
-          }
-          Body body;
-          body.open_tok = t;
-          body.src = src;
-          body.sig_tok = stmt_tok;
-          body.sig_ok = last_directive <= stmt_tok && stmt_tok < t;
-          for (std::size_t x = stmt_tok; x < t && body.sig_ok; ++x)
-            if (toks[x].src != src) body.sig_ok = false;
-          if (b > 0 && toks[b - 1].ident) body.name = s.substr(toks[b - 1].at, toks[b - 1].size);
-          else body.ok = false;
-          for (char c : conds)
-            if (!c) body.ok = false;
-          bodies.push_back(body);
-          body_index = static_cast<int>(bodies.size()) - 1;
-        }
-        ++depth;
-      } else if (ch == '}') {
-        if (--depth < 0) return fail();
-        if (depth == 0 && body_index >= 0) {
-          bodies[static_cast<std::size_t>(body_index)].close_tok = t;
-          body_index = -1;
-        }
-        if (depth == 0) stmt_tok = toks.size();
-      }
-      ++k;
+    // A body whose lines come from another source than its own is not reduced.
+    if (body_index >= 0) {
+      const std::uint32_t last = t.kind == syntax::TokenKind::comment
+                                     ? t.line + static_cast<std::uint32_t>(std::count(s.begin() + t.offset, s.begin() + t.offset + t.size, '\n'))
+                                     : t.line;
+      for (std::uint32_t l = std::max(t.line, checked_line + 1); l <= last && l != static_cast<std::uint32_t>(-1); ++l)
+        if (src_of(l) != bodies[static_cast<std::size_t>(body_index)].src) bodies[static_cast<std::size_t>(body_index)].ok = false;
+      checked_line = last;
     }
-    if (body_index >= 0 && src != bodies[static_cast<std::size_t>(body_index)].src && a < eol)
-      bodies[static_cast<std::size_t>(body_index)].ok = false;
-    i = eol < s.size() ? eol + 1 : s.size();
-    ++line_no;
+    if (t.kind == syntax::TokenKind::comment) {
+      if (t.unterminated) return fail();
+      const std::string_view c = t.text(s);
+      if (c[1] == '/') {
+        std::string_view body = c;
+        while (!body.empty() && body.back() == '\r') body.remove_suffix(1);
+        if (c.find('\n') != std::string_view::npos || (!body.empty() && body.back() == '\\'))
+          return fail();  // a comment continued on the next line
+      }
+      comments.push_back({t.offset, t.offset + t.size});
+      continue;
+    }
+    const std::size_t k = t.offset;
+    const char ch = s[k];
+    if (t.kind == syntax::TokenKind::punct && (ch == '"' || ch == '\'' || ch == '\\')) return fail();  // GLSL has no strings
+    if (src != prev_src) {
+      if (depth != 0 || parens != 0) return fail();
+      prev_src = src;
+    }
+    if (t.kind == syntax::TokenKind::identifier) {
+      toks.push_back({k, t.size, src, true});
+      continue;
+    }
+    if (t.kind == syntax::TokenKind::number) {
+      if (depth == 0) toks.push_back({k, t.size, src, false});
+      continue;
+    }
+    // Inside braces only identifiers and braces are kept (the rest serves top-level scans only).
+    if (depth != 0 && ch != '{' && ch != '}') {
+      if (ch == '(') ++parens;
+      else if (ch == ')' && --parens < 0) return fail();
+      continue;
+    }
+    toks.push_back({k, 1, src, false});
+    const std::size_t ti = toks.size() - 1;
+    if (ch == ';' && depth == 0 && parens == 0) stmt_tok = toks.size();
+    if (ch == '(') {
+      ++parens;
+    } else if (ch == ')') {
+      if (--parens < 0) return fail();
+    } else if (ch == '{') {
+      if (depth == 0 && parens == 0 && ti > 0 && s[toks[ti - 1].at] == ')' && toks[ti - 1].size == 1) {
+        // a function definition: find its name, the identifier before the matching '('
+        int level = 0;
+        std::size_t b = ti - 1;
+        for (;; --b) {
+          char c = s[toks[b].at];
+          if (!toks[b].ident && toks[b].size == 1) {
+            if (c == ')') ++level;
+            else if (c == '(' && --level == 0) break;
+          }
+          if (b == 0) return fail();
+        }
+        Body body;
+        body.open_tok = ti;
+        body.src = src;
+        body.sig_tok = stmt_tok;
+        body.sig_ok = last_directive <= stmt_tok && stmt_tok < ti;
+        for (std::size_t y = stmt_tok; y < ti && body.sig_ok; ++y)
+          if (toks[y].src != src) body.sig_ok = false;
+        if (b > 0 && toks[b - 1].ident) body.name = s.substr(toks[b - 1].at, toks[b - 1].size);
+        else body.ok = false;
+        for (char c : conds)
+          if (!c) body.ok = false;
+        bodies.push_back(body);
+        body_index = static_cast<int>(bodies.size()) - 1;
+        checked_line = t.line;
+      }
+      ++depth;
+    } else if (ch == '}') {
+      if (--depth < 0) return fail();
+      if (depth == 0 && body_index >= 0) {
+        bodies[static_cast<std::size_t>(body_index)].close_tok = ti;
+        body_index = -1;
+      }
+      if (depth == 0) stmt_tok = toks.size();
+    }
   }
-  if (depth != 0 || parens != 0 || in_comment || body_index >= 0) return fail();
+  if (depth != 0 || parens != 0 || body_index >= 0) return fail();
 
   // Top-level declarations: at brace depth 0 and outside parentheses, an identifier followed by
   // ( ; = [ , { or after 'struct', before any '=' of its statement.
