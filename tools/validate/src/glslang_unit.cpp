@@ -4,13 +4,17 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
+#include <glslang/MachineIndependent/Initialize.h>
+#include <glslang/MachineIndependent/localintermediate.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <mutex>
 #include <spirv-tools/libspirv.hpp>
 
 #include "internal.hpp"
+#include "shadebook/syntax/syntax.hpp"
 
 namespace shadebook::validate {
 
@@ -268,6 +272,140 @@ Spirv spirv_for_opengl(const std::string& text, const pp::SourceMap& map, Stage 
   if (!c.compiled) out.words.clear();
   out.diagnostics = std::move(c.diagnostics);
   return out;
+}
+
+// --- the call graph of a unit, from glslang's AST ----------------------------------------------
+
+namespace {
+
+// Every function definition (EOpFunction) and every call of a user-defined function in it
+// (EOpFunctionCall: the mangled name is the overload glslang resolved).
+class CallReader : public glslang::TIntermTraverser {
+ public:
+  explicit CallReader(CallGraph& g) : glslang::TIntermTraverser(true, false, true), g_(g) {}
+  bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* node) override {
+    if (node->getOp() == glslang::EOpFunction) {
+      if (visit == glslang::EvPreVisit) {
+        FunctionNode f;
+        f.mangled = node->getName().c_str();
+        f.name = f.mangled.substr(0, f.mangled.find('('));
+        f.line = node->getLoc().line;
+        g_.functions.push_back(std::move(f));
+        current_ = static_cast<int>(g_.functions.size()) - 1;
+      } else if (visit == glslang::EvPostVisit) {
+        current_ = -1;
+      }
+      return true;
+    }
+    if (visit == glslang::EvPreVisit && node->getOp() == glslang::EOpFunctionCall && node->isUserDefined()) {
+      std::vector<std::string>& into = current_ >= 0 ? g_.functions[static_cast<std::size_t>(current_)].calls : g_.global_calls;
+      std::string callee = node->getName().c_str();
+      if (std::find(into.begin(), into.end(), callee) == into.end()) into.push_back(std::move(callee));
+    }
+    return true;
+  }
+
+ private:
+  CallGraph& g_;
+  int current_ = -1;
+};
+
+}  // namespace
+
+CallGraph call_graph(const std::string& text, const pp::SourceMap& map, pp::Target target, Stage stage,
+                     const std::string& name) {
+  initialize();
+  CallGraph g;
+  UnitInput in;
+  in.path = name;
+  in.stage = stage;
+  in.vulkan = target == pp::Target::vk450;
+  glslang::TShader shader(language(stage));
+  const char* strings[] = {text.c_str()};
+  shader.setStrings(strings, 1);
+  const EShMessages messages = set_up(shader, in);
+  const bool ok = shader.parse(GetDefaultResources(), 110, false, messages);
+  SourceCache sources;
+  Check c;
+  take_log(shader.getInfoLog(), map, in, sources, c);
+  g.diagnostics = std::move(c.diagnostics);
+  g.compiled = ok;
+  if (!ok || shader.getIntermediate() == nullptr || shader.getIntermediate()->getTreeRoot() == nullptr) return g;
+  CallReader reader(g);
+  shader.getIntermediate()->getTreeRoot()->traverse(&reader);
+  return g;
+}
+
+std::vector<std::string> builtin_functions(pp::Target target) {
+  initialize();
+  const int version = pp::target_version(target);
+  EProfile profile = pp::target_is_es(target) ? EEsProfile : version >= 150 ? ECoreProfile : ENoProfile;
+  glslang::SpvVersion spv;
+  if (target == pp::Target::vk450) {
+    spv.spv = 0x10000;
+    spv.vulkanGlsl = 100;
+    spv.vulkan = 100;
+  }
+  std::string text;
+  {
+    // glslang's strings live in the thread's current pool, which a TShader leaves pointing at its
+    // own (freed with it): give the thread a pool that lives as long as it, and leave it current
+    // (a TShader's constructor allocates from the current pool before its parse sets its own).
+    thread_local glslang::TPoolAllocator pool;
+    glslang::SetThreadPoolAllocator(&pool);
+    pool.push();
+    {
+      glslang::TBuiltIns builtins;
+      builtins.initialize(version, profile, spv);
+      text = builtins.getCommonString().c_str();
+      for (EShLanguage lang : {EShLangVertex, EShLangFragment, EShLangCompute, EShLangGeometry, EShLangTessControl,
+                               EShLangTessEvaluation})
+        text += builtins.getStageString(lang).c_str();
+    }
+    pool.pop();
+  }
+  // Its prototypes: an identifier right before '(' at the top level, after a type.
+  std::vector<std::string> out;
+  const std::vector<syntax::Token> toks = syntax::tokenize(text);
+  int depth = 0;
+  for (std::size_t i = 0; i < toks.size(); ++i) {
+    const syntax::Token& t = toks[i];
+    if (t.kind == syntax::TokenKind::punct) {
+      if (t.is(text, '(') || t.is(text, '{')) ++depth;
+      else if ((t.is(text, ')') || t.is(text, '}')) && depth > 0) --depth;
+      continue;
+    }
+    if (depth == 0 && t.kind == syntax::TokenKind::identifier && i > 0 && i + 1 < toks.size() &&
+        toks[i + 1].is(text, '(') && toks[i - 1].kind == syntax::TokenKind::identifier && !toks[i].in_directive)
+      out.emplace_back(t.text(text));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+Check check_text(const std::string& text, pp::Target target, const std::string& name) {
+  initialize();
+  pp::MemoryHost host;  // the text includes nothing
+  pp::Options po;
+  po.target = target;
+  po.lines = pp::LineMode::none;
+  pp::Preprocessor pre(host, po);
+  Check c;
+  c.target = std::string(pp::target_name(target));
+  const pp::Result r = pre.run_text(text + "\nvoid main() {}\n", name, "/");
+  for (const auto& d : host.diagnostics) c.diagnostics.push_back(d);
+  if (!r.ok) return c;
+  UnitInput in;
+  in.path = name;
+  in.stage = Stage::lib;
+  in.vulkan = target == pp::Target::vk450;
+  SourceCache sources;
+  compile_text(r.text, r.map, sources, in, c);
+  c.passed = c.compiled;
+  for (const auto& d : c.diagnostics)
+    if (d.severity == pp::Severity::error) c.passed = false;
+  return c;
 }
 
 }  // namespace shadebook::validate

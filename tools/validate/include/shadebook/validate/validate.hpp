@@ -101,6 +101,36 @@ struct Spirv {
 };
 Spirv spirv_for_opengl(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name);
 
+// --- what glslang resolves (shadebook export asks it) ------------------------------------------
+
+// A function definition in a compiled unit and the user-defined functions it calls, as glslang's
+// AST has them: each call resolved to its exact overload.
+struct FunctionNode {
+  std::string mangled;             // glslang's mangled name: "sb_safeNormalize(vf3;vf3;"
+  std::string name;                // "sb_safeNormalize"
+  int line = 0;                    // of the definition, in the text compiled (1-based)
+  std::vector<std::string> calls;  // mangled names of the user-defined functions it calls, each once, in order
+};
+struct CallGraph {
+  bool compiled = false;                    // glslang parsed the unit without errors
+  std::vector<FunctionNode> functions;      // every definition, in the order of the text
+  std::vector<std::string> global_calls;    // calls outside every function (global initialisers)
+  std::vector<pp::Diagnostic> diagnostics;  // glslang's messages, mapped through the map
+};
+// Parses `text` (flattened for `target`, #version included; `map` its SourceMap, lines mode none or
+// numeric) with glslang as a `stage` shader (Stage::lib: fragment rules, no entry point needed) and
+// reads the call graph from its AST. `name` names the text where a message has no file.
+CallGraph call_graph(const std::string& text, const pp::SourceMap& map, pp::Target target, Stage stage,
+                     const std::string& name);
+
+// The built-in functions glslang declares for a target, every stage's, sorted.
+std::vector<std::string> builtin_functions(pp::Target target);
+
+// `text`, which has no #version of its own, checked as a library file for `target` is: the
+// preprocessor writes #version and precision, an empty main() follows, glslang compiles it (vk450:
+// to SPIR-V and through the validator). `name` names it in the diagnostics.
+Check check_text(const std::string& text, pp::Target target, const std::string& name);
+
 // Report formats. Text: "file:line:col: severity: message" plus notes, one block per finding,
 // then a summary line. JSON: one object. JUnit: one testcase per file and target. SARIF 2.1.0.
 std::string format_text(const Report& r);

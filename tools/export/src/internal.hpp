@@ -1,0 +1,96 @@
+// Pieces of the export core shared between its source files (not installed).
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "shadebook/export/export.hpp"
+#include "shadebook/validate/validate.hpp"
+#include "shadebook_build_info.hpp"
+
+namespace shadebook::exporter {
+
+bool public_name(std::string_view n);                         // sb_lowerCamel
+std::vector<pp::Target> parse_targets(std::string_view value);  // the targets named in a header value
+std::string display_of(const syntax::Declaration& d);         // "vec3 sb_f(vec3 a, out float b)"
+
+using Defines = std::vector<std::pair<std::string, std::string>>;
+
+// A declaration of the library: file and index into its declarations.
+struct DeclRef {
+  const LibraryFile* file = nullptr;
+  std::size_t decl = 0;
+  bool operator<(const DeclRef& o) const { return file != o.file ? file < o.file : decl < o.decl; }
+  bool operator==(const DeclRef& o) const { return file == o.file && decl == o.decl; }
+  const syntax::Declaration& get() const { return file->unit.decls[decl]; }
+};
+
+// glslang's call graph of one unit, each function tied to its declaration: in the library (file
+// set) or in the user's own files (file null; user_file/user_line say where).
+struct UnitGraph {
+  bool compiled = false;
+  std::vector<pp::Diagnostic> diagnostics;
+  struct Fn {
+    DeclRef decl;          // file null: not a library function
+    std::string mangled;
+    std::string name;
+    std::string user_file;  // display name of its file, for a user's function
+    int user_line = 0;
+    std::vector<std::string> calls;  // mangled
+  };
+  std::vector<Fn> functions;
+  std::vector<std::string> global_calls;
+};
+
+// A flattened unit and where each of its lines came from.
+struct Flat {
+  bool ok = false;
+  std::string text;
+  pp::SourceMap map;
+  std::vector<std::string> dependencies;
+  std::vector<pp::Diagnostic> diagnostics;
+};
+
+// glslang's answers about the library: the index's when it has them for exactly this text, else
+// glslang's own (and remembered for the rest of the process).
+class Oracle {
+ public:
+  explicit Oracle(const Library& lib);
+  // The unit that #includes `file` (the library's folder the include root), for `t`.
+  Flat flatten_file(const LibraryFile& file, pp::Target t, const Defines& defines) const;
+  // The call graph of that unit.
+  const UnitGraph& file_graph(const LibraryFile& file, pp::Target t, const Defines& defines);
+  // The call graph of any flattened unit (a user's shader); `stage` as validate names it.
+  UnitGraph graph_of(const Flat& flat, pp::Target t, validate::Stage stage, const std::string& name) const;
+  const std::vector<std::string>& builtins(pp::Target t);
+  // Where the index was read from ("" when none was used).
+  const std::string& index_path() const { return index_path_; }
+
+  // Serialises what the index records for the library (every file, every target it claims).
+  std::string index_text();
+
+ private:
+  const Library& lib_;
+  std::map<std::string, UnitGraph> graphs_;  // by key
+  std::map<pp::Target, std::vector<std::string>> builtins_;
+  std::string index_;                        // the index file's text, loaded on first use
+  std::string index_path_;
+  bool index_loaded_ = false;
+  const std::string& index();
+  bool from_index(const std::string& key, UnitGraph& g);
+  std::string key_of(const Flat& flat, pp::Target t) const;
+  // Maps glslang's functions to declarations through the unit's SourceMap.
+  void attach(const Flat& flat, const validate::CallGraph& cg, UnitGraph& g) const;
+};
+
+std::string fnv1a64(std::string_view text);  // 16 hex digits
+
+// The selection without the banner's proofs (those are computed from selections of their own).
+Export select_only(const Library& lib, const Options& o);
+// The banner's proof of every exported public function, from the record Options::proof names.
+void read_proofs(const Library& lib, const Options& o, Selection& s);
+
+}  // namespace shadebook::exporter

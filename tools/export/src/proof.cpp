@@ -1,0 +1,241 @@
+// The proof record: what `shadebook check --export` measured for exactly which text, and the
+// banner's proof lines read from it. A function's proof holds only where the record's hash of its
+// export (alone, before renaming, per target) is the hash of its export now.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "internal.hpp"
+
+namespace shadebook::exporter {
+
+using nlohmann::json;
+
+std::string text_hash(std::string_view text) { return "fnv1a64:" + fnv1a64(text); }
+
+Export export_function(const Library& lib, const LibraryFunction& fn, pp::Target target,
+                       const std::optional<std::string>& prefix, bool version_line, bool banner) {
+  Options o;
+  o.roots = {fn.signature};
+  o.target = target;
+  o.version_line = version_line;
+  o.prefix = prefix;
+  o.banner = banner;
+  o.proof = banner ? "" : "-";
+  if (!banner) {
+    Export e = select_only(lib, o);
+    if (e.ok) {
+      e.text = backend(o.language)->render(e.selection, o, e.diagnostics);
+      e.ok = e.diagnostics.empty();
+    }
+    return e;
+  }
+  return run(lib, o);
+}
+
+std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target) {
+  Options o;
+  o.roots = {fn.signature};
+  o.target = target;
+  o.proof = "-";
+  Export e = select_only(lib, o);
+  if (!e.ok) return "";
+  return text_hash(e.selection.closure_text());
+}
+
+std::string proof_to_json(const ProofRecord& r) {
+  json fns = json::array();
+  for (const auto& f : r.functions) {
+    json cells = json::array();
+    for (const auto& c : f.cells)
+      cells.push_back(json{{"config", c.config},
+                           {"target", c.target},
+                           {"stage", c.stage},
+                           {"status", c.status},
+                           {"budget_ratio", c.budget_ratio},
+                           {"gl_version", c.gl_version}});
+    fns.push_back(json{{"key", f.key}, {"hashes", f.hashes}, {"cells", cells}});
+  }
+  json j{{"shadebook", r.shadebook}, {"command", r.command}, {"seed", r.seed},
+         {"samples", r.samples},     {"prefix", r.prefix},   {"functions", fns}};
+  return j.dump(1) + "\n";
+}
+
+std::optional<ProofRecord> proof_from_json(const std::string& text, std::string* error) {
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("functions")) {
+    if (error) *error = "not a proof record (shadebook check --export --proof-out writes one)";
+    return std::nullopt;
+  }
+  ProofRecord r;
+  r.shadebook = j.value("shadebook", "");
+  r.command = j.value("command", "");
+  r.seed = j.value("seed", std::uint64_t{0});
+  r.samples = j.value("samples", std::size_t{0});
+  r.prefix = j.value("prefix", "");
+  for (const auto& f : j["functions"]) {
+    ProofFunction pf;
+    pf.key = f.value("key", "");
+    if (f.contains("hashes") && f["hashes"].is_object())
+      for (auto it = f["hashes"].begin(); it != f["hashes"].end(); ++it) pf.hashes[it.key()] = it.value().get<std::string>();
+    if (f.contains("cells"))
+      for (const auto& c : f["cells"]) {
+        ProofCell pc;
+        pc.config = c.value("config", "");
+        pc.target = c.value("target", "");
+        pc.stage = c.value("stage", "");
+        pc.status = c.value("status", "");
+        pc.budget_ratio = c.contains("budget_ratio") && c["budget_ratio"].is_number() ? c["budget_ratio"].get<double>() : 0.0;
+        pc.gl_version = c.value("gl_version", "");
+        pf.cells.push_back(std::move(pc));
+      }
+    r.functions.push_back(std::move(pf));
+  }
+  return r;
+}
+
+std::string shipped_proof(const std::string& glsl_root) {
+  for (const char* rel : {"/../harness/export_proof.json", "/../export_proof.json"}) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(glsl_root + rel, ec))
+      return std::filesystem::weakly_canonical(glsl_root + rel, ec).string();
+  }
+  return "";
+}
+
+std::vector<std::string> stale_proofs(const Library& lib, const ProofRecord& r) {
+  std::map<std::string, const ProofFunction*> by_key;
+  for (const auto& f : r.functions) by_key[f.key] = &f;
+  std::vector<std::string> out;
+  for (const auto& fn : lib.functions()) {
+    if (!fn.is_public) continue;
+    const std::string key = fn.file->name + "|" + fn.signature;
+    auto it = by_key.find(key);
+    for (pp::Target t : fn.targets.empty() ? std::vector<pp::Target>(std::begin(pp::all_targets), std::end(pp::all_targets)) : fn.targets) {
+      const std::string now = closure_hash(lib, fn, t);
+      const std::string tn(pp::target_name(t));
+      if (it == by_key.end()) {
+        out.push_back(key + " " + tn + ": not in the record (its export is " + now + ")");
+        continue;
+      }
+      auto h = it->second->hashes.find(tn);
+      if (h == it->second->hashes.end()) out.push_back(key + " " + tn + ": the record has no text for this target");
+      else if (h->second != now) out.push_back(key + " " + tn + ": the record proves " + h->second + ", the export is now " + now);
+    }
+  }
+  return out;
+}
+
+namespace {
+
+std::string mesa_of(const std::vector<const ProofCell*>& cells) {
+  std::set<std::string> versions;
+  for (const auto* c : cells) {
+    std::size_t m = c->gl_version.find("Mesa ");
+    if (m != std::string::npos) versions.insert(c->gl_version.substr(m));
+  }
+  std::string s;
+  for (const auto& v : versions) s += (s.empty() ? "" : ", ") + v;
+  return s;
+}
+
+std::string ratio(double r) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", r);
+  return b;
+}
+
+// "passed in 54 of 54 cells (gl110 ... x frag vert comp on egl/llvmpipe ...), worst 0.42 of its
+// error budget (egl/softpipe es100 frag)".
+std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRecord& r) {
+  std::size_t pass = 0, measured = 0;
+  const ProofCell* worst = nullptr;
+  std::set<std::string> configs, stages, targets;
+  std::vector<std::string> other;
+  for (const auto* c : cells) {
+    if (c->status == "unsupported") continue;
+    ++measured;
+    configs.insert(c->config);
+    stages.insert(c->stage);
+    targets.insert(c->target);
+    if (c->status == "pass") {
+      ++pass;
+      if (!worst || c->budget_ratio > worst->budget_ratio) worst = c;
+    } else {
+      other.push_back(c->status + " on " + c->config + " " + c->target + " " + c->stage +
+                      (c->status == "error" ? "" : " (" + ratio(c->budget_ratio) + " of the budget)"));
+    }
+  }
+  auto join = [](const std::set<std::string>& s) {
+    std::string o;
+    for (const auto& x : s) o += (o.empty() ? "" : " ") + x;
+    return o;
+  };
+  std::string s = "passed in " + std::to_string(pass) + " of " + std::to_string(measured) + " cells (" + join(targets) +
+                  " x " + join(stages) + " on " + join(configs) + ")";
+  if (worst) s += ", worst " + ratio(worst->budget_ratio) + " of its error budget (" + worst->config + " " + worst->target + " " + worst->stage + ")";
+  for (const auto& o : other) s += "; " + o;
+  s += "; seed " + std::to_string(r.seed) + ", " + std::to_string(r.samples) + " random samples";
+  if (std::string m = mesa_of(cells); !m.empty()) s += ", " + m;
+  return s;
+}
+
+}  // namespace
+
+void read_proofs(const Library& lib, const Options& o, Selection& s) {
+  std::optional<ProofRecord> record;
+  std::string path = o.proof.empty() ? shipped_proof(lib.root()) : o.proof == "-" ? "" : o.proof;
+  if (!path.empty()) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string err;
+    if (in) record = proof_from_json(ss.str(), &err);
+    if (record) s.proof_record = path;
+  }
+  for (const LibraryFunction* fn : s.functions) {
+    if (!fn->is_public) continue;
+    Proof p;
+    p.function = fn->signature;
+    const std::string key = fn->file->name + "|" + fn->signature;
+    const ProofFunction* pf = nullptr;
+    if (record)
+      for (const auto& f : record->functions)
+        if (f.key == key) pf = &f;
+    if (!record) {
+      p.why_not = path.empty() ? "no proof record" : "the proof record '" + path + "' cannot be read";
+    } else if (!pf) {
+      p.why_not = "not in the proof record";
+    } else {
+      std::vector<const ProofCell*> cells;
+      std::vector<std::string> stale;
+      for (pp::Target t : s.targets) {
+        const std::string tn(pp::target_name(t));
+        auto h = pf->hashes.find(tn);
+        if (h == pf->hashes.end() || h->second != closure_hash(lib, *fn, t)) {
+          stale.push_back(tn);
+          continue;
+        }
+        for (const auto& c : pf->cells)
+          if (c.target == tn) cells.push_back(&c);
+      }
+      if (!cells.empty()) {
+        p.measured = true;
+        p.summary = summarise(cells, *record);
+        if (!stale.empty()) {
+          std::string st;
+          for (const auto& x : stale) st += (st.empty() ? "" : " ") + x;
+          p.summary += "; not measured for " + st + " (the record proves another text)";
+        }
+      } else {
+        p.why_not = "the record proves another text (regenerate it: shadebook check --export --proof-out)";
+      }
+    }
+    s.proofs.push_back(std::move(p));
+  }
+}
+
+}  // namespace shadebook::exporter
