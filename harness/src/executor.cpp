@@ -208,7 +208,7 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
                                      int pass) {
   std::string key = fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target)) + "|" +
                     std::string(stage_name(stage)) + "|" + std::to_string(pass) +
-                    (includes_ == Includes::driver ? "|driver" : "");
+                    (includes_ == Includes::driver ? "|driver" : "") + (sources_ ? "|export" : "");
   auto it = programs_.find(key);
   if (it != programs_.end()) return *it->second;
 
@@ -216,7 +216,14 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   const Gl& gl = ctx_.gl();
   auto p = std::make_unique<Program>();
   p->gl = &gl;
-  p->text = generate(fn, structs, target, stage, grid_, pass);
+  const KernelSource* src = nullptr;
+  if (sources_) {
+    auto s = sources_->find(kernel_source_key(fn, target));
+    if (s == sources_->end()) throw CompileError("no exported form of " + fn.sig.display() + " for " + std::string(pp::target_name(target)));
+    if (!s->second.error.empty()) throw CompileError("the export of " + fn.sig.display() + " for " + std::string(pp::target_name(target)) + " failed: " + s->second.error);
+    src = &s->second;
+  }
+  p->text = generate(fn, structs, target, stage, grid_, pass, src);
 
   if (includes_ == Includes::driver) {
     // The driver's own #include: no preprocessor, no SourceMap (its log names its own strings).

@@ -195,6 +195,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
       if (ctx) {
         try {
           ex = std::make_unique<Executor>(*ctx, o.glsl_root, o.grid);
+          ex->set_sources(o.sources);
         } catch (const std::exception& e) {
           ctx_error = e.what();
         }

@@ -9,11 +9,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
+#include "shadebook/export/export.hpp"
 #include "shadebook/harness/report.hpp"
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -49,6 +51,12 @@ options:
                    deviations shipped beside the library, harness/known_deviations.txt)
   --strict         known deviations fail the check too
   --no-validate    skip the validator (glslang for every claimed target, and the lint)
+  --export         run every function as its `shadebook export` instead: alone, tree-shaken and
+                   renamed (sb_ to --export-prefix), in a kernel that holds that text in place of
+                   the #include; the same references, inputs and budgets
+  --export-prefix P  the prefix --export renames to (default xp_)
+  --proof-out FILE with --export: write the proof record (each function's export hash per target
+                   and its cells) that `shadebook export` banners read (harness/export_proof.json)
   -h, --help       this text
 
 exit status: 0 every cell passes, 1 any failure or error (or nothing could run), 2 usage errors
@@ -96,6 +104,8 @@ int run_check(Args args) {
   bool strict = false;
   harness::RunOptions o;
   bool validate = true;
+  bool as_export = false;
+  std::string export_prefix = "xp_", proof_out;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](std::string& into) {
@@ -157,10 +167,17 @@ int run_check(Args args) {
       strict = true;
     } else if (a == "--no-validate") {
       validate = false;
+    } else if (a == "--export") {
+      as_export = true;
+    } else if (a == "--export-prefix") {
+      if (!value(export_prefix)) return usage_error("check", "--export-prefix needs a value");
+    } else if (a == "--proof-out") {
+      if (!value(proof_out)) return usage_error("check", "--proof-out needs a file");
     } else {
       return usage_error("check", "unexpected argument '" + a + "'");
     }
   }
+  if (!proof_out.empty() && !as_export) return usage_error("check", "--proof-out is for --export");
   if (glsl.empty()) glsl = pp::library_glsl_dir();
   if (known_file.empty() && !strict) {
     // The source tree keeps it in harness/, an installed package beside glsl/ in share/shadebook/.
@@ -225,6 +242,45 @@ int run_check(Args args) {
   }
   if (configs.empty()) return usage_error("check", "no configuration matches --backend " + backend + " --driver " + driver);
 
+  // --export: every selected function's export for every target it runs on, made here, before the
+  // workers fork (they inherit it), with the hash the proof record keeps.
+  harness::KernelSources sources;
+  std::map<std::string, std::map<std::string, std::string>> hashes;  // file|key -> target -> hash
+  if (as_export) {
+    std::string err;
+    auto elib = exporter::Library::open(glsl, &err);
+    if (!elib) return usage_error("check", err);
+    for (const harness::Function* f : lib.functions()) {
+      if (!harness::matches(o.filters, *f)) continue;
+      const exporter::LibraryFunction* ef = nullptr;
+      for (const auto& x : elib->functions())
+        if (x.file->name == f->file && x.signature == f->sig.key()) ef = &x;
+      for (pp::Target t : f->contract.targets) {
+        if (!o.targets.empty() && std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) continue;
+        harness::KernelSource& ks = sources[harness::kernel_source_key(*f, t)];
+        if (ef == nullptr) {
+          ks.error = "shadebook export does not find it";
+          continue;
+        }
+        exporter::Export e = exporter::export_function(*elib, *ef, t, export_prefix);
+        if (!e.ok) {
+          for (const auto& d : e.diagnostics) ks.error += pp::format(d);
+          continue;
+        }
+        ks.text = e.text;
+        auto renamed = [&](const std::string& n) {
+          auto it = e.selection.renames.find(n);
+          return it == e.selection.renames.end() ? n : it->second;
+        };
+        ks.function = renamed(f->sig.name);
+        for (const auto& [from, to] : e.selection.renames) ks.types[from] = to;
+        hashes[f->file + "|" + f->sig.key()][std::string(pp::target_name(t))] = exporter::text_hash(e.selection.closure_text());
+      }
+    }
+    o.sources = &sources;
+    info.notes.push_back("every function ran as its shadebook export: alone, tree-shaken, renamed sb_ to " + export_prefix);
+  }
+
   const bool tty = ::isatty(2) != 0;
   if (tty) {
     o.progress = [](const std::string& config, const std::string& what) {
@@ -248,6 +304,39 @@ int run_check(Args args) {
   if (!err.empty()) {
     std::fprintf(stderr, "shadebook check: error: %s\n", err.c_str());
     return 1;
+  }
+  if (!proof_out.empty()) {
+    // The proof record: per function, the hash of its export per target and every cell it ran in.
+    exporter::ProofRecord rec;
+    rec.shadebook = std::string(exporter::version()) + " (commit " + std::string(exporter::commit()) + ")";
+    rec.command = "shadebook check --export" + std::string(export_prefix == "xp_" ? "" : " --export-prefix " + export_prefix) +
+                  " --proof-out " + proof_out;
+    rec.seed = o.seed;
+    rec.samples = o.samples;
+    rec.prefix = export_prefix;
+    std::map<std::string, exporter::ProofFunction> fns;
+    for (const auto& [key, per_target] : hashes) {
+      fns[key].key = key;
+      fns[key].hashes = per_target;
+    }
+    for (const auto& r : results) {
+      const std::string key = r.file + "|" + r.key;
+      auto it = fns.find(key);
+      if (it == fns.end()) continue;
+      exporter::ProofCell c;
+      c.config = r.backend + "/" + r.driver;
+      c.target = r.target;
+      c.stage = r.stage;
+      c.status = r.pass() ? "pass" : !r.known.empty() ? "known" : std::string(harness::status_name(r.status));
+      c.budget_ratio = r.budget_ratio;
+      c.gl_version = r.gl_version;
+      it->second.cells.push_back(std::move(c));
+    }
+    for (auto& [key, f] : fns) rec.functions.push_back(std::move(f));
+    if (std::string w = io::atomic_write(proof_out, exporter::proof_to_json(rec)); !w.empty()) {
+      std::fprintf(stderr, "shadebook check: error: %s\n", w.c_str());
+      return 1;
+    }
   }
   harness::Summary s = harness::summarize(results);
   if (!output.empty() || format != "text") {

@@ -46,27 +46,37 @@ std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Targ
   return text_hash(e.selection.closure_text());
 }
 
+// The record is JSON, one function a line (it is kept in git: a regenerated record diffs by
+// function): each cell "CONFIG TARGET STAGE STATUS RATIO", the contexts' GL versions apart.
 std::string proof_to_json(const ProofRecord& r) {
-  json fns = json::array();
+  std::map<std::string, std::string> versions;  // "CONFIG TARGET" -> GL version
+  std::string fns;
   for (const auto& f : r.functions) {
     json cells = json::array();
-    for (const auto& c : f.cells)
-      cells.push_back(json{{"config", c.config},
-                           {"target", c.target},
-                           {"stage", c.stage},
-                           {"status", c.status},
-                           {"budget_ratio", c.budget_ratio},
-                           {"gl_version", c.gl_version}});
-    fns.push_back(json{{"key", f.key}, {"hashes", f.hashes}, {"cells", cells}});
+    for (const auto& c : f.cells) {
+      if (c.status == "unsupported") continue;
+      char ratio[32];
+      std::snprintf(ratio, sizeof ratio, "%.4g", c.budget_ratio);
+      cells.push_back(c.config + " " + c.target + " " + c.stage + " " + c.status + " " + ratio);
+      if (!c.gl_version.empty()) versions[c.config + " " + c.target] = c.gl_version;
+    }
+    json one{{"key", f.key}, {"hashes", f.hashes}, {"cells", cells}};
+    fns += (fns.empty() ? "\n  " : ",\n  ") + one.dump();
   }
-  json j{{"shadebook", r.shadebook}, {"command", r.command}, {"seed", r.seed},
-         {"samples", r.samples},     {"prefix", r.prefix},   {"functions", fns}};
-  return j.dump(1) + "\n";
+  std::string out = "{\n";
+  out += " \"shadebook\": " + json(r.shadebook).dump() + ",\n";
+  out += " \"command\": " + json(r.command).dump() + ",\n";
+  out += " \"seed\": " + std::to_string(r.seed) + ",\n";
+  out += " \"samples\": " + std::to_string(r.samples) + ",\n";
+  out += " \"prefix\": " + json(r.prefix).dump() + ",\n";
+  out += " \"gl_versions\": " + json(versions).dump() + ",\n";
+  out += " \"functions\": [" + fns + "\n ]\n}\n";
+  return out;
 }
 
 std::optional<ProofRecord> proof_from_json(const std::string& text, std::string* error) {
   json j = json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("functions")) {
+  if (j.is_discarded() || !j.is_object() || !j.contains("functions") || !j["functions"].is_array()) {
     if (error) *error = "not a proof record (shadebook check --export --proof-out writes one)";
     return std::nullopt;
   }
@@ -76,20 +86,26 @@ std::optional<ProofRecord> proof_from_json(const std::string& text, std::string*
   r.seed = j.value("seed", std::uint64_t{0});
   r.samples = j.value("samples", std::size_t{0});
   r.prefix = j.value("prefix", "");
+  std::map<std::string, std::string> versions;
+  if (j.contains("gl_versions") && j["gl_versions"].is_object())
+    for (auto it = j["gl_versions"].begin(); it != j["gl_versions"].end(); ++it)
+      if (it.value().is_string()) versions[it.key()] = it.value().get<std::string>();
   for (const auto& f : j["functions"]) {
+    if (!f.is_object()) continue;
     ProofFunction pf;
     pf.key = f.value("key", "");
     if (f.contains("hashes") && f["hashes"].is_object())
-      for (auto it = f["hashes"].begin(); it != f["hashes"].end(); ++it) pf.hashes[it.key()] = it.value().get<std::string>();
-    if (f.contains("cells"))
+      for (auto it = f["hashes"].begin(); it != f["hashes"].end(); ++it)
+        if (it.value().is_string()) pf.hashes[it.key()] = it.value().get<std::string>();
+    if (f.contains("cells") && f["cells"].is_array())
       for (const auto& c : f["cells"]) {
+        if (!c.is_string()) continue;
+        std::istringstream in(c.get<std::string>());
         ProofCell pc;
-        pc.config = c.value("config", "");
-        pc.target = c.value("target", "");
-        pc.stage = c.value("stage", "");
-        pc.status = c.value("status", "");
-        pc.budget_ratio = c.contains("budget_ratio") && c["budget_ratio"].is_number() ? c["budget_ratio"].get<double>() : 0.0;
-        pc.gl_version = c.value("gl_version", "");
+        in >> pc.config >> pc.target >> pc.stage >> pc.status >> pc.budget_ratio;
+        if (!in) continue;
+        auto v = versions.find(pc.config + " " + pc.target);
+        if (v != versions.end()) pc.gl_version = v->second;
         pf.cells.push_back(std::move(pc));
       }
     r.functions.push_back(std::move(pf));
@@ -174,8 +190,15 @@ std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRec
     for (const auto& x : s) o += (o.empty() ? "" : " ") + x;
     return o;
   };
-  std::string s = "passed in " + std::to_string(pass) + " of " + std::to_string(measured) + " cells (" + join(targets) +
-                  " x " + join(stages) + " on " + join(configs) + ")";
+  auto in_order = [](const std::set<std::string>& s, std::initializer_list<std::string_view> order) {
+    std::string o;
+    for (auto x : order)
+      if (s.count(std::string(x))) o += (o.empty() ? "" : " ") + std::string(x);
+    return o;
+  };
+  std::string s = "passed in " + std::to_string(pass) + " of " + std::to_string(measured) + " cells (" +
+                  in_order(targets, {"gl110", "gl120", "gl330", "gl450", "es100", "es300", "vk450"}) + " x " +
+                  in_order(stages, {"frag", "vert", "comp"}) + " on " + join(configs) + ")";
   if (worst) s += ", worst " + ratio(worst->budget_ratio) + " of its error budget (" + worst->config + " " + worst->target + " " + worst->stage + ")";
   for (const auto& o : other) s += "; " + o;
   s += "; seed " + std::to_string(r.seed) + ", " + std::to_string(r.samples) + " random samples";

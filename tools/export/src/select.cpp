@@ -603,25 +603,31 @@ class Selector {
     return true;
   }
 
-  // Whether a use: line of the header declares something exported from this file.
+  // Whether a use: line of the header declares something exported from this file: a function
+  // (its signature, where the line gives one that parses) or a struct.
   bool use_line_exported(const std::string& value, const std::set<std::string>& sigs, const std::set<std::string>& names) const {
-    const syntax::Unit u = syntax::parse(value + ";");
-    bool named = false, matched = false;
-    for (const auto& d : u.decls) {
-      if (d.kind == DeclKind::prototype) {
-        if (names.count(d.name)) named = true;
-        if (sigs.count(d.signature())) matched = true;
-      } else if (d.kind == DeclKind::structure || d.kind == DeclKind::other || d.kind == DeclKind::variable) {
-        for (const auto& tok : u.tokens)
-          if (tok.kind == syntax::TokenKind::identifier && names.count(std::string(tok.text(u.text)))) {
-            if (d.kind == DeclKind::structure && names.count(d.name)) matched = true;
-          }
+    const std::vector<syntax::Token> toks = syntax::tokenize(value);
+    auto ident = [&](std::size_t k) { return k < toks.size() && toks[k].kind == syntax::TokenKind::identifier; };
+    auto word = [&](std::size_t k) { return std::string(toks[k].text(value)); };
+    for (std::size_t k = 0; k < toks.size(); ++k) {
+      if (ident(k) && word(k) == "struct" && ident(k + 1) && names.count(word(k + 1))) return true;
+      if (!ident(k) || k + 1 >= toks.size() || !toks[k + 1].is(value, '(') || !names.count(word(k))) continue;
+      // A declaration "TYPE NAME(...)": its signature, when it reads as a prototype.
+      int depth = 0;
+      std::size_t close = k + 1;
+      for (; close < toks.size(); ++close) {
+        if (toks[close].is(value, '(')) ++depth;
+        else if (toks[close].is(value, ')') && --depth == 0) break;
       }
+      if (k == 0 || !ident(k - 1) || close >= toks.size()) return true;
+      const std::size_t from = toks[k - 1].offset, to = toks[close].offset + 1;
+      const syntax::Unit u = syntax::parse(value.substr(from, to - from) + ";");
+      if (u.decls.size() == 1 && u.decls[0].kind == DeclKind::prototype) {
+        if (sigs.count(u.decls[0].signature())) return true;
+        continue;  // another overload's line
+      }
+      return true;
     }
-    if (matched) return true;
-    if (named) return false;  // another overload's line
-    for (const auto& tok : u.tokens)
-      if (tok.kind == syntax::TokenKind::identifier && names.count(std::string(tok.text(u.text)))) return true;
     return false;
   }
 

@@ -62,6 +62,10 @@ class Executor {
   enum class Includes { flatten, driver };
   void set_includes(Includes mode) { includes_ = mode; }
 
+  // Kernels take each function's library code from its export (shadebook check --export) instead
+  // of #include-ing its file; a function missing there is an error. null: the files (the default).
+  void set_sources(const KernelSources* sources) { sources_ = sources; }
+
  private:
   struct Program;
   std::vector<float> run_targets(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
@@ -83,6 +87,7 @@ class Executor {
   pp::FileSystemHost host_;
   std::map<pp::Target, std::unique_ptr<pp::Preprocessor>> preprocessors_;
   Includes includes_ = Includes::flatten;
+  const KernelSources* sources_ = nullptr;
   bool named_strings_ = false;  // the library is registered with glNamedStringARB
   void register_named_strings();
   GLuint vao_ = 0, vbo_ = 0;  // the triangle that covers the viewport

@@ -17,6 +17,7 @@
 // to SPIR-V for OpenGL (GL_ARB_gl_spirv).
 #pragma once
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -65,13 +66,27 @@ struct KernelText {
   int chunks = 0;
 };
 
+// Where a kernel's library code comes from, when not from #include-ing the function's file: the
+// text of its `shadebook export` (alone, tree-shaken, renamed), which the wrapper holds instead,
+// and the names it calls under there (`shadebook check --export`).
+struct KernelSource {
+  std::string text;                           // the export, without #version (the wrapper's preprocessing writes it)
+  std::string function;                       // the function's name in it ("xp_blinnPhong")
+  std::map<std::string, std::string> types;   // struct names that changed ("sb_Light" -> "xp_Light")
+  std::string error;                          // why there is no export (the kernel is then an error)
+};
+// By function file + "|" + signature key + "|" + target name.
+using KernelSources = std::map<std::string, KernelSource>;
+std::string kernel_source_key(const Function& fn, pp::Target target);
+
 struct Grid {
   int width = 128;   // samples per row
   int height = 128;  // rows
 };
 
+// `src`: the library code from an export instead of the function's file (null: #include it).
 KernelText generate(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
-                    const Grid& grid, int pass);
+                    const Grid& grid, int pass, const KernelSource* src = nullptr);
 
 // Whether the generator has this stage for this target ("" if so, else why not).
 std::string stage_unsupported(pp::Target t, Stage s);
@@ -81,6 +96,6 @@ int passes(const Layout& l, pp::Target t, Stage s);
 
 // The shared body: argument construction from c0..c{in_chunks-1}, the call, the results in
 // vec4 r0..r{out_chunks-1}. Exposed for tests and for the other stages.
-std::string call_block(const Function& fn, const StructTable& structs, const Layout& l);
+std::string call_block(const Function& fn, const StructTable& structs, const Layout& l, const KernelSource* src = nullptr);
 
 }  // namespace shadebook::harness

@@ -39,6 +39,8 @@ struct RunOptions {
   std::uint64_t seed = 0x5eedb00c;
   std::vector<std::string> filters;      // globs over names, keys or files; empty: all
   const Registry* registry = nullptr;    // null: Registry::library()
+  // Each function's kernel takes its library code from its export (shadebook check --export).
+  const KernelSources* sources = nullptr;
   Grid grid{};
   int jobs = 2;                          // worker processes at once
   int timeout_s = 900;                   // a worker still running after this is killed (an error row)

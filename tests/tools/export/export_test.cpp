@@ -1,0 +1,392 @@
+// tests/tools/export/export_test.cpp: shadebook export, in-process (shadebook::export) and as users
+// run it (the program): what it keeps, renaming, the banner, the options, every bad input the
+// issue names (each a clear error with nothing written), and the proof over the whole library.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <regex>
+#include <set>
+
+#include "../validate/support.hpp"
+#include "shadebook/export/export.hpp"
+#include "shadebook/harness/kernel.hpp"
+#include "shadebook/validate/validate.hpp"
+
+namespace ex = shadebook::exporter;
+namespace pp = shadebook::pp;
+namespace sv = shadebook::validate;
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+const std::string kGlsl = SHADEBOOK_SOURCE_DIR "/glsl";
+const std::string kData = SHADEBOOK_SOURCE_DIR "/tests/tools/export/data";
+
+const ex::Library& library() {
+  static std::unique_ptr<ex::Library> lib = [] {
+    std::string err;
+    auto l = ex::Library::open(kGlsl, &err);
+    EXPECT_TRUE(l) << err;
+    return l;
+  }();
+  return *lib;
+}
+
+const ex::LibraryFunction& function(const std::string& signature) {
+  for (const auto& f : library().functions())
+    if (f.signature == signature) return f;
+  ADD_FAILURE() << "no " << signature;
+  return library().functions().front();
+}
+
+// The banner with its wrapped lines joined: "//   key:       a b\n//              c" -> "a b c".
+std::string unwrapped(const std::string& text) {
+  std::string out = text;
+  for (std::size_t at; (at = out.find("\n//              ")) != std::string::npos;) out.replace(at, 17, " ");
+  return out;
+}
+
+// The identifiers of the code (comments left out).
+std::set<std::string> code_identifiers(const std::string& text) {
+  std::set<std::string> out;
+  for (const auto& t : shadebook::syntax::tokenize(text))
+    if (t.kind == shadebook::syntax::TokenKind::identifier) out.insert(std::string(t.text(text)));
+  return out;
+}
+
+std::vector<std::string> defined_functions(const std::string& text) {
+  std::vector<std::string> out;
+  for (const auto& d : shadebook::syntax::parse(text).decls)
+    if (d.kind == shadebook::syntax::DeclKind::function) out.push_back(d.signature());
+  return out;
+}
+
+// --- what it keeps ------------------------------------------------------------------------------
+
+TEST(Export, KeepsExactlyTheOverloadsGlslangResolves) {
+  // sb_halfway calls sb_safeNormalize(vec3, vec3): the vec2 and vec4 overloads stay out, and so
+  // does everything else of safe.glsl.
+  ex::Export e = ex::export_function(library(), function("sb_halfway(vec3,vec3)"), pp::Target::gl330, std::nullopt);
+  ASSERT_TRUE(e.ok);
+  EXPECT_EQ(defined_functions(e.text), (std::vector<std::string>{"sb_safeNormalize(vec3,vec3)", "sb_halfway(vec3,vec3)"}));
+  EXPECT_THAT(e.text, HasSubstr("#define SB_TINY 1.0e-18"));
+  EXPECT_THAT(e.text, Not(HasSubstr("SB_PI")));
+  EXPECT_THAT(e.text, Not(HasSubstr("#include")));
+  EXPECT_THAT(e.text, Not(HasSubstr("#ifndef SB_COMMON_SAFE_GLSL")));  // guards go
+  // Its doc comment and the header lines that concern it.
+  EXPECT_THAT(e.text, HasSubstr("// (3.2.9): H = (L + V) / |L + V|.\nvec3 sb_halfway(vec3 L, vec3 V) {"));
+  EXPECT_THAT(e.text, HasSubstr(" * use:      vec3 sb_halfway(vec3 L, vec3 V)\n"));
+  EXPECT_THAT(e.text, HasSubstr(" * domain:   sb_halfway: L unit; V unit\n"));
+  EXPECT_THAT(e.text, Not(HasSubstr("sb_blinnPhongNormalization")));
+  EXPECT_THAT(e.text, Not(HasSubstr(" * use:      vec2 sb_safeNormalize")));
+  EXPECT_THAT(e.text, HasSubstr(" * use:      vec3 sb_safeNormalize(vec3 v, vec3 fallback)\n"));
+}
+
+TEST(Export, KeepsStructsMacrosAndTheConditionalsAroundThem) {
+  ex::Options o;
+  o.roots = {"sb_ffSpotFactor"};
+  ex::Export e = ex::run(library(), o);
+  ASSERT_TRUE(e.ok) << (e.diagnostics.empty() ? "" : e.diagnostics[0].message);
+  EXPECT_THAT(e.text, HasSubstr("struct sb_FFLight {"));
+  EXPECT_THAT(e.text, Not(HasSubstr("struct sb_FFMaterial")));
+  EXPECT_THAT(e.text, HasSubstr("float sb_fixedFunction_pow(float x, float y)"));  // the private helper it calls
+  EXPECT_THAT(e.text, Not(HasSubstr("SB_FF_MAX_LIGHTS")));
+  ex::Options all;
+  all.roots = {"shadebook/lighting/fixed_function.glsl"};
+  ex::Export f = ex::run(library(), all);
+  ASSERT_TRUE(f.ok);
+  // The options keep their #ifndef defaults; the uniform block keeps its #if.
+  EXPECT_THAT(f.text, HasSubstr("#ifndef SB_FF_MAX_LIGHTS\n#define SB_FF_MAX_LIGHTS 8\n#endif\n"));
+  EXPECT_THAT(f.text, HasSubstr("#ifdef VULKAN\n#define SB_FF_BLOCK_QUALIFIER layout(std140, set = 0, binding = SB_FF_BINDING) uniform\n#else\n"));
+  for (pp::Target t : pp::all_targets) {
+    sv::Check c = sv::check_text(f.text, t, "fixed_function export");
+    EXPECT_TRUE(c.passed) << pp::target_name(t) << (c.diagnostics.empty() ? "" : ": " + c.diagnostics[0].message);
+  }
+}
+
+TEST(Export, RenamesCodeAndTheCommentsThatNameIt) {
+  ex::Options o;
+  o.roots = {"sb_blinnPhong"};
+  o.prefix = "my_";
+  ex::Export e = ex::run(library(), o);
+  ASSERT_TRUE(e.ok);
+  for (const auto& id : code_identifiers(e.text)) EXPECT_TRUE(id.compare(0, 3, "sb_") != 0 && id.compare(0, 3, "SB_") != 0) << id;
+  EXPECT_THAT(e.text, HasSubstr("float my_blinnPhong(vec3 N, vec3 L, vec3 V, float shininess) {"));
+  EXPECT_THAT(e.text, HasSubstr("#define MY_TINY 1.0e-18"));
+  EXPECT_THAT(e.text, HasSubstr("then my_blinnPhongHalfway."));                 // a doc comment
+  EXPECT_THAT(e.text, HasSubstr(" * offdomain: my_safePow: x <= MY_TINY"));     // a header line
+  EXPECT_THAT(unwrapped(e.text), HasSubstr("sb_ is 'my_' here, and SB_ 'MY_'"));
+  // --prefix '' drops it.
+  o.prefix = "";
+  o.roots = {"sb_Light"};
+  ex::Export d = ex::run(library(), o);
+  ASSERT_TRUE(d.ok);
+  EXPECT_THAT(d.text, HasSubstr("struct Light {"));
+}
+
+TEST(Export, TargetWritesVersionAndPrecisionAsIncludeDoes) {
+  ex::Options o;
+  o.roots = {"sb_lerp(float,float,float)"};
+  o.target = pp::Target::es300;
+  ex::Export e = ex::run(library(), o);
+  ASSERT_TRUE(e.ok);
+  EXPECT_EQ(e.text.rfind("#version 300 es\n", 0), 0u);
+  EXPECT_THAT(e.text, HasSubstr("precision highp float;\nprecision highp int;\n"));
+  EXPECT_LT(e.text.find("precision highp float"), e.text.find("\nfloat sb_lerp("));
+  o.target.reset();
+  ex::Export block = ex::run(library(), o);
+  ASSERT_TRUE(block.ok);
+  EXPECT_THAT(block.text, Not(HasSubstr("\n#version")));
+  EXPECT_NE(block.text.rfind("#version", 0), 0u);
+  EXPECT_THAT(unwrapped(block.text), HasSubstr("none: a block without #version, to paste into a shader"));
+}
+
+TEST(Export, TheBannerSaysWhereItCameFromAndWhatWasMeasured) {
+  ex::Options o;
+  o.roots = {"sb_halfway"};
+  o.target = pp::Target::gl330;
+  o.command = "shadebook export --target gl330 sb_halfway";
+  o.proof = "-";
+  ex::Export e = ex::run(library(), o);
+  ASSERT_TRUE(e.ok);
+  EXPECT_THAT(e.text, HasSubstr("// Exported by shadebook " + std::string(ex::version()) + " (commit " + std::string(ex::commit())));
+  EXPECT_THAT(e.text, HasSubstr("//   command:   shadebook export --target gl330 sb_halfway\n"));
+  EXPECT_THAT(e.text, HasSubstr("//   roots:     sb_halfway\n"));
+  EXPECT_THAT(e.text, HasSubstr("//   functions: sb_safeNormalize(vec3,vec3), sb_halfway(vec3,vec3)\n"));
+  EXPECT_THAT(e.text, HasSubstr("//   target:    gl330: GLSL 3.30"));
+  EXPECT_THAT(e.text, HasSubstr("//   licence:   MIT License, Copyright (c) 2026 The shadebook authors"));
+  EXPECT_THAT(unwrapped(e.text), HasSubstr("sb_halfway(vec3,vec3): not measured (no proof record)"));
+}
+
+// A record proves exactly the text it hashed: a record for another text proves nothing.
+TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
+  sbtest::Scratch s("export_proof");
+  const ex::LibraryFunction& fn = function("sb_halfway(vec3,vec3)");
+  ex::ProofRecord r;
+  r.seed = 7;
+  r.samples = 64;
+  ex::ProofFunction pf;
+  pf.key = "shadebook/lighting/blinn_phong.glsl|sb_halfway(vec3,vec3)";
+  pf.hashes["gl330"] = ex::closure_hash(library(), fn, pp::Target::gl330);
+  pf.cells.push_back({"egl/llvmpipe", "gl330", "frag", "pass", 0.25, "4.5 (Core Profile) Mesa 22.3.6"});
+  pf.cells.push_back({"egl/softpipe", "gl330", "vert", "pass", 0.5, "3.3 (Core Profile) Mesa 22.3.6"});
+  r.functions.push_back(pf);
+  const std::string good = s.write("good.json", ex::proof_to_json(r));
+  r.functions[0].hashes["gl330"] = "fnv1a64:0000000000000000";
+  const std::string stale = s.write("stale.json", ex::proof_to_json(r));
+  ex::Options o;
+  o.roots = {"sb_halfway"};
+  o.target = pp::Target::gl330;
+  o.proof = good;
+  ex::Export e = ex::run(library(), o);
+  ASSERT_TRUE(e.ok);
+  const std::string banner = unwrapped(e.text);
+  EXPECT_THAT(banner, HasSubstr("sb_halfway(vec3,vec3): its export alone, before renaming, passed in 2 of 2 cells (gl330 x frag vert"));
+  EXPECT_THAT(banner, HasSubstr("worst 0.50 of its error budget (egl/softpipe gl330 vert)"));
+  EXPECT_THAT(banner, HasSubstr("seed 7, 64 random samples, Mesa 22.3.6"));
+  EXPECT_THAT(banner, HasSubstr("sb_safeNormalize(vec3,vec3): not measured (not in the proof record)"));
+  o.proof = stale;
+  ex::Export st = ex::run(library(), o);
+  EXPECT_THAT(unwrapped(st.text), HasSubstr("sb_halfway(vec3,vec3): not measured (the record proves another text"));
+  // And --verify-proof says which.
+  auto v = sbtest::shadebook("export --verify-proof '" + stale + "'", s.dir.string());
+  EXPECT_EQ(v.rc, 1);
+  EXPECT_THAT(v.err, HasSubstr("shadebook/lighting/blinn_phong.glsl|sb_halfway(vec3,vec3) gl330: the record proves fnv1a64:0000000000000000"));
+  EXPECT_THAT(v.err, HasSubstr("tools/shadebook check --export --proof-out harness/export_proof.json"));
+}
+
+// --- the proof over the whole library -----------------------------------------------------------
+
+// Every public function of the registry (the harness's scan of the library, not a list) exported
+// alone, renamed with a prefix that is not sb_, compiles on its own with glslang for every target
+// it claims, both as a paste-ready block and with its own #version; nothing in its code keeps an
+// sb_ name, and the function is there under its new name.
+TEST(Export, EveryPublicFunctionAloneRenamedCompilesForEveryTargetItClaims) {
+  const shadebook::harness::Library reg = shadebook::harness::scan_library(kGlsl);
+  ASSERT_GE(reg.functions().size(), 100u);
+  std::size_t compiled = 0;
+  for (const shadebook::harness::Function* f : reg.functions()) {
+    const ex::LibraryFunction* lf = nullptr;
+    for (const auto& x : library().functions())
+      if (x.file->name == f->file && x.signature == f->sig.key()) lf = &x;
+    ASSERT_NE(lf, nullptr) << f->sig.key();
+    ASSERT_FALSE(f->contract.targets.empty()) << f->sig.key();
+    for (pp::Target t : f->contract.targets) {
+      ex::Export e = ex::export_function(library(), *lf, t, std::string("eng_"));
+      ASSERT_TRUE(e.ok) << f->sig.key() << " " << pp::target_name(t) << ": " << (e.diagnostics.empty() ? "" : e.diagnostics[0].message);
+      const auto ids = code_identifiers(e.text);
+      EXPECT_TRUE(ids.count("eng_" + f->sig.name.substr(3))) << f->sig.key();
+      for (const auto& id : ids) EXPECT_NE(id.compare(0, 3, "sb_"), 0) << f->sig.key() << ": " << id;
+      sv::Check c = sv::check_text(e.text, t, f->sig.key() + " exported");
+      EXPECT_TRUE(c.passed) << f->sig.key() << " for " << pp::target_name(t) << ":\n"
+                            << (c.diagnostics.empty() ? "" : pp::format(c.diagnostics[0])) << e.text;
+      // With its own #version and banner too (the oldest and the newest target it claims: what
+      // differs between targets there is the preprocessor's #version and precision, tested on
+      // their own in tests/tools/preprocess).
+      if (t != f->contract.targets.front() && t != f->contract.targets.back()) {
+        ++compiled;
+        continue;
+      }
+      ex::Export whole = ex::export_function(library(), *lf, t, std::string("eng_"), true, true);
+      ASSERT_TRUE(whole.ok);
+      ASSERT_EQ(whole.text.rfind(std::string(pp::target_version_line(t)), 0), 0u) << whole.text.substr(0, 80);
+      sv::Check w = sv::check_text(whole.text, t, f->sig.key() + " exported with #version");
+      EXPECT_TRUE(w.passed) << f->sig.key() << " for " << pp::target_name(t) << " with #version:\n"
+                            << (w.diagnostics.empty() ? "" : pp::format(w.diagnostics[0]));
+      ++compiled;
+    }
+  }
+  std::cout << "exported alone, renamed and compiled: " << reg.functions().size() << " functions, " << compiled
+            << " function x target pairs\n";
+}
+
+// --- options as users give them -----------------------------------------------------------------
+
+class ExportCli : public ::testing::Test {
+ protected:
+  sbtest::Scratch s{"export_cli"};
+  sbtest::Run run(const std::string& args) { return sbtest::shadebook("export " + args, s.dir.string()); }
+};
+
+TEST_F(ExportCli, WritesAtomicallyWithADepfileGuardAndCppHeader) {
+  auto r = run("--guard MY_LIGHTING_GLSL --prefix my_ -o out.glsl -MD sb_lambert");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string text = sbtest::slurp(s.path("out.glsl"));
+  EXPECT_THAT(text, HasSubstr("#ifndef MY_LIGHTING_GLSL\n#define MY_LIGHTING_GLSL\n"));
+  EXPECT_EQ(text.substr(text.size() - 7), "#endif\n");
+  const std::string dep = sbtest::slurp(s.path("out.glsl.d"));
+  EXPECT_EQ(dep.rfind("out.glsl:", 0), 0u) << dep;
+  EXPECT_THAT(dep, HasSubstr("glsl/shadebook/lighting/lambert.glsl"));
+  auto c = run("--emit cpp --symbol engine::shaders::lambert -o lambert.hpp -MF deps.d -MT lambert.hpp sb_lambert");
+  ASSERT_EQ(c.rc, 0) << c.err;
+  const std::string hpp = sbtest::slurp(s.path("lambert.hpp"));
+  EXPECT_THAT(hpp, HasSubstr("// Generated by shadebook export sb_lambert; do not edit."));
+  EXPECT_THAT(hpp, HasSubstr("namespace engine::shaders {"));
+  EXPECT_THAT(hpp, HasSubstr("inline constexpr std::string_view lambert ="));
+  EXPECT_EQ(sbtest::slurp(s.path("deps.d")).rfind("lambert.hpp:", 0), 0u);
+  // Both spellings of an option's value.
+  auto eq = run("--target=gl330 --prefix=eng_ sb_lambert");
+  ASSERT_EQ(eq.rc, 0) << eq.err;
+  EXPECT_THAT(eq.out, HasSubstr("#version 330 core"));
+  EXPECT_THAT(eq.out, HasSubstr("float eng_lambert("));
+}
+
+TEST_F(ExportCli, UsageErrorsExitTwo) {
+  for (const char* args : {"", "--target gl999 sb_lambert", "--emit cpp sb_lambert", "--bogus sb_lambert",
+                           "--prefix 9x sb_lambert", "--prefix a-b sb_lambert", "--prefix gl_ sb_lambert", "--prefix GL_x sb_lambert",
+                           "--guard 'not one' sb_lambert", "--lang wgsl sb_lambert", "--from x.frag sb_lambert"}) {
+    auto r = run(args);
+    EXPECT_EQ(r.rc, 2) << args << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr("error")) << args;
+  }
+  EXPECT_THAT(run("--prefix 9x sb_lambert").err, HasSubstr("--prefix '9x' is not the start of an identifier"));
+  EXPECT_THAT(run("--prefix gl_ sb_lambert").err, HasSubstr("starts with gl_"));
+  EXPECT_THAT(run("--lang wgsl sb_lambert").err, HasSubstr("unknown language 'wgsl' (glsl"));
+}
+
+// Every bad input the issue names: a clear error, exit 1, and nothing written (the output that
+// was there before is still there).
+TEST_F(ExportCli, BadInputIsAClearErrorAndNothingIsWritten) {
+  s.write("out.glsl", "before\n");
+  s.write("locked.frag", "#version 330 core\nvoid main() {}\n");
+  fs::create_directories(s.dir / "a_folder.frag");
+  struct Case {
+    std::string args;
+    std::vector<std::string> says;
+  };
+  const std::string lib = "--glsl '" + kData + "/lib' ";
+  const std::vector<Case> cases = {
+      {"sb_blinPhong", {"no function, struct or macro 'sb_blinPhong' in the library; closest: sb_blinnPhong"}},
+      {"'sb_quux*'", {"'sb_quux*' matches no public function or struct of the library"}},
+      {"'sb_safeNormalize(vec3)'",
+       {"no overload 'sb_safeNormalize(vec3)' in the library", "there is: sb_safeNormalize(vec2,vec2)",
+        "there is: sb_safeNormalize(vec3,vec3)", "there is: sb_safeNormalize(vec4,vec4)"}},
+      {lib + "--target es300 sb_only330",
+       {"shadebook/test/limited.glsl:8: error: sb_only330 is not available for es300: its header claims gl330 gl450 vk450",
+        "' * targets:  sb_only330: gl330 gl450 vk450'"}},
+      {"--prefix '' sb_smoothstep",
+       {"renaming sb_smoothstep to smoothstep collides with the built-in function smoothstep of GLSL 1.10 (gl110)"}},
+      {lib + "--prefix '' --target gl450 sb_sample",
+       {"renaming sb_sample to sample collides with 'sample', a keyword or reserved word of GLSL 4.50 (gl450)"}},
+      {lib + "--prefix '' sb_TWO", {"renaming sb_TWO to TWO collides with SB_TWO, renamed to TWO too"}},
+      {"--prefix '' --from '" + kData + "/shaders/mine.frag'",
+       {"renaming sb_lambert to lambert collides with 'lambert' declared at"}},
+      {"--from '" + kData + "/shaders/broken.frag'",
+       {"shaders/broken.frag:5:", "'sb_phong' : no matching overloaded function found",
+        "cannot export from", "it does not compile for gl330"}},
+      {"--from '" + kData + "/shaders/nothing.frag'", {"uses nothing from the library", "nothing to export"}},
+      {"--from missing.frag", {"missing.frag: error: no such file"}},
+      {"--from a_folder.frag", {"a_folder.frag: error: is a folder, not a file"}},
+      {"-o no/such/folder/out.glsl sb_lambert", {"folder 'no/such/folder' does not exist"}},
+  };
+  for (const auto& c : cases) {
+    auto r = run(c.args + (c.args.find(" -o ") == std::string::npos && c.args.rfind("-o ", 0) != 0 ? " -o out.glsl" : ""));
+    EXPECT_EQ(r.rc, 1) << c.args << "\n" << r.err;
+    for (const auto& say : c.says) EXPECT_THAT(r.err, HasSubstr(say)) << c.args;
+    EXPECT_EQ(sbtest::slurp(s.path("out.glsl")), "before\n") << c.args << ": the output changed";
+    EXPECT_FALSE(fs::exists(s.dir / "no")) << c.args;
+  }
+  // An unreadable file, where the system can make one (root reads every file).
+  if (::geteuid() != 0) {
+    fs::permissions(s.dir / "locked.frag", fs::perms::none);
+    auto r = run("--from locked.frag -o out.glsl");
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_THAT(r.err, HasSubstr("locked.frag"));
+    EXPECT_EQ(sbtest::slurp(s.path("out.glsl")), "before\n");
+  } else {
+    std::cout << "running as root: every file is readable, so the unreadable case is the folder one above\n";
+  }
+}
+
+// --- --from: a real shader, its export, and the same SPIR-V -------------------------------------
+
+// Flattens `path` (its includes from `dirs`) for SPIR-V and compiles it with glslang, optimiser off.
+std::vector<std::uint32_t> spirv_of(const std::string& path, const std::vector<std::string>& dirs, std::string* flat) {
+  pp::FileSystemHost host;
+  pp::Options po;
+  po.include_dirs = dirs;
+  po.lines = pp::LineMode::none;
+  pp::Preprocessor pre(host, po);
+  pp::Result r = pre.run(path);
+  EXPECT_TRUE(r.ok) << path;
+  *flat = r.text;
+  sv::Spirv s = sv::spirv_for_opengl(r.text, r.map, sv::Stage::frag, path);
+  for (const auto& d : s.diagnostics) ADD_FAILURE() << pp::format(d);
+  return s.words;
+}
+
+TEST_F(ExportCli, FromAShaderTheExportGivesTheSameSpirvAndIsMuchSmaller) {
+  const std::string shader = kData + "/shaders/lit.frag";
+  auto r = run("--from '" + shader + "' -o export.glsl");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  // The user's shader with its #includes replaced by the export.
+  std::string user = sbtest::slurp(shader);
+  std::string replaced;
+  bool first = true;
+  std::istringstream lines(user);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("#include", 0) == 0) {
+      if (first) replaced += "#include \"export.glsl\"\n";
+      first = false;
+      continue;
+    }
+    replaced += line + "\n";
+  }
+  const std::string copy = s.write("lit_exported.frag", replaced);
+  std::string full_text, export_text;
+  const auto full = spirv_of(shader, {kGlsl}, &full_text);
+  const auto mine = spirv_of(copy, {s.dir.string()}, &export_text);
+  ASSERT_FALSE(full.empty());
+  EXPECT_EQ(full, mine) << "the user's shader with the export must compile to the same SPIR-V as with the includes";
+  const std::size_t exported = sbtest::slurp(s.path("export.glsl")).size();
+  std::cout << "lit.frag flattened with its includes: " << full_text.size() << " bytes; the export: " << exported
+            << " bytes (" << (100 * exported / full_text.size()) << "%); SPIR-V " << full.size() * 4 << " bytes, identical\n";
+  EXPECT_LT(exported * 3, full_text.size()) << "the export should be much smaller than the families it replaces";
+}
+
+}  // namespace
