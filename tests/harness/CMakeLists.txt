@@ -27,6 +27,9 @@ harness_suite(harness_planted_test planted_test.cpp)
 add_dependencies(harness_planted_test shadebook)
 harness_suite(harness_check_cli_test check_cli_test.cpp)
 add_dependencies(harness_check_cli_test shadebook)
+# check --export against the plain check, cell for cell, on a subset (issue 12).
+harness_suite(harness_export_check_test export_check_test.cpp)
+add_dependencies(harness_export_check_test shadebook shadebook_export_index)
 
 # The fixed-function proof (issue 7): Mesa's fixed-function pipeline against shadebook's GLSL.
 shadebook_test(fixed_function_gl_test SOURCES fixed_function_gl_test.cpp LIBS shadebook::render LABELS gl)

@@ -2,7 +2,8 @@
 // temporary folder, plants one mistake, runs `shadebook check` on the copy (as a user would, the
 // real program with --glsl) over the function's area, and asserts that the planted function fails
 // in every configuration, far outside its budget, with a report that names it and its worst input,
-// while every function of the area that does not call it still passes.
+// while every function of the area that does not call it still passes. The export cell runs
+// `check --export` on a caller of the planted function: its export must carry the mistake.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -30,6 +31,10 @@ struct Plant {
   std::string from, to;  // the mistake: one exact replacement
   std::string victim;    // the GLSL key that must fail
   std::string filter;    // what to check (the area)
+  // Run the check on each function's export (shadebook check --export), and the file the victim's
+  // report names when the mistake is planted in a file it depends on ("" for `file`).
+  bool as_export = false;
+  std::string victim_file;
 };
 
 std::string slurp(const fs::path& p) {
@@ -86,7 +91,7 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
 
   const std::string json_out = (tmp / "report.json").string(), text_out = (tmp / "report.txt").string();
   const std::string common = std::string(SHADEBOOK_EXE) + " check --glsl " + (tmp / "glsl").string() +
-                             " --backend egl --samples 4096 --filter '" + p.filter + "'";
+                             " --backend egl --samples 4096 --filter '" + p.filter + "'" + (p.as_export ? " --export" : "");
   int status = std::system((common + " --format json -o " + json_out + " 2>/dev/null").c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1) << "check must exit 1 on the planted mistake";
@@ -121,7 +126,10 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
   const std::string report = slurp(text_out);
   EXPECT_NE(report.find(p.victim.substr(0, p.victim.find('('))), std::string::npos);
   EXPECT_NE(report.find("worst ratio"), std::string::npos) << report;
-  EXPECT_NE(report.find(p.file), std::string::npos);
+  EXPECT_NE(report.find(p.victim_file.empty() ? p.file : p.victim_file), std::string::npos);
+  if (p.as_export) {
+    EXPECT_NE(report.find("ran as its shadebook export"), std::string::npos) << report;
+  }
   fs::remove_all(tmp);
 }
 
@@ -129,15 +137,21 @@ INSTANTIATE_TEST_SUITE_P(
     Mistakes, Planted,
     ::testing::Values(
         Plant{"ReflectSign", "shadebook/lighting/phong.glsl", "return reflect(-L, N);", "return reflect(L, N);",
-              "sb_reflectedLight(vec3,vec3)", "shadebook/lighting/*"},
+              "sb_reflectedLight(vec3,vec3)", "shadebook/lighting/*", false, ""},
         Plant{"TransposedRotation", "shadebook/transform/rotation.glsl",
               "return mat3(  c,   s, 0.0,\n                 -s,   c, 0.0,",
               "return mat3(  c,  -s, 0.0,\n                  s,   c, 0.0,", "sb_rotateZ(float)",
-              "shadebook/transform/*"},
+              "shadebook/transform/*", false, ""},
         Plant{"DroppedAttenuationTerm", "shadebook/lighting/attenuation.glsl", "kc + (kl + kq * d) * d",
-              "kc + (kq * d) * d", "sb_attenuation(float,float,float,float)", "shadebook/lighting/*"},
+              "kc + (kq * d) * d", "sb_attenuation(float,float,float,float)", "shadebook/lighting/*", false, ""},
         Plant{"SmoothstepPolynomial", "shadebook/interpolation/smoothstep.glsl", "return t * t * (3.0 - 2.0 * t);",
-              "return t * t * (3.0 - t);", "sb_smoothstep(float,float,float)", "shadebook/interpolation/*"}),
+              "return t * t * (3.0 - t);", "sb_smoothstep(float,float,float)", "shadebook/interpolation/*", false, ""},
+        // The export cell: a mistake in a dependency (sb_safeNormalize(vec3, vec3)) is caught in the
+        // export of a function that calls it, which carries its own copy of the dependency.
+        Plant{"InTheExportOfACaller", "shadebook/common/safe.glsl",
+              "vec3 sb_safeNormalize(vec3 v, vec3 fallback) {\n    float l2 = dot(v, v);\n    return l2 > SB_TINY ? v * inversesqrt(l2) : fallback;",
+              "vec3 sb_safeNormalize(vec3 v, vec3 fallback) {\n    float l2 = dot(v, v);\n    return l2 > SB_TINY ? v * inversesqrt(l2 * 0.25) : fallback;",
+              "sb_halfway(vec3,vec3)", "sb_halfway", true, "shadebook/lighting/blinn_phong.glsl"}),
     [](const auto& i) { return i.param.name; });
 
 }  // namespace
