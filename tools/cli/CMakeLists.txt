@@ -6,7 +6,7 @@ add_executable(shadebook main.cpp
   cmd_validate.cpp
   cmd_check.cpp
   cmd_render.cpp
-  cmd_bench.cpp cmd_bench_include.cpp cmd_bench_validate.cpp cmd_bench_check.cpp bench_support.cpp)
+  cmd_bench.cpp cmd_bench_export.cpp cmd_bench_include.cpp cmd_bench_validate.cpp cmd_bench_check.cpp bench_support.cpp)
 shadebook_warnings(shadebook)
 target_link_libraries(shadebook PRIVATE shadebook::validate shadebook::harness shadebook::render shadebook::preprocess
   shadebook::export shadebook::io CLI11::CLI11)

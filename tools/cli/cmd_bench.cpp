@@ -9,6 +9,7 @@ namespace shadebook::cli {
 int bench_validate(Args args);  // cmd_bench_validate.cpp
 int bench_include(Args args);   // cmd_bench_include.cpp
 int bench_check(Args args);     // cmd_bench_check.cpp
+int bench_export(Args args);    // cmd_bench_export.cpp
 
 namespace {
 
@@ -21,6 +22,7 @@ struct Bench {
 constexpr Bench kBenches[] = {
     {"check", "the harness per driver: contexts, compile, samples/s, lighting vs the notes, a full check's time split",
      bench_check},
+    {"export", "shadebook export of each function and --from the whole library vs shadebook include of the same", bench_export},
     {"include", "shadebook include vs glslc -E and glslangValidator -E over a synthetic tree", bench_include},
     {"validate", "shadebook validate vs glslangValidator over the library and a synthetic tree", bench_validate},
 };

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -25,7 +27,7 @@ struct DeclRef {
   std::size_t decl = 0;
   bool operator<(const DeclRef& o) const { return file != o.file ? file < o.file : decl < o.decl; }
   bool operator==(const DeclRef& o) const { return file == o.file && decl == o.decl; }
-  const syntax::Declaration& get() const { return file->unit.decls[decl]; }
+  const syntax::Declaration& get() const { return file->unit().decls[decl]; }
 };
 
 // glslang's call graph of one unit, each function tied to its declaration: in the library (file
@@ -49,39 +51,67 @@ struct UnitGraph {
 struct Flat {
   bool ok = false;
   std::string text;
+  mutable std::string hash;  // fnv1a64 of text, once asked for
   pp::SourceMap map;
   std::vector<std::string> dependencies;
   std::vector<pp::Diagnostic> diagnostics;
 };
 
+// The preprocessor's host for library units: the library's files from the texts the Library
+// read (no second read from disk), anything else from the file system.
+class LibraryHost : public pp::Host {
+ public:
+  explicit LibraryHost(const Library& lib) : lib_(lib) {}
+  pp::Resolved resolve(const std::string& path) override;
+  pp::ReadResult read(const std::string& canonical) override;
+  std::string display(const std::string& canonical) override { return fs_.display(canonical); }
+  void report(const pp::Diagnostic& d) override { diagnostics.push_back(d); }
+  std::vector<pp::Diagnostic> diagnostics;
+
+ private:
+  const Library& lib_;
+  pp::FileSystemHost fs_;
+};
+
 // glslang's answers about the library: the index's when it has them for exactly this text, else
-// glslang's own (and remembered for the rest of the process).
+// glslang's own (and remembered for the rest of the process). One Oracle serves a whole export
+// (its selection and every proof's): each file is read, flattened and looked up once.
 class Oracle {
  public:
   explicit Oracle(const Library& lib);
-  // The unit that #includes `file` (the library's folder the include root), for `t`.
-  Flat flatten_file(const LibraryFile& file, pp::Target t, const Defines& defines) const;
-  // The call graph of that unit.
+  // The unit that #includes `file` (the library's folder the include root), without a target:
+  // the order of the export, and with the target's name the key of its call graph.
+  const Flat& flat(const LibraryFile& file, const Defines& defines);
+  // The same unit for a target (#version and precision written): what glslang compiles.
+  Flat flatten_for(const LibraryFile& file, pp::Target t, const Defines& defines);
+  // The call graph of that unit for `t`.
   const UnitGraph& file_graph(const LibraryFile& file, pp::Target t, const Defines& defines);
   // The call graph of any flattened unit (a user's shader); `stage` as validate names it.
   UnitGraph graph_of(const Flat& flat, pp::Target t, validate::Stage stage, const std::string& name) const;
   const std::vector<std::string>& builtins(pp::Target t);
   // Where the index was read from ("" when none was used).
   const std::string& index_path() const { return index_path_; }
+  // Flattens text that #includes library files (several roots' files): the export's order.
+  Flat flatten_text(const std::string& text);
 
   // Serialises what the index records for the library (every file, every target it claims).
   std::string index_text();
 
  private:
   const Library& lib_;
-  std::map<std::string, UnitGraph> graphs_;  // by key
+  LibraryHost host_;
+  std::map<std::string, std::unique_ptr<pp::Preprocessor>> preprocessors_;  // by target ("" none) and defines
+  std::map<std::string, Flat> flats_;                                       // by file and defines
+  std::map<std::string, UnitGraph> graphs_;                                 // by key
   std::map<pp::Target, std::vector<std::string>> builtins_;
-  std::string index_;                        // the index file's text, loaded on first use
+  std::string index_;                                    // the index file's text, loaded on first use
+  std::map<std::size_t, UnitGraph> read_;  // the graphs read from the index, by offset
   std::string index_path_;
   bool index_loaded_ = false;
   const std::string& index();
   bool from_index(const std::string& key, UnitGraph& g);
-  std::string key_of(const Flat& flat, pp::Target t) const;
+  pp::Preprocessor& preprocessor(std::optional<pp::Target> t, const Defines& defines);
+  static std::string key_of(const Flat& flat, pp::Target t);
   // Maps glslang's functions to declarations through the unit's SourceMap.
   void attach(const Flat& flat, const validate::CallGraph& cg, UnitGraph& g) const;
 };
@@ -89,8 +119,10 @@ class Oracle {
 std::string fnv1a64(std::string_view text);  // 16 hex digits
 
 // The selection without the banner's proofs (those are computed from selections of their own).
-Export select_only(const Library& lib, const Options& o);
+Export select_only(const Library& lib, const Options& o, Oracle& oracle);
 // The banner's proof of every exported public function, from the record Options::proof names.
-void read_proofs(const Library& lib, const Options& o, Selection& s);
+void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& oracle);
+// closure_hash with an oracle already at hand.
+std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target, Oracle& oracle);
 
 }  // namespace shadebook::exporter

@@ -1,10 +1,13 @@
 // The library as export reads it: every file parsed once, every function with its claims, and the
 // corrections to the notes from glsl/README.md.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "internal.hpp"
 
@@ -43,6 +46,46 @@ std::string display_of(const syntax::Declaration& d) {
   return s + ")";
 }
 
+void LibraryFile::parse() const {
+  if (parsed_) return;
+  parsed_ = true;
+  unit_ = syntax::parse(text);
+  header_ = syntax::header(text, unit_.tokens);
+  for (std::size_t i = 0; i < unit_.decls.size(); ++i) {
+    const auto& d = unit_.decls[i];
+    if (d.kind != syntax::DeclKind::function) continue;
+    LibraryFunction fn;
+    fn.file = this;
+    fn.decl = i;
+    fn.name = d.name;
+    fn.signature = d.signature();
+    fn.display = display_of(d);
+    fn.is_public = public_name(d.name);
+    fn.targets_line = header_.targets(d.name);
+    if (fn.targets_line) {
+      std::string_view v = fn.targets_line->value;
+      if (v.substr(0, d.name.size() + 1) == d.name + ":") v.remove_prefix(d.name.size() + 1);
+      fn.targets = parse_targets(v);
+    }
+    functions_.push_back(std::move(fn));
+  }
+}
+
+const syntax::Unit& LibraryFile::unit() const {
+  parse();
+  return unit_;
+}
+
+const syntax::Header& LibraryFile::header() const {
+  parse();
+  return header_;
+}
+
+const std::vector<LibraryFunction>& LibraryFile::functions() const {
+  parse();
+  return functions_;
+}
+
 std::unique_ptr<Library> Library::open(const std::string& glsl_root, std::string* error) {
   std::error_code ec;
   const fs::path root = fs::canonical(glsl_root, ec);
@@ -52,110 +95,120 @@ std::unique_ptr<Library> Library::open(const std::string& glsl_root, std::string
   }
   auto lib = std::unique_ptr<Library>(new Library());
   lib->root_ = root.string();
-  std::vector<fs::path> paths;
-  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-    if (it->is_regular_file() && it->path().extension() == ".glsl") paths.push_back(it->path());
+  std::vector<std::string> paths;
+  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const std::string& p = it->path().native();
+    if (p.size() > 5 && p.compare(p.size() - 5, 5, ".glsl") == 0 && it->is_regular_file()) paths.push_back(p);
+  }
   std::sort(paths.begin(), paths.end());
   for (const auto& p : paths) {
     auto f = std::make_unique<LibraryFile>();
-    f->name = fs::relative(p, root).generic_string();
-    f->path = p.string();
-    f->canonical = fs::canonical(p, ec).string();
-    if (ec) f->canonical = p.string();
-    std::ifstream in(p, std::ios::binary);
-    if (!in) {
-      if (error) *error = "cannot read '" + p.string() + "'";
+    f->path = p;
+    f->name = f->path.substr(lib->root_.size() + 1);  // under the root: the iterator's paths start with it
+    f->canonical = f->path;
+    if (fs::is_symlink(p, ec)) f->canonical = fs::canonical(p, ec).string();
+    const int fd = ::open(f->path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+      if (error) *error = "cannot read '" + f->path + "': " + std::strerror(errno);
       return nullptr;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    f->text = ss.str();
+    char buf[65536];
+    for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) f->text.append(buf, static_cast<std::size_t>(n));
+    ::close(fd);
     if (f->text.compare(0, 3, "\xEF\xBB\xBF") == 0) f->text.erase(0, 3);
-    f->unit = syntax::parse(f->text);
-    f->header = syntax::header(f->text, f->unit.tokens);
+    lib->by_name_[f->name] = f.get();
+    lib->by_name_[f->canonical] = f.get();
     lib->files_.push_back(std::move(f));
-  }
-  for (const auto& f : lib->files_) {
-    for (std::size_t i = 0; i < f->unit.decls.size(); ++i) {
-      const auto& d = f->unit.decls[i];
-      if (d.kind != syntax::DeclKind::function) continue;
-      LibraryFunction fn;
-      fn.file = f.get();
-      fn.decl = i;
-      fn.name = d.name;
-      fn.signature = d.signature();
-      fn.display = display_of(d);
-      fn.is_public = public_name(d.name);
-      fn.targets_line = f->header.targets(d.name);
-      if (fn.targets_line) {
-        std::string_view v = fn.targets_line->value;
-        if (v.substr(0, d.name.size() + 1) == d.name + ":") v.remove_prefix(d.name.size() + 1);
-        fn.targets = parse_targets(v);
-      }
-      lib->functions_.push_back(std::move(fn));
-    }
-  }
-
-  // The corrections to the notes: "N. **§x.y, what.** ..." items of glsl/README.md's section.
-  std::ifstream readme(root / "README.md", std::ios::binary);
-  if (readme) {
-    std::string line, item, title;
-    int number = 0;
-    bool in_section = false;
-    auto flush = [&] {
-      if (number == 0) return;
-      std::string t = title;
-      while (!t.empty() && (t.back() == '.' || t.back() == ' ')) t.pop_back();
-      const std::string text = "the notes' " + t + " (correction " + std::to_string(number) + " in glsl/README.md)";
-      const auto toks = syntax::tokenize(item);
-      std::vector<std::string> seen;
-      for (const auto& tok : toks) {
-        if (tok.kind != syntax::TokenKind::identifier) continue;
-        std::string name(tok.text(item));
-        if (name.compare(0, 3, "sb_") != 0 || std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
-        seen.push_back(name);
-        lib->corrections_[name].push_back(text);
-      }
-      number = 0;
-      item.clear();
-    };
-    while (std::getline(readme, line)) {
-      if (line.compare(0, 3, "## ") == 0) {
-        flush();
-        in_section = line.find("Corrections to the notes") != std::string::npos;
-        continue;
-      }
-      if (!in_section) continue;
-      std::size_t k = 0;
-      while (k < line.size() && std::isdigit(static_cast<unsigned char>(line[k]))) ++k;
-      if (k > 0 && line.compare(k, 4, ". **") == 0) {
-        flush();
-        number = std::stoi(line.substr(0, k));
-        std::size_t close = line.find("**", k + 4);
-        title = line.substr(k + 4, close == std::string::npos ? std::string::npos : close - k - 4);
-        item = line;
-      } else if (number != 0) {
-        item += "\n" + line;
-      }
-    }
-    flush();
   }
   return lib;
 }
 
+const std::vector<LibraryFunction>& Library::functions() const {
+  if (!all_) {
+    all_ = true;
+    for (const auto& f : files_)
+      for (const auto& fn : f->functions()) functions_.push_back(fn);
+  }
+  return functions_;
+}
+
+std::vector<const LibraryFunction*> Library::functions_named(std::string_view name) const {
+  std::vector<const LibraryFunction*> out;
+  for (const auto& f : files_) {
+    if (f->text.find(name) == std::string::npos) continue;
+    for (const auto& fn : f->functions())
+      if (fn.name == name) out.push_back(&fn);
+  }
+  return out;
+}
+
 const LibraryFile* Library::file(std::string_view name) const {
+  auto it = by_name_.find(name);
+  if (it != by_name_.end()) return it->second;
   for (const auto& f : files_)
-    if (f->name == name || f->canonical == name || f->path == name) return f.get();
+    if (f->path == name) return f.get();
   return nullptr;
 }
 
 const LibraryFunction* Library::function(const LibraryFile* file, std::size_t decl) const {
-  for (const auto& fn : functions_)
-    if (fn.file == file && fn.decl == decl) return &fn;
+  if (file == nullptr) return nullptr;
+  for (const auto& fn : file->functions())
+    if (fn.decl == decl) return &fn;
   return nullptr;
 }
 
 std::vector<std::string> Library::corrections(const std::string& function) const {
+  if (!corrections_read_) {
+    corrections_read_ = true;
+    // The corrections to the notes: the items "N. **§x.y, what.** ..." of glsl/README.md's section.
+    std::string readme;
+    const int fd = ::open((root_ + "/README.md").c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd >= 0) {
+      char buf[65536];
+      for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) readme.append(buf, static_cast<std::size_t>(n));
+      ::close(fd);
+    }
+    std::size_t at = readme.find("\n## Corrections to the notes");
+    std::size_t end = at == std::string::npos ? at : readme.find("\n## ", at + 1);
+    const std::string section = at == std::string::npos ? "" : readme.substr(at, end == std::string::npos ? end : end - at);
+    std::size_t i = 0;
+    while (i < section.size()) {
+      // An item: a line "N. **title**", to the next such line.
+      std::size_t line = section.find('\n', i);
+      if (line == std::string::npos) break;
+      std::size_t k = line + 1;
+      while (k < section.size() && std::isdigit(static_cast<unsigned char>(section[k]))) ++k;
+      if (k == line + 1 || section.compare(k, 4, ". **") != 0) {
+        i = line + 1;
+        continue;
+      }
+      const int number = std::atoi(section.c_str() + line + 1);
+      std::size_t close = section.find("**", k + 4);
+      std::string title = section.substr(k + 4, close == std::string::npos ? std::string::npos : close - k - 4);
+      while (!title.empty() && (title.back() == '.' || title.back() == ' ')) title.pop_back();
+      std::size_t next = k;
+      while (true) {
+        next = section.find('\n', next + 1);
+        if (next == std::string::npos) break;
+        std::size_t d = next + 1;
+        while (d < section.size() && std::isdigit(static_cast<unsigned char>(section[d]))) ++d;
+        if (d > next + 1 && section.compare(d, 4, ". **") == 0) break;
+      }
+      const std::string item = section.substr(line, next == std::string::npos ? std::string::npos : next - line);
+      const std::string text = "the notes' " + title + " (correction " + std::to_string(number) + " in glsl/README.md)";
+      std::vector<std::string> seen;
+      for (std::size_t p = item.find("sb_"); p != std::string::npos; p = item.find("sb_", p + 3)) {
+        if (p > 0 && syntax::ident_char(item[p - 1])) continue;
+        std::size_t e = p;
+        while (e < item.size() && syntax::ident_char(item[e])) ++e;
+        std::string name = item.substr(p, e - p);
+        if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
+        seen.push_back(name);
+        corrections_[name].push_back(text);
+      }
+      i = next == std::string::npos ? section.size() : next;
+    }
+  }
   auto it = corrections_.find(function);
   return it == corrections_.end() ? std::vector<std::string>{} : it->second;
 }

@@ -2,18 +2,22 @@
 // of glslang or read from the index that `shadebook export --write-index` records.
 //
 // The index is plain text, one record a line, fields separated by tabs:
-//   shadebook-export-index 1 <glslang version>
-//   U <key>                                   a unit: fnv1a64 of its flattened text and target
+//   shadebook-export-index 2 <glslang version>
+//   U <key> <key>...                          units with the same call graph: each key the fnv1a64 of
+//                                             a unit's flattened text (no target), ':', the target
 //   F <file> <line> <mangled> <callee>...     a function of that unit (root-relative file, 1-based line)
 //   G <callee>...                             calls outside every function
 //   B <target> <name>...                      glslang's built-in functions for a target
 // An entry is used only for the unit whose text hashes to its key, so a stale index is never
 // wrong, only unused.
+#include <fcntl.h>
 #include <glslang/build_info.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -41,7 +45,7 @@ std::string glslang_version() {
          std::to_string(GLSLANG_VERSION_PATCH);
 }
 
-std::string header_line() { return "shadebook-export-index 1 " + glslang_version(); }
+std::string header_line() { return "shadebook-export-index 2 " + glslang_version(); }
 
 std::string exe_dir() {
   char buf[4096];
@@ -65,7 +69,23 @@ std::vector<std::string_view> fields(std::string_view line) {
 
 }  // namespace
 
-Oracle::Oracle(const Library& lib) : lib_(lib) {}
+pp::Resolved LibraryHost::resolve(const std::string& path) {
+  const std::string n = std::filesystem::path(path).lexically_normal().string();
+  if (const LibraryFile* f = lib_.file(n); f && f->canonical == n) return {pp::EntryKind::file, n, ""};
+  if (n == lib_.root()) return {pp::EntryKind::directory, n, ""};
+  if (n.compare(0, lib_.root().size() + 1, lib_.root() + "/") == 0) {
+    for (const auto& f : lib_.files())
+      if (f->canonical.compare(0, n.size() + 1, n + "/") == 0) return {pp::EntryKind::directory, n, ""};
+  }
+  return fs_.resolve(path);
+}
+
+pp::ReadResult LibraryHost::read(const std::string& canonical) {
+  if (const LibraryFile* f = lib_.file(canonical); f && f->canonical == canonical) return {true, f->text, ""};
+  return fs_.read(canonical);
+}
+
+Oracle::Oracle(const Library& lib) : lib_(lib), host_(lib) {}
 
 const std::string& Oracle::index() {
   if (index_loaded_) return index_;
@@ -79,11 +99,12 @@ const std::string& Oracle::index() {
     candidates = {dir + "/export_index.txt", dir + "/../share/shadebook/export_index.txt"};
   }
   for (const auto& c : candidates) {
-    std::ifstream in(c, std::ios::binary);
-    if (!in) continue;
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
+    const int fd = ::open(c.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) continue;
+    std::string text;
+    char buf[65536];
+    for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
+    ::close(fd);
     if (text.compare(0, header_line().size() + 1, header_line() + "\n") != 0) continue;  // another glslang
     index_ = std::move(text);
     index_path_ = c;
@@ -92,17 +113,36 @@ const std::string& Oracle::index() {
   return index_;
 }
 
-std::string Oracle::key_of(const Flat& flat, pp::Target t) const {
-  return fnv1a64(flat.text + "\x1f" + std::string(pp::target_name(t)));
+std::string Oracle::key_of(const Flat& flat, pp::Target t) {
+  if (flat.hash.empty()) flat.hash = fnv1a64(flat.text);
+  return flat.hash + ":" + std::string(pp::target_name(t));
 }
 
 bool Oracle::from_index(const std::string& key, UnitGraph& g) {
   const std::string& ix = index();
-  if (ix.empty()) return false;
-  const std::string needle = "\nU\t" + key + "\n";
-  std::size_t at = ix.find(needle);
-  if (at == std::string::npos) return false;
-  std::size_t i = at + needle.size();
+  // The key on a "U" line: "\t<key>" followed by a tab or the line's end.
+  std::size_t i = std::string::npos;
+  const std::string needle = "\t" + key;
+  auto find = [&](std::size_t from) -> std::size_t {
+    if (from >= ix.size()) return std::string::npos;
+    const void* p = ::memmem(ix.data() + from, ix.size() - from, needle.data(), needle.size());
+    return p ? static_cast<std::size_t>(static_cast<const char*>(p) - ix.data()) : std::string::npos;
+  };
+  for (std::size_t at = find(0); at != std::string::npos; at = find(at + 1)) {
+    const std::size_t after = at + 1 + key.size();
+    if (after < ix.size() && ix[after] != '\t' && ix[after] != '\n') continue;
+    std::size_t line = ix.rfind('\n', at);
+    if (line == std::string::npos || ix.compare(line + 1, 2, "U\t") != 0) continue;
+    i = ix.find('\n', at);
+    if (i != std::string::npos) ++i;
+    break;
+  }
+  if (i == std::string::npos) return false;
+  // Targets with the same graph share the index's lines: read them once.
+  if (auto done = read_.find(i); done != read_.end()) {
+    g = done->second;
+    return true;
+  }
   g.compiled = true;
   while (i < ix.size()) {
     std::size_t nl = ix.find('\n', i);
@@ -121,9 +161,9 @@ bool Oracle::from_index(const std::string& key, UnitGraph& g) {
     if (file == nullptr) return false;
     const int line_no = std::atoi(std::string(f[2]).c_str());
     bool found = false;
-    for (std::size_t d = 0; d < file->unit.decls.size(); ++d) {
-      const auto& decl = file->unit.decls[d];
-      if (decl.kind == syntax::DeclKind::function && decl.line <= line_no && line_no <= decl.last_line) {
+    const auto& decls = file->unit().decls;
+    for (std::size_t d = 0; d < decls.size(); ++d) {
+      if (decls[d].kind == syntax::DeclKind::function && decls[d].line == line_no) {
         fn.decl = {file, d};
         found = true;
         break;
@@ -135,27 +175,56 @@ bool Oracle::from_index(const std::string& key, UnitGraph& g) {
     for (std::size_t k = 4; k < f.size(); ++k) fn.calls.emplace_back(f[k]);
     g.functions.push_back(std::move(fn));
   }
+  read_.emplace(i, g);
   return true;
 }
 
-Flat Oracle::flatten_file(const LibraryFile& file, pp::Target t, const Defines& defines) const {
-  pp::MemoryHost host;
-  for (const auto& f : lib_.files()) host.add(f->canonical, f->text);
-  pp::Options po;
-  po.include_dirs = {lib_.root()};
-  po.target = t;
-  po.lines = pp::LineMode::none;
-  po.source_table = false;
-  po.defines = defines;
-  pp::Preprocessor pre(host, po);
-  pp::Result r = pre.run_text("#include \"" + file.name + "\"\n", "<shadebook export>", lib_.root());
+pp::Preprocessor& Oracle::preprocessor(std::optional<pp::Target> t, const Defines& defines) {
+  std::string key = t ? std::string(pp::target_name(*t)) : "";
+  for (const auto& [n, v] : defines) key += "|" + n + "=" + v;
+  auto& pre = preprocessors_[key];
+  if (!pre) {
+    pp::Options po;
+    po.include_dirs = {lib_.root()};
+    po.target = t;
+    po.lines = pp::LineMode::none;
+    po.source_table = false;
+    po.defines = defines;
+    pre = std::make_unique<pp::Preprocessor>(host_, po);
+  }
+  return *pre;
+}
+
+namespace {
+Flat to_flat(pp::Result r, std::vector<pp::Diagnostic>& diagnostics) {
   Flat flat;
   flat.ok = r.ok;
   flat.text = std::move(r.text);
   flat.map = std::move(r.map);
   flat.dependencies = std::move(r.dependencies);
-  flat.diagnostics = std::move(host.diagnostics);
+  flat.diagnostics = std::move(diagnostics);
+  diagnostics.clear();
   return flat;
+}
+}  // namespace
+
+const Flat& Oracle::flat(const LibraryFile& file, const Defines& defines) {
+  std::string key = file.name;
+  for (const auto& [n, v] : defines) key += "|" + n + "=" + v;
+  auto it = flats_.find(key);
+  if (it != flats_.end()) return it->second;
+  pp::Result r = preprocessor(std::nullopt, defines).run_text("#include \"" + file.name + "\"\n", "<shadebook export>", lib_.root());
+  return flats_.emplace(key, to_flat(std::move(r), host_.diagnostics)).first->second;
+}
+
+Flat Oracle::flatten_for(const LibraryFile& file, pp::Target t, const Defines& defines) {
+  pp::Result r = preprocessor(t, defines).run_text("#include \"" + file.name + "\"\n", "<shadebook export>", lib_.root());
+  return to_flat(std::move(r), host_.diagnostics);
+}
+
+Flat Oracle::flatten_text(const std::string& text) {
+  pp::Result r = preprocessor(std::nullopt, {}).run_text(text, "<shadebook export>", lib_.root());
+  return to_flat(std::move(r), host_.diagnostics);
 }
 
 void Oracle::attach(const Flat& flat, const validate::CallGraph& cg, UnitGraph& g) const {
@@ -170,10 +239,10 @@ void Oracle::attach(const Flat& flat, const validate::CallGraph& cg, UnitGraph& 
     if (auto o = flat.map.map_output_line(f.line); o && o->source >= 0 &&
                                                     static_cast<std::size_t>(o->source) < flat.map.sources.size()) {
       const pp::Source& src = flat.map.sources[static_cast<std::size_t>(o->source)];
-      if (const LibraryFile* file = lib_.file(src.canonical)) {
-        for (std::size_t d = 0; d < file->unit.decls.size(); ++d) {
-          const auto& decl = file->unit.decls[d];
-          if (decl.kind == syntax::DeclKind::function && decl.line <= o->line && o->line <= decl.last_line) {
+      if (const LibraryFile* file = lib_.file(src.canonical); file && file->canonical == src.canonical) {
+        const auto& decls = file->unit().decls;
+        for (std::size_t d = 0; d < decls.size(); ++d) {
+          if (decls[d].kind == syntax::DeclKind::function && decls[d].line <= o->line && o->line <= decls[d].last_line) {
             fn.decl = {file, d};
             break;
           }
@@ -194,15 +263,18 @@ UnitGraph Oracle::graph_of(const Flat& flat, pp::Target t, validate::Stage stage
 }
 
 const UnitGraph& Oracle::file_graph(const LibraryFile& file, pp::Target t, const Defines& defines) {
-  const Flat flat = flatten_file(file, t, defines);
-  const std::string key = key_of(flat, t);
+  const Flat& plain = flat(file, defines);
+  const std::string key = key_of(plain, t);
   auto it = graphs_.find(key);
   if (it != graphs_.end()) return it->second;
   UnitGraph g;
-  if (!flat.ok) {
-    g.diagnostics = flat.diagnostics;
+  if (!plain.ok) {
+    g.diagnostics = plain.diagnostics;
   } else if (!from_index(key, g)) {
-    g = graph_of(flat, t, validate::Stage::lib, file.name);
+    g = UnitGraph{};
+    const Flat full = flatten_for(file, t, defines);
+    if (!full.ok) g.diagnostics = full.diagnostics;
+    else g = graph_of(full, t, validate::Stage::lib, file.name);
   }
   return graphs_.emplace(key, std::move(g)).first->second;
 }
@@ -225,29 +297,37 @@ const std::vector<std::string>& Oracle::builtins(pp::Target t) {
 }
 
 std::string Oracle::index_text() {
+  // Each file's call graph per target it claims; the targets whose graphs are the same share a line.
   std::string out = header_line() + "\n";
   for (const auto& f : lib_.files()) {
     std::vector<pp::Target> ts;
-    if (const syntax::HeaderEntry* e = f->header.targets()) ts = parse_targets(e->value);
+    if (const syntax::HeaderEntry* e = f->header().targets()) ts = parse_targets(e->value);
     if (ts.empty()) ts.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
+    const Flat& plain = flat(*f, {});
+    if (!plain.ok) continue;
+    std::vector<std::pair<std::string, std::string>> blocks;  // body, its keys
     for (pp::Target t : ts) {
-      const Flat flat = flatten_file(*f, t, {});
-      if (!flat.ok) continue;
-      UnitGraph g = graph_of(flat, t, validate::Stage::lib, f->name);
+      const Flat full = flatten_for(*f, t, {});
+      if (!full.ok) continue;
+      UnitGraph g = graph_of(full, t, validate::Stage::lib, f->name);
       if (!g.compiled) continue;
-      out += "U\t" + key_of(flat, t) + "\n";
+      std::string body;
       for (const auto& fn : g.functions) {
         if (fn.decl.file == nullptr) continue;
-        out += "F\t" + fn.decl.file->name + "\t" + std::to_string(fn.decl.get().line) + "\t" + fn.mangled;
-        for (const auto& c : fn.calls) out += "\t" + c;
-        out += "\n";
+        body += "F\t" + fn.decl.file->name + "\t" + std::to_string(fn.decl.get().line) + "\t" + fn.mangled;
+        for (const auto& c : fn.calls) body += "\t" + c;
+        body += "\n";
       }
       if (!g.global_calls.empty()) {
-        out += "G";
-        for (const auto& c : g.global_calls) out += "\t" + c;
-        out += "\n";
+        body += "G";
+        for (const auto& c : g.global_calls) body += "\t" + c;
+        body += "\n";
       }
+      auto same = std::find_if(blocks.begin(), blocks.end(), [&](const auto& b) { return b.first == body; });
+      if (same == blocks.end()) blocks.push_back({body, key_of(plain, t)});
+      else same->second += "\t" + key_of(plain, t);
     }
+    for (const auto& [body, keys] : blocks) out += "U\t" + keys + "\n" + body;
   }
   for (pp::Target t : pp::all_targets) {
     out += "B\t" + std::string(pp::target_name(t));

@@ -26,7 +26,8 @@ Export export_function(const Library& lib, const LibraryFunction& fn, pp::Target
   o.banner = banner;
   o.proof = banner ? "" : "-";
   if (!banner) {
-    Export e = select_only(lib, o);
+    Oracle oracle(lib);
+    Export e = select_only(lib, o, oracle);
     if (e.ok) {
       e.text = backend(o.language)->render(e.selection, o, e.diagnostics);
       e.ok = e.diagnostics.empty();
@@ -36,14 +37,19 @@ Export export_function(const Library& lib, const LibraryFunction& fn, pp::Target
   return run(lib, o);
 }
 
-std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target) {
+std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target, Oracle& oracle) {
   Options o;
   o.roots = {fn.signature};
   o.target = target;
   o.proof = "-";
-  Export e = select_only(lib, o);
+  Export e = select_only(lib, o, oracle);
   if (!e.ok) return "";
   return text_hash(e.selection.closure_text());
+}
+
+std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target) {
+  Oracle oracle(lib);
+  return closure_hash(lib, fn, target, oracle);
 }
 
 // The record is JSON, one function a line (it is kept in git: a regenerated record diffs by
@@ -123,6 +129,7 @@ std::string shipped_proof(const std::string& glsl_root) {
 }
 
 std::vector<std::string> stale_proofs(const Library& lib, const ProofRecord& r) {
+  Oracle oracle(lib);
   std::map<std::string, const ProofFunction*> by_key;
   for (const auto& f : r.functions) by_key[f.key] = &f;
   std::vector<std::string> out;
@@ -131,7 +138,7 @@ std::vector<std::string> stale_proofs(const Library& lib, const ProofRecord& r) 
     const std::string key = fn.file->name + "|" + fn.signature;
     auto it = by_key.find(key);
     for (pp::Target t : fn.targets.empty() ? std::vector<pp::Target>(std::begin(pp::all_targets), std::end(pp::all_targets)) : fn.targets) {
-      const std::string now = closure_hash(lib, fn, t);
+      const std::string now = closure_hash(lib, fn, t, oracle);
       const std::string tn(pp::target_name(t));
       if (it == by_key.end()) {
         out.push_back(key + " " + tn + ": not in the record (its export is " + now + ")");
@@ -208,7 +215,7 @@ std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRec
 
 }  // namespace
 
-void read_proofs(const Library& lib, const Options& o, Selection& s) {
+void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& oracle) {
   std::optional<ProofRecord> record;
   std::string path = o.proof.empty() ? shipped_proof(lib.root()) : o.proof == "-" ? "" : o.proof;
   if (!path.empty()) {
@@ -238,7 +245,7 @@ void read_proofs(const Library& lib, const Options& o, Selection& s) {
       for (pp::Target t : s.targets) {
         const std::string tn(pp::target_name(t));
         auto h = pf->hashes.find(tn);
-        if (h == pf->hashes.end() || h->second != closure_hash(lib, *fn, t)) {
+        if (h == pf->hashes.end() || h->second != closure_hash(lib, *fn, t, oracle)) {
           stale.push_back(tn);
           continue;
         }

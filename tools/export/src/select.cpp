@@ -66,7 +66,7 @@ bool exportable(const syntax::Declaration& d) {
 
 class Selector {
  public:
-  Selector(const Library& lib, const Options& o, Export& out) : lib_(lib), o_(o), out_(out), oracle_(lib) {}
+  Selector(const Library& lib, const Options& o, Export& out, Oracle& oracle) : lib_(lib), o_(o), out_(out), oracle_(oracle) {}
 
   bool run() {
     if (!check_options()) return false;
@@ -92,7 +92,7 @@ class Selector {
   const Library& lib_;
   const Options& o_;
   Export& out_;
-  Oracle oracle_;
+  Oracle& oracle_;
   std::vector<DeclRef> roots_;          // root declarations (functions and others)
   std::vector<pp::Target> targets_;
   std::map<DeclRef, std::set<DeclRef>> edges_;  // function -> the functions it calls
@@ -155,7 +155,7 @@ class Selector {
     for (const auto& fn : lib_.functions())
       if (fn.is_public) consider(fn.name);
     for (const auto& f : lib_.files())
-      for (const auto& d : f->unit.decls)
+      for (const auto& d : f->unit().decls)
         if (d.kind == DeclKind::structure && !d.name.empty()) consider(d.name);
     std::sort(all.begin(), all.end());
     std::vector<std::string> out;
@@ -170,8 +170,8 @@ class Selector {
   void add_file_root(const LibraryFile& f, std::set<const LibraryFile*>& seen) {
     if (!seen.insert(&f).second) return;
     bool any = false;
-    for (std::size_t d = 0; d < f.unit.decls.size(); ++d) {
-      const auto& decl = f.unit.decls[d];
+    for (std::size_t d = 0; d < f.unit().decls.size(); ++d) {
+      const auto& decl = f.unit().decls[d];
       if (!exportable(decl)) continue;
       if (decl.kind == DeclKind::function && !public_name(decl.name)) continue;  // helpers come as needed
       add_root({&f, d});
@@ -179,9 +179,9 @@ class Selector {
     }
     if (any) return;
     // A bundle: the files it includes.
-    for (const auto& decl : f.unit.decls) {
+    for (const auto& decl : f.unit().decls) {
       if (decl.kind != DeclKind::directive || decl.keyword != "include") continue;
-      syntax::DirectiveText dt = syntax::directive_text(f.unit.text, f.unit.tokens[decl.first_token]);
+      syntax::DirectiveText dt = syntax::directive_text(f.unit().text, f.unit().tokens[decl.first_token]);
       std::size_t a = dt.rest.find_first_of("\"<"), b = dt.rest.find_last_of("\">");
       if (a == std::string::npos || b == std::string::npos || b <= a) continue;
       const std::string name = dt.rest.substr(a + 1, b - a - 1);
@@ -201,9 +201,7 @@ class Selector {
       if (r.find('(') != std::string::npos) {
         const std::string want = no_spaces(r);
         const std::string name = want.substr(0, want.find('('));
-        std::vector<const LibraryFunction*> named;
-        for (const auto& fn : lib_.functions())
-          if (fn.name == name) named.push_back(&fn);
+        std::vector<const LibraryFunction*> named = lib_.functions_named(name);
         if (named.empty()) {
           ok = unknown(name);
           continue;
@@ -238,20 +236,19 @@ class Selector {
         for (const auto& fn : lib_.functions())
           if (fn.is_public && fnmatch(r.c_str(), fn.name.c_str(), 0) == 0) add_root({fn.file, fn.decl});
         for (const auto& f : lib_.files())
-          for (std::size_t d = 0; d < f->unit.decls.size(); ++d) {
-            const auto& decl = f->unit.decls[d];
+          for (std::size_t d = 0; d < f->unit().decls.size(); ++d) {
+            const auto& decl = f->unit().decls[d];
             if (decl.kind == DeclKind::structure && !decl.name.empty() && fnmatch(r.c_str(), decl.name.c_str(), 0) == 0)
               add_root({f.get(), d});
           }
         if (roots_.size() == before) ok = fail("'" + r + "' matches no public function or struct of the library");
       } else {
         std::size_t before = roots_.size();
-        for (const auto& fn : lib_.functions())
-          if (fn.name == r) add_root({fn.file, fn.decl});
+        for (const LibraryFunction* fn : lib_.functions_named(r)) add_root({fn->file, fn->decl});
         if (roots_.size() == before)
           for (const auto& f : lib_.files())
-            for (std::size_t d = 0; d < f->unit.decls.size(); ++d) {
-              const auto& decl = f->unit.decls[d];
+            for (std::size_t d = 0; f->text.find(r) != std::string::npos && d < f->unit().decls.size(); ++d) {
+              const auto& decl = f->unit().decls[d];
               if (named_kind(decl) && decl.kind != DeclKind::variable &&
                   std::find(decl.names.begin(), decl.names.end(), r) != decl.names.end())
                 add_root({f.get(), d});
@@ -271,7 +268,7 @@ class Selector {
 
   // The targets a root claims (a function's own line, else its file's), and the header line saying so.
   std::vector<pp::Target> claims(DeclRef r, const syntax::HeaderEntry** line) const {
-    const syntax::HeaderEntry* e = r.file->header.targets(r.get().kind == DeclKind::function ? r.get().name : "");
+    const syntax::HeaderEntry* e = r.file->header().targets(r.get().kind == DeclKind::function ? r.get().name : "");
     if (line) *line = e;
     if (e == nullptr) return {std::begin(pp::all_targets), std::end(pp::all_targets)};
     std::string_view v = e->value;
@@ -350,7 +347,7 @@ class Selector {
       if (r.get().kind != DeclKind::function || present_.count(r)) continue;
       std::string cond;
       for (std::uint32_t c : r.get().conditions) {
-        const auto& cd = r.file->unit.decls[c];
+        const auto& cd = r.file->unit().decls[c];
         cond = std::string(r.file->text.substr(cd.begin, cd.end - cd.begin));
       }
       while (!cond.empty() && (cond.back() == '\n' || cond.back() == '\r')) cond.pop_back();
@@ -360,23 +357,17 @@ class Selector {
     }
     if (compiled_for.empty()) return fail("the roots are never compiled together for " + target_list(targets_));
     targets_ = compiled_for;
-    // The order: a unit that includes every root's file, in the order of the roots.
-    std::string text;
-    for (const LibraryFile* f : files) text += "#include \"" + f->name + "\"\n";
-    pp::MemoryHost host;
-    for (const auto& f : lib_.files()) host.add(f->canonical, f->text);
-    pp::Options po;
-    po.include_dirs = {lib_.root()};
-    po.lines = pp::LineMode::none;
-    po.source_table = false;
-    pp::Preprocessor pre(host, po);
-    pp::Result r = pre.run_text(text, "<shadebook export>", lib_.root());
-    order_unit_.ok = r.ok;
-    order_unit_.text = std::move(r.text);
-    order_unit_.map = std::move(r.map);
-    for (const auto& d : r.dependencies) deps_.push_back(d);
-    if (!r.ok) {
-      for (const auto& d : host.diagnostics) out_.diagnostics.push_back(d);
+    // The order: the unit that includes every root's file, in the order of the roots.
+    if (files.size() == 1) {
+      order_unit_ = oracle_.flat(*files.front(), defines_);
+    } else {
+      std::string text;
+      for (const LibraryFile* f : files) text += "#include \"" + f->name + "\"\n";
+      order_unit_ = oracle_.flatten_text(text);
+    }
+    for (const auto& d : order_unit_.dependencies) deps_.push_back(d);
+    if (!order_unit_.ok) {
+      for (const auto& d : order_unit_.diagnostics) out_.diagnostics.push_back(d);
       return fail("the library does not preprocess");
     }
     return true;
@@ -494,8 +485,8 @@ class Selector {
   std::map<std::string, std::vector<DeclRef>> name_table() const {
     std::map<std::string, std::vector<DeclRef>> table;
     for (const LibraryFile* f : universe())
-      for (std::size_t d = 0; d < f->unit.decls.size(); ++d) {
-        const auto& decl = f->unit.decls[d];
+      for (std::size_t d = 0; d < f->unit().decls.size(); ++d) {
+        const auto& decl = f->unit().decls[d];
         if (!named_kind(decl)) continue;
         for (const auto& n : decl.names) table[n].push_back({f, d});
       }
@@ -505,7 +496,7 @@ class Selector {
   // The identifiers a declaration's code uses (comments left out, members after '.' too).
   std::vector<std::string_view> uses(const LibraryFile& f, const syntax::Declaration& d) const {
     std::vector<std::string_view> out;
-    const auto& toks = f.unit.tokens;
+    const auto& toks = f.unit().tokens;
     for (std::uint32_t k = d.first_token; k < d.end_token && k < toks.size(); ++k) {
       const auto& t = toks[k];
       if (t.kind != syntax::TokenKind::identifier) continue;
@@ -520,9 +511,9 @@ class Selector {
   std::vector<std::size_t> condition_lines(const LibraryFile& f, const syntax::Declaration& d) const {
     std::vector<std::size_t> out;
     for (std::uint32_t c : d.conditions) {
-      const auto& branch = f.unit.decls[c];
+      const auto& branch = f.unit().decls[c];
       for (std::size_t k = branch.group_open; k <= c; ++k) {
-        const auto& g = f.unit.decls[k];
+        const auto& g = f.unit().decls[k];
         if (g.kind == DeclKind::conditional && g.group_open == branch.group_open && g.conditions.size() == branch.conditions.size())
           out.push_back(k);
       }
@@ -544,14 +535,14 @@ class Selector {
       work.pop_back();
       for (auto n : uses(*d.file, d.get())) use(n);
       for (std::size_t c : condition_lines(*d.file, d.get()))
-        for (auto n : uses(*d.file, d.file->unit.decls[c])) use(n);
+        for (auto n : uses(*d.file, d.file->unit().decls[c])) use(n);
     }
     // Prototypes of kept functions and #extension lines of the files they come from.
     std::set<const LibraryFile*> files;
     for (const DeclRef& d : kept_) files.insert(d.file);
     for (const LibraryFile* f : universe()) {
-      for (std::size_t k = 0; k < f->unit.decls.size(); ++k) {
-        const auto& decl = f->unit.decls[k];
+      for (std::size_t k = 0; k < f->unit().decls.size(); ++k) {
+        const auto& decl = f->unit().decls[k];
         if (decl.kind == DeclKind::directive && decl.keyword == "extension" && files.count(f)) kept_.insert({f, k});
         if (decl.kind != DeclKind::prototype) continue;
         for (const DeclRef& d : std::vector<DeclRef>(kept_.begin(), kept_.end()))
@@ -640,7 +631,7 @@ class Selector {
         functions.insert(d.get().name);
       }
     }
-    const syntax::Header& h = f.header;
+    const syntax::Header& h = f.header();
     if (h.begin == h.end) return "";
     std::string out;
     if (h.title_line > 0) {
@@ -698,7 +689,7 @@ class Selector {
     };
     std::vector<Open> open;
     auto emit_directive = [&](const LibraryFile& f, std::size_t k) {
-      const auto& d = f.unit.decls[k];
+      const auto& d = f.unit().decls[k];
       Piece p;
       p.kind = Piece::Kind::conditional;
       p.file = &f;
@@ -709,7 +700,7 @@ class Selector {
     auto close_to = [&](std::size_t level) {
       while (open.size() > level) {
         const Open& o = open.back();
-        const auto& g = o.file->unit.decls[o.group];
+        const auto& g = o.file->unit().decls[o.group];
         if (g.group_close != 0) emit_directive(*o.file, g.group_close);
         else {
           Piece p;
@@ -723,9 +714,9 @@ class Selector {
     };
     // The directives of a group from (after) `from` up to `to`.
     auto branches = [&](const LibraryFile& f, std::uint32_t group, std::size_t from, std::size_t to) {
-      const auto& g = f.unit.decls[group];
+      const auto& g = f.unit().decls[group];
       for (std::size_t k = from; k <= to; ++k) {
-        const auto& d = f.unit.decls[k];
+        const auto& d = f.unit().decls[k];
         if (d.kind == DeclKind::conditional && d.group_open == group && d.conditions.size() == g.conditions.size() &&
             d.keyword != "endif")
           emit_directive(f, k);
@@ -759,7 +750,7 @@ class Selector {
       // Conditionals: keep the common prefix, close the rest, open what this one needs.
       std::size_t level = 0;
       while (level < open.size() && level < decl.conditions.size()) {
-        const auto& b = d.file->unit.decls[decl.conditions[level]];
+        const auto& b = d.file->unit().decls[decl.conditions[level]];
         if (open[level].file != d.file || open[level].group != b.group_open) break;
         if (open[level].branch != decl.conditions[level]) {
           close_to(level + 1);
@@ -771,7 +762,7 @@ class Selector {
       close_to(level);
       for (; level < decl.conditions.size(); ++level) {
         const std::uint32_t c = decl.conditions[level];
-        const auto& b = d.file->unit.decls[c];
+        const auto& b = d.file->unit().decls[c];
         branches(*d.file, b.group_open, b.group_open, c);
         open.push_back({d.file, b.group_open, c});
       }
@@ -842,8 +833,8 @@ class Selector {
     for (const DeclRef& d : ordered_) {
       const LibraryFile& f = *d.file;
       const auto& decl = d.get();
-      for (std::uint32_t k = decl.first_token; k < decl.end_token && k < f.unit.tokens.size(); ++k) {
-        const auto& t = f.unit.tokens[k];
+      for (std::uint32_t k = decl.first_token; k < decl.end_token && k < f.unit().tokens.size(); ++k) {
+        const auto& t = f.unit().tokens[k];
         if (t.kind != syntax::TokenKind::identifier) continue;
         const std::string id(t.text(f.text));
         if (renames.count(id)) continue;
@@ -876,16 +867,17 @@ std::string Selection::closure_text() const {
   return out;
 }
 
-Export select_only(const Library& lib, const Options& o) {
+Export select_only(const Library& lib, const Options& o, Oracle& oracle) {
   Export e;
-  Selector s(lib, o, e);
+  Selector s(lib, o, e, oracle);
   e.ok = s.run();
   return e;
 }
 
 Export select(const Library& lib, const Options& o) {
-  Export e = select_only(lib, o);
-  if (e.ok) read_proofs(lib, o, e.selection);
+  Oracle oracle(lib);
+  Export e = select_only(lib, o, oracle);
+  if (e.ok) read_proofs(lib, o, e.selection, oracle);
   return e;
 }
 

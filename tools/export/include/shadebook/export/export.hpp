@@ -43,37 +43,52 @@ namespace shadebook::exporter {
 
 // --- the library --------------------------------------------------------------------------------
 
-struct LibraryFile {
+struct LibraryFunction;
+
+// One file of the library; its declarations are read on first use (an export reads few files).
+class LibraryFile {
+ public:
   std::string name;       // root-relative: "shadebook/lighting/phong.glsl"
   std::string path;       // root + "/" + name
   std::string canonical;  // its real path (the preprocessor's identity of the file)
   std::string text;
-  syntax::Unit unit;      // its declarations (views into text)
-  syntax::Header header;
+  const syntax::Unit& unit() const;      // its declarations (views into text)
+  const syntax::Header& header() const;  // its header comment
+  const std::vector<LibraryFunction>& functions() const;  // its function definitions, in order
+
+ private:
+  void parse() const;
+  mutable bool parsed_ = false;
+  mutable syntax::Unit unit_;
+  mutable syntax::Header header_;
+  mutable std::vector<LibraryFunction> functions_;
 };
 
 struct LibraryFunction {
   const LibraryFile* file = nullptr;
-  std::size_t decl = 0;              // index into file->unit.decls
+  std::size_t decl = 0;              // index into file->unit().decls
   std::string name;                  // "sb_blinnPhong"
   std::string signature;             // "sb_blinnPhong(vec3,vec3,vec3,float)"
   std::string display;               // "float sb_blinnPhong(vec3 N, vec3 L, vec3 V, float shininess)"
   bool is_public = false;            // sb_lowerCamel; sb_<family>_<helper> are private helpers
   std::vector<pp::Target> targets;   // what its file's header claims for it
   const syntax::HeaderEntry* targets_line = nullptr;  // the header line that says so, if any
-  const syntax::Declaration& declaration() const { return file->unit.decls[decl]; }
+  const syntax::Declaration& declaration() const { return file->unit().decls[decl]; }
 };
 
+// Not thread-safe: one thread uses a Library at a time (files are parsed as they are needed).
 class Library {
  public:
-  // Every .glsl file under `glsl_root` (the library's glsl/ or a copy of it), read and parsed.
+  // Every .glsl file under `glsl_root` (the library's glsl/ or a copy of it), read.
   // nullptr, with the reason in `error`, when the folder cannot be read.
   static std::unique_ptr<Library> open(const std::string& glsl_root, std::string* error);
 
   const std::string& root() const { return root_; }
   const std::vector<std::unique_ptr<LibraryFile>>& files() const { return files_; }
-  // Every function definition of every file, in file order.
-  const std::vector<LibraryFunction>& functions() const { return functions_; }
+  // Every function definition of every file, in file order (reads every file).
+  const std::vector<LibraryFunction>& functions() const;
+  // The functions named `name`, reading only the files whose text holds the name.
+  std::vector<const LibraryFunction*> functions_named(std::string_view name) const;
   const LibraryFile* file(std::string_view name_or_canonical) const;
   const LibraryFunction* function(const LibraryFile* file, std::size_t decl) const;
   // The corrections to the notes (glsl/README.md) that name a function: "§3.2, (3.2.6), the
@@ -83,8 +98,11 @@ class Library {
  private:
   std::string root_;
   std::vector<std::unique_ptr<LibraryFile>> files_;
-  std::vector<LibraryFunction> functions_;
-  std::map<std::string, std::vector<std::string>> corrections_;
+  std::map<std::string, const LibraryFile*, std::less<>> by_name_;  // root-relative and canonical names
+  mutable std::vector<LibraryFunction> functions_;
+  mutable bool all_ = false;
+  mutable bool corrections_read_ = false;
+  mutable std::map<std::string, std::vector<std::string>> corrections_;
 };
 
 // --- options ------------------------------------------------------------------------------------
@@ -128,7 +146,7 @@ struct Piece {
   };
   Kind kind = Kind::declaration;
   const LibraryFile* file = nullptr;
-  std::size_t decl = 0;   // declaration and conditional: index into file->unit.decls
+  std::size_t decl = 0;   // declaration and conditional: index into file->unit().decls
   std::string text;       // what is written, before renaming, newline-terminated
   bool blank_before = false;  // a blank line goes before it
 };

@@ -1,0 +1,196 @@
+// shadebook bench export: shadebook export against shadebook include of the same input, side by
+// side in one run, each a process of its own with its output discarded:
+//   per function   `shadebook export SIGNATURE` of every public function (a paste-ready block: the
+//                  call graphs of all seven targets) against `shadebook include FILE` of its file
+//   --from         `shadebook export --from SHADER` on a shader that includes the whole library
+//                  (shadebook.glsl) and calls a function of each family, against `shadebook
+//                  include SHADER`
+// Both with the index of glslang's answers that the build records (the default) and without it
+// (SHADEBOOK_EXPORT_INDEX=none: glslang asked every time, the cold case). Medians of wall and CPU
+// time (user + system: the load on a shared machine inflates wall time more). Targets (issue 12):
+// one function's export under 2x the include of its file; --from on the whole library under 3x.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "bench_support.hpp"
+#include "command.hpp"
+#include "shadebook/export/export.hpp"
+#include "shadebook/io/atomic_file.hpp"
+#include "shadebook/preprocess/preprocess.hpp"
+
+namespace shadebook::cli {
+namespace {
+
+struct Side {
+  std::vector<double> wall, cpu;
+  int failures = 0;
+  void add(const bench::Timed& t) {
+    wall.push_back(t.wall_s);
+    cpu.push_back(t.cpu_s);
+    if (t.status != 0) ++failures;
+  }
+  double wall_ms() const { return bench::median(wall) * 1e3; }
+  double cpu_ms() const { return bench::median(cpu) * 1e3; }
+};
+
+bench::Timed timed(const std::vector<std::string>& argv, const std::string& cwd, bool cold) {
+  if (cold) ::setenv("SHADEBOOK_EXPORT_INDEX", "none", 1);
+  bench::Timed t = bench::run(argv, cwd);
+  if (cold) ::unsetenv("SHADEBOOK_EXPORT_INDEX");
+  return t;
+}
+
+// A shader that includes the whole library and calls a function of each family.
+constexpr const char* kWholeLibrary = R"(#version 330 core
+#include "shadebook.glsl"
+in vec3 vNormal;
+in vec3 vPosition;
+in vec2 vUv;
+uniform sb_Light uLight;
+uniform sb_Material uMaterial;
+uniform vec4 uOrientation;
+out vec4 color;
+void main() {
+    vec3 N = sb_quatRotate(uOrientation, sb_safeNormalize(vNormal, vec3(0.0, 0.0, 1.0)));
+    vec4 lit = sb_blinnPhongShade(uLight, uMaterial, vec4(0.1), vPosition, N);
+    vec3 T = sb_tangentCentral(vPosition, N);
+    float s = sb_smoothstep(0.0, 1.0, vUv.x) * sb_catmullRom(0.0, 0.2, 0.8, 1.0, vUv.y);
+    color = vec4(lit.rgb * s + sb_lerp(vec3(0.0), T, SB_EPSILON), lit.a);
+}
+)";
+
+}  // namespace
+
+int bench_export(Args args) {
+  bool json = false;
+  unsigned repeat = 3, sample = 0;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    auto number = [&](unsigned& out) {
+      if (i + 1 >= args.size() || std::atoi(args[i + 1].c_str()) <= 0) return false;
+      out = static_cast<unsigned>(std::atoi(args[++i].c_str()));
+      return true;
+    };
+    if (args[i] == "--format" && i + 1 < args.size() && (args[i + 1] == "json" || args[i + 1] == "text")) {
+      json = args[++i] == "json";
+    } else if (args[i] == "--repeat") {
+      if (!number(repeat)) return usage_error("bench", "export: --repeat needs a positive number");
+    } else if (args[i] == "--sample") {
+      if (!number(sample)) return usage_error("bench", "export: --sample needs a positive number");
+    } else if (args[i] == "-h" || args[i] == "--help") {
+      std::puts(
+          "usage: shadebook bench export [--format text|json] [--sample N] [--repeat R]\n\n"
+          "Times `shadebook export SIGNATURE` of every public function (--sample N: N of them, evenly\n"
+          "spaced) against `shadebook include` of its file, and `export --from` on a shader including the\n"
+          "whole library against `include` of that shader (R runs, default 3), each in its own process,\n"
+          "with the build's index of glslang's answers and without it (cold); medians of wall and CPU time.");
+      return 0;
+    } else {
+      return usage_error("bench", "export: unknown option '" + args[i] + "'");
+    }
+  }
+  const std::string glsl = pp::library_glsl_dir();
+  std::string err;
+  auto lib = exporter::Library::open(glsl, &err);
+  if (!lib) {
+    std::fprintf(stderr, "shadebook bench export: error: %s\n", err.c_str());
+    return 1;
+  }
+  std::vector<const exporter::LibraryFunction*> fns;
+  for (const auto& f : lib->functions())
+    if (f.is_public) fns.push_back(&f);
+  std::vector<const exporter::LibraryFunction*> picks;
+  const std::size_t n = sample == 0 ? fns.size() : std::min<std::size_t>(sample, fns.size());
+  for (std::size_t k = 0; k < n; ++k) picks.push_back(fns[k * fns.size() / n]);
+  const std::string scratch = bench::scratch_dir("export");
+  if (scratch.empty()) return 1;
+  if (std::string w = io::atomic_write(scratch + "/empty.frag", "#version 330 core\nvoid main() {}\n"); !w.empty()) {
+    std::fprintf(stderr, "shadebook bench export: error: %s\n", w.c_str());
+    return 1;
+  }
+  if (std::string w = io::atomic_write(scratch + "/whole.frag", kWholeLibrary); !w.empty()) {
+    std::fprintf(stderr, "shadebook bench export: error: %s\n", w.c_str());
+    return 1;
+  }
+  const std::string exe = bench::self_exe();
+  const std::string load_start = bench::load_average();
+
+  // Per function, interleaved: export (index), include of its file, export (cold).
+  Side fn_export, fn_include, fn_cold;
+  std::vector<double> ratios;
+  for (const auto* f : picks) {
+    bench::Timed e = timed({exe, "export", f->signature}, scratch, false);
+    bench::Timed i = timed({exe, "include", f->file->path}, scratch, false);
+    bench::Timed c = timed({exe, "export", f->signature}, scratch, true);
+    fn_export.add(e);
+    fn_include.add(i);
+    fn_cold.add(c);
+    if (i.cpu_s > 0) ratios.push_back(e.wall_s / i.wall_s);
+  }
+  // --from on the whole library; and glslang's floor: a shader that is only main(), compiled in
+  // one process (shadebook validate), which pays glslang's built-in tables for the target as
+  // --from must to compile the user's shader.
+  Side from_export, from_include, from_cold, floor;
+  for (unsigned k = 0; k < repeat; ++k) {
+    from_export.add(timed({exe, "export", "--from", "whole.frag"}, scratch, false));
+    from_include.add(timed({exe, "include", "whole.frag"}, scratch, false));
+    from_cold.add(timed({exe, "export", "--from", "whole.frag"}, scratch, true));
+    floor.add(timed({exe, "validate", "--no-lint", "--targets", "gl330", "empty.frag"}, scratch, false));
+  }
+  const std::string load_end = bench::load_average();
+  std::system(("rm -rf '" + scratch + "'").c_str());
+
+  const double fn_ratio = fn_export.wall_ms() / fn_include.wall_ms();
+  const double fn_ratio_cpu = fn_export.cpu_ms() / std::max(1e-3, fn_include.cpu_ms());
+  const double from_ratio = from_export.wall_ms() / from_include.wall_ms();
+  const double from_ratio_cpu = from_export.cpu_ms() / std::max(1e-3, from_include.cpu_ms());
+  const bool fn_met = fn_ratio < 2, from_met = from_ratio < 3;
+  std::string out;
+  if (json) {
+    auto side = [](const Side& s) {
+      return "{\"median_wall_ms\": " + bench::fixed(s.wall_ms(), 3) + ", \"median_cpu_ms\": " + bench::fixed(s.cpu_ms(), 3) +
+             ", \"runs\": " + std::to_string(s.wall.size()) + ", \"failures\": " + std::to_string(s.failures) + "}";
+    };
+    out = "{\n  \"benchmark\": \"export\",\n  \"functions\": " + std::to_string(picks.size()) +
+          ",\n  \"load_average_1min\": {\"start\": " + load_start + ", \"end\": " + load_end + "}" +
+          ",\n  \"per_function\": {\"export\": " + side(fn_export) + ", \"include\": " + side(fn_include) +
+          ", \"export_cold\": " + side(fn_cold) + ", \"ratio_wall\": " + bench::fixed(fn_ratio, 3) +
+          ", \"ratio_cpu\": " + bench::fixed(fn_ratio_cpu, 3) + ", \"median_per_function_ratio\": " +
+          bench::fixed(bench::median(ratios), 3) + "},\n  \"from_whole_library\": {\"export\": " + side(from_export) +
+          ", \"include\": " + side(from_include) + ", \"export_cold\": " + side(from_cold) +
+          ", \"glslang_floor\": " + side(floor) + ", \"floor_vs_include_cpu\": " +
+          bench::fixed(floor.cpu_ms() / std::max(1e-3, from_include.cpu_ms()), 3) +
+          ", \"ratio_wall\": " + bench::fixed(from_ratio, 3) + ", \"ratio_cpu\": " + bench::fixed(from_ratio_cpu, 3) +
+          "},\n  \"targets\": {\"function_under_2x_include\": " + (fn_met ? "true" : "false") +
+          ", \"from_under_3x_include\": " + (from_met ? "true" : "false") + "}\n}\n";
+  } else {
+    auto row = [](const std::string& what, const Side& s) {
+      std::string r = "  " + what;
+      r.resize(52, ' ');
+      return r + bench::fixed(s.wall_ms(), 2) + " ms wall, " + bench::fixed(s.cpu_ms(), 2) + " ms CPU" +
+             (s.failures ? "  (" + std::to_string(s.failures) + " failed)" : "") + "\n";
+    };
+    out = "shadebook bench export: " + std::to_string(picks.size()) + " public functions, --from on the whole library " +
+          std::to_string(repeat) + " times; load average " + load_start + " at start, " + load_end + " at the end\n\n";
+    out += "one function (medians over the functions, each run in its own process):\n";
+    out += row("shadebook export SIGNATURE", fn_export);
+    out += row("shadebook include FILE (its file)", fn_include);
+    out += row("shadebook export SIGNATURE, no index (cold)", fn_cold);
+    out += "  ratio " + bench::fixed(fn_ratio, 2) + "x wall (" + bench::fixed(fn_ratio_cpu, 2) + "x CPU; median of the per-function ratios " +
+           bench::fixed(bench::median(ratios), 2) + "x)  target < 2x: " + (fn_met ? "met" : "NOT met") + "\n\n";
+    out += "--from on a shader that includes shadebook.glsl (medians):\n";
+    out += row("shadebook export --from SHADER", from_export);
+    out += row("shadebook include SHADER", from_include);
+    out += row("shadebook export --from SHADER, no index (cold)", from_cold);
+    out += row("floor: glslang on a shader that is only main()", floor);
+    out += "  ratio " + bench::fixed(from_ratio, 2) + "x wall (" + bench::fixed(from_ratio_cpu, 2) +
+           "x CPU)  target < 3x: " + (from_met ? "met" : "NOT met") + "; glslang's floor alone is " +
+           bench::fixed(floor.cpu_ms() / std::max(1e-3, from_include.cpu_ms()), 2) + "x the include (CPU)\n";
+  }
+  std::fputs(out.c_str(), stdout);
+  return fn_export.failures || fn_include.failures || from_export.failures || from_include.failures ? 1 : 0;
+}
+
+}  // namespace shadebook::cli
