@@ -11,6 +11,22 @@
 #     TESTS)                         # one ctest test per shader and target
 #   target_link_libraries(app PRIVATE app_shaders)
 #
+# shadebook_export: an engine's own copy of library functions, regenerated when the library changes.
+#
+#   shadebook_export(TARGET engine_lighting
+#     ROOTS sb_blinnPhong "sb_safeNormalize(vec3,vec3)" shadebook/lighting/phong.glsl
+#     FROM shaders/lit.frag          # instead of ROOTS: what that shader uses
+#     PREFIX eng_                    # sb_ -> eng_, SB_ -> ENG_ (PREFIX "" drops it; default: keep sb_)
+#     LANG glsl                      # the language (default glsl)
+#     GLSL_TARGET es300              # #version and precision for that GLSL (default: a block without #version)
+#     GUARD ENG_LIGHTING_GLSL        # wrap it in an include guard
+#     EMIT cpp SYMBOL eng::lighting  # a C++ header holding the text instead
+#     INCLUDE_DIRS shaders/include   # -I for FROM
+#     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lighting.glsl)
+#
+# TARGET is a custom target that builds OUTPUT (part of ALL); `shadebook export` writes a depfile,
+# so editing a library file (or the FROM shader, or what it includes) regenerates it.
+#
 # TARGET is an INTERFACE library: linking it makes the build validate every shader first (a
 # failure fails the build, with diagnostics naming the file and line you wrote) and, with EMBED,
 # adds the folder of the generated headers: lit.frag becomes #include "shaders/lit.frag.hpp" with
@@ -125,4 +141,53 @@ function(shadebook_add_shaders)
   if(SB_EMBED)
     target_include_directories(${SB_TARGET} INTERFACE "${SB_OUTPUT_DIR}")
   endif()
+endfunction()
+
+function(shadebook_export)
+  cmake_parse_arguments(SB "" "TARGET;FROM;PREFIX;LANG;GLSL_TARGET;GUARD;EMIT;SYMBOL;OUTPUT"
+    "ROOTS;INCLUDE_DIRS" ${ARGN})
+  if(NOT SB_TARGET)
+    message(FATAL_ERROR "shadebook_export: TARGET name is required")
+  endif()
+  if(NOT SB_OUTPUT)
+    message(FATAL_ERROR "shadebook_export(${SB_TARGET}): OUTPUT file is required")
+  endif()
+  if(NOT SB_ROOTS AND NOT SB_FROM)
+    message(FATAL_ERROR "shadebook_export(${SB_TARGET}): give ROOTS or FROM")
+  endif()
+  if(SB_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "shadebook_export(${SB_TARGET}): unknown arguments ${SB_UNPARSED_ARGUMENTS}")
+  endif()
+  _shadebook_program(exe)
+  get_filename_component(out "${SB_OUTPUT}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
+  set(args)
+  if(SB_FROM)
+    get_filename_component(from "${SB_FROM}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+    list(APPEND args --from "${from}")
+  endif()
+  foreach(dir IN LISTS SB_INCLUDE_DIRS)
+    get_filename_component(dir "${dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+    list(APPEND args -I "${dir}")
+  endforeach()
+  if(DEFINED SB_PREFIX OR "PREFIX" IN_LIST SB_KEYWORDS_MISSING_VALUES)
+    list(APPEND args "--prefix=${SB_PREFIX}")
+  endif()
+  foreach(opt LANG GLSL_TARGET GUARD EMIT SYMBOL)
+    if(SB_${opt})
+      string(TOLOWER "${opt}" flag)
+      if(opt STREQUAL "GLSL_TARGET")
+        set(flag target)
+      endif()
+      list(APPEND args "--${flag}=${SB_${opt}}")
+    endif()
+  endforeach()
+  get_filename_component(out_dir "${out}" DIRECTORY)
+  add_custom_command(OUTPUT "${out}"
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${out_dir}"
+    COMMAND "${exe}" export ${args} -o "${out}" -MD -MF "${out}.d" -MT "${out}" -- ${SB_ROOTS}
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+    DEPFILE "${out}.d"
+    COMMENT "shadebook export ${SB_OUTPUT}"
+    VERBATIM COMMAND_EXPAND_LISTS)
+  add_custom_target(${SB_TARGET} ALL DEPENDS "${out}")
 endfunction()

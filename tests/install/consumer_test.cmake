@@ -30,8 +30,26 @@ run("configure the consumer" "${CMAKE_COMMAND}" -S "${WORK}/src" -B "${WORK}/bui
     "-DCMAKE_PREFIX_PATH=${WORK}/prefix" -DCMAKE_BUILD_TYPE=Release)
 run("build the consumer" "${CMAKE_COMMAND}" --build "${WORK}/build")
 run("run the consumer" "${WORK}/build/consumer")
-if(NOT out MATCHES "lit [0-9]+ bytes, sky [0-9]+ bytes, has_main 1")
+if(NOT out MATCHES "lit [0-9]+ bytes, sky [0-9]+ bytes, has_main 1" OR NOT out MATCHES "sky library [0-9]+ bytes, has TWO_PI 1")
   message(FATAL_ERROR "consumer_test: unexpected consumer output: ${out}")
+endif()
+
+# shadebook_export: the renamed copy is there, for GL 3.30, with only what sb_blinnPhong reaches.
+file(READ "${WORK}/build/export/eng_lighting.glsl" lighting)
+if(NOT lighting MATCHES "^#version 330 core\n" OR NOT lighting MATCHES "float eng_blinnPhong\\(vec3 N"
+   OR NOT lighting MATCHES "#ifndef ENG_LIGHTING_GLSL" OR lighting MATCHES "eng_phong\\(" OR lighting MATCHES "[^_]sb_safePow\\(")
+  message(FATAL_ERROR "consumer_test: export/eng_lighting.glsl is not the renamed export:\n${lighting}")
+endif()
+# Touching a library file the export uses replans it (its depfile).
+file(TOUCH "${WORK}/prefix/share/shadebook/glsl/shadebook/lighting/blinn_phong.glsl")
+run("ninja -n" ninja -C "${WORK}/build" -n)
+if(NOT out MATCHES "eng_lighting\\.glsl")
+  message(FATAL_ERROR "consumer_test: touching blinn_phong.glsl should regenerate export/eng_lighting.glsl:\n${out}")
+endif()
+run("rebuild after the library changed" "${CMAKE_COMMAND}" --build "${WORK}/build")
+run("ninja -n" ninja -C "${WORK}/build" -n)
+if(out MATCHES "shadebook export")
+  message(FATAL_ERROR "consumer_test: an up-to-date export is planned again (a depfile naming a file that is not there?):\n${out}")
 endif()
 run("the consumer's per-shader tests" "${CMAKE_CTEST_COMMAND}" --test-dir "${WORK}/build" --output-on-failure)
 if(NOT out MATCHES "shadebook_validate.consumer_shaders.shaders/lit.frag.gl330")

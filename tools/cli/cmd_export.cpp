@@ -99,8 +99,15 @@ int run_export(Args args) {
   // Make's spellings of the depfile options, as `include` takes them.
   std::vector<std::string> argv;
   for (const auto& a : args) {
-    if (a == "-MD" || a == "-MF" || a == "-MT") argv.push_back("-" + a);
-    else argv.push_back(a);
+    if (a == "-MD" || a == "-MF" || a == "-MT") {
+      argv.push_back("-" + a);
+    } else if (a.size() > 3 && a.compare(0, 2, "--") == 0 && a.back() == '=') {
+      // "--prefix=" is an empty value (CLI11 would take the next argument for it)
+      argv.push_back(a.substr(0, a.size() - 1));
+      argv.push_back("");
+    } else {
+      argv.push_back(a);
+    }
   }
   std::reverse(argv.begin(), argv.end());  // CLI11 takes them last first
   try {

@@ -12,5 +12,14 @@ shadebook_add_shaders(TARGET consumer_shaders
   EMBED NAMESPACE consumer::shaders
   TESTS)
 
+# An engine's copies of library functions (issue 12): renamed GL 3.30 text, and a C++ header with
+# what sky.frag uses, both regenerated when the library changes.
+shadebook_export(TARGET consumer_lighting ROOTS sb_blinnPhong "sb_safeNormalize(vec3,vec3)" PREFIX eng_
+  GLSL_TARGET gl330 GUARD ENG_LIGHTING_GLSL OUTPUT export/eng_lighting.glsl)
+shadebook_export(TARGET consumer_sky FROM shaders/sky.frag INCLUDE_DIRS shaders PREFIX ""
+  EMIT cpp SYMBOL consumer::sky_library OUTPUT export/sky_library.hpp)
+
 add_executable(consumer main.cpp)
+add_dependencies(consumer consumer_lighting consumer_sky)
+target_include_directories(consumer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/export)
 target_link_libraries(consumer PRIVATE consumer_shaders shadebook::preprocess shadebook::glsl)

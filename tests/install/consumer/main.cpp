@@ -4,6 +4,7 @@
 
 #include "shadebook/preprocess/preprocess.hpp"
 #include "shaders/lit.frag.hpp"
+#include "sky_library.hpp"  // shadebook_export(... EMIT cpp)
 #include "shaders/sky.frag.hpp"
 
 int main() {
@@ -16,5 +17,7 @@ int main() {
   auto r = pre.run("root/main.frag");
   std::printf("lit %zu bytes, sky %zu bytes, has_main %d\n", consumer::shaders::lit_frag.size(),
               consumer::shaders::sky_frag.size(), consumer::shaders::lit_frag.find("void main") != std::string_view::npos);
+  std::printf("sky library %zu bytes, has TWO_PI %d\n", consumer::sky_library.size(),
+              consumer::sky_library.find("#define TWO_PI") != std::string_view::npos);
   return consumer::shaders::lit_frag.find("sb_consumerTint") != std::string_view::npos ? 0 : 1;
 }

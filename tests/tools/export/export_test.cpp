@@ -269,7 +269,10 @@ TEST_F(ExportCli, WritesAtomicallyWithADepfileGuardAndCppHeader) {
   EXPECT_THAT(hpp, HasSubstr("namespace engine::shaders {"));
   EXPECT_THAT(hpp, HasSubstr("inline constexpr std::string_view lambert ="));
   EXPECT_EQ(sbtest::slurp(s.path("deps.d")).rfind("lambert.hpp:", 0), 0u);
-  // Both spellings of an option's value.
+  // Both spellings of an option's value, an empty one too.
+  auto empty = run("--prefix= --emit=cpp --symbol=a::b sb_lambert");
+  ASSERT_EQ(empty.rc, 0) << empty.err;
+  EXPECT_THAT(empty.out, HasSubstr("float lambert("));
   auto eq = run("--target=gl330 --prefix=eng_ sb_lambert");
   ASSERT_EQ(eq.rc, 0) << eq.err;
   EXPECT_THAT(eq.out, HasSubstr("#version 330 core"));

@@ -365,7 +365,8 @@ class Selector {
       for (const LibraryFile* f : files) text += "#include \"" + f->name + "\"\n";
       order_unit_ = oracle_.flatten_text(text);
     }
-    for (const auto& d : order_unit_.dependencies) deps_.push_back(d);
+    for (const auto& d : order_unit_.dependencies)
+      if (lib_.file(d)) deps_.push_back(d);  // not the generated text that includes them
     if (!order_unit_.ok) {
       for (const auto& d : order_unit_.diagnostics) out_.diagnostics.push_back(d);
       return fail("the library does not preprocess");
