@@ -7,3 +7,8 @@ add_test(NAME readme.portability_matrix
     { echo 'README.md is out of date: paste the output of: shadebook validate --matrix glsl/'; exit 1; }"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(readme.portability_matrix PROPERTIES LABELS docs)
+
+# README.md's "Copying into an engine" examples, run as written (issue 12).
+shadebook_test(readme_export_test SOURCES readme_export_test.cpp LIBS shadebook::validate shadebook::syntax LABELS docs)
+add_dependencies(readme_export_test shadebook shadebook_export_index)
+target_compile_definitions(readme_export_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")

@@ -60,7 +60,7 @@ int run_export(Args args) {
   std::vector<std::string> roots, defines;
   std::string target, output, depfile_name, dep_target, emit = "glsl", symbol, glsl, write_index;
   std::optional<std::string> prefix, verify_proof;
-  bool depfile = false, no_banner = false;
+  bool depfile = false, no_banner = false, no_version = false;
 
   CLI::App app{kUsage, "shadebook export"};
   app.footer(kFooter);
@@ -74,6 +74,9 @@ int run_export(Args args) {
   app.add_option("--target", target,
                  "gl110 gl120 gl330 gl450 es100 es300 vk450: #version and ES precision as `include --target` "
                  "writes them, and that GLSL's rules; without it a block without #version to paste into a shader");
+  app.add_flag("--no-version", no_version,
+               "with --target: that GLSL's rules but no #version or precision lines (for a host that writes "
+               "them, as three.js does for glslVersion GLSL3)");
   app.add_option("--prefix", prefix, "rename sb_ to P and SB_ to P's upper case ('' drops it)")->type_name("P");
   app.add_option("--guard", o.guard, "wrap the code in #ifndef NAME / #define NAME / #endif")->type_name("NAME");
   app.add_option("--lang", o.language, "the language: glsl (default)");
@@ -125,6 +128,8 @@ int run_export(Args args) {
   }
   o.prefix = prefix;
   o.banner = !no_banner;
+  o.version_line = !no_version;
+  if (no_version && !o.target) return usage_error("export", "--no-version is for --target (without one there is no #version anyway)");
   for (const auto& d : defines) {
     auto eq = d.find('=');
     o.defines.emplace_back(d.substr(0, eq), eq == std::string::npos ? "1" : d.substr(eq + 1));
@@ -189,7 +194,7 @@ int run_export(Args args) {
     std::vector<std::string> deps = e.selection.dependencies;
     for (const auto& f : lib->files())
       if (std::find(deps.begin(), deps.end(), f->canonical) == deps.end()) deps.push_back(f->canonical);
-    if (!e.selection.proof_record.empty()) deps.push_back(e.selection.proof_record);
+    if (!e.selection.proof_record_file.empty()) deps.push_back(e.selection.proof_record_file);
     const std::string name = !depfile_name.empty() ? depfile_name : output + ".d";
     if (std::string w = io::atomic_write(name, io::depfile(dep_target.empty() ? output : dep_target, deps)); !w.empty())
       return fail(w);

@@ -4,3 +4,4 @@ shadebook_test(export_test SOURCES export_test.cpp
   LIBS shadebook::export shadebook::harness shadebook::validate shadebook::syntax LABELS export)
 add_dependencies(export_test shadebook shadebook_export_index)
 target_compile_definitions(export_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+

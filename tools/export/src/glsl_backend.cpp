@@ -181,6 +181,10 @@ std::vector<std::string> banner_lines(const Selection& s, const Options& o) {
   if (o.target && o.version_line) {
     field("target", std::string(pp::target_name(*o.target)) + ": " + version_name(*o.target) + ", with its #version" +
                         (pp::target_is_es(*o.target) ? " and a default precision" : "") + " (a complete translation unit but main)");
+  } else if (o.target) {
+    field("target", std::string(pp::target_name(*o.target)) + ": " + version_name(*o.target) +
+                        ", without #version: for a shader that writes its own" +
+                        (pp::target_is_es(*o.target) ? " and a default precision statement before this text" : ""));
   } else {
     field("target", "none: a block without #version, to paste into a shader for " + targets +
                         "; in GLSL ES after the shader's default precision statement");

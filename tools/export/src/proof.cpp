@@ -224,7 +224,14 @@ void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& ora
     ss << in.rdbuf();
     std::string err;
     if (in) record = proof_from_json(ss.str(), &err);
-    if (record) s.proof_record = path;
+    if (record) {
+      s.proof_record_file = path;
+      // The shipped record by its place beside the library; one the user gave as given.
+      const std::string parent = std::filesystem::path(lib.root()).parent_path().string() + "/";
+      s.proof_record = o.proof.empty() && path.compare(0, parent.size(), parent) == 0
+                           ? "shadebook's " + path.substr(parent.size())
+                           : path;
+    }
   }
   for (const LibraryFunction* fn : s.functions) {
     if (!fn->is_public) continue;

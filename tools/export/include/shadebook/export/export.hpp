@@ -168,7 +168,8 @@ struct Selection {
   std::vector<pp::Target> targets;                  // the target, or every target the roots claim
   std::vector<std::string> dependencies;            // canonical path of every file read
   std::vector<Proof> proofs;                        // one per exported public function
-  std::string proof_record;                         // the record's file, "" when none
+  std::string proof_record;                         // the record as the banner names it, "" when none
+  std::string proof_record_file;                    // its path
   std::string closure_text() const;                 // the pieces' text, before renaming
 };
 

@@ -1,0 +1,139 @@
+// tests/docs/readme_export_test.cpp: README.md's "Copying into an engine" examples run as written:
+// each `<!-- example:NAME -->` section's commands run with the built program, and what an engine
+// would compile from their output compiles (glslang, through shadebook validate's own setup); the
+// banner shown is the program's (its commit masked); the CMake call is the one tests/install builds.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "../tools/validate/support.hpp"
+#include "shadebook/syntax/syntax.hpp"
+#include "shadebook/validate/validate.hpp"
+
+namespace sv = shadebook::validate;
+namespace pp = shadebook::pp;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+// The fenced blocks of each example section: language -> text (the last of each language).
+std::map<std::string, std::map<std::string, std::string>> examples() {
+  const std::string readme = sbtest::slurp(SHADEBOOK_SOURCE_DIR "/README.md");
+  std::map<std::string, std::map<std::string, std::string>> out;
+  std::istringstream in(readme);
+  std::string line, current, lang, block;
+  bool fenced = false;
+  while (std::getline(in, line)) {
+    if (!fenced && line.rfind("<!-- example:", 0) == 0) {
+      current = line.substr(13, line.find(' ', 13) - 13);
+      continue;
+    }
+    if (!fenced && line.rfind("## ", 0) == 0) current.clear();
+    if (current.empty()) continue;
+    if (line.rfind("```", 0) == 0) {
+      if (!fenced) {
+        fenced = true;
+        lang = line.substr(3);
+        block.clear();
+      } else {
+        fenced = false;
+        out[current][lang] = block;
+      }
+      continue;
+    }
+    if (fenced) block += line + "\n";
+  }
+  return out;
+}
+
+// Runs each line of a sh block in `dir`, "tools/shadebook" being the program built here.
+void run_commands(const std::string& sh, const std::string& dir) {
+  std::istringstream lines(sh);
+  for (std::string cmd; std::getline(lines, cmd);) {
+    if (cmd.empty()) continue;
+    if (cmd.rfind("tools/shadebook ", 0) == 0) cmd = "'" SHADEBOOK_EXE "'" + cmd.substr(15);
+    const int st = std::system(("cd '" + dir + "' && " + cmd + " 2>'" + dir + "/err'").c_str());
+    ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << cmd << "\n" << sbtest::slurp(dir + "/err");
+  }
+}
+
+std::string mask_commit(std::string s) { return std::regex_replace(s, std::regex("commit [0-9a-f]{12}(, with glsl/ changed)?"), "commit C"); }
+
+class ReadmeExport : public ::testing::Test {
+ protected:
+  sbtest::Scratch s{"readme_export"};
+  const std::map<std::string, std::map<std::string, std::string>> ex = examples();
+};
+
+TEST_F(ReadmeExport, EveryExampleIsThere) {
+  for (const char* name : {"threejs", "godot", "gl330", "banner", "cmake"}) EXPECT_TRUE(ex.count(name)) << name;
+}
+
+TEST_F(ReadmeExport, ThreeJsShaderMaterialCompilesWithTheBlock) {
+  const auto& e = ex.at("threejs");
+  run_commands(e.at("sh"), s.dir.string());
+  const std::string block = sbtest::slurp(s.path("lighting.glsl"));
+  EXPECT_THAT(block, Not(HasSubstr("\n#version")));
+  EXPECT_THAT(block, Not(HasSubstr("\nprecision ")));
+  // What three.js compiles for glslVersion GLSL3: its own #version, precision and output, then
+  // the fragmentShader string: the block and the README's template.
+  const std::string js = e.at("js");
+  const std::string open = "fragmentShader: lighting + /* glsl */ `";
+  const std::size_t a = js.find(open), b = js.find("`,", a + open.size());
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  const std::string shader = "#version 300 es\n#define varying in\nlayout(location = 0) out highp vec4 pc_fragColor;\n"
+                             "#define gl_FragColor pc_fragColor\nprecision highp float;\nprecision highp int;\n" +
+                             block + js.substr(a + open.size(), b - a - open.size());
+  s.write("threejs.frag", shader);
+  auto r = sbtest::shadebook("validate --no-lint threejs.frag", s.dir.string());
+  EXPECT_EQ(r.rc, 0) << r.out << r.err << shader;
+}
+
+TEST_F(ReadmeExport, GodotPasteIsEs300FunctionsUnderTheProjectPrefix) {
+  run_commands(ex.at("godot").at("sh"), s.dir.string());
+  const std::string text = sbtest::slurp(s.path("mygame_curves.gdshaderinc"));
+  EXPECT_THAT(text, HasSubstr("float mygame_smoothstep("));
+  EXPECT_THAT(text, HasSubstr("vec3 mygame_catmullRom("));
+  for (const auto& t : shadebook::syntax::tokenize(text)) {
+    if (t.kind == shadebook::syntax::TokenKind::identifier) {
+      EXPECT_NE(t.text(text).substr(0, 3), "sb_") << t.text(text);
+    }
+  }
+  sv::Check c = sv::check_text(text, pp::Target::es300, "mygame_curves.gdshaderinc");
+  EXPECT_TRUE(c.passed) << (c.diagnostics.empty() ? "" : pp::format(c.diagnostics[0]));
+}
+
+TEST_F(ReadmeExport, PlainGl330ShaderCompiles) {
+  const auto& e = ex.at("gl330");
+  s.write("lit_main.frag", e.at("glsl"));
+  run_commands(e.at("sh"), s.dir.string());
+  const std::string lit = sbtest::slurp(s.path("lit.frag"));
+  EXPECT_EQ(lit.rfind("#version 330 core\n", 0), 0u);
+  auto r = sbtest::shadebook("validate --no-lint lit.frag", s.dir.string());
+  EXPECT_EQ(r.rc, 0) << r.out << r.err;
+}
+
+TEST_F(ReadmeExport, TheBannerShownIsTheProgramsBanner) {
+  auto r = sbtest::shadebook("export --target gl330 'sb_lerp(float,float,float)'", s.dir.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::string banner;
+  std::istringstream lines(r.out);
+  for (std::string l; std::getline(lines, l) && !l.empty();) banner += l + "\n";
+  EXPECT_EQ(mask_commit(ex.at("banner").at("glsl")), mask_commit(banner))
+      << "README.md's banner is out of date: paste the first lines of: tools/shadebook export --target gl330 "
+         "'sb_lerp(float,float,float)'";
+}
+
+TEST_F(ReadmeExport, TheCmakeCallIsTheOneTheInstallTestBuilds) {
+  const std::string consumer = sbtest::slurp(SHADEBOOK_SOURCE_DIR "/tests/install/consumer/CMakeLists.txt");
+  EXPECT_THAT(consumer, HasSubstr(ex.at("cmake").at("cmake")));
+}
+
+}  // namespace
