@@ -1,14 +1,15 @@
 // shadebook export: engine-ready GLSL from the library: only what the roots reach, under the
 // engine's names, with a banner that says what was measured (tools/export does the work).
-#include <CLI/CLI.hpp>
-
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/export/export.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
@@ -17,26 +18,20 @@
 namespace shadebook::cli {
 namespace {
 
-constexpr const char* kUsage = R"(usage: shadebook export [options] ROOT...
-       shadebook export [options] --from SHADER
-
-Writes one self-contained GLSL text with exactly the library functions the roots reach (every call
+constexpr const char* kDescription = R"(Writes one self-contained GLSL text with exactly the library functions the roots reach (every call
 resolved to its overload by glslang), the structs, macros and globals they use, each function's
 doc comment and its file's header lines, under a banner that says where it came from and what
 `shadebook check --export` measured for exactly this text.
 
 ROOT: a function (sb_blinnPhong; every overload), a glob ('sb_quat*'), a signature
 ('sb_safeNormalize(vec3,vec3)'), a struct or macro (sb_Light, SB_PI), or a library file
-(shadebook/lighting/phong.glsl; a bundle file stands for the files it includes).
-)";
+(shadebook/lighting/phong.glsl; a bundle file stands for the files it includes).)";
 
-constexpr const char* kFooter = R"(
-The prefix replaces sb_ literally and SB_ by its upper case: --prefix my_ gives my_blinnPhong,
+constexpr const char* kFooter = R"(The prefix replaces sb_ literally and SB_ by its upper case: --prefix my_ gives my_blinnPhong,
 my_Light and MY_PI; --prefix eng gives engblinnPhong, engLight and ENGPI; --prefix '' drops it.
 
 exit status: 0 written, 1 errors in the roots, the shader or the library (nothing written),
-2 usage errors
-)";
+2 usage errors)";
 
 std::string quoted(const std::string& a) {
   if (!a.empty() && a.find_first_of(" \t'\"*?[]()$\\;&|<>") == std::string::npos) return a;
@@ -53,95 +48,43 @@ int fail(const std::string& message) {
   return 1;
 }
 
-}  // namespace
-
-int run_export(Args args) {
+struct Cli {
   exporter::Options o;
   std::vector<std::string> roots, defines;
-  std::string target, output, depfile_name, dep_target, emit = "glsl", symbol, glsl, write_index;
-  std::optional<std::string> prefix, verify_proof;
-  bool depfile = false, no_banner = false, no_version = false;
+  std::optional<pp::Target> target;
+  std::string prefix, output, depfile_name, dep_target, symbol, glsl, write_index;
+  std::string emit = "glsl";
+  bool depfile = false, no_banner = false, no_version = false, verify_proof = false;
+  const CLI::Option* prefix_given = nullptr;
+  std::vector<std::string> args;  // the words after "export", as given: the banner's command line
+};
 
-  CLI::App app{kUsage, "shadebook export"};
-  app.footer(kFooter);
-  app.get_formatter()->column_width(26);
-  app.add_option("ROOT", roots, "what to export (see above)");
-  app.add_option("--from", o.from, "export what SHADER uses: its calls and the library names in its own code")
-      ->type_name("SHADER");
-  app.add_option("-I", o.include_dirs, "an include folder for --from, searched before the library's")->type_name("DIR");
-  app.add_option("--stage", o.stage, "--from's stage: vert frag comp geom tesc tese (default: its extension)");
-  app.add_option("-D", defines, "a macro for the text and for compiling it: NAME[=VALUE]")->type_name("NAME[=VALUE]");
-  app.add_option("--target", target,
-                 "gl110 gl120 gl330 gl450 es100 es300 vk450: #version and ES precision as `include --target` "
-                 "writes them, and that GLSL's rules; without it a block without #version to paste into a shader");
-  app.add_flag("--no-version", no_version,
-               "with --target: that GLSL's rules but no #version or precision lines (for a host that writes "
-               "them, as three.js does for glslVersion GLSL3)");
-  app.add_option("--prefix", prefix, "rename sb_ to P and SB_ to P's upper case ('' drops it)")->type_name("P");
-  app.add_option("--guard", o.guard, "wrap the code in #ifndef NAME / #define NAME / #endif")->type_name("NAME");
-  app.add_option("--lang", o.language, "the language: glsl (default)");
-  app.add_option("--emit", emit, "glsl (default) or cpp: a C++ header holding the text")->check(CLI::IsMember({"glsl", "cpp"}));
-  app.add_option("--symbol", symbol, "the C++ name for --emit cpp (may contain '::')")->type_name("NS::NAME");
-  app.add_option("-o", output, "write to FILE, atomically (default: standard output)")->type_name("FILE");
-  app.add_flag("--MD", depfile, "write a Make/Ninja depfile (also spelt -MD)");
-  app.add_option("--MF", depfile_name, "the depfile's name (default: the output's plus .d; also -MF)")->type_name("FILE");
-  app.add_option("--MT", dep_target, "the depfile's target (default: the output; also -MT)")->type_name("TARGET");
-  app.add_option("--proof", o.proof, "the proof record (default: the one shipped beside the library; - for none)")
-      ->type_name("FILE");
-  app.add_flag("--no-banner", no_banner, "leave the banner out (the text then says nothing of its proof)");
-  app.add_option("--glsl", glsl, "the library (default: the installed or source tree's glsl/)")->type_name("DIR");
-  app.add_option("--write-index", write_index,
-                 "record glslang's call graph of every library file and its built-ins per target in FILE (a build step)")
-      ->type_name("FILE");
-  app.add_option("--verify-proof", verify_proof,
-                 "check that the proof record (FILE, or the shipped one) proves the current export of every public "
-                 "function for every target it claims; exit 1 naming those it does not")
-      ->type_name("[FILE]")
-      ->expected(0, 1);
-
-  // Make's spellings of the depfile options, as `include` takes them.
-  std::vector<std::string> argv;
-  for (const auto& a : args) {
-    if (a == "-MD" || a == "-MF" || a == "-MT") {
-      argv.push_back("-" + a);
-    } else if (a.size() > 3 && a.compare(0, 2, "--") == 0 && a.back() == '=') {
-      // "--prefix=" is an empty value (CLI11 would take the next argument for it)
-      argv.push_back(a.substr(0, a.size() - 1));
-      argv.push_back("");
-    } else {
-      argv.push_back(a);
-    }
-  }
-  std::reverse(argv.begin(), argv.end());  // CLI11 takes them last first
-  try {
-    app.parse(argv);
-  } catch (const CLI::CallForHelp&) {
-    std::fputs(app.help().c_str(), stdout);
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    return usage_error("export", e.what());
-  }
+int run(Cli& cli) {
+  exporter::Options& o = cli.o;
+  const std::string &output = cli.output, &depfile_name = cli.depfile_name, &dep_target = cli.dep_target,
+                    &emit = cli.emit, &symbol = cli.symbol, &write_index = cli.write_index;
+  std::string& glsl = cli.glsl;
+  bool depfile = cli.depfile;
   if (!depfile_name.empty()) depfile = true;
-  if (!target.empty()) {
-    o.target = pp::parse_target(target);
-    if (!o.target) return usage_error("export", "unknown target '" + target + "' (gl110 gl120 gl330 gl450 es100 es300 vk450)");
-  }
-  o.prefix = prefix;
-  o.banner = !no_banner;
-  o.version_line = !no_version;
-  if (no_version && !o.target) return usage_error("export", "--no-version is for --target (without one there is no #version anyway)");
-  for (const auto& d : defines) {
+  o.target = cli.target;
+  if (cli.prefix_given && cli.prefix_given->count() > 0) o.prefix = cli.prefix;
+  o.banner = !cli.no_banner;
+  o.version_line = !cli.no_version;
+  if (cli.no_version && !o.target) return usage_error("export", "--no-version is for --target (without one there is no #version anyway)");
+  for (const auto& d : cli.defines) {
     auto eq = d.find('=');
     o.defines.emplace_back(d.substr(0, eq), eq == std::string::npos ? "1" : d.substr(eq + 1));
   }
-  o.roots = roots;
+  if (cli.verify_proof && (cli.roots.size() > 1 || (!cli.roots.empty() && !o.proof.empty())))
+    return usage_error("export", "--verify-proof takes one proof record (FILE, or --proof FILE), not roots");
+  o.roots = cli.roots;
   if (emit == "cpp" && symbol.empty()) return usage_error("export", "--emit cpp needs --symbol NAME");
   if (emit != "cpp" && !symbol.empty()) return usage_error("export", "--symbol is for --emit cpp");
   if (!symbol.empty() && !io::valid_cpp_symbol(symbol)) return usage_error("export", "--symbol '" + symbol + "' is not a C++ name");
   if (depfile && output.empty() && depfile_name.empty()) return usage_error("export", "-MD needs -o FILE or -MF FILE");
   {
     std::string cmd = "shadebook export";
-    for (const auto& a : args) cmd += " " + quoted(a);
+    for (const auto& a : cli.args) cmd += " " + quoted(a);
     o.command = cmd;
   }
 
@@ -154,8 +97,8 @@ int run_export(Args args) {
     if (std::string e = exporter::write_index(*lib, write_index); !e.empty()) return fail(e);
     return 0;
   }
-  if (verify_proof) {
-    std::string path = verify_proof->empty() ? exporter::shipped_proof(lib->root()) : *verify_proof;
+  if (cli.verify_proof) {
+    std::string path = !cli.roots.empty() ? cli.roots[0] : o.proof.empty() ? exporter::shipped_proof(lib->root()) : o.proof;
     if (path.empty()) return fail("no proof record beside the library (" + lib->root() + "/../harness/export_proof.json)");
     std::ifstream in(path, std::ios::binary);
     if (!in) return fail("cannot read the proof record '" + path + "'");
@@ -202,8 +145,56 @@ int run_export(Args args) {
   return 0;
 }
 
-namespace {
-Registration reg{"export", "engine-ready GLSL: only what the roots reach, renamed, with its proof", run_export};
+Runner define(Definition& d) {
+  auto cli = std::make_shared<Cli>();
+  exporter::Options& o = cli->o;
+  d.usage("shadebook export [options] ROOT...\nshadebook export [options] --from SHADER\nshadebook export --verify-proof [FILE]");
+  d.description(kDescription);
+  d.text("--from", o.from, "SHADER", "export what SHADER uses: its calls and the library names in its own code",
+         Complete::file);
+  d.texts("-I", o.include_dirs, "DIR", "an include folder for --from, searched before the library's", Complete::dir);
+  d.choice("--stage", o.stage, {"vert", "frag", "comp", "geom", "tesc", "tese"},
+           "--from's stage (default: its extension; frag when it says none)", "stage", "S");
+  d.texts("-D", cli->defines, "NAME[=VALUE]", "a macro written first and used to compile the call graph");
+  std::vector<std::pair<std::string, std::optional<pp::Target>>> targets;
+  for (pp::Target t : pp::all_targets) targets.emplace_back(std::string(pp::target_name(t)), t);
+  d.choice("--target", cli->target, targets,
+           "the GLSL the text is for: #version and ES precision as `include --target`\n"
+           "writes them, and that GLSL's rules; without it a block without #version to paste\n"
+           "into a shader",
+           "target", "T");
+  d.flag("--no-version", cli->no_version,
+         "with --target: that GLSL's rules but no #version or precision lines (for a host\n"
+         "that writes them, as three.js does for glslVersion GLSL3)");
+  cli->prefix_given = d.text("--prefix", cli->prefix, "P", "rename sb_ to P and SB_ to P's upper case ('' drops it)");
+  d.text("--guard", o.guard, "NAME", "wrap the code in #ifndef NAME / #define NAME / #endif");
+  d.choice("--lang", o.language, exporter::languages(), "the language (default glsl)", "language", "L");
+  d.choice("--emit", cli->emit, {"glsl", "cpp"}, "glsl (default) or cpp: a C++ header holding the text", "--emit kind",
+           "glsl|cpp");
+  d.text("--symbol", cli->symbol, "NS::NAME", "the C++ name for --emit cpp (may contain '::')");
+  d.output(cli->output, "write to FILE, atomically (default: standard output)");
+  d.flag("-MD", cli->depfile, "write a Make/Ninja depfile (every file the text depends on, absolute)");
+  d.text("-MF", cli->depfile_name, "FILE", "the depfile's name (default: the output's plus .d)", Complete::file);
+  d.text("-MT", cli->dep_target, "TARGET", "the depfile's target (default: the output)");
+  d.text("--proof", o.proof, "FILE", "the proof record (default: the one shipped beside the library; - for none)",
+         Complete::file);
+  d.flag("--no-banner", cli->no_banner, "leave the banner out (the text then says nothing of its proof)");
+  d.text("--glsl", cli->glsl, "DIR", "the library (default: the installed or source tree's glsl/)", Complete::dir);
+  d.output(cli->write_index,
+           "record glslang's call graph of every library file and its built-ins per target\n"
+           "in FILE (a build step)",
+           "--write-index");
+  d.flag("--verify-proof", cli->verify_proof,
+         "check that the proof record (FILE, --proof FILE, or the shipped one) proves the\n"
+         "current export of every public function for every target it claims; exit 1\n"
+         "naming those it does not");
+  d.positionals("ROOT", cli->roots, Complete::none);
+  d.footer(kFooter);
+  d.arguments(cli->args);
+  return [cli] { return run(*cli); };
 }
 
+Registration reg{"export", "engine-ready GLSL: only what the roots reach, renamed, with its proof", define};
+
+}  // namespace
 }  // namespace shadebook::cli

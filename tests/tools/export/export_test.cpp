@@ -198,6 +198,7 @@ TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
   EXPECT_EQ(v.rc, 1);
   EXPECT_THAT(v.err, HasSubstr("shadebook/lighting/blinn_phong.glsl|sb_halfway(vec3,vec3) gl330: the record proves fnv1a64:0000000000000000"));
   EXPECT_THAT(v.err, HasSubstr("tools/shadebook check --export --proof-out harness/export_proof.json"));
+  EXPECT_EQ(sbtest::shadebook("export --proof '" + stale + "' --verify-proof", s.dir.string()).err, v.err);
 }
 
 // --- the proof over the whole library -----------------------------------------------------------
@@ -277,6 +278,10 @@ TEST_F(ExportCli, WritesAtomicallyWithADepfileGuardAndCppHeader) {
   ASSERT_EQ(eq.rc, 0) << eq.err;
   EXPECT_THAT(eq.out, HasSubstr("#version 330 core"));
   EXPECT_THAT(eq.out, HasSubstr("float eng_lambert("));
+  // The banner quotes the command line as it was given.
+  auto q = run("--prefix=my_ -MD -o quat.glsl 'sb_quat*'");
+  ASSERT_EQ(q.rc, 0) << q.err;
+  EXPECT_THAT(sbtest::slurp(s.path("quat.glsl")), HasSubstr("//   command:   shadebook export --prefix=my_ -MD -o quat.glsl 'sb_quat*'\n"));
 }
 
 TEST_F(ExportCli, UsageErrorsExitTwo) {
