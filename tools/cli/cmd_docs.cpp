@@ -17,6 +17,7 @@
 #include "shadebook/docs/docs.hpp"
 #include "shadebook/harness/backend.hpp"
 #include "shadebook/harness/render.hpp"
+#include "shadebook/io/atomic_file.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::cli {
@@ -133,6 +134,10 @@ int run(const Options& opts) {
   }
   const docs::Site site = docs::build_site(in);
   for (const auto& w : site.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+  if (std::string e = io::make_output_dir(out, "shadebook docs"); !e.empty()) {
+    std::fprintf(stderr, "shadebook docs: error: %s\n", e.c_str());
+    return 1;
+  }
   if (std::string e = docs::write_site(out, site); !e.empty()) {
     std::fprintf(stderr, "shadebook docs: error: %s\n", e.c_str());
     return 1;

@@ -132,14 +132,14 @@ int run(Cli& cli) {
     for (const auto& x : e.selection.roots) r += (r.empty() ? "" : " ") + x;
     return r;
   }()) : e.text;
-  if (std::string w = io::atomic_write(output.empty() ? "-" : output, data); !w.empty()) return fail(w);
+  if (std::string w = io::write_output(output.empty() ? "-" : output, data, "shadebook export"); !w.empty()) return fail(w);
   if (depfile) {
     std::vector<std::string> deps = e.selection.dependencies;
     for (const auto& f : lib->files())
       if (std::find(deps.begin(), deps.end(), f->canonical) == deps.end()) deps.push_back(f->canonical);
     if (!e.selection.proof_record_file.empty()) deps.push_back(e.selection.proof_record_file);
     const std::string name = !depfile_name.empty() ? depfile_name : output + ".d";
-    if (std::string w = io::atomic_write(name, io::depfile(dep_target.empty() ? output : dep_target, deps)); !w.empty())
+    if (std::string w = io::write_output(name, io::depfile(dep_target.empty() ? output : dep_target, deps), "shadebook export"); !w.empty())
       return fail(w);
   }
   return 0;

@@ -301,6 +301,7 @@ TEST_F(ExportCli, UsageErrorsExitTwo) {
 // was there before is still there).
 TEST_F(ExportCli, BadInputIsAClearErrorAndNothingIsWritten) {
   s.write("out.glsl", "before\n");
+  s.write("a_file", "x");
   s.write("locked.frag", "#version 330 core\nvoid main() {}\n");
   fs::create_directories(s.dir / "a_folder.frag");
   struct Case {
@@ -330,15 +331,27 @@ TEST_F(ExportCli, BadInputIsAClearErrorAndNothingIsWritten) {
       {"--from '" + kData + "/shaders/nothing.frag'", {"uses nothing from the library", "nothing to export"}},
       {"--from missing.frag", {"missing.frag: error: no such file"}},
       {"--from a_folder.frag", {"a_folder.frag: error: is a folder, not a file"}},
-      {"-o no/such/folder/out.glsl sb_lambert", {"folder 'no/such/folder' does not exist"}},
+      {"-o a_file/out.glsl sb_lambert", {"cannot write 'a_file/out.glsl': cannot create folder 'a_file': a file is in the way"}},
   };
   for (const auto& c : cases) {
     auto r = run(c.args + (c.args.find(" -o ") == std::string::npos && c.args.rfind("-o ", 0) != 0 ? " -o out.glsl" : ""));
     EXPECT_EQ(r.rc, 1) << c.args << "\n" << r.err;
     for (const auto& say : c.says) EXPECT_THAT(r.err, HasSubstr(say)) << c.args;
     EXPECT_EQ(sbtest::slurp(s.path("out.glsl")), "before\n") << c.args << ": the output changed";
-    EXPECT_FALSE(fs::exists(s.dir / "no")) << c.args;
+    EXPECT_EQ(sbtest::slurp(s.path("a_file")), "x") << c.args;
+    EXPECT_THAT(r.err, Not(HasSubstr("created folder"))) << c.args;
   }
+  // An output folder that does not exist is made, and said, as every command does (issue 11); a
+  // failed export makes none.
+  auto bad = run("sb_blinPhong -o no/such/folder/out.glsl -MD");
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_FALSE(fs::exists(s.dir / "no"));
+  auto made = run("sb_lambert -o new/dir/out.glsl -MD -MF deps/out.d");
+  ASSERT_EQ(made.rc, 0) << made.err;
+  EXPECT_THAT(sbtest::slurp(s.path("new/dir/out.glsl")), HasSubstr("float sb_lambert("));
+  EXPECT_EQ(sbtest::slurp(s.path("deps/out.d")).rfind("new/dir/out.glsl:", 0), 0u);
+  EXPECT_THAT(made.err, HasSubstr("shadebook export: created folder 'new/dir'\n"));
+  EXPECT_THAT(made.err, HasSubstr("shadebook export: created folder 'deps'\n"));
   // An unreadable file, where the system can make one (root reads every file).
   if (::geteuid() != 0) {
     fs::permissions(s.dir / "locked.frag", fs::perms::none);

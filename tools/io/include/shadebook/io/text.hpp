@@ -32,7 +32,8 @@ std::string base64_encode(std::string_view bytes);
 bool base64_decode(std::string_view text, std::string& bytes);
 
 // Creates `dir` and the folders above it that do not exist; returns "" or why not
-// ("cannot create folder 'out/x': a file is in the way").
-std::string make_dirs(const std::string& dir);
+// ("cannot create folder 'out/x': a file is in the way"). `created`, when given, is set to whether
+// any folder was made.
+std::string make_dirs(const std::string& dir, bool* created = nullptr);
 
 }  // namespace shadebook::io
