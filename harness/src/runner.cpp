@@ -146,6 +146,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
     eo.glsl_root = o.glsl_root;
     eo.grid = o.grid;
     eo.kernel_timeout_s = o.kernel_timeout_s;
+    eo.sources = o.sources;
     engine = open_engine(c, eo);
   } catch (const std::exception& e) {
     engine_error = e.what();

@@ -266,6 +266,8 @@ CLI::Option* Definition::positionals(const std::string& name, std::vector<std::s
   return app_.add_option("operands", into, name);
 }
 
+void Definition::arguments(std::vector<std::string>& into) { program_.node(path_).arguments = &into; }
+
 void Definition::subcommand(const std::string& name, const std::string& summary, Define define) {
   CLI::App* sub = app_.add_subcommand(name, summary);
   configure(*sub);
@@ -378,10 +380,23 @@ int Program::run(std::vector<std::string> args) {
     path += (path.empty() ? "" : " ") + args[first];
   }
   const Node& target = *find(path);
+  if (target.arguments) target.arguments->assign(args.begin() + static_cast<std::ptrdiff_t>(first), args.end());
   for (std::size_t i = first; i < args.size() && args[i] != "--"; ++i) {
     for (const auto& [alias, name] : target.aliases) {
       if (args[i] == alias) args[i] = name;
       else if (args[i].compare(0, alias.size() + 1, alias + "=") == 0) args[i] = name + args[i].substr(alias.size());
+    }
+    // "--prefix=": the empty value (CLI11 would take the next word for it).
+    if (args[i].size() > 3 && args[i].compare(0, 2, "--") == 0 && args[i].back() == '=') {
+      const std::string name = args[i].substr(0, args[i].size() - 1);
+      bool takes_value = false;
+      for (const auto& [opt, info] : target.options)
+        if (info.takes_value && opt->check_name(name)) takes_value = true;
+      if (takes_value) {
+        args[i] = name;
+        args.insert(args.begin() + static_cast<std::ptrdiff_t>(i) + 1, "");
+        ++i;
+      }
     }
   }
   auto shown_name = [&](const Node& n, std::string name) {

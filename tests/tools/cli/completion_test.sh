@@ -106,6 +106,10 @@ expect webgl1 shadebook validate --targets w
 expect es100,webgl2 shadebook validate --targets es100,webgl2
 expect --kernel-timeout shadebook check --kern
 expect cpp shadebook include --emit ""
+expect es300 shadebook export --target e
+expect frag shadebook export --stage f
+expect --verify-proof shadebook export --ver
+expect export shadebook bench ex
 
 # Files: operands and file-valued options; nothing for an option that takes a free value.
 touch "$scratch/shader.frag"
@@ -115,6 +119,8 @@ expect "$scratch/shader.frag" shadebook include -o "$scratch/sha"
 expect "$scratch/shaders" shadebook include -I "$scratch/sha"
 expect_none "$scratch/shader.frag" shadebook include -I "$scratch/sha"
 expect_none "$scratch/shader.frag" shadebook check --samples "$scratch/sha"
+expect "$scratch/shader.frag" shadebook export --from "$scratch/sha"
+expect_none "$scratch/shader.frag" shadebook export --prefix "$scratch/sha"
 
 if [[ $failures -ne 0 ]]; then
   echo "$failures failures"
