@@ -172,7 +172,7 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
                                      int pass) {
   std::string key = fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target)) + "|" +
                     std::string(stage_name(stage)) + "|" + std::to_string(pass) +
-                    (includes_ == Includes::driver ? "|driver" : "");
+                    (includes_ == Includes::driver ? "|driver" : "") + (sources_ ? "|export" : "");
   auto it = programs_.find(key);
   if (it != programs_.end()) return *it->second;
 
@@ -180,7 +180,8 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   const Gl& gl = ctx_.gl();
   auto p = std::make_unique<Program>();
   p->gl = &gl;
-  p->text = generate(fn, structs, target, stage, grid_, pass);
+  const KernelSource* src = find_kernel_source(sources_, fn, target);
+  p->text = generate(fn, structs, target, stage, grid_, pass, Dialect::gl, src);
 
   if (includes_ == Includes::driver) {
     // The driver's own #include: no preprocessor, no SourceMap (its log names its own strings).

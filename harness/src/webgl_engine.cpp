@@ -189,7 +189,8 @@ void WebglSession::program(const Function& fn, const StructTable& structs, int p
   const std::string k = key(fn, pass);
   if (compiled_.count(k)) return;
   const auto t0 = Clock::now();
-  const KernelText text = generate(fn, structs, target_, stage_, grid_, pass, Dialect::webgl);
+  const KernelText text = generate(fn, structs, target_, stage_, grid_, pass, Dialect::webgl,
+                                   find_kernel_source(e_.options().sources, fn, target_));
   const FlatKernel flat = flattener_.flatten(fn, text, target_, stage_, pass);
   const auto t1 = Clock::now();
   timings_.generate += std::chrono::duration<double>(t1 - t0).count();

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -18,6 +19,7 @@
 
 #include "cli_support.hpp"
 #include "shadebook/harness/engine.hpp"
+#include "shadebook/export/export.hpp"
 #include "shadebook/harness/report.hpp"
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -32,6 +34,8 @@ struct Cli {
   std::string driver = "all", format = "text", output, glsl, known_file;
   std::vector<std::string> stages;
   bool strict = false, no_validate = false, quiet = false, verbose = false;
+  bool as_export = false;              // --export: every function as its shadebook export
+  std::string export_prefix = "xp_", proof_out;
   harness::RunOptions o;
 };
 
@@ -116,6 +120,9 @@ int run_check(Cli& cli) {
   const std::string &driver = cli.driver, &format = cli.format, &output = cli.output;
   std::string &glsl = cli.glsl, &known_file = cli.known_file;
   const bool strict = cli.strict, validate = !cli.no_validate;
+  const bool as_export = cli.as_export;
+  const std::string &export_prefix = cli.export_prefix, &proof_out = cli.proof_out;
+  if (!proof_out.empty() && !as_export) return usage_error("check", "--proof-out is for --export");
   // Progress only for a person watching: stderr a terminal, and not --quiet.
   ProgressLine progress(!cli.quiet && ::isatty(2) != 0);
   if (!cli.stages.empty()) {
@@ -204,6 +211,45 @@ int run_check(Cli& cli) {
     return usage_error("check", "no configuration matches --backend " + (asked.empty() ? "all" : asked) + " --driver " + driver);
   }
 
+  // --export: every selected function's export for every target it runs on, made here, before the
+  // workers fork (they inherit it), with the hash the proof record keeps.
+  harness::KernelSources sources;
+  std::map<std::string, std::map<std::string, std::string>> hashes;  // file|key -> target -> hash
+  if (as_export) {
+    std::string err;
+    auto elib = exporter::Library::open(glsl, &err);
+    if (!elib) return usage_error("check", err);
+    for (const harness::Function* f : lib.functions()) {
+      if (!harness::matches(o.filters, *f)) continue;
+      const exporter::LibraryFunction* ef = nullptr;
+      for (const auto& x : elib->functions())
+        if (x.file->name == f->file && x.signature == f->sig.key()) ef = &x;
+      for (pp::Target t : f->contract.targets) {
+        if (!o.targets.empty() && std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) continue;
+        harness::KernelSource& ks = sources[harness::kernel_source_key(*f, t)];
+        if (ef == nullptr) {
+          ks.error = "shadebook export does not find it";
+          continue;
+        }
+        exporter::Export e = exporter::export_function(*elib, *ef, t, export_prefix);
+        if (!e.ok) {
+          for (const auto& d : e.diagnostics) ks.error += pp::format(d);
+          continue;
+        }
+        ks.text = e.text;
+        auto renamed = [&](const std::string& n) {
+          auto it = e.selection.renames.find(n);
+          return it == e.selection.renames.end() ? n : it->second;
+        };
+        ks.function = renamed(f->sig.name);
+        for (const auto& [from, to] : e.selection.renames) ks.types[from] = to;
+        hashes[f->file + "|" + f->sig.key()][std::string(pp::target_name(t))] = exporter::text_hash(e.selection.closure_text());
+      }
+    }
+    o.sources = &sources;
+    info.notes.push_back("every function ran as its shadebook export: alone, tree-shaken, renamed sb_ to " + export_prefix);
+  }
+
   o.progress = [&progress](const harness::Progress& p) { progress.update(p); };
   harness::RunStats stats;  // where the time went: the JSON report's "timings" (shadebook bench check)
   std::vector<harness::Result> results = harness::run_isolated(configs, lib, o, &stats);
@@ -221,6 +267,39 @@ int run_check(Cli& cli) {
   if (!err.empty()) {
     std::fprintf(stderr, "shadebook check: error: %s\n", err.c_str());
     return 1;
+  }
+  if (!proof_out.empty()) {
+    // The proof record: per function, the hash of its export per target and every cell it ran in.
+    exporter::ProofRecord rec;
+    rec.shadebook = std::string(exporter::version()) + " (commit " + std::string(exporter::commit()) + ")";
+    rec.command = "shadebook check --export" + std::string(export_prefix == "xp_" ? "" : " --export-prefix " + export_prefix) +
+                  " --proof-out " + proof_out;
+    rec.seed = o.seed;
+    rec.samples = o.samples;
+    rec.prefix = export_prefix;
+    std::map<std::string, exporter::ProofFunction> fns;
+    for (const auto& [key, per_target] : hashes) {
+      fns[key].key = key;
+      fns[key].hashes = per_target;
+    }
+    for (const auto& r : results) {
+      const std::string key = r.file + "|" + r.key;
+      auto it = fns.find(key);
+      if (it == fns.end()) continue;
+      exporter::ProofCell c;
+      c.config = r.backend + "/" + r.driver;
+      c.target = r.target;
+      c.stage = r.stage;
+      c.status = r.pass() ? "pass" : !r.known.empty() ? "known" : std::string(harness::status_name(r.status));
+      c.budget_ratio = r.budget_ratio;
+      c.gl_version = r.gl_version;
+      it->second.cells.push_back(std::move(c));
+    }
+    for (auto& [key, f] : fns) rec.functions.push_back(std::move(f));
+    if (std::string w = io::write_output(proof_out, exporter::proof_to_json(rec), "shadebook check"); !w.empty()) {
+      std::fprintf(stderr, "shadebook check: error: %s\n", w.c_str());
+      return 1;
+    }
   }
   harness::Summary s = harness::summarize(results);
   if (!cli.quiet && (!output.empty() || format != "text")) {
@@ -276,6 +355,15 @@ Runner define(Definition& d) {
          Complete::file);
   d.flag("--strict", cli->strict, "known deviations fail the check too");
   d.flag("--no-validate", cli->no_validate, "skip the validator (glslang for every claimed target, and the lint)");
+  d.flag("--export", cli->as_export,
+         "run every function as its `shadebook export` instead: alone, tree-shaken and renamed (sb_ to\n"
+         "--export-prefix), in a kernel that holds that text in place of the #include; the same\n"
+         "references, inputs and budgets");
+  d.text("--export-prefix", cli->export_prefix, "P", "the prefix --export renames to (default xp_)");
+  d.output(cli->proof_out,
+           "with --export: write the proof record (each function's export hash per target and its cells)\n"
+           "that `shadebook export` banners read (harness/export_proof.json)",
+           "--proof-out");
   d.flag("-v,--verbose", cli->verbose,
          "the text report with the whole matrix (every configuration side by side,\n"
          "then function x target x stage per configuration; json, md and html always\n"

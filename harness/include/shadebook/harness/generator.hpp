@@ -22,6 +22,7 @@
 // same text for every engine that runs its target.
 #pragma once
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -78,13 +79,30 @@ struct KernelText {
   Dialect dialect = Dialect::gl;
 };
 
+// Where a kernel's library code comes from, when not from #include-ing the function's file: the
+// text of its `shadebook export` (alone, tree-shaken, renamed), which the wrapper holds instead,
+// and the names it calls under there (`shadebook check --export`).
+struct KernelSource {
+  std::string text;                           // the export, without #version (the wrapper's preprocessing writes it)
+  std::string function;                       // the function's name in it ("xp_blinnPhong")
+  std::map<std::string, std::string> types;   // struct names that changed ("sb_Light" -> "xp_Light")
+  std::string error;                          // why there is no export (the kernel is then an error)
+};
+// By function file + "|" + signature key + "|" + target name.
+using KernelSources = std::map<std::string, KernelSource>;
+std::string kernel_source_key(const Function& fn, pp::Target target);
+// The export standing for `fn`'s file in `sources` (null when `sources` is: #include the file).
+// Throws CompileError when the export is missing or failed, naming the function and target.
+const KernelSource* find_kernel_source(const KernelSources* sources, const Function& fn, pp::Target target);
+
 struct Grid {
   int width = 128;   // samples per row
   int height = 128;  // rows
 };
 
+// `src`: the library code from an export instead of the function's file (null: #include it).
 KernelText generate(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
-                    const Grid& grid, int pass, Dialect dialect = Dialect::gl);
+                    const Grid& grid, int pass, Dialect dialect = Dialect::gl, const KernelSource* src = nullptr);
 
 // Whether the generator has this stage for this target ("" if so, else why not).
 std::string stage_unsupported(pp::Target t, Stage s);
@@ -94,6 +112,6 @@ int passes(const Layout& l, pp::Target t, Stage s, Dialect d = Dialect::gl);
 
 // The shared body: argument construction from c0..c{in_chunks-1}, the call, the results in
 // vec4 r0..r{out_chunks-1}. Exposed for tests and for the other stages.
-std::string call_block(const Function& fn, const StructTable& structs, const Layout& l);
+std::string call_block(const Function& fn, const StructTable& structs, const Layout& l, const KernelSource* src = nullptr);
 
 }  // namespace shadebook::harness
