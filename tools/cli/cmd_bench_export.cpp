@@ -7,7 +7,8 @@
 //                  include SHADER`
 // Both with the index of glslang's answers that the build records (the default) and without it
 // (SHADEBOOK_EXPORT_INDEX=none: glslang asked every time, the cold case). Medians of wall and CPU
-// time (user + system: the load on a shared machine inflates wall time more). Targets (issue 12):
+// time (user + system: the load on a shared machine inflates wall time more), and each series' first
+// run (the one that may find the program and the files outside the page cache). Targets (issue 12):
 // one function's export under 2x the include of its file; --from on the whole library under 3x.
 #include <algorithm>
 #include <memory>
@@ -35,6 +36,9 @@ struct Side {
   }
   double wall_ms() const { return bench::median(wall) * 1e3; }
   double cpu_ms() const { return bench::median(cpu) * 1e3; }
+  // The first run of the series: the only one that may find the program and the library's files
+  // outside the page cache (the bench does not drop the system's caches).
+  double first_wall_ms() const { return wall.empty() ? 0 : wall.front() * 1e3; }
 };
 
 bench::Timed timed(const std::vector<std::string>& argv, const std::string& cwd, bool cold) {
@@ -135,7 +139,8 @@ int bench_export(const BenchExport& opt) {
   if (json) {
     auto side = [](const Side& s) {
       return "{\"median_wall_ms\": " + bench::fixed(s.wall_ms(), 3) + ", \"median_cpu_ms\": " + bench::fixed(s.cpu_ms(), 3) +
-             ", \"runs\": " + std::to_string(s.wall.size()) + ", \"failures\": " + std::to_string(s.failures) + "}";
+             ", \"first_run_wall_ms\": " + bench::fixed(s.first_wall_ms(), 3) + ", \"runs\": " +
+             std::to_string(s.wall.size()) + ", \"failures\": " + std::to_string(s.failures) + "}";
     };
     out = "{\n  \"benchmark\": \"export\",\n  \"functions\": " + std::to_string(picks.size()) +
           ",\n  \"load_average_1min\": {\"start\": " + load_start + ", \"end\": " + load_end + "}" +
@@ -153,7 +158,8 @@ int bench_export(const BenchExport& opt) {
     auto row = [](const std::string& what, const Side& s) {
       std::string r = "  " + what;
       r.resize(52, ' ');
-      return r + bench::fixed(s.wall_ms(), 2) + " ms wall, " + bench::fixed(s.cpu_ms(), 2) + " ms CPU" +
+      return r + bench::fixed(s.wall_ms(), 2) + " ms wall, " + bench::fixed(s.cpu_ms(), 2) + " ms CPU; first run " +
+             bench::fixed(s.first_wall_ms(), 2) + " ms wall" +
              (s.failures ? "  (" + std::to_string(s.failures) + " failed)" : "") + "\n";
     };
     out = "shadebook bench export: " + std::to_string(picks.size()) + " public functions, --from on the whole library " +
@@ -187,7 +193,8 @@ Runner define_bench_export(Definition& d) {
       "spaced) against `shadebook include` of its file, and `export --from` on a shader including the\n"
       "whole library against `include` of that shader (R runs, default 3), each in its own process,\n"
       "with the build's index of glslang's answers and without it (cold), and glslang's floor (a shader\n"
-      "that is only main()); medians of wall and CPU time.");
+      "that is only main()); medians of wall and CPU time, and each series' first run (the one that\n"
+      "may find the program and the library outside the page cache).");
   d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
   d.number("--sample", o->sample, 1, 100000, "N", "time only N of the public functions, evenly spaced");
   d.number("--repeat", o->repeat, 1, 1000, "R", "runs of --from on the whole library (default 3)");

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 
@@ -408,6 +409,39 @@ TEST_F(ExportCli, FromAShaderTheExportGivesTheSameSpirvAndIsMuchSmaller) {
   std::cout << "lit.frag flattened with its includes: " << full_text.size() << " bytes; the export: " << exported
             << " bytes (" << (100 * exported / full_text.size()) << "%); SPIR-V " << full.size() * 4 << " bytes, identical\n";
   EXPECT_LT(exported * 3, full_text.size()) << "the export should be much smaller than the families it replaces";
+}
+
+// --- shadebook bench export ---------------------------------------------------------------------
+
+// Every figure of `shadebook bench export` is measured (a reduced run: two functions, --from once),
+// side by side with include and glslang's floor, with the load printed; never a timed assertion.
+TEST_F(ExportCli, BenchReportsEveryFigureSideBySide) {
+  auto r = sbtest::shadebook("bench export --sample 2 --repeat 1 --format json", s.dir.string());
+  ASSERT_EQ(r.rc, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r.out;
+  EXPECT_EQ(j["benchmark"], "export");
+  EXPECT_EQ(j["functions"], 2);
+  EXPECT_TRUE(j["load_average_1min"].contains("start") && j["load_average_1min"].contains("end"));
+  for (const auto& [group, sides] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"per_function", {"export", "include", "export_cold"}},
+           {"from_whole_library", {"export", "include", "export_cold", "glslang_floor"}}}) {
+    for (const auto& side : sides) {
+      const auto& x = j[group][side];
+      EXPECT_GT(x["median_wall_ms"].get<double>(), 0) << group << " " << side;
+      EXPECT_GT(x["median_cpu_ms"].get<double>(), 0) << group << " " << side;
+      EXPECT_GT(x["first_run_wall_ms"].get<double>(), 0) << group << " " << side;
+      EXPECT_EQ(x["failures"], 0) << group << " " << side;
+    }
+    EXPECT_GT(j[group]["ratio_wall"].get<double>(), 0) << group;
+  }
+  EXPECT_TRUE(j["targets"]["function_under_2x_include"].is_boolean());
+  EXPECT_TRUE(j["targets"]["from_under_3x_include"].is_boolean());
+  auto text = sbtest::shadebook("bench export --sample 1 --repeat 1", s.dir.string());
+  ASSERT_EQ(text.rc, 0) << text.err;
+  EXPECT_THAT(text.out, HasSubstr("load average"));
+  EXPECT_THAT(text.out, HasSubstr("floor: glslang on a shader that is only main()"));
+  EXPECT_THAT(text.out, HasSubstr("first run"));
 }
 
 }  // namespace
