@@ -327,13 +327,13 @@ Runner define(Definition& d) {
   d.flag("--strict", cli->strict, "known deviations fail the check too");
   d.flag("--no-validate", cli->no_validate, "skip the validator (glslang for every claimed target, and the lint)");
   d.flag("--export", cli->as_export,
-         "run every function as its `shadebook export` instead: alone, tree-shaken and renamed (sb_ to\n"
-         "--export-prefix), in a kernel that holds that text in place of the #include; the same\n"
-         "references, inputs and budgets");
+         "run every function as its `shadebook export` instead: alone, tree-shaken and\n"
+         "renamed (sb_ to --export-prefix), in a kernel that holds that text in place of\n"
+         "the #include; the same references, inputs and budgets");
   d.text("--export-prefix", cli->export_prefix, "P", "the prefix --export renames to (default xp_)");
   d.output(cli->proof_out,
-           "with --export: write the proof record (each function's export hash per target and its cells)\n"
-           "that `shadebook export` banners read (harness/export_proof.json)",
+           "with --export: write the proof record (each function's export hash per target\n"
+           "and its cells) that `shadebook export` banners read (harness/export_proof.json)",
            "--proof-out");
   d.flag("-v,--verbose", cli->verbose,
          "the text report with the whole matrix (function x target x stage per\n"
