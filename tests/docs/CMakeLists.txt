@@ -1,12 +1,12 @@
-# The README's claims that come from the program stay true: its portability matrix is exactly what
-# `shadebook validate --matrix glsl/` prints now.
-add_test(NAME readme.portability_matrix
+# The docs' claims that come from the program stay true: docs/library.md's portability matrix is
+# exactly what `shadebook validate --matrix glsl/` prints now.
+add_test(NAME docs.portability_matrix
   COMMAND sh -c "'$<TARGET_FILE:shadebook>' validate --matrix glsl/ > '${CMAKE_CURRENT_BINARY_DIR}/matrix.md' && \
-    sed -n '/<!-- matrix:begin -->/,/<!-- matrix:end -->/p' README.md | sed '1d;$d' > '${CMAKE_CURRENT_BINARY_DIR}/readme-matrix.md' && \
+    sed -n '/<!-- matrix:begin -->/,/<!-- matrix:end -->/p' docs/library.md | sed '1d;$d' > '${CMAKE_CURRENT_BINARY_DIR}/readme-matrix.md' && \
     diff -u '${CMAKE_CURRENT_BINARY_DIR}/readme-matrix.md' '${CMAKE_CURRENT_BINARY_DIR}/matrix.md' || \
-    { echo 'README.md is out of date: paste the output of: shadebook validate --matrix glsl/'; exit 1; }"
+    { echo 'docs/library.md is out of date: paste the output of: shadebook validate --matrix glsl/'; exit 1; }"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(readme.portability_matrix PROPERTIES LABELS docs)
+set_tests_properties(docs.portability_matrix PROPERTIES LABELS docs)
 
 # README.md's "Copying into an engine" examples, run as written (issue 12).
 shadebook_test(readme_export_test SOURCES readme_export_test.cpp LIBS shadebook::validate shadebook::syntax LABELS docs)

@@ -1,4 +1,4 @@
-// tests/docs/readme_export_test.cpp: README.md's "Copying into an engine" examples run as written:
+// tests/docs/readme_export_test.cpp: the export examples of README.md and docs/export.md run as written:
 // each `<!-- example:NAME -->` section's commands run with the built program, and what an engine
 // would compile from their output compiles (glslang, through shadebook validate's own setup); the
 // banner shown is the program's (its commit masked); the CMake call is the one tests/install builds.
@@ -24,7 +24,9 @@ namespace {
 
 // The fenced blocks of each example section: language -> text (the last of each language).
 std::map<std::string, std::map<std::string, std::string>> examples() {
-  const std::string readme = sbtest::slurp(SHADEBOOK_SOURCE_DIR "/README.md");
+  // The README's example, then docs/export.md's worked examples.
+  const std::string readme = sbtest::slurp(SHADEBOOK_SOURCE_DIR "/README.md") + "\n## \n" +
+                             sbtest::slurp(SHADEBOOK_SOURCE_DIR "/docs/export.md");
   std::map<std::string, std::map<std::string, std::string>> out;
   std::istringstream in(readme);
   std::string line, current, lang, block;
@@ -127,7 +129,7 @@ TEST_F(ReadmeExport, TheBannerShownIsTheProgramsBanner) {
   std::istringstream lines(r.out);
   for (std::string l; std::getline(lines, l) && !l.empty();) banner += l + "\n";
   EXPECT_EQ(mask_commit(ex.at("banner").at("glsl")), mask_commit(banner))
-      << "README.md's banner is out of date: paste the first lines of: tools/shadebook export --target gl330 "
+      << "docs/export.md's banner is out of date: paste the first lines of: tools/shadebook export --target gl330 "
          "'sb_lerp(float,float,float)'";
 }
 

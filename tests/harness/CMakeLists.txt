@@ -23,7 +23,9 @@ function(harness_suite name)
     SHADEBOOK_BINARY_DIR="${PROJECT_BINARY_DIR}" SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
   add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
   # The Vulkan engine runs under VK_LAYER_KHRONOS_validation here: any message it sends fails the run.
-  set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 600 ENVIRONMENT SHADEBOOK_VULKAN_VALIDATION=1)
+  # The timeout only ends a hang: the library suite takes minutes on two idle cores and several
+  # times that on a loaded machine.
+  set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 1800 ENVIRONMENT SHADEBOOK_VULKAN_VALIDATION=1)
 endfunction()
 harness_suite(harness_toy_test toy_test.cpp)
 harness_suite(harness_library_test library_test.cpp)

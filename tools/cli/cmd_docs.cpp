@@ -15,6 +15,7 @@
 
 #include "cli_support.hpp"
 #include "shadebook/docs/docs.hpp"
+#include "shadebook/export/export.hpp"
 #include "shadebook/harness/backend.hpp"
 #include "shadebook/harness/render.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -117,10 +118,27 @@ int run(const Options& opts) {
     }
     in.reports.push_back(std::move(r));
   }
+  // The copy-ready blocks: each function's `shadebook export --target T NAME`, byte for byte what
+  // that command prints (the same library, the same banner, the proof record shipped beside it).
+  std::unique_ptr<exporter::Library> xlib = exporter::Library::open(glsl, &err);
+  if (!xlib) std::fprintf(stderr, "shadebook docs: error: %s\n", err.c_str()), status = 1;
   if (status != 0) {
     std::fprintf(stderr, "shadebook docs: error: nothing written\n");
     return status;
   }
+  in.exporter = [&xlib](const std::string& name, pp::Target t, std::string& text, std::string& error) {
+    exporter::Options o;
+    o.roots = {name};
+    o.target = t;
+    o.command = "shadebook export --target " + std::string(pp::target_name(t)) + " " + name;
+    const exporter::Export e = exporter::run(*xlib, o);
+    if (!e.ok) {
+      for (const auto& d : e.diagnostics) error += (error.empty() ? "" : "; ") + d.message;
+      return false;
+    }
+    text = e.text;
+    return true;
+  };
 
   // The GPU's part: the gallery, and the plotted functions through the harness, on llvmpipe.
   ::setenv("GALLIUM_DRIVER", "llvmpipe", 1);  // read when Mesa makes its first screen

@@ -24,6 +24,7 @@ add_executable(docs_browser_test docs_browser_test.cpp)
 shadebook_warnings(docs_browser_test)
 target_link_libraries(docs_browser_test PRIVATE shadebook::docs shadebook::browser GTest::gtest GTest::gtest_main)
 target_compile_definitions(docs_browser_test PRIVATE SHADEBOOK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SHADEBOOK_DOCS_SITE="${DOCS_SITE}" SHADEBOOK_DOCS_SHOTS="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+  SHADEBOOK_DOCS_SITE="${DOCS_SITE}" SHADEBOOK_DOCS_SHOTS="${CMAKE_CURRENT_BINARY_DIR}/screenshots"
+  SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
 add_test(NAME docs_browser_test COMMAND docs_browser_test --gtest_brief=1)
 set_tests_properties(docs_browser_test PROPERTIES LABELS browser TIMEOUT 600 FIXTURES_REQUIRED docs_site)

@@ -2,11 +2,12 @@
 // chromium-headless-shell, through shadebook::browser): every page loads from file:// with no
 // console error and no failed request, every internal link and anchor resolves, every image loads
 // and has alternative text, searching finds every public function by its name and by the words
-// of its summary, the pages work from the keyboard, and the copy button puts a block's text on the
-// clipboard. Screenshots of the index and of one family page are kept beside the test.
+// of its summary, the pages work from the keyboard, and every copy button puts on the clipboard
+// exactly what `shadebook export` prints. Screenshots of the index and of one family page are kept beside the test.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -190,42 +191,42 @@ TEST_F(Site, ScreenshotsOfTheIndexAndOfAFamilyPage) {
   std::printf("screenshots: %s\n", kShots.string().c_str());
 }
 
-// The copy button puts its block's text on the clipboard. The site's copy-ready blocks are
-// shadebook export's text; this page is built with a stand-in exporter, only to press its button.
-TEST(CopyButton, PutsTheBlocksTextOnTheClipboard) {
-  namespace d = shadebook::docs;
-  h::Library lib = h::scan_library((kSource / "glsl").string());
-  d::SiteInputs in;
-  in.library = &lib;
-  in.glsl_root = (kSource / "glsl").string();
-  in.project_root = kSource.string();
-  std::vector<std::string> errors;
-  std::ifstream readme(kSource / "glsl/README.md");
-  std::stringstream ss;
-  ss << readme.rdbuf();
-  in.readme = d::parse_library_readme(ss.str(), "glsl/README.md", errors);
-  const std::string exported = "float sb_lerp(float a, float b, float t) {\n    return (1.0 - t) * a + t * b; // <copied> & kept\n}\n";
-  in.exporter = [&](const std::string& name, shadebook::pp::Target t, std::string& text, std::string&) {
-    text = name == "sb_lerp" && t == shadebook::pp::Target::gl330 ? exported : "// " + name + "\n";
-    return true;
-  };
-  const d::Site site = d::build_site(in);
-  std::string t = (fs::temp_directory_path() / "sb_docs_copy_XXXXXX").string();
-  ASSERT_NE(::mkdtemp(t.data()), nullptr);
-  const fs::path dir = t;
-  ASSERT_EQ(d::write_site(dir.string(), site), "");
+// What `shadebook export ARGS` prints on stdout.
+std::string export_output(const std::string& args) {
+  std::string out;
+  FILE* f = ::popen(("'" SHADEBOOK_EXE "' export " + args + " 2>/dev/null").c_str(), "r");
+  if (f == nullptr) return out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) out.append(buf, n);
+  ::pclose(f);
+  return out;
+}
+
+// The copy-ready blocks of the site `shadebook docs` made: every target's copy button of a family
+// page puts on the clipboard exactly what `shadebook export --target T NAME` prints.
+TEST_F(Site, EveryCopyButtonYieldsTheExportText) {
   b::Browser br;
   b::Page p = br.new_page();
   br.call("Browser.grantPermissions", {{"permissions", {"clipboardReadWrite", "clipboardSanitizedWrite"}}});
-  p.navigate(url_of(dir / "interpolation/lerp.html"));
-  p.evaluate("document.querySelector('#export-sb_lerp-gl330').closest('details').open = true");
-  p.click("button[data-copy='export-sb_lerp-gl330']");
-  p.evaluate("new Promise(r => { const t = () => document.querySelector(\"button[data-copy='export-sb_lerp-gl330']\")"
-             ".getAttribute('data-copied') ? r(1) : setTimeout(t, 10); t(); })");
-  EXPECT_EQ(p.evaluate("document.querySelector(\"button[data-copy='export-sb_lerp-gl330']\").getAttribute('data-copied')"), "yes");
-  EXPECT_EQ(p.evaluate("navigator.clipboard.readText()"), exported);
+  p.navigate(url_of(kSite / "interpolation/lerp.html"));
+  const std::string ids = p.evaluate("[...document.querySelectorAll(\"button[data-copy^='export-sb_lerp-']\")]"
+                                     ".map(b => b.getAttribute('data-copy')).join(' ')");
+  std::istringstream words(ids);
+  int buttons = 0;
+  for (std::string id; words >> id; ++buttons) {
+    const std::string target = id.substr(std::string("export-sb_lerp-").size());
+    const std::string sel = "button[data-copy='" + id + "']";
+    p.evaluate("document.getElementById('" + id + "').closest('details').open = true");
+    p.click(sel);
+    p.evaluate("new Promise(r => { const t = () => document.querySelector(\"" + sel +
+               "\").getAttribute('data-copied') ? r(1) : setTimeout(t, 10); t(); })");
+    EXPECT_EQ(p.evaluate("document.querySelector(\"" + sel + "\").getAttribute('data-copied')"), "yes") << id;
+    const std::string expected = export_output("--target " + target + " sb_lerp");
+    ASSERT_FALSE(expected.empty()) << "shadebook export --target " << target << " sb_lerp printed nothing";
+    EXPECT_EQ(p.evaluate("navigator.clipboard.readText()"), expected) << id;
+  }
+  EXPECT_EQ(buttons, 7) << "sb_lerp claims all seven targets: " << ids;
   EXPECT_EQ(problems(p), "");
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -608,8 +608,8 @@ std::string Builder::notes_page() {
 std::string Builder::copy_ready(const Family& f, const Entry& e) {
   if (!in_.exporter || e.overloads.empty()) return "";
   std::ostringstream o;
-  o << "<h3>Copy-ready</h3>\n<p>What <code>shadebook export " << esc(e.name)
-    << " --target T</code> writes: only what it uses, with the banner saying what was proven.</p>\n";
+  o << "<h3>Copy-ready</h3>\n<p>What <code>shadebook export --target T " << esc(e.name)
+    << "</code> writes: only what it uses, with the banner saying what was proven.</p>\n";
   for (pp::Target t : e.overloads.front()->contract.targets) {
     std::string text, error;
     const std::string tn(pp::target_name(t));
