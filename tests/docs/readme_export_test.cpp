@@ -65,7 +65,10 @@ void run_commands(const std::string& sh, const std::string& dir) {
   }
 }
 
-std::string mask_commit(std::string s) { return std::regex_replace(s, std::regex("commit [0-9a-f]{12}(, with glsl/ changed)?"), "commit C"); }
+std::string mask_commit(std::string s) {
+  // A build from a git checkout names its commit; one from a copy without .git (CI's private copy) says "unknown".
+  return std::regex_replace(s, std::regex("commit ([0-9a-f]{12}(, with glsl/ changed)?|unknown)"), "commit C");
+}
 
 class ReadmeExport : public ::testing::Test {
  protected:
