@@ -5,5 +5,6 @@ shadebook_test(export_test SOURCES export_test.cpp
   LIBS shadebook::export shadebook::harness shadebook::validate shadebook::syntax nlohmann_json::nlohmann_json
   LABELS export)
 add_dependencies(export_test shadebook shadebook_export_index)
-target_compile_definitions(export_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+target_compile_definitions(export_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>"
+  SHADEBOOK_EXPORT_INDEX_FILE="$<TARGET_FILE_DIR:shadebook>/export_index.txt")
 

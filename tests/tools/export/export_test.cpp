@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -200,6 +201,37 @@ TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
   EXPECT_THAT(v.err, HasSubstr("shadebook/lighting/blinn_phong.glsl|sb_halfway(vec3,vec3) gl330: the record proves fnv1a64:0000000000000000"));
   EXPECT_THAT(v.err, HasSubstr("tools/shadebook check --export --proof-out harness/export_proof.json"));
   EXPECT_EQ(sbtest::shadebook("export --proof '" + stale + "' --verify-proof", s.dir.string()).err, v.err);
+}
+
+// The build's index of glslang's answers gives glslang's own answers: every public function's
+// export per target hashes the same through the index with an Oracle of its own, through the
+// index with one Oracle for them all (as --verify-proof and check --export read it: units read
+// before must not stand in for the next), and from glslang asked directly.
+TEST(Export, TheIndexGivesWhatGlslangGives) {
+  const char* before = std::getenv("SHADEBOOK_EXPORT_INDEX");
+  const std::string saved = before ? before : "";
+  ASSERT_TRUE(fs::exists(SHADEBOOK_EXPORT_INDEX_FILE)) << SHADEBOOK_EXPORT_INDEX_FILE;
+  ::setenv("SHADEBOOK_EXPORT_INDEX", SHADEBOOK_EXPORT_INDEX_FILE, 1);
+  ex::ProofRecord r;
+  std::size_t pairs = 0;
+  for (const auto& fn : library().functions()) {
+    if (!fn.is_public) continue;
+    ex::ProofFunction pf;
+    pf.key = fn.file->name + "|" + fn.signature;
+    const std::vector<pp::Target> all(std::begin(pp::all_targets), std::end(pp::all_targets));
+    for (pp::Target t : fn.targets.empty() ? all : fn.targets) {
+      pf.hashes[std::string(pp::target_name(t))] = ex::closure_hash(library(), fn, t);
+      EXPECT_FALSE(pf.hashes[std::string(pp::target_name(t))].empty()) << pf.key << " " << pp::target_name(t);
+      ++pairs;
+    }
+    r.functions.push_back(pf);
+  }
+  EXPECT_GE(pairs, 700u);
+  EXPECT_EQ(ex::stale_proofs(library(), r), std::vector<std::string>{}) << "through the index, one Oracle";
+  ::setenv("SHADEBOOK_EXPORT_INDEX", "none", 1);
+  EXPECT_EQ(ex::stale_proofs(library(), r), std::vector<std::string>{}) << "glslang asked directly";
+  if (before) ::setenv("SHADEBOOK_EXPORT_INDEX", saved.c_str(), 1);
+  else ::unsetenv("SHADEBOOK_EXPORT_INDEX");
 }
 
 // --- the proof over the whole library -----------------------------------------------------------
