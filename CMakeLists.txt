@@ -42,6 +42,8 @@ if(SHADEBOOK_INSTALL)
   install(DIRECTORY glsl/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook/glsl)
   # The driver deviations shadebook check knows about, beside the library it checks.
   install(FILES harness/known_deviations.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook)
+  # What `shadebook check --export` measured for each function's export: the banners' proof.
+  install(FILES harness/export_proof.json DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook)
   install(TARGETS shadebook_glsl EXPORT shadebookTargets)
   install(EXPORT shadebookTargets NAMESPACE shadebook:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shadebook)
   configure_package_config_file(cmake/shadebookConfig.cmake.in

@@ -51,6 +51,10 @@ if(NOT lighting MATCHES "^#version 330 core\n" OR NOT lighting MATCHES "float en
    OR NOT lighting MATCHES "#ifndef ENG_LIGHTING_GLSL" OR lighting MATCHES "eng_phong\\(" OR lighting MATCHES "[^_]sb_safePow\\(")
   message(FATAL_ERROR "consumer_test: export/eng_lighting.glsl is not the renamed export:\n${lighting}")
 endif()
+# Its banner's proof comes from the record installed beside the library (share/shadebook).
+if(lighting MATCHES "no proof record" OR NOT lighting MATCHES "export_proof\\.json")
+  message(FATAL_ERROR "consumer_test: the export's banner does not read the installed proof record:\n${lighting}")
+endif()
 # Touching a library file the export uses replans it (its depfile).
 file(TOUCH "${WORK}/prefix/share/shadebook/glsl/shadebook/lighting/blinn_phong.glsl")
 run("ninja -n" ninja -C "${WORK}/build" -n)

@@ -8,3 +8,11 @@ add_dependencies(export_test shadebook shadebook_export_index)
 target_compile_definitions(export_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>"
   SHADEBOOK_EXPORT_INDEX_FILE="$<TARGET_FILE_DIR:shadebook>/export_index.txt")
 
+
+# The shipped proof record (harness/export_proof.json) still proves every public function's current
+# export, for every target it claims: editing a function, its doc comment, a header line or
+# anything it calls fails this test until the record is regenerated with
+#   tools/shadebook check --export --proof-out harness/export_proof.json
+add_test(NAME export.proof_record_current
+  COMMAND shadebook export --glsl ${PROJECT_SOURCE_DIR}/glsl --verify-proof ${PROJECT_SOURCE_DIR}/harness/export_proof.json)
+set_tests_properties(export.proof_record_current PROPERTIES LABELS export)
