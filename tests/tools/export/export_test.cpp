@@ -192,6 +192,13 @@ TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
   EXPECT_THAT(banner, HasSubstr("worst 0.50 of its error budget (egl/softpipe gl330 vert)"));
   EXPECT_THAT(banner, HasSubstr("seed 7, 64 random samples, Mesa 22.3.6"));
   EXPECT_THAT(banner, HasSubstr("sb_safeNormalize(vec3,vec3): not measured (not in the proof record)"));
+  // The same record in another JSON layout (export reads the layout it writes by lines) says the same.
+  o.proof = s.write("pret.json", nlohmann::json::parse(sbtest::slurp(good)).dump(2));  // as long a name as good.json
+  EXPECT_EQ(std::regex_replace(ex::run(library(), o).text, std::regex("pret\\.json"), "good.json"), e.text);
+  o.roots = {"sb_halfway(vec3,vec3)"};
+  o.proof = good;
+  EXPECT_THAT(unwrapped(ex::run(library(), o).text), HasSubstr("worst 0.50 of its error budget (egl/softpipe gl330 vert)"));
+  o.roots = {"sb_halfway"};
   o.proof = stale;
   ex::Export st = ex::run(library(), o);
   EXPECT_THAT(unwrapped(st.text), HasSubstr("sb_halfway(vec3,vec3): not measured (the record proves another text"));

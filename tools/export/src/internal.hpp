@@ -122,6 +122,8 @@ std::string fnv1a64(std::string_view text);  // 16 hex digits
 Export select_only(const Library& lib, const Options& o, Oracle& oracle);
 // The banner's proof of every exported public function, from the record Options::proof names.
 void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& oracle);
+// The proof record's header and the functions `keys` names (all of it where that is not quicker).
+std::optional<ProofRecord> proof_for(const std::string& text, const std::vector<std::string>& keys, std::string* error);
 // closure_hash with an oracle already at hand.
 std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target, Oracle& oracle);
 

@@ -2,6 +2,7 @@
 // banner's proof lines read from it. A function's proof holds only where the record's hash of its
 // export (alone, before renaming, per target) is the hash of its export now.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -80,6 +81,55 @@ std::string proof_to_json(const ProofRecord& r) {
   return out;
 }
 
+namespace {
+
+// One cell, "CONFIG TARGET STAGE STATUS RATIO"; false when it is not one.
+bool parse_cell(std::string_view c, ProofCell& pc) {
+  std::string* fields[] = {&pc.config, &pc.target, &pc.stage, &pc.status};
+  std::size_t i = 0;
+  for (std::string* f : fields) {
+    const std::size_t sp = c.find(' ', i);
+    if (sp == std::string_view::npos || sp == i) return false;
+    f->assign(c.substr(i, sp - i));
+    i = sp + 1;
+  }
+  const std::string ratio(c.substr(i));
+  char* end = nullptr;
+  pc.budget_ratio = std::strtod(ratio.c_str(), &end);
+  return !ratio.empty() && end != nullptr && *end == '\0';
+}
+
+// The record's fields but its functions.
+void read_header(const json& j, ProofRecord& r, std::map<std::string, std::string>& versions) {
+  r.shadebook = j.value("shadebook", "");
+  r.command = j.value("command", "");
+  r.seed = j.value("seed", std::uint64_t{0});
+  r.samples = j.value("samples", std::size_t{0});
+  r.prefix = j.value("prefix", "");
+  if (j.contains("gl_versions") && j["gl_versions"].is_object())
+    for (auto it = j["gl_versions"].begin(); it != j["gl_versions"].end(); ++it)
+      if (it.value().is_string()) versions[it.key()] = it.value().get<std::string>();
+}
+
+bool read_function(const json& f, const std::map<std::string, std::string>& versions, ProofFunction& pf) {
+  if (!f.is_object()) return false;
+  pf.key = f.value("key", "");
+  if (f.contains("hashes") && f["hashes"].is_object())
+    for (auto it = f["hashes"].begin(); it != f["hashes"].end(); ++it)
+      if (it.value().is_string()) pf.hashes[it.key()] = it.value().get<std::string>();
+  if (f.contains("cells") && f["cells"].is_array())
+    for (const auto& c : f["cells"]) {
+      ProofCell pc;
+      if (!c.is_string() || !parse_cell(c.get_ref<const std::string&>(), pc)) continue;
+      auto v = versions.find(pc.config + " " + pc.target);
+      if (v != versions.end()) pc.gl_version = v->second;
+      pf.cells.push_back(std::move(pc));
+    }
+  return true;
+}
+
+}  // namespace
+
 std::optional<ProofRecord> proof_from_json(const std::string& text, std::string* error) {
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("functions") || !j["functions"].is_array()) {
@@ -87,36 +137,44 @@ std::optional<ProofRecord> proof_from_json(const std::string& text, std::string*
     return std::nullopt;
   }
   ProofRecord r;
-  r.shadebook = j.value("shadebook", "");
-  r.command = j.value("command", "");
-  r.seed = j.value("seed", std::uint64_t{0});
-  r.samples = j.value("samples", std::size_t{0});
-  r.prefix = j.value("prefix", "");
   std::map<std::string, std::string> versions;
-  if (j.contains("gl_versions") && j["gl_versions"].is_object())
-    for (auto it = j["gl_versions"].begin(); it != j["gl_versions"].end(); ++it)
-      if (it.value().is_string()) versions[it.key()] = it.value().get<std::string>();
+  read_header(j, r, versions);
   for (const auto& f : j["functions"]) {
-    if (!f.is_object()) continue;
     ProofFunction pf;
-    pf.key = f.value("key", "");
-    if (f.contains("hashes") && f["hashes"].is_object())
-      for (auto it = f["hashes"].begin(); it != f["hashes"].end(); ++it)
-        if (it.value().is_string()) pf.hashes[it.key()] = it.value().get<std::string>();
-    if (f.contains("cells") && f["cells"].is_array())
-      for (const auto& c : f["cells"]) {
-        if (!c.is_string()) continue;
-        std::istringstream in(c.get<std::string>());
-        ProofCell pc;
-        in >> pc.config >> pc.target >> pc.stage >> pc.status >> pc.budget_ratio;
-        if (!in) continue;
-        auto v = versions.find(pc.config + " " + pc.target);
-        if (v != versions.end()) pc.gl_version = v->second;
-        pf.cells.push_back(std::move(pc));
-      }
-    r.functions.push_back(std::move(pf));
+    if (read_function(f, versions, pf)) r.functions.push_back(std::move(pf));
   }
   return r;
+}
+
+// What a banner needs of the record: its header and the functions `keys` names. The record
+// proof_to_json writes has one function a line, so those lines are found by their key and parsed
+// alone (a few of a hundred); a record in any other layout, or one where a key is not found that
+// way, is read whole.
+std::optional<ProofRecord> proof_for(const std::string& text, const std::vector<std::string>& keys, std::string* error) {
+  const std::string marker = "\n \"functions\": [";
+  const std::size_t at = text.find(marker);
+  std::optional<ProofRecord> r;
+  if (at != std::string::npos) {
+    json head = json::parse(text.substr(0, at) + "\"functions\": []}", nullptr, false);
+    if (!head.is_discarded() && head.is_object()) {
+      r.emplace();
+      std::map<std::string, std::string> versions;
+      read_header(head, *r, versions);
+      for (const auto& key : keys) {
+        const std::size_t k = text.find("\"key\":" + json(key).dump(), at);
+        if (k == std::string::npos) return proof_from_json(text, error);
+        const std::size_t begin = text.rfind('\n', k) + 1, end = text.find('\n', k);
+        std::string line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+        while (!line.empty() && (line.back() == ',' || line.back() == ' ')) line.pop_back();
+        ProofFunction pf;
+        json f = json::parse(line, nullptr, false);
+        if (f.is_discarded() || !read_function(f, versions, pf) || pf.key != key) return proof_from_json(text, error);
+        r->functions.push_back(std::move(pf));
+      }
+      return r;
+    }
+  }
+  return proof_from_json(text, error);
 }
 
 std::string shipped_proof(const std::string& glsl_root) {
@@ -223,7 +281,10 @@ void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& ora
     std::stringstream ss;
     ss << in.rdbuf();
     std::string err;
-    if (in) record = proof_from_json(ss.str(), &err);
+    std::vector<std::string> keys;
+    for (const LibraryFunction* fn : s.functions)
+      if (fn->is_public) keys.push_back(fn->file->name + "|" + fn->signature);
+    if (in) record = proof_for(ss.str(), keys, &err);
     if (record) {
       s.proof_record_file = path;
       // The shipped record by its place beside the library; one the user gave as given.
