@@ -67,7 +67,8 @@ std::string mask_commit(std::string s) { return std::regex_replace(s, std::regex
 
 class ReadmeExport : public ::testing::Test {
  protected:
-  sbtest::Scratch s{"readme_export"};
+  // One folder per test: ctest runs the tests of a fixture in parallel.
+  sbtest::Scratch s{std::string("readme_export_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()};
   const std::map<std::string, std::map<std::string, std::string>> ex = examples();
 };
 

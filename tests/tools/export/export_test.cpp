@@ -290,7 +290,8 @@ TEST(Export, EveryPublicFunctionAloneRenamedCompilesForEveryTargetItClaims) {
 
 class ExportCli : public ::testing::Test {
  protected:
-  sbtest::Scratch s{"export_cli"};
+  // One folder per test: ctest runs the tests of a fixture in parallel.
+  sbtest::Scratch s{std::string("export_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()};
   sbtest::Run run(const std::string& args) { return sbtest::shadebook("export " + args, s.dir.string()); }
 };
 
