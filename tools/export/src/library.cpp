@@ -133,13 +133,15 @@ const std::vector<LibraryFunction>& Library::functions() const {
 }
 
 std::vector<const LibraryFunction*> Library::functions_named(std::string_view name) const {
+  // Asked again for every target of an export's proof: the files are scanned once per name.
+  if (auto it = named_.find(name); it != named_.end()) return it->second;
   std::vector<const LibraryFunction*> out;
   for (const auto& f : files_) {
     if (f->text.find(name) == std::string::npos) continue;
     for (const auto& fn : f->functions())
       if (fn.name == name) out.push_back(&fn);
   }
-  return out;
+  return named_.emplace(std::string(name), out).first->second;
 }
 
 const LibraryFile* Library::file(std::string_view name) const {

@@ -103,6 +103,7 @@ class Library {
   mutable bool all_ = false;
   mutable bool corrections_read_ = false;
   mutable std::map<std::string, std::vector<std::string>> corrections_;
+  mutable std::map<std::string, std::vector<const LibraryFunction*>, std::less<>> named_;  // functions_named's answers
 };
 
 // --- options ------------------------------------------------------------------------------------
