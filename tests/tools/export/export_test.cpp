@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -191,6 +192,13 @@ TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
   EXPECT_THAT(banner, HasSubstr("worst 0.50 of its error budget (egl/softpipe gl330 vert)"));
   EXPECT_THAT(banner, HasSubstr("seed 7, 64 random samples, Mesa 22.3.6"));
   EXPECT_THAT(banner, HasSubstr("sb_safeNormalize(vec3,vec3): not measured (not in the proof record)"));
+  // The same record in another JSON layout (export reads the layout it writes by lines) says the same.
+  o.proof = s.write("pret.json", nlohmann::json::parse(sbtest::slurp(good)).dump(2));  // as long a name as good.json
+  EXPECT_EQ(std::regex_replace(ex::run(library(), o).text, std::regex("pret\\.json"), "good.json"), e.text);
+  o.roots = {"sb_halfway(vec3,vec3)"};
+  o.proof = good;
+  EXPECT_THAT(unwrapped(ex::run(library(), o).text), HasSubstr("worst 0.50 of its error budget (egl/softpipe gl330 vert)"));
+  o.roots = {"sb_halfway"};
   o.proof = stale;
   ex::Export st = ex::run(library(), o);
   EXPECT_THAT(unwrapped(st.text), HasSubstr("sb_halfway(vec3,vec3): not measured (the record proves another text"));
@@ -200,6 +208,37 @@ TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
   EXPECT_THAT(v.err, HasSubstr("shadebook/lighting/blinn_phong.glsl|sb_halfway(vec3,vec3) gl330: the record proves fnv1a64:0000000000000000"));
   EXPECT_THAT(v.err, HasSubstr("tools/shadebook check --export --proof-out harness/export_proof.json"));
   EXPECT_EQ(sbtest::shadebook("export --proof '" + stale + "' --verify-proof", s.dir.string()).err, v.err);
+}
+
+// The build's index of glslang's answers gives glslang's own answers: every public function's
+// export per target hashes the same through the index with an Oracle of its own, through the
+// index with one Oracle for them all (as --verify-proof and check --export read it: units read
+// before must not stand in for the next), and from glslang asked directly.
+TEST(Export, TheIndexGivesWhatGlslangGives) {
+  const char* before = std::getenv("SHADEBOOK_EXPORT_INDEX");
+  const std::string saved = before ? before : "";
+  ASSERT_TRUE(fs::exists(SHADEBOOK_EXPORT_INDEX_FILE)) << SHADEBOOK_EXPORT_INDEX_FILE;
+  ::setenv("SHADEBOOK_EXPORT_INDEX", SHADEBOOK_EXPORT_INDEX_FILE, 1);
+  ex::ProofRecord r;
+  std::size_t pairs = 0;
+  for (const auto& fn : library().functions()) {
+    if (!fn.is_public) continue;
+    ex::ProofFunction pf;
+    pf.key = fn.file->name + "|" + fn.signature;
+    const std::vector<pp::Target> all(std::begin(pp::all_targets), std::end(pp::all_targets));
+    for (pp::Target t : fn.targets.empty() ? all : fn.targets) {
+      pf.hashes[std::string(pp::target_name(t))] = ex::closure_hash(library(), fn, t);
+      EXPECT_FALSE(pf.hashes[std::string(pp::target_name(t))].empty()) << pf.key << " " << pp::target_name(t);
+      ++pairs;
+    }
+    r.functions.push_back(pf);
+  }
+  EXPECT_GE(pairs, 700u);
+  EXPECT_EQ(ex::stale_proofs(library(), r), std::vector<std::string>{}) << "through the index, one Oracle";
+  ::setenv("SHADEBOOK_EXPORT_INDEX", "none", 1);
+  EXPECT_EQ(ex::stale_proofs(library(), r), std::vector<std::string>{}) << "glslang asked directly";
+  if (before) ::setenv("SHADEBOOK_EXPORT_INDEX", saved.c_str(), 1);
+  else ::unsetenv("SHADEBOOK_EXPORT_INDEX");
 }
 
 // --- the proof over the whole library -----------------------------------------------------------
@@ -251,7 +290,8 @@ TEST(Export, EveryPublicFunctionAloneRenamedCompilesForEveryTargetItClaims) {
 
 class ExportCli : public ::testing::Test {
  protected:
-  sbtest::Scratch s{"export_cli"};
+  // One folder per test: ctest runs the tests of a fixture in parallel.
+  sbtest::Scratch s{std::string("export_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()};
   sbtest::Run run(const std::string& args) { return sbtest::shadebook("export " + args, s.dir.string()); }
 };
 
