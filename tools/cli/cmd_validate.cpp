@@ -184,7 +184,7 @@ Runner define(Definition& d) {
   d.jobs(o.jobs, 1, 1024, "threads (default: the number of cores)", "the number of threads");
   d.flag("--matrix", cli->matrix,
          "print the portability matrix (file x target: pass / fail / not\n"
-         "claimed) as a Markdown table");
+         "claimed) as a Markdown table; WebGL's columns with --targets all");
   d.positionals("PATH", cli->paths);
   d.footer("exit status: 0 all passed, 1 a file failed (or could not be read), 2 usage errors");
   return [cli] { return run(*cli); };

@@ -119,6 +119,23 @@ TEST_F(WebGL, TargetsTheFileDoesNotClaimAndStagesWebGLLacksAreSaid) {
   EXPECT_EQ(sbtest::shadebook("validate --targets webgl3 gl.frag", s.dir.string()).rc, 2);
 }
 
+// The portability matrix takes WebGL's columns with --targets all: the loop that glslang accepts
+// fails there for webgl1 alone; without WebGL targets the matrix has none (and starts no browser).
+TEST_F(WebGL, TheMatrixHasWebGLsColumnsWithTargetsAll) {
+  auto m = sbtest::shadebook("validate --matrix --targets all inc/loop.glsl", s.dir.string());
+  EXPECT_EQ(m.rc, 1) << m.err;
+  EXPECT_NE(m.out.find("| file | gl110 | gl120 | gl330 | gl450 | es100 | es300 | vk450 | webgl1 | webgl2 |\n"), std::string::npos)
+      << m.out;
+  EXPECT_NE(m.out.find("| `inc/loop.glsl` | not claimed | not claimed | not claimed | not claimed | pass | pass | not claimed | "
+                       "**fail** | pass |\n"),
+            std::string::npos)
+      << m.out;
+  auto plain = sbtest::shadebook("validate --matrix inc/loop.glsl", s.dir.string());
+  EXPECT_EQ(plain.rc, 0) << plain.err;
+  EXPECT_NE(plain.out.find("| file | gl110 | gl120 | gl330 | gl450 | es100 | es300 | vk450 |\n"), std::string::npos) << plain.out;
+  EXPECT_EQ(plain.out.find("webgl"), std::string::npos) << plain.out;
+}
+
 TEST_F(WebGL, AllIncludesTheWebGLTargets) {
   s.write("ok.frag", "#version 100\nprecision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
   auto r = sbtest::shadebook("validate --targets all --format json ok.frag", s.dir.string());

@@ -1,5 +1,6 @@
 // The report formats: text for editors and build logs, JSON for tools, JUnit XML for CI test
 // reports, SARIF 2.1.0 for code-scanning annotations, and the Markdown portability matrix.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <tuple>
@@ -232,18 +233,28 @@ std::string format_sarif(const Report& r) {
 }
 
 std::string format_matrix(const Report& r, const std::string& strip_prefix) {
+  // Every glslang target, then the WebGL targets the run compiled (--targets all, or listed).
+  std::vector<std::string> columns;
+  for (pp::Target t : pp::all_targets) columns.emplace_back(pp::target_name(t));
+  for (WebTarget w : all_web_targets) {
+    const std::string name(web_target_name(w));
+    if (std::any_of(r.files.begin(), r.files.end(), [&](const FileReport& f) {
+          return std::any_of(f.checks.begin(), f.checks.end(), [&](const Check& c) { return c.target == name; });
+        }))
+      columns.push_back(name);
+  }
   std::string o = "| file |";
   std::string rule = "|---|";
-  for (pp::Target t : pp::all_targets) o += " " + std::string(pp::target_name(t)) + " |", rule += ":---:|";
+  for (const auto& c : columns) o += " " + c + " |", rule += ":---:|";
   o += "\n" + rule + "\n";
   for (const auto& f : r.files) {
     std::string name = f.path;
     if (!strip_prefix.empty() && name.compare(0, strip_prefix.size(), strip_prefix) == 0) name = name.substr(strip_prefix.size());
     o += "| `" + name + "` |";
-    for (pp::Target t : pp::all_targets) {
+    for (const auto& t : columns) {
       const Check* c = nullptr;
       for (const auto& k : f.checks)
-        if (k.target == pp::target_name(t)) c = &k;
+        if (k.target == t) c = &k;
       const char* cell = c == nullptr || !c->claimed ? "not claimed" : c->passed ? "pass" : "**fail**";
       if (c == nullptr && f.checks.empty()) cell = "**fail**";
       o += std::string(" ") + cell + " |";

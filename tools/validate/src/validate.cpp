@@ -342,9 +342,10 @@ Report run(const std::vector<std::string>& files, const Options& o) {
         jobs.push_back({i, fr.checks.size() - 1, t, web});
     };
     auto is_claimed = [&](pp::Target t) { return std::find(claimed.begin(), claimed.end(), t) != claimed.end(); };
-    // The WebGL targets asked for: webgl1 and webgl2 for `all`, those listed for a list.
+    // The WebGL targets asked for: webgl1 and webgl2 for `all` (the matrix's columns too), those
+    // listed for a list.
     std::vector<WebTarget> webs;
-    if (o.targets == TargetMode::all && !o.matrix) webs.assign(std::begin(all_web_targets), std::end(all_web_targets));
+    if (o.targets == TargetMode::all) webs.assign(std::begin(all_web_targets), std::end(all_web_targets));
     if (o.targets == TargetMode::list) webs = o.web_targets;
 
     if (own_only) {
