@@ -570,7 +570,8 @@ VulkanSession::Program& VulkanSession::program(const Function& fn, const StructT
   if (auto it = programs_.find(key); it != programs_.end()) return *it->second;
   const auto t0 = Clock::now();
   auto p = std::make_unique<Program>();
-  p->text = generate(fn, structs, pp::Target::vk450, stage_, grid_, pass);
+  p->text = generate(fn, structs, pp::Target::vk450, stage_, grid_, pass, Dialect::gl,
+                     find_kernel_source(e_.options.sources, fn, pp::Target::vk450));
   const FlatKernel flat = flattener_.flatten(fn, p->text, pp::Target::vk450, stage_, pass);
   const auto t1 = Clock::now();
   timings_.generate += std::chrono::duration<double>(t1 - t0).count();

@@ -42,6 +42,11 @@ TEST_F(Conventions, OptionValuesWithEqualsOrSpace) {
   EXPECT_EQ(d.rc, 0) << d.err;
   EXPECT_THAT(d.out, HasSubstr("\"es100\""));
   EXPECT_THAT(d.out, HasSubstr("\"gl330\""));
+  // "--opt=" is the empty value, as "--opt ''" is: the next word stays an operand.
+  auto e = run("include --map= main.frag");
+  EXPECT_EQ(e.rc, 0) << e.err;
+  EXPECT_EQ(e.out, run("include main.frag").out);
+  EXPECT_EQ(run("include --map '' main.frag").out, e.out);
 }
 
 TEST_F(Conventions, ShortOptionsTakeTheirValueJoinedOrApart) {
@@ -79,6 +84,9 @@ TEST_F(Conventions, AMistypedOptionGetsTheNearestOneSuggested) {
            {"include -MX main.frag", "did you mean '-MD'?"},
            {"render --matrx m.md", "did you mean '--matrix'?"},
            {"bench check --quik", "did you mean '--quick'?"},
+           {"export --prefx my_ sb_lambert", "did you mean '--prefix'?"},
+           {"export -MG -o x.glsl sb_lambert", "did you mean '-MD'?"},
+           {"bench export --repaet 2", "did you mean '--repeat'?"},
            {"chek", "unknown command 'chek'; did you mean 'check'?"},
            {"bench chek", "unknown benchmark 'chek'; did you mean 'check'?"},
        }) {
@@ -121,8 +129,8 @@ TEST_F(Conventions, EnumeratedValuesAreListedInTheError) {
 }
 
 TEST_F(Conventions, EveryCommandAnswersHelpAndUsageErrorsTheSameWay) {
-  for (const char* cmd : {"include", "validate", "check", "render", "bench check", "bench include", "bench validate",
-                          "completion bash"}) {
+  for (const char* cmd : {"include", "validate", "check", "render", "export", "bench check", "bench export",
+                          "bench include", "bench validate", "completion bash"}) {
     auto h = run(std::string(cmd) + " --help");
     EXPECT_EQ(h.rc, 0) << cmd;
     EXPECT_EQ(h.out.rfind(std::string("usage: shadebook ") + cmd, 0), 0u) << cmd << ":\n" << h.out;
@@ -134,14 +142,14 @@ TEST_F(Conventions, EveryCommandAnswersHelpAndUsageErrorsTheSameWay) {
     EXPECT_EQ(bad.rc, 2) << cmd;
     EXPECT_THAT(bad.err, HasSubstr(std::string("shadebook ") + cmd + ": error: unknown option '--no-such-option'")) << cmd;
   }
-  for (const char* cmd : {"check", "render", "bench check", "completion bash"}) {
+  for (const char* cmd : {"check", "render", "bench check", "bench export", "completion bash"}) {
     auto extra = run(std::string(cmd) + " stray");
     EXPECT_EQ(extra.rc, 2) << cmd;
     EXPECT_THAT(extra.err, HasSubstr("unexpected argument 'stray'")) << cmd;
   }
   auto top = run("--help");
   EXPECT_EQ(top.rc, 0);
-  for (const char* cmd : {"bench", "check", "completion", "include", "render", "validate"})
+  for (const char* cmd : {"bench", "check", "completion", "export", "include", "render", "validate"})
     EXPECT_THAT(top.out, HasSubstr(std::string("\n  ") + cmd + " ")) << top.out;
   EXPECT_EQ(run("").rc, 2);
   EXPECT_EQ(run("bench").rc, 2);

@@ -84,6 +84,9 @@ struct EngineOptions {
   std::string glsl_root;   // the library (or a copy of it)
   Grid grid{};
   int kernel_timeout_s = 120;  // one run() on a device or page: past this it is an error, not a hang
+  // `shadebook check --export`: each function's export, which its kernel holds instead of the
+  // #include of its file (null: the library's files). Every engine honours it.
+  const KernelSources* sources = nullptr;
 };
 
 class Engine {
