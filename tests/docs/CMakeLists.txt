@@ -1,10 +1,11 @@
 # The docs' claims that come from the program stay true: docs/library.md's portability matrix is
-# exactly what `shadebook validate --matrix glsl/` prints now.
+# exactly what `shadebook validate --matrix --targets all glsl/` prints now (WebGL's columns through
+# the headless browser).
 add_test(NAME docs.portability_matrix
-  COMMAND sh -c "'$<TARGET_FILE:shadebook>' validate --matrix glsl/ > '${CMAKE_CURRENT_BINARY_DIR}/matrix.md' && \
+  COMMAND sh -c "'$<TARGET_FILE:shadebook>' validate --matrix --targets all glsl/ > '${CMAKE_CURRENT_BINARY_DIR}/matrix.md' && \
     sed -n '/<!-- matrix:begin -->/,/<!-- matrix:end -->/p' docs/library.md | sed '1d;$d' > '${CMAKE_CURRENT_BINARY_DIR}/readme-matrix.md' && \
     diff -u '${CMAKE_CURRENT_BINARY_DIR}/readme-matrix.md' '${CMAKE_CURRENT_BINARY_DIR}/matrix.md' || \
-    { echo 'docs/library.md is out of date: paste the output of: shadebook validate --matrix glsl/'; exit 1; }"
+    { echo 'docs/library.md is out of date: paste the output of: shadebook validate --matrix --targets all glsl/'; exit 1; }"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.portability_matrix PROPERTIES LABELS docs)
 
