@@ -8,6 +8,6 @@ target_include_directories(shadebook_render PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(shadebook_render
   PUBLIC shadebook::harness
-  PRIVATE shadebook::io PkgConfig::SHADEBOOK_EGL)
-target_include_directories(shadebook_render PRIVATE ${SHADEBOOK_OSMESA_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE shadebook::io)
+target_include_directories(shadebook_render PRIVATE ${SHADEBOOK_EGL_INCLUDE_DIRS} ${SHADEBOOK_OSMESA_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(shadebook_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)

@@ -11,10 +11,14 @@
 #include <cstring>
 #include <string>
 
+#include "egl_api.hpp"
 #include "shadebook/harness/backend.hpp"
 
 namespace shadebook::harness {
 namespace {
+
+// libEGL, opened on first use (egl_api.hpp); throws ContextError when it cannot be loaded.
+const egl::Api& E() { return egl::api(); }
 
 std::string egl_error_name(EGLint e) {
   switch (e) {
@@ -37,7 +41,7 @@ bool has_word(const char* list, const char* word) {
   return false;
 }
 
-void* egl_proc(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
+void* egl_proc(const char* name) { return reinterpret_cast<void*>(E().GetProcAddress(name)); }
 
 struct Devices {
   PFNEGLQUERYDEVICESEXTPROC query = nullptr;
@@ -47,7 +51,7 @@ struct Devices {
 
 Devices devices() {
   Devices d;
-  const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  const char* client = E().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!has_word(client, "EGL_EXT_device_enumeration") && !has_word(client, "EGL_EXT_device_base"))
     return d;
   d.query = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(egl_proc("eglQueryDevicesEXT"));
@@ -79,8 +83,8 @@ class EglContext : public Context {
  public:
   EglContext(EGLDisplay dpy, EGLContext ctx) : dpy_(dpy), ctx_(ctx) {}
   ~EglContext() override {
-    eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    eglDestroyContext(dpy_, ctx_);
+    E().MakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    E().DestroyContext(dpy_, ctx_);
   }
   void init(const ContextRequest& r, ContextInfo info) {
     request_ = r;
@@ -102,7 +106,7 @@ class EglContext : public Context {
 class EglBackend : public Backend {
  public:
   explicit EglBackend(std::string_view driver) : driver_(driver) {
-    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    const char* client = E().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!client) throw ContextError("egl: no client extensions (EGL 1.5 or EGL_EXT_client_extensions needed)");
     auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(egl_proc("eglGetPlatformDisplayEXT"));
     if (!get_display) throw ContextError("egl: no eglGetPlatformDisplayEXT");
@@ -118,7 +122,7 @@ class EglBackend : public Backend {
       if (dpy_ != EGL_NO_DISPLAY && initialize()) {
         platform_ = "surfaceless";
       } else {
-        why += "surfaceless platform: " + egl_error_name(eglGetError()) + "; ";
+        why += "surfaceless platform: " + egl_error_name(E().GetError()) + "; ";
         dpy_ = EGL_NO_DISPLAY;
       }
     } else if (driver_ != "vendor") {
@@ -133,7 +137,7 @@ class EglBackend : public Backend {
         if (dpy != EGL_NO_DISPLAY && initialize()) {
           platform_ = device_name(d, d.list[i], i);
         } else {
-          why += device_name(d, d.list[i], i) + ": " + egl_error_name(eglGetError()) + "; ";
+          why += device_name(d, d.list[i], i) + ": " + egl_error_name(E().GetError()) + "; ";
           dpy_ = EGL_NO_DISPLAY;
         }
       }
@@ -143,7 +147,7 @@ class EglBackend : public Backend {
     }
     if (dpy_ == EGL_NO_DISPLAY)
       throw ContextError("egl: no display for driver " + driver_ + ": " + why.substr(0, why.size() - 2));
-    const char* ext = eglQueryString(dpy_, EGL_EXTENSIONS);
+    const char* ext = E().QueryString(dpy_, EGL_EXTENSIONS);
     extensions_ = ext ? ext : "";
     if (!has_word(ext, "EGL_KHR_no_config_context") && !has_word(ext, "EGL_MESA_configless_context"))
       throw ContextError("egl (" + platform_ + "): no EGL_KHR_no_config_context");
@@ -151,15 +155,15 @@ class EglBackend : public Backend {
       throw ContextError("egl (" + platform_ + "): no EGL_KHR_surfaceless_context");
   }
   ~EglBackend() override {
-    if (dpy_ != EGL_NO_DISPLAY) eglTerminate(dpy_);
+    if (dpy_ != EGL_NO_DISPLAY) E().Terminate(dpy_);
   }
   std::string_view name() const override { return "egl"; }
   std::string_view driver() const override { return driver_; }
 
   std::unique_ptr<Context> create(const ContextRequest& r) override {
     std::string where = "egl (" + platform_ + "): cannot create " + describe(r) + ": ";
-    if (!eglBindAPI(r.api == Api::gles ? EGL_OPENGL_ES_API : EGL_OPENGL_API))
-      throw ContextError(where + "eglBindAPI: " + egl_error_name(eglGetError()));
+    if (!E().BindAPI(r.api == Api::gles ? EGL_OPENGL_ES_API : EGL_OPENGL_API))
+      throw ContextError(where + "eglBindAPI: " + egl_error_name(E().GetError()));
     std::vector<EGLint> attribs{EGL_CONTEXT_MAJOR_VERSION, r.major, EGL_CONTEXT_MINOR_VERSION, r.minor};
     if (r.api != Api::gles && (r.major > 3 || (r.major == 3 && r.minor >= 2))) {
       attribs.push_back(EGL_CONTEXT_OPENGL_PROFILE_MASK);
@@ -167,11 +171,11 @@ class EglBackend : public Backend {
                                                : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT);
     }
     attribs.push_back(EGL_NONE);
-    EGLContext ctx = eglCreateContext(dpy_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs.data());
-    if (ctx == EGL_NO_CONTEXT) throw ContextError(where + egl_error_name(eglGetError()));
+    EGLContext ctx = E().CreateContext(dpy_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs.data());
+    if (ctx == EGL_NO_CONTEXT) throw ContextError(where + egl_error_name(E().GetError()));
     auto c = std::make_unique<EglContext>(dpy_, ctx);
-    if (!eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx))
-      throw ContextError(where + "eglMakeCurrent: " + egl_error_name(eglGetError()));
+    if (!E().MakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx))
+      throw ContextError(where + "eglMakeCurrent: " + egl_error_name(E().GetError()));
     ContextInfo info;
     info.backend = "egl";
     info.platform = platform_;
@@ -188,7 +192,7 @@ class EglBackend : public Backend {
  private:
   bool initialize() {
     EGLint major = 0, minor = 0;
-    return eglInitialize(dpy_, &major, &minor) == EGL_TRUE;
+    return E().Initialize(dpy_, &major, &minor) == EGL_TRUE;
   }
   std::string driver_;
   std::string platform_;
@@ -201,7 +205,12 @@ class EglBackend : public Backend {
 std::unique_ptr<Backend> open_egl(std::string_view driver) { return std::make_unique<EglBackend>(driver); }
 
 bool has_vendor_device(std::string* name) {
-  const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  try {
+    E();
+  } catch (const ContextError&) {
+    return false;  // no libEGL: no device either
+  }
+  const char* client = E().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!has_word(client, "EGL_EXT_platform_device")) return false;
   Devices d = devices();
   for (std::size_t i = 0; i < d.list.size(); ++i)

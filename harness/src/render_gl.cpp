@@ -2,7 +2,7 @@
 // context came from.
 #include "shadebook/harness/render_gl.hpp"
 
-#include <EGL/egl.h>
+#include "egl_api.hpp"
 
 // glcorearb.h first (through render_gl.hpp): osmesa.h pulls in GL/gl.h.
 #include "osmesa_api.hpp"
@@ -13,7 +13,7 @@ void RenderGl::load(const Context& c) {
   const bool osmesa = c.info().backend == "osmesa";
   auto proc = [osmesa](const char* name) -> void* {
     return osmesa ? reinterpret_cast<void*>(osmesa::api().GetProcAddress(name))
-                  : reinterpret_cast<void*>(eglGetProcAddress(name));
+                  : reinterpret_cast<void*>(egl::api().GetProcAddress(name));
   };
 #define SHADEBOOK_RENDER_GL_LOAD(R, N, A) N = reinterpret_cast<R(APIENTRYP) A>(proc("gl" #N));
   SHADEBOOK_RENDER_GL_FUNCTIONS(SHADEBOOK_RENDER_GL_LOAD)

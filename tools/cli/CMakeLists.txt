@@ -8,6 +8,13 @@ add_executable(shadebook main.cpp
 shadebook_warnings(shadebook)
 target_link_libraries(shadebook PRIVATE shadebook::validate shadebook::harness shadebook::render shadebook::preprocess
   shadebook::io)
+# Start-up (shadebook bench include): a build system runs `shadebook include` once per file, so
+# the program is linked as a position-dependent executable where the toolchain can (-no-pie): a
+# position-independent one of this size has about 25,000 relative relocations, and the pages they
+# touch are copied and written at every start. The test cli.startup_properties guards it.
+include(CheckPIESupported)
+check_pie_supported(OUTPUT_VARIABLE pie_output LANGUAGES CXX)
+set_target_properties(shadebook PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 if(SHADEBOOK_INSTALL)
   install(TARGETS shadebook EXPORT shadebookTargets)
 endif()

@@ -11,11 +11,19 @@ shadebook_test(include_cli_test SOURCES include_cli_test.cpp ${generated} LIBS s
 target_include_directories(include_cli_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(include_cli_test shadebook)
 
-# The program starts small: GL drivers (OSMesa pulls in Mesa and LLVM) are opened only by the
-# commands that use them, so `shadebook include` in a build pays nothing for them.
+# The program starts small: GL (libEGL and its libGLdispatch; OSMesa, which pulls in Mesa and
+# LLVM) is opened only by the commands that use it, so `shadebook include` in a build pays
+# nothing for it.
 add_test(NAME cli.no_gl_driver_linked
-  COMMAND sh -c "! ldd '$<TARGET_FILE:shadebook>' | grep -E 'libOSMesa|libLLVM|libGLX_mesa|libEGL_mesa'")
+  COMMAND sh -c "! ldd '$<TARGET_FILE:shadebook>' | grep -E 'libEGL|libGLdispatch|libGL[.X]|libOpenGL|libOSMesa|libLLVM|libgallium'")
 set_tests_properties(cli.no_gl_driver_linked PROPERTIES LABELS cli)
+# ... and is a position-dependent executable (tools/cli/CMakeLists.txt), which has no relative
+# relocations to apply at every start, where the toolchain links one.
+if(CMAKE_CXX_LINK_NO_PIE_SUPPORTED)
+  add_test(NAME cli.position_dependent
+    COMMAND sh -c "readelf -h '$<TARGET_FILE:shadebook>' | grep -Eq 'Type: +EXEC' && ! readelf -r '$<TARGET_FILE:shadebook>' | grep -q R_X86_64_RELATIVE")
+  set_tests_properties(cli.position_dependent PROPERTIES LABELS cli)
+endif()
 
 # shadebook bench check --quick: every figure of its JSON report present and positive, for every
 # driver (makes GL contexts, so label gl); never a timed assertion.
