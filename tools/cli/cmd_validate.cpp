@@ -46,7 +46,10 @@ options:
   -o FILE                  write the report to FILE (atomically) instead of standard output
   -MF FILE                 write a Make/Ninja depfile listing every file read (for build systems)
   -MT TARGET               the depfile's target (default: the -o file, else FILE without .d)
-  -j N                     threads (default: the number of cores)
+  -j N                     workers (default: the number of cores)
+  --workers W              processes (default): each of the N workers a process of its own,
+                           given whole targets, so that glslang builds their built-in tables
+                           side by side; threads: N threads in one process. The same report.
   --matrix                 print the portability matrix (file x target: pass / fail / not
                            claimed) as a Markdown table
   -h, --help               this text
@@ -141,6 +144,10 @@ int run(Args args) {
     } else if (a == "-o") {
       if (!need(a)) return usage_error("validate", "-o needs a file name");
       output = v;
+    } else if (a == "--workers") {
+      if (!need(a) || (v != "processes" && v != "threads"))
+        return usage_error("validate", "--workers needs processes or threads");
+      o.workers = v == "threads" ? validate::Workers::threads : validate::Workers::processes;
     } else if (a.compare(0, 2, "-j") == 0) {
       if (!joined("-j")) return usage_error("validate", "-j needs a number of threads");
       char* end = nullptr;

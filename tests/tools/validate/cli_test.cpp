@@ -237,9 +237,11 @@ TEST_F(Cli, FullClosuresReportsTheSame) {
   EXPECT_THAT(sbtest::shadebook("validate --help", s.dir.string()).out, HasSubstr("--full-closures"));
 }
 
-// With -j above 1 a thread of its own builds glslang's built-in tables for the planned targets
-// before the compiles need them; with -j 1 the compiles build them as they come. Each run is a
-// fresh process, so each builds them its own way: the verdicts and diagnostics must not differ.
+// With -j above 1 the jobs go to worker processes, whole targets each, which build glslang's
+// built-in tables side by side (--workers processes, the default), or to threads, one of which
+// builds the tables ahead (--workers threads); with -j 1 the compiles build them as they come.
+// Each run is a fresh process, so each builds them its own way: the verdicts and diagnostics must
+// not differ, whatever the number of workers and whichever kind.
 TEST_F(Cli, BuildingTheBuiltInTablesAheadChangesNoReport) {
   const char* all = " * targets: gl110 gl120 gl330 gl450 es100 es300 vk450 */\n";
   s.write("versions/texture.glsl", std::string("/* texture.glsl: texture() is GLSL 1.30 and ES 3.00\n") + all +
@@ -253,7 +255,7 @@ TEST_F(Cli, BuildingTheBuiltInTablesAheadChangesNoReport) {
       for (auto& c : f["checks"]) c.erase("seconds");
     return v.dump(1);
   };
-  auto lazy = run("--targets all --format json -j 1 ok bad versions");
+  auto lazy = run("--targets all --format json -j 1 --workers threads ok bad versions");
   ASSERT_EQ(lazy.rc, 1);
   auto v = nlohmann::json::parse(lazy.out);
   std::string verdicts;  // texture() and double: which targets take them
@@ -262,12 +264,22 @@ TEST_F(Cli, BuildingTheBuiltInTablesAheadChangesNoReport) {
       for (const auto& c : f["checks"]) verdicts += c["passed"].get<bool>() ? '+' : '-';
   EXPECT_EQ(verdicts, "--++-++"
                       "---+--+");
-  for (const char* j : {"2", "4"}) {
-    auto ahead = run(std::string("--targets all --format json -j ") + j + " ok bad versions");
-    EXPECT_EQ(ahead.rc, lazy.rc) << "-j " << j;
-    EXPECT_EQ(strip(ahead.out), strip(lazy.out)) << "-j " << j;
-    EXPECT_EQ(ahead.err, lazy.err) << "-j " << j;
-  }
+  for (const char* workers : {"threads", "processes"})
+    for (const char* j : {"1", "2", "4"}) {
+      const std::string how = std::string("-j ") + j + " --workers " + workers;
+      auto ahead = run("--targets all --format json " + how + " ok bad versions");
+      EXPECT_EQ(ahead.rc, lazy.rc) << how;
+      EXPECT_EQ(strip(ahead.out), strip(lazy.out)) << how;
+      EXPECT_EQ(ahead.err, lazy.err) << how;
+      // The text report, the default format, too: every diagnostic in its place.
+      auto text = run("--targets all " + how + " ok bad versions");
+      auto lazy_text = run("--targets all -j 1 --workers threads ok bad versions");
+      EXPECT_EQ(text.out, lazy_text.out) << how;
+      EXPECT_EQ(text.err, lazy_text.err) << how;
+    }
+  // The default is processes; an unknown kind is a usage error.
+  EXPECT_THAT(sbtest::shadebook("validate --help", s.dir.string()).out, HasSubstr("--workers W"));
+  EXPECT_EQ(run("--workers fibers ok").rc, 2);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // compiler message back to the user's files.
 #include <dirent.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -18,6 +20,7 @@
 #include <future>
 
 #include "internal.hpp"
+#include "shadebook/io/atomic_file.hpp"
 #include "shadebook/validate/validate.hpp"
 
 namespace shadebook::validate {
@@ -257,135 +260,10 @@ struct Worker {
   }
 };
 
-}  // namespace
-
-std::vector<std::string> collect(const std::vector<std::string>& paths, std::vector<pp::Diagnostic>& errors) {
-  std::vector<std::string> out;
-  for (const auto& p : paths) {
-    struct stat st {};
-    if (::stat(p.c_str(), &st) != 0) {
-      errors.push_back({pp::Severity::error, p, 0, 0, std::string("no such file or folder (") + std::strerror(errno) + ")", {}, {}});
-      continue;
-    }
-    if (S_ISDIR(st.st_mode)) {
-      std::size_t before = out.size();
-      walk(p, out);
-      if (out.size() == before)
-        errors.push_back({pp::Severity::error, p, 0, 0,
-                          "folder has no shader files (.glsl .vert .frag .comp .geom .tesc .tese)", {}, {}});
-    } else {
-      out.push_back(p);
-    }
-  }
-  return out;
-}
-
-Report run(const std::vector<std::string>& files, const Options& o) {
-  initialize();
-  Report rep;
-  rep.files.resize(files.size());
-  std::vector<Planned> plan(files.size());
-  std::vector<Job> jobs;
-
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    FileReport& fr = rep.files[i];
-    fr.path = files[i];
-    std::string data, err;
-    auto file_error = [&](std::string msg) {
-      fr.diagnostics.push_back({pp::Severity::error, fr.path, 0, 0, std::move(msg), {}, {}});
-    };
-    if (!read_file(fr.path, data, err, o.max_file_size)) {
-      file_error(err.find("limit") != std::string::npos ? err : "cannot read: " + err);
-      continue;
-    }
-    if (std::string why = input_problem(data, o.max_file_size); !why.empty()) {
-      file_error(why);
-      continue;
-    }
-    Planned& pl = plan[i];
-    pl.code = strip_comments(data);
-    pl.main = has_main(pl.code);
-    pl.library = under_library(fr.path, o.library_dir);
-    {
-      char buf[4096];
-      pl.canonical = ::realpath(fr.path.c_str(), buf) != nullptr ? buf : fr.path;
-    }
-    fr.stage = stage_of(fr.path, pl.code, o.stage);
-
-    // Which targets the file claims.
-    std::vector<pp::Target> claimed;
-    std::optional<std::pair<int, bool>> version = own_version(pl.code);
-    bool own_only = false;  // a full shader whose #version is not one of the seven targets
-    if (fr.stage == Stage::lib) {
-      if (auto c = claimed_targets(data)) claimed = *c;
-      else claimed.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
-      if (pl.library && !claimed_targets(data))
-        fr.diagnostics.push_back({pp::Severity::warning, fr.path, 0, 0,
-                                  "library file has no ' * targets:' header line; checking every target", {}, {}});
-    } else if (!version) {
-      claimed = {pp::Target::gl110};  // GLSL: no #version means 1.10
-      if (o.targets != TargetMode::automatic) claimed.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
-    } else if (auto t = target_for_version(version->first, version->second)) {
-      claimed = {*t};
-    } else {
-      own_only = true;
-    }
-
-    auto add = [&](std::optional<pp::Target> t, std::string name, bool is_claimed) {
-      Check c;
-      c.target = std::move(name);
-      c.claimed = is_claimed;
-      fr.checks.push_back(std::move(c));
-      if (is_claimed || o.targets == TargetMode::all)
-        jobs.push_back({i, fr.checks.size() - 1, t});
-    };
-    auto is_claimed = [&](pp::Target t) { return std::find(claimed.begin(), claimed.end(), t) != claimed.end(); };
-
-    if (own_only) {
-      std::string name = std::string(version->second ? "es" : "gl") + std::to_string(version->first);
-      if (o.targets == TargetMode::list) {
-        for (pp::Target t : o.target_list) {
-          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}});
-          fr.checks.back().diagnostics.push_back(
-              {pp::Severity::error, fr.path, 0, 0,
-               "does not claim target " + std::string(pp::target_name(t)) + ": its #version says " + name, {}, {}});
-        }
-      } else {
-        add(std::nullopt, name, true);
-      }
-      continue;
-    }
-    if (o.targets == TargetMode::list) {
-      for (pp::Target t : o.target_list) {
-        if (is_claimed(t)) {
-          add(t, std::string(pp::target_name(t)), true);
-        } else {
-          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}});
-          std::string why = fr.stage == Stage::lib ? "its header claims: " + target_list(claimed)
-                                                   : "its #version means " + target_list(claimed);
-          fr.checks.back().diagnostics.push_back(
-              {pp::Severity::error, fr.path, 0, 0,
-               "does not claim target " + std::string(pp::target_name(t)) + " (" + why + ")", {}, {}});
-        }
-      }
-    } else if (o.targets == TargetMode::all || o.matrix) {
-      for (pp::Target t : pp::all_targets) add(t, std::string(pp::target_name(t)), is_claimed(t));
-    } else {
-      for (pp::Target t : claimed) add(t, std::string(pp::target_name(t)), true);
-    }
-    if (fr.stage != Stage::lib && version && o.targets == TargetMode::automatic) {
-      // the full shader's own version: preprocess without --target so its #version line stays as written
-      for (auto& j : jobs)
-        if (j.file == i) j.target = std::nullopt;
-    }
-
-    if (o.lint) {
-      for (auto& d : lint(data, fr.path, pl.library)) fr.diagnostics.push_back(std::move(d));
-    }
-  }
-
+// Flattens, reuses and compiles `jobs` (checks of `rep`) on n threads; each fills its own Check
+// (compiled, diagnostics, seconds, dependencies, reused bodies) and nothing else.
+void execute(Report& rep, const std::vector<Planned>& plan, const std::vector<Job>& jobs, const Options& o, unsigned n) {
   // Run the jobs on a pool; each writes only its own slot, so the order is fixed.
-  unsigned n = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   n = static_cast<unsigned>(std::min<std::size_t>(n, std::max<std::size_t>(1, jobs.size())));
   std::vector<std::unique_ptr<Worker>> workers;
   for (unsigned t = 0; t < n; ++t) workers.push_back(std::make_unique<Worker>(o));
@@ -584,6 +462,399 @@ Report run(const std::vector<std::string>& files, const Options& o) {
     });
   }
 
+}
+
+// --- worker processes --------------------------------------------------------------------------
+//
+// glslang builds a target's built-in symbol tables under one lock per process, so threads build
+// them one at a time; processes each have their own. With worker processes, the jobs are split by
+// target (every job of a target in one process: reusing included bodies and the not-self-contained
+// check only ever look at jobs of the same target), the groups balanced by an estimate of their
+// cost; the parent forks one process per group but the first, which it runs itself, and reads
+// back what each child's jobs put in their Checks, so the report is the one threads make.
+
+// What a target's jobs cost, in the development machine's milliseconds: its built-in tables
+// (every stage's), then each unit (glslang's fixed cost per unit grows with the built-ins).
+double estimated_ms(std::optional<pp::Target> t, std::size_t units) {
+  double table = 1, unit = 0.6;
+  if (t) switch (*t) {
+      case pp::Target::gl450: table = 52, unit = 1.5; break;
+      case pp::Target::vk450: table = 51, unit = 2.5; break;  // SPIR-V and its validator too
+      case pp::Target::gl330: table = 17, unit = 1.0; break;
+      case pp::Target::es300: table = 5, unit = 0.8; break;
+      default: break;  // gl110 gl120 es100
+    }
+  return table + unit * static_cast<double>(units);
+}
+
+// The jobs by target, in at most `n` groups of whole targets (longest processing time first);
+// each group's jobs in their order.
+std::vector<std::vector<std::size_t>> target_groups(const std::vector<Job>& jobs, unsigned n) {
+  std::map<int, std::vector<std::size_t>> by_target;  // -1: a full shader's own #version
+  for (std::size_t k = 0; k < jobs.size(); ++k) by_target[jobs[k].target ? static_cast<int>(*jobs[k].target) : -1].push_back(k);
+  std::vector<std::pair<double, int>> costs;
+  for (const auto& [t, ks] : by_target)
+    costs.emplace_back(estimated_ms(t < 0 ? std::nullopt : std::optional<pp::Target>(static_cast<pp::Target>(t)), ks.size()), t);
+  std::stable_sort(costs.begin(), costs.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  const std::size_t g = std::min<std::size_t>(std::max(1u, n), costs.size());
+  std::vector<double> load(g, 0);
+  std::vector<std::vector<int>> targets(g);
+  for (const auto& [cost, t] : costs) {
+    const std::size_t i = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    load[i] += cost;
+    targets[i].push_back(t);
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  for (auto& ts : targets) {
+    std::vector<std::size_t> ks;
+    for (int t : ts) ks.insert(ks.end(), by_target[t].begin(), by_target[t].end());
+    std::sort(ks.begin(), ks.end());
+    if (!ks.empty()) groups.push_back(std::move(ks));
+  }
+  return groups;
+}
+
+// A child's Checks on its pipe: for each job, its index and what execute() filled.
+class Wire {
+ public:
+  void u64(std::uint64_t v) { data_.append(reinterpret_cast<const char*>(&v), sizeof v); }
+  void i64(std::int64_t v) { u64(static_cast<std::uint64_t>(v)); }
+  void f64(double v) { data_.append(reinterpret_cast<const char*>(&v), sizeof v); }
+  void str(const std::string& v) {
+    u64(v.size());
+    data_ += v;
+  }
+  const std::string& data() const { return data_; }
+
+ private:
+  std::string data_;
+};
+
+class Unwire {
+ public:
+  explicit Unwire(std::string_view d) : d_(d) {}
+  bool u64(std::uint64_t& v) { return take(&v, sizeof v); }
+  bool i64(std::int64_t& v) {
+    std::uint64_t u = 0;
+    if (!u64(u)) return false;
+    v = static_cast<std::int64_t>(u);
+    return true;
+  }
+  bool f64(double& v) { return take(&v, sizeof v); }
+  bool str(std::string& v) {
+    std::uint64_t n = 0;
+    if (!u64(n) || n > d_.size() - at_) return false;
+    v.assign(d_.substr(at_, n));
+    at_ += n;
+    return true;
+  }
+  bool done() const { return at_ == d_.size(); }
+
+ private:
+  bool take(void* out, std::size_t n) {
+    if (n > d_.size() - at_) return false;
+    std::memcpy(out, d_.data() + at_, n);
+    at_ += n;
+    return true;
+  }
+  std::string_view d_;
+  std::size_t at_ = 0;
+};
+
+void wire_check(Wire& w, std::size_t k, const Check& c) {
+  w.u64(k);
+  w.u64(c.compiled ? 1 : 0);
+  w.f64(c.seconds);
+  w.i64(c.reused_bodies);
+  w.u64(c.dependencies.size());
+  for (const auto& d : c.dependencies) w.str(d);
+  w.u64(c.diagnostics.size());
+  for (const auto& d : c.diagnostics) {
+    w.u64(static_cast<std::uint64_t>(d.severity));
+    w.str(d.file);
+    w.i64(d.line);
+    w.i64(d.column);
+    w.str(d.message);
+    w.u64(d.chain.size());
+    for (const auto& site : d.chain) {
+      w.str(site.file);
+      w.i64(site.line);
+    }
+    w.u64(d.notes.size());
+    for (const auto& n : d.notes) w.str(n);
+  }
+}
+
+// Reads one job's Check; false when the data is cut short or malformed.
+bool unwire_check(Unwire& u, std::size_t& k, Check& c) {
+  std::uint64_t kk = 0, compiled = 0, n = 0;
+  std::int64_t reused = 0;
+  if (!u.u64(kk) || !u.u64(compiled) || !u.f64(c.seconds) || !u.i64(reused) || !u.u64(n)) return false;
+  k = static_cast<std::size_t>(kk);
+  c.compiled = compiled != 0;
+  c.reused_bodies = static_cast<int>(reused);
+  c.dependencies.clear();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    std::string d;
+    if (!u.str(d)) return false;
+    c.dependencies.push_back(std::move(d));
+  }
+  if (!u.u64(n)) return false;
+  c.diagnostics.clear();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    pp::Diagnostic d;
+    std::uint64_t sev = 0, sites = 0, notes = 0;
+    std::int64_t line = 0, col = 0;
+    if (!u.u64(sev) || !u.str(d.file) || !u.i64(line) || !u.i64(col) || !u.str(d.message) || !u.u64(sites)) return false;
+    d.severity = static_cast<pp::Severity>(sev);
+    d.line = static_cast<int>(line);
+    d.column = static_cast<int>(col);
+    for (std::uint64_t s = 0; s < sites; ++s) {
+      pp::IncludeSite site;
+      std::int64_t l = 0;
+      if (!u.str(site.file) || !u.i64(l)) return false;
+      site.line = static_cast<int>(l);
+      d.chain.push_back(std::move(site));
+    }
+    if (!u.u64(notes)) return false;
+    for (std::uint64_t s = 0; s < notes; ++s) {
+      std::string note;
+      if (!u.str(note)) return false;
+      d.notes.push_back(std::move(note));
+    }
+    c.diagnostics.push_back(std::move(d));
+  }
+  return true;
+}
+
+void execute_in_processes(Report& rep, const std::vector<Planned>& plan, const std::vector<Job>& jobs, const Options& o,
+                          unsigned n, const std::vector<std::vector<std::size_t>>& groups) {
+  const unsigned threads = std::max(1u, n / static_cast<unsigned>(groups.size()));
+  auto subset = [&](const std::vector<std::size_t>& g) {
+    std::vector<Job> mine;
+    for (std::size_t k : g) mine.push_back(jobs[k]);
+    return mine;
+  };
+  struct Child {
+    pid_t pid = -1;
+    int fd = -1;
+  };
+  std::vector<Child> children(groups.size());
+  std::fflush(nullptr);  // nothing buffered is written twice
+  for (std::size_t g = 1; g < groups.size(); ++g) {
+    int fds[2];
+    if (::pipe(fds) != 0) continue;  // that group runs here, after the first
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      continue;
+    }
+    if (pid == 0) {
+      ::close(fds[0]);
+      int status = 0;
+      try {
+        execute(rep, plan, subset(groups[g]), o, threads);
+        Wire w;
+        for (std::size_t k : groups[g]) wire_check(w, k, rep.files[jobs[k].file].checks[jobs[k].check]);
+        if (!io::write_all(fds[1], w.data())) status = 1;
+      } catch (...) {
+        status = 1;
+      }
+      ::_exit(status);  // no destructors or atexit handlers of the parent's
+    }
+    ::close(fds[1]);
+    children[g] = {pid, fds[0]};
+  }
+  execute(rep, plan, subset(groups[0]), o, threads);
+  for (std::size_t g = 1; g < groups.size(); ++g) {
+    if (children[g].pid < 0) {  // could not fork: run it here
+      execute(rep, plan, subset(groups[g]), o, threads);
+      continue;
+    }
+    std::string data;
+    char buf[1 << 16];
+    for (;;) {
+      const ssize_t r = ::read(children[g].fd, buf, sizeof buf);
+      if (r > 0) data.append(buf, static_cast<std::size_t>(r));
+      else if (r == 0 || errno != EINTR) break;
+    }
+    ::close(children[g].fd);
+    int status = 0;
+    while (::waitpid(children[g].pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    Unwire u(data);
+    std::size_t got = 0;
+    bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    for (; ok && got < groups[g].size(); ++got) {
+      std::size_t k = 0;
+      Check c;
+      if (!unwire_check(u, k, c) || k != groups[g][got]) {
+        ok = false;
+        break;
+      }
+      Check& into = rep.files[jobs[k].file].checks[jobs[k].check];
+      into.compiled = c.compiled;
+      into.seconds = c.seconds;
+      into.reused_bodies = c.reused_bodies;
+      into.dependencies = std::move(c.dependencies);
+      into.diagnostics = std::move(c.diagnostics);
+    }
+    if (ok && u.done()) continue;
+    // The child ended without its report (glslang crashed on some input): its checks fail, saying so.
+    std::string targets, how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                                   : "exit status " + std::to_string(WEXITSTATUS(status));
+    for (std::size_t k : groups[g]) {
+      Check& c = rep.files[jobs[k].file].checks[jobs[k].check];
+      if (targets.find(c.target) == std::string::npos) targets += (targets.empty() ? "" : " ") + c.target;
+    }
+    for (std::size_t k : groups[g]) {
+      Check& c = rep.files[jobs[k].file].checks[jobs[k].check];
+      c.compiled = false;
+      c.reused_bodies = 0;
+      c.diagnostics = {{pp::Severity::error, rep.files[jobs[k].file].path, 0, 0,
+                        "the validator's worker process for " + targets + " ended (" + how +
+                            ") before it reported; --workers threads -j 1 runs every check in one process",
+                        {}, {}}};
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> collect(const std::vector<std::string>& paths, std::vector<pp::Diagnostic>& errors) {
+  std::vector<std::string> out;
+  for (const auto& p : paths) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) {
+      errors.push_back({pp::Severity::error, p, 0, 0, std::string("no such file or folder (") + std::strerror(errno) + ")", {}, {}});
+      continue;
+    }
+    if (S_ISDIR(st.st_mode)) {
+      std::size_t before = out.size();
+      walk(p, out);
+      if (out.size() == before)
+        errors.push_back({pp::Severity::error, p, 0, 0,
+                          "folder has no shader files (.glsl .vert .frag .comp .geom .tesc .tese)", {}, {}});
+    } else {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+Report run(const std::vector<std::string>& files, const Options& o) {
+  initialize();
+  Report rep;
+  rep.files.resize(files.size());
+  std::vector<Planned> plan(files.size());
+  std::vector<Job> jobs;
+
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    FileReport& fr = rep.files[i];
+    fr.path = files[i];
+    std::string data, err;
+    auto file_error = [&](std::string msg) {
+      fr.diagnostics.push_back({pp::Severity::error, fr.path, 0, 0, std::move(msg), {}, {}});
+    };
+    if (!read_file(fr.path, data, err, o.max_file_size)) {
+      file_error(err.find("limit") != std::string::npos ? err : "cannot read: " + err);
+      continue;
+    }
+    if (std::string why = input_problem(data, o.max_file_size); !why.empty()) {
+      file_error(why);
+      continue;
+    }
+    Planned& pl = plan[i];
+    pl.code = strip_comments(data);
+    pl.main = has_main(pl.code);
+    pl.library = under_library(fr.path, o.library_dir);
+    {
+      char buf[4096];
+      pl.canonical = ::realpath(fr.path.c_str(), buf) != nullptr ? buf : fr.path;
+    }
+    fr.stage = stage_of(fr.path, pl.code, o.stage);
+
+    // Which targets the file claims.
+    std::vector<pp::Target> claimed;
+    std::optional<std::pair<int, bool>> version = own_version(pl.code);
+    bool own_only = false;  // a full shader whose #version is not one of the seven targets
+    if (fr.stage == Stage::lib) {
+      if (auto c = claimed_targets(data)) claimed = *c;
+      else claimed.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
+      if (pl.library && !claimed_targets(data))
+        fr.diagnostics.push_back({pp::Severity::warning, fr.path, 0, 0,
+                                  "library file has no ' * targets:' header line; checking every target", {}, {}});
+    } else if (!version) {
+      claimed = {pp::Target::gl110};  // GLSL: no #version means 1.10
+      if (o.targets != TargetMode::automatic) claimed.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
+    } else if (auto t = target_for_version(version->first, version->second)) {
+      claimed = {*t};
+    } else {
+      own_only = true;
+    }
+
+    auto add = [&](std::optional<pp::Target> t, std::string name, bool is_claimed) {
+      Check c;
+      c.target = std::move(name);
+      c.claimed = is_claimed;
+      fr.checks.push_back(std::move(c));
+      if (is_claimed || o.targets == TargetMode::all)
+        jobs.push_back({i, fr.checks.size() - 1, t});
+    };
+    auto is_claimed = [&](pp::Target t) { return std::find(claimed.begin(), claimed.end(), t) != claimed.end(); };
+
+    if (own_only) {
+      std::string name = std::string(version->second ? "es" : "gl") + std::to_string(version->first);
+      if (o.targets == TargetMode::list) {
+        for (pp::Target t : o.target_list) {
+          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}});
+          fr.checks.back().diagnostics.push_back(
+              {pp::Severity::error, fr.path, 0, 0,
+               "does not claim target " + std::string(pp::target_name(t)) + ": its #version says " + name, {}, {}});
+        }
+      } else {
+        add(std::nullopt, name, true);
+      }
+      continue;
+    }
+    if (o.targets == TargetMode::list) {
+      for (pp::Target t : o.target_list) {
+        if (is_claimed(t)) {
+          add(t, std::string(pp::target_name(t)), true);
+        } else {
+          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}});
+          std::string why = fr.stage == Stage::lib ? "its header claims: " + target_list(claimed)
+                                                   : "its #version means " + target_list(claimed);
+          fr.checks.back().diagnostics.push_back(
+              {pp::Severity::error, fr.path, 0, 0,
+               "does not claim target " + std::string(pp::target_name(t)) + " (" + why + ")", {}, {}});
+        }
+      }
+    } else if (o.targets == TargetMode::all || o.matrix) {
+      for (pp::Target t : pp::all_targets) add(t, std::string(pp::target_name(t)), is_claimed(t));
+    } else {
+      for (pp::Target t : claimed) add(t, std::string(pp::target_name(t)), true);
+    }
+    if (fr.stage != Stage::lib && version && o.targets == TargetMode::automatic) {
+      // the full shader's own version: preprocess without --target so its #version line stays as written
+      for (auto& j : jobs)
+        if (j.file == i) j.target = std::nullopt;
+    }
+
+    if (o.lint) {
+      for (auto& d : lint(data, fr.path, pl.library)) fr.diagnostics.push_back(std::move(d));
+    }
+  }
+
+  unsigned n = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (o.workers == Workers::processes && n > 1) {
+    const auto groups = target_groups(jobs, n);
+    if (groups.size() > 1) execute_in_processes(rep, plan, jobs, o, n, groups);
+    else execute(rep, plan, jobs, o, n);
+  } else {
+    execute(rep, plan, jobs, o, n);
+  }
   // Not self-contained: a library file fails alone for a target while a file that includes it passes.
   for (std::size_t f = 0; f < rep.files.size(); ++f) {
     if (!plan[f].library) continue;
@@ -598,7 +869,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
         if (j.file == f) continue;
         const Check& other = rep.files[j.file].checks[j.check];
         if (other.target != c.target || !other.compiled) continue;
-        if (std::find(deps[k].begin(), deps[k].end(), canon) == deps[k].end()) continue;
+        if (std::find(other.dependencies.begin(), other.dependencies.end(), canon) == other.dependencies.end()) continue;
         c.diagnostics.push_back({o.werror ? pp::Severity::error : pp::Severity::warning, fr.path, 0, 0,
                                  "not self-contained: fails on its own for " + c.target + " but compiles when " +
                                      rep.files[j.file].path + " includes it first; include what it uses",

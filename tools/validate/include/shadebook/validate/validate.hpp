@@ -27,6 +27,7 @@ std::string_view stage_name(Stage s);
 std::optional<Stage> parse_stage(std::string_view s);
 
 enum class TargetMode { automatic, all, list };
+enum class Workers { processes, threads };
 
 struct Options {
   std::vector<std::string> include_dirs;                     // -I, before the library's glsl/
@@ -48,6 +49,11 @@ struct Options {
   // is the whole flattened closure (--full-closures).
   bool reuse_included_bodies = true;
   unsigned jobs = 0;    // 0: the number of cores
+  // How the jobs share the cores. processes (with jobs above 1 and more than one target): worker
+  // processes, forked from this one, each given whole targets, so that glslang builds their
+  // built-in tables side by side (one lock per process); run() then forks, so call it where no
+  // other thread of the process is inside glslang. threads: one process. The report is the same.
+  Workers workers = Workers::processes;
   std::size_t max_file_size = 16u << 20;
   // The library root (glsl/): files under <root>/shadebook/ get the library lint rules.
   std::string library_dir = pp::library_glsl_dir();
