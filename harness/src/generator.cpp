@@ -1,6 +1,7 @@
 // harness/src/generator.cpp: test shaders, one shared call block wrapped per stage.
 #include "shadebook/harness/generator.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace shadebook::harness {
@@ -8,7 +9,8 @@ namespace {
 
 const char* const kSwz = "xyzw";
 
-std::string scalar_in(int k) { return "c" + std::to_string(k / 4) + "." + kSwz[k % 4]; }
+// Float k of a member whose inputs start at chunk `chunk0`.
+std::string scalar_in(int k, int chunk0) { return "c" + std::to_string(chunk0 + k / 4) + "." + kSwz[k % 4]; }
 
 std::string flt(double v) {
   std::string s = std::to_string(v);
@@ -16,9 +18,9 @@ std::string flt(double v) {
 }
 
 // A GLSL expression that builds a value of type t from input floats starting at k.
-std::string build(const Type& t, int& k, const StructTable& structs) {
+std::string build(const Type& t, int& k, const StructTable& structs, int chunk0) {
   auto conv = [&](Scalar s) {
-    std::string e = scalar_in(k++);
+    std::string e = scalar_in(k++, chunk0);
     if (s == Scalar::int_) return "int(" + e + ")";
     if (s == Scalar::bool_) return "(" + e + " != 0.0)";
     return e;
@@ -38,7 +40,7 @@ std::string build(const Type& t, int& k, const StructTable& structs) {
       std::string e = t.name + "(";
       bool first = true;
       for (const auto& f : it->second.fields) {
-        e += (first ? "" : ", ") + build(f.type, k, structs);
+        e += (first ? "" : ", ") + build(f.type, k, structs, chunk0);
         first = false;
       }
       return e + ")";
@@ -145,15 +147,22 @@ int passes(const Layout& l, pp::Target t, Stage s) {
 }
 
 std::string call_block(const Function& fn, const StructTable& structs, const Layout& l) {
+  return call_block(Member{&fn, l, 0, 0}, 0, structs);
+}
+
+std::string call_block(const Member& member, int m, const StructTable& structs) {
+  const Function& fn = *member.fn;
+  const Layout& l = member.layout;
+  const std::string tag = m == 0 ? "" : std::to_string(m);  // member 0 as a kernel of its own
   std::string b;
   int k = 0;
   std::vector<std::string> args;
   for (const auto& p : fn.sig.params) {
-    std::string var = "sb_harness_a_" + p.name;
+    std::string var = "sb_harness_a" + tag + "_" + p.name;
     if (p.dir == Dir::out) {
       b += "    " + p.type.name + " " + var + ";\n";
     } else {
-      b += "    " + p.type.name + " " + var + " = " + build(p.type, k, structs) + ";\n";
+      b += "    " + p.type.name + " " + var + " = " + build(p.type, k, structs, member.in_chunk) + ";\n";
     }
     args.push_back(var);
   }
@@ -164,27 +173,107 @@ std::string call_block(const Function& fn, const StructTable& structs, const Lay
   if (fn.sig.returns_void()) {
     b += "    " + call + ";\n";
   } else {
-    b += "    " + fn.sig.ret.name + " sb_harness_ret = " + call + ";\n";
-    flatten(fn.sig.ret, "sb_harness_ret", structs, outs);
+    const std::string ret = "sb_harness_ret" + tag;
+    b += "    " + fn.sig.ret.name + " " + ret + " = " + call + ";\n";
+    flatten(fn.sig.ret, ret, structs, outs);
   }
   for (std::size_t i = 0; i < fn.sig.params.size(); ++i)
     if (fn.sig.params[i].dir != Dir::in) flatten(fn.sig.params[i].type, args[i], structs, outs);
   while (outs.size() % 4 != 0) outs.push_back("0.0");
   for (int c = 0; c < l.out_chunks(); ++c) {
     auto at = [&](int i) { return outs[static_cast<std::size_t>(4 * c + i)]; };
-    b += "    vec4 r" + std::to_string(c) + " = vec4(" + at(0) + ", " + at(1) + ", " + at(2) + ", " + at(3) + ");\n";
+    b += "    vec4 r" + std::to_string(member.out_chunk + c) + " = vec4(" + at(0) + ", " + at(1) + ", " + at(2) + ", " +
+         at(3) + ");\n";
   }
   return b;
+}
+
+Batch single(const Function& fn, const StructTable& structs, pp::Target target, Stage stage) {
+  Batch b;
+  b.members.push_back(Member{&fn, layout_of(fn.sig, structs), 0, 0});
+  b.in_chunks = b.members[0].layout.in_chunks();
+  b.out_chunks = b.members[0].layout.out_chunks();
+  b.outputs_per_pass = max_outputs(target, stage);
+  return b;
+}
+
+int passes(const Batch& b, pp::Target, Stage) {
+  return std::max(1, (b.out_chunks + b.outputs_per_pass - 1) / b.outputs_per_pass);
+}
+
+std::vector<Batch> plan_batches(const std::vector<const Function*>& fns, const StructTable& structs, pp::Target target,
+                                Stage stage, const Grid& grid, const KernelLimits& limits) {
+  const bool feedback = stage == Stage::vert && vertex_capture(target) == VertexCapture::transform_feedback;
+  // Output chunks one pass of a kernel may write: storage buffers hold any number; transform
+  // feedback what the context captures; render targets what it draws to at once (GLSL ES 1.00:
+  // gl_FragData[0] only), and through varyings what a vertex shader may output.
+  int outputs = max_outputs(target, stage);
+  if (feedback) outputs = std::min(limits.feedback_chunks, limits.vertex_outputs);
+  else if (target == pp::Target::es100) outputs = stage == Stage::vert ? std::max(1, limits.es100_draw_buffers) : 1;
+  else if (stage != Stage::comp) outputs = std::max(1, limits.draw_buffers);
+  if (stage == Stage::vert && !feedback) outputs = std::min(outputs, limits.vertex_outputs);
+  const int rows = std::max(1, limits.texture_rows / std::max(1, grid.height));  // input chunks the texture holds
+  std::vector<std::vector<std::pair<const Function*, Layout>>> groups;
+  int in = 0, out = 0;
+  for (const Function* f : fns) {
+    Layout l;
+    bool laid_out = true;
+    try {
+      l = layout_of(f->sig, structs);
+    } catch (const std::exception&) {
+      laid_out = false;
+    }
+    // Alone: a function whose layout cannot be made (generate() says why), or that needs more
+    // than one pass or more input chunks than the texture holds.
+    const bool alone = !laid_out || l.out_chunks() > outputs || l.in_chunks() > rows;
+    const bool full = groups.empty() || alone || static_cast<int>(groups.back().size()) >= limits.members ||
+                      out + l.out_chunks() > outputs || in + l.in_chunks() > rows;
+    if (full) groups.emplace_back(), in = out = 0;
+    groups.back().emplace_back(f, l);
+    in += l.in_chunks();
+    out += l.out_chunks();
+    if (alone) groups.emplace_back(), in = out = 0;
+  }
+  std::vector<Batch> batches;
+  for (auto& g : groups) {
+    if (g.empty()) continue;
+    if (g.size() == 1) {  // a batch of one is the function's own kernel, byte for byte
+      Batch b;
+      b.members.push_back(Member{g[0].first, g[0].second, 0, 0});
+      b.in_chunks = g[0].second.in_chunks();
+      b.out_chunks = g[0].second.out_chunks();
+      b.outputs_per_pass = max_outputs(target, stage);
+      batches.push_back(std::move(b));
+      continue;
+    }
+    Batch b;
+    for (auto& [f, l] : g) {
+      b.members.push_back(Member{f, l, b.in_chunks, b.out_chunks});
+      b.in_chunks += l.in_chunks();
+      b.out_chunks += l.out_chunks();
+    }
+    b.outputs_per_pass = outputs;
+    batches.push_back(std::move(b));
+  }
+  return batches;
 }
 
 KernelText generate(const Function& fn, const StructTable& structs, pp::Target target, Stage stage, const Grid& grid,
                     int pass) {
   if (std::string why = stage_unsupported(target, stage); !why.empty()) throw std::runtime_error(why);
-  const Layout l = layout_of(fn.sig, structs);
+  return generate(single(fn, structs, target, stage), structs, target, stage, grid, pass);
+}
+
+KernelText generate(const Batch& batch, const StructTable& structs, pp::Target target, Stage stage, const Grid& grid,
+                    int pass) {
+  if (std::string why = stage_unsupported(target, stage); !why.empty()) throw std::runtime_error(why);
+  if (batch.members.empty()) throw std::runtime_error("an empty batch of functions");
+  const Function& fn = *batch.members[0].fn;
+  const bool one = batch.members.size() == 1;
   KernelText k;
-  const int m = max_outputs(target, stage);
+  const int m = batch.outputs_per_pass;
   k.first_chunk = pass * m;
-  k.chunks = std::min(m, l.out_chunks() - k.first_chunk);
+  k.chunks = std::min(m, batch.out_chunks - k.first_chunk);
   k.spirv = target == pp::Target::vk450;
   const bool core = core_glsl(target);
   const bool es = pp::target_is_es(target);
@@ -210,21 +299,50 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
                               : es ? "uniform highp sampler2D sb_harness_in;\n"
                                    : "uniform sampler2D sb_harness_in;\n";
   const std::string H = std::to_string(grid.height), W = std::to_string(grid.width);
+  // GLSL ES 1.00 writes more than gl_FragData[0] through GL_EXT_draw_buffers: in the harness's
+  // own fragment shader of a vertex-stage batch only. (In the fragment stage, gl_FragData is the
+  // kernel's output, mediump in ES 1.00: llvmpipe's fp16 results of ES 1.00 functions, a known
+  // deviation, come out otherwise with the extension, so there a function writes one chunk per
+  // pass, alone, as it always has; plan_batches gives it no more.)
+  const bool es100_mrt = target == pp::Target::es100 && m > 1 && stage == Stage::vert;
+  const std::string mrt = es100_mrt ? "#extension GL_EXT_draw_buffers : require\n" : "";
 
   std::string w;
-  w += "// generated by shadebook's harness: " + fn.sig.display() + " from " + fn.file + " (" +
-       std::string(stage_name(stage)) + ")\n";
+  if (one) {
+    w += "// generated by shadebook's harness: " + fn.sig.display() + " from " + fn.file + " (" +
+         std::string(stage_name(stage)) + ")\n";
+  } else {
+    w += "// generated by shadebook's harness (" + std::string(stage_name(stage)) + "): " +
+         std::to_string(batch.members.size()) + " functions, each with its own inputs and outputs\n";
+    for (std::size_t i = 0; i < batch.members.size(); ++i)
+      w += "//   " + batch.members[i].fn->sig.display() + " from " + batch.members[i].fn->file + "\n";
+  }
   // highp, always: the budgets are the spec's highp bounds. The preprocessor's ES 1.00 default
   // falls back to mediump without GL_FRAGMENT_PRECISION_HIGH, and llvmpipe then computes in
   // fp16 (about 11 bits), which would be measured as the library's error.
   w += prec;
-  w += "#include \"" + fn.file + "\"\n";
+  {
+    std::vector<std::string> files;
+    for (const auto& mb : batch.members)
+      if (std::find(files.begin(), files.end(), mb.fn->file) == files.end()) files.push_back(mb.fn->file);
+    for (const auto& f : files) w += "#include \"" + f + "\"\n";
+  }
   auto inputs = [&](const std::string& from) {
     std::string b;
-    for (int c = 0; c < l.in_chunks(); ++c) {
+    for (int c = 0; c < batch.in_chunks; ++c) {
       std::string e = from;
       for (std::size_t at; (at = e.find('#')) != std::string::npos;) e.replace(at, 1, std::to_string(c));
       b += "    vec4 c" + std::to_string(c) + " = " + e + ";\n";
+    }
+    return b;
+  };
+  // The members whose outputs this pass writes (the others would be dead code), their calls.
+  auto calls = [&](int first, int count) {
+    std::string b;
+    for (std::size_t i = 0; i < batch.members.size(); ++i) {
+      const Member& mb = batch.members[i];
+      if (mb.out_chunk + mb.layout.out_chunks() <= first || mb.out_chunk >= first + count) continue;
+      b += call_block(mb, static_cast<int>(i), structs);
     }
     return b;
   };
@@ -233,14 +351,14 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
     // One invocation per sample; chunk c of sample s is element s * in_chunks + c.
     k.capture = Capture::storage_buffer;
     k.first_chunk = 0;
-    k.chunks = l.out_chunks();
-    const std::string IN = std::to_string(std::max(1, l.in_chunks())) + "u", OUT = std::to_string(l.out_chunks()) + "u";
+    k.chunks = batch.out_chunks;
+    const std::string IN = std::to_string(std::max(1, batch.in_chunks)) + "u", OUT = std::to_string(batch.out_chunks) + "u";
     w += "layout(local_size_x = " + std::to_string(kComputeGroup) + ") in;\n";
     w += "layout(std430, binding = 0) readonly buffer sb_harness_in_block { vec4 sb_harness_in[]; };\n";
     w += "layout(std430, binding = 1) writeonly buffer sb_harness_out_block { vec4 sb_harness_out[]; };\n";
     w += "void main() {\n    uint sb_harness_s = gl_GlobalInvocationID.x;\n";
     w += inputs("sb_harness_in[sb_harness_s * " + IN + " + #u]");
-    w += call_block(fn, structs, l);
+    w += calls(0, k.chunks);
     for (int i = 0; i < k.chunks; ++i)
       w += "    sb_harness_out[sb_harness_s * " + OUT + " + " + std::to_string(i) + "u] = r" + std::to_string(i) + ";\n";
     w += "}\n";
@@ -253,7 +371,7 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
     k.capture = Capture::transform_feedback;
     k.other = version + "\n" + prec + "out vec4 sb_harness_frag;\nvoid main() { sb_harness_frag = vec4(0.0); }\n";
     k.first_chunk = 0;
-    k.chunks = l.out_chunks();
+    k.chunks = batch.out_chunks;
     w += sampler;
     // sb_harness_base: the executor draws at most 4096 points at a time (softpipe's gl_VertexID
     // restarts at 0 every 4096 vertices of one draw).
@@ -267,14 +385,14 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
     }
     w += "void main() {\n";
     w += inputs("sb_harness_fetch(#)");
-    w += call_block(fn, structs, l);
+    w += calls(0, k.chunks);
     for (int i = 0; i < k.chunks; ++i) w += "    sb_harness_out" + std::to_string(i) + " = r" + std::to_string(i) + ";\n";
     w += "    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);\n}\n";
     k.wrapper = w;
     return k;
   }
 
-  const int rows = grid.height * std::max(1, l.in_chunks());
+  const int rows = grid.height * std::max(1, batch.in_chunks);
   // A NEAREST fetch at a texel's centre is exact; texelFetch from GLSL 1.30 / ES 3.00 on.
   auto fetch = [&](const std::string& texel, bool vertex) {
     if (core)
@@ -296,7 +414,7 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
     k.attributes = {"sb_harness_pos", "sb_harness_texel"};
     w += vin(0, "vec2", "sb_harness_pos") + vin(1, "vec2", "sb_harness_texel");
     w += sampler + fetch("sb_harness_texel", true);
-    std::string f = version + "\n" + prec;
+    std::string f = version + "\n" + mrt + prec;
     for (int i = 0; i < k.chunks; ++i) {
       w += vout(i, "sb_harness_v" + std::to_string(i));
       f += fin(i, "sb_harness_v" + std::to_string(i)) + fout(i);
@@ -307,7 +425,7 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
     k.other = f;
     w += "void main() {\n";
     w += inputs(fetch_chunk);
-    w += call_block(fn, structs, l);
+    w += calls(k.first_chunk, k.chunks);
     for (int i = 0; i < k.chunks; ++i)
       w += "    sb_harness_v" + std::to_string(i) + " = r" + std::to_string(k.first_chunk + i) + ";\n";
     w += "    gl_Position = vec4(sb_harness_pos, 0.0, 1.0);\n    gl_PointSize = 1.0;\n}\n";
@@ -324,7 +442,7 @@ KernelText generate(const Function& fn, const StructTable& structs, pp::Target t
   for (int i = 0; i < k.chunks; ++i) w += fout(i);
   w += "void main() {\n";
   w += inputs(fetch_chunk);
-  w += call_block(fn, structs, l);
+  w += calls(k.first_chunk, k.chunks);
   for (int i = 0; i < k.chunks; ++i) w += fwrite(i, "r" + std::to_string(k.first_chunk + i));
   w += "}\n";
   k.wrapper = w;

@@ -186,6 +186,100 @@ TEST(Generator, OtherStagesAreNotSilentlyFragment) {
   EXPECT_FALSE(generate(fn, {}, pp::Target::gl450, Stage::frag, {}, 0).spirv);
 }
 
+// Several functions in one kernel (plan_batches, generate(Batch)): each member reads its own
+// input chunks and writes its own output chunks; consecutive functions share a kernel while their
+// outputs fit one pass.
+TEST(Generator, BatchesGiveEachFunctionItsOwnChunks) {
+  LibraryFile f = parse_library_file(kFile, "shadebook/x/y.glsl");
+  StructTable st{{"sb_Light", f.structs[0]}};
+  std::vector<const Function*> fns;
+  for (const auto& fn : f.functions) fns.push_back(&fn);  // attenuation, lerp x2, split, shade
+  KernelLimits lim;
+  lim.draw_buffers = 8;
+  std::vector<Batch> b = plan_batches(fns, st, pp::Target::gl330, Stage::frag, {}, lim);
+  ASSERT_EQ(b.size(), 1u);  // one output chunk each, 8 render targets
+  ASSERT_EQ(b[0].members.size(), 5u);
+  EXPECT_EQ(b[0].out_chunks, 5);
+  EXPECT_EQ(b[0].outputs_per_pass, 8);
+  EXPECT_EQ(passes(b[0], pp::Target::gl330, Stage::frag), 1);
+  const Member& lerp = b[0].members[1];
+  EXPECT_EQ(lerp.in_chunk, 1);  // after attenuation's one chunk
+  EXPECT_EQ(lerp.out_chunk, 1);
+  EXPECT_EQ(b[0].members[3].in_chunk, 1 + 2 + 2);  // lerp(vec3): 7 floats, lerp(vec2): 5
+  KernelText k = generate(b[0], st, pp::Target::gl330, Stage::frag, {}, 0);
+  EXPECT_EQ(k.chunks, 5);
+  EXPECT_NE(k.wrapper.find("float sb_harness_ret = sb_attenuation(sb_harness_a_d, sb_harness_a_kc"), std::string::npos) << k.wrapper;
+  EXPECT_NE(k.wrapper.find("vec3 sb_harness_a1_a = vec3(c1.x, c1.y, c1.z);"), std::string::npos) << k.wrapper;
+  EXPECT_NE(k.wrapper.find("vec3 sb_harness_ret1 = sb_lerp(sb_harness_a1_a, sb_harness_a1_b, sb_harness_a1_t);"),
+            std::string::npos) << k.wrapper;
+  EXPECT_NE(k.wrapper.find("vec4 r1 = vec4(sb_harness_ret1.x"), std::string::npos) << k.wrapper;
+  EXPECT_NE(k.wrapper.find("mat3 sb_harness_a3_m = mat3(c5.x"), std::string::npos) << k.wrapper;
+  EXPECT_NE(k.wrapper.find("vec4 r3 = vec4(sb_harness_a3_x.x, sb_harness_a3_x.y, sb_harness_a3_x.z, sb_harness_a3_y);"),
+            std::string::npos) << k.wrapper;
+  EXPECT_NE(k.wrapper.find("layout(location = 4) out vec4 sb_harness_out4;"), std::string::npos) << k.wrapper;
+  EXPECT_NE(k.wrapper.find("sb_harness_out4 = r4;"), std::string::npos) << k.wrapper;
+  EXPECT_EQ(k.wrapper.find("#include \"shadebook/x/y.glsl\""), k.wrapper.rfind("#include \"shadebook/x/y.glsl\""));  // once
+
+  // Four render targets: the outputs of one pass fill a kernel, the next function starts another.
+  lim.draw_buffers = 4;
+  b = plan_batches(fns, st, pp::Target::gl330, Stage::frag, {}, lim);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(b[0].members.size(), 4u);
+  ASSERT_EQ(b[1].members.size(), 1u);
+  EXPECT_EQ(b[1].members[0].fn, fns[4]);
+  EXPECT_EQ(generate(b[1], st, pp::Target::gl330, Stage::frag, {}, 0).wrapper,
+            generate(*fns[4], st, pp::Target::gl330, Stage::frag, {}, 0).wrapper);
+  // At most `members` functions a kernel.
+  lim.members = 3;
+  EXPECT_EQ(plan_batches(fns, st, pp::Target::gl330, Stage::frag, {}, lim).size(), 2u);
+  lim.members = 16;
+  // The compute stage's storage buffers hold any number of outputs.
+  b = plan_batches(fns, st, pp::Target::es300, Stage::comp, {}, lim);
+  ASSERT_EQ(b.size(), 1u);
+  KernelText c = generate(b[0], st, pp::Target::es300, Stage::comp, {}, 0);
+  EXPECT_NE(c.wrapper.find("sb_harness_out[sb_harness_s * 5u + 4u] = r4;"), std::string::npos) << c.wrapper;
+  // The input texture's height bounds a batch's input chunks: 128 rows a chunk.
+  lim.texture_rows = 128 * 4;
+  for (const Batch& x : plan_batches(fns, st, pp::Target::gl330, Stage::frag, {}, lim)) EXPECT_LE(x.in_chunks, 4);
+}
+
+TEST(Generator, ABatchOfOneIsTheFunctionsOwnKernel) {
+  LibraryFile f = parse_library_file(kFile, "shadebook/x/y.glsl");
+  StructTable st{{"sb_Light", f.structs[0]}};
+  KernelLimits lim;
+  lim.draw_buffers = 8;
+  for (pp::Target t : {pp::Target::gl110, pp::Target::gl330, pp::Target::es300})
+    for (Stage s : {Stage::frag, Stage::vert}) {
+      const Function& fn = f.functions[3];  // sb_split: an out and an inout parameter
+      std::vector<Batch> b = plan_batches({&fn}, st, t, s, {}, lim);
+      ASSERT_EQ(b.size(), 1u);
+      KernelText one = generate(b[0], st, t, s, {}, 0), own = generate(fn, st, t, s, {}, 0);
+      EXPECT_EQ(one.wrapper, own.wrapper) << pp::target_name(t) << " " << stage_name(s);
+      EXPECT_EQ(one.other, own.other);
+    }
+}
+
+// GLSL ES 1.00: in the fragment stage gl_FragData is the kernel's own (mediump) output, so a
+// function writes one chunk per pass, alone; a vertex-stage batch's outputs leave through the
+// harness's fragment shader, which GL_EXT_draw_buffers lets write several render targets.
+TEST(Generator, Es100BatchesOnlyTheVertexStage) {
+  LibraryFile f = parse_library_file(kFile, "shadebook/x/y.glsl");
+  StructTable st{{"sb_Light", f.structs[0]}};
+  std::vector<const Function*> fns;
+  for (const auto& fn : f.functions) fns.push_back(&fn);
+  KernelLimits lim;
+  lim.draw_buffers = lim.es100_draw_buffers = 8;
+  EXPECT_EQ(plan_batches(fns, st, pp::Target::es100, Stage::frag, {}, lim).size(), fns.size());
+  std::vector<Batch> v = plan_batches(fns, st, pp::Target::es100, Stage::vert, {}, lim);
+  ASSERT_EQ(v.size(), 1u);
+  KernelText k = generate(v[0], st, pp::Target::es100, Stage::vert, {}, 0);
+  EXPECT_EQ(k.wrapper.find("GL_EXT_draw_buffers"), std::string::npos) << k.wrapper;
+  EXPECT_EQ(k.other.rfind("#version 100\n#extension GL_EXT_draw_buffers : require\n", 0), 0u) << k.other;
+  EXPECT_NE(k.other.find("gl_FragData[4] = sb_harness_v4;"), std::string::npos) << k.other;
+  lim.es100_draw_buffers = 1;  // a context without the extension
+  EXPECT_EQ(plan_batches(fns, st, pp::Target::es100, Stage::vert, {}, lim).size(), fns.size());
+}
+
 }  // namespace
 }  // namespace shadebook::harness
 

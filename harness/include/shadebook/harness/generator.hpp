@@ -73,6 +73,49 @@ struct Grid {
 KernelText generate(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
                     const Grid& grid, int pass);
 
+// Several functions in one kernel, so that a driver compiles one program for them, not one each
+// (llvmpipe's cost per program is mostly fixed: its vertex and fragment pipelines around the
+// shader). Member m's input chunks follow member m-1's in the input texture or buffer (chunk c
+// of member m is chunk in_chunk + c of the batch), and so do its outputs; every member has its
+// own arguments and call, and one draw or dispatch computes them all. One member is exactly
+// generate(fn, ...) above.
+struct Member {
+  const Function* fn = nullptr;
+  Layout layout;
+  int in_chunk = 0;   // its first input chunk in the batch
+  int out_chunk = 0;  // its first output chunk in the batch
+};
+struct Batch {
+  std::vector<Member> members;
+  int in_chunks = 0;        // over every member
+  int out_chunks = 0;
+  int outputs_per_pass = 1; // render targets (or varyings) a pass writes: max_outputs, or the context's
+};
+
+// What one kernel may hold on a context (the executor reads them from GL).
+struct KernelLimits {
+  int draw_buffers = 4;          // GL_MAX_DRAW_BUFFERS
+  int es100_draw_buffers = 1;    // GLSL ES 1.00: gl_FragData[0] only, unless GL_EXT_draw_buffers
+  int feedback_chunks = 16;      // GL_MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS / 4
+  int vertex_outputs = 15;       // vec4 outputs of a vertex shader besides gl_Position
+  int texture_rows = 4096;       // GL_MAX_TEXTURE_SIZE: the input texture is grid height x in_chunks
+  int members = 16;              // functions per kernel: bounds its size, and what a failing one costs
+};
+
+// One batch of one function (what generate(fn, ...) runs). Throws like layout_of.
+Batch single(const Function& fn, const StructTable& structs, pp::Target target, Stage stage);
+
+// The functions, in order, into batches a kernel of this target and stage can hold on a context
+// with these limits: consecutive functions share a batch while its outputs fit one pass (the
+// storage buffers of the compute stage have no such limit) and its inputs fit the texture. A
+// function that needs more than one pass, or whose layout cannot be made, is a batch of its own.
+std::vector<Batch> plan_batches(const std::vector<const Function*>& fns, const StructTable& structs, pp::Target target,
+                                Stage stage, const Grid& grid, const KernelLimits& limits);
+
+KernelText generate(const Batch& batch, const StructTable& structs, pp::Target target, Stage stage, const Grid& grid,
+                    int pass);
+int passes(const Batch& b, pp::Target t, Stage s);
+
 // Whether the generator has this stage for this target ("" if so, else why not).
 std::string stage_unsupported(pp::Target t, Stage s);
 
@@ -82,5 +125,8 @@ int passes(const Layout& l, pp::Target t, Stage s);
 // The shared body: argument construction from c0..c{in_chunks-1}, the call, the results in
 // vec4 r0..r{out_chunks-1}. Exposed for tests and for the other stages.
 std::string call_block(const Function& fn, const StructTable& structs, const Layout& l);
+// The same for member `m` of a batch: its chunks c<in_chunk>.., its results r<out_chunk>.., its
+// variables named apart from the other members' (member 0's as call_block's).
+std::string call_block(const Member& member, int m, const StructTable& structs);
 
 }  // namespace shadebook::harness
