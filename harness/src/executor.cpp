@@ -18,6 +18,7 @@ namespace shadebook::harness {
 
 struct Executor::Program {
   GLuint id = 0;
+  bool drawn = false;  // its first draw is where llvmpipe makes its machine code
   KernelText text;
   const Gl* gl = nullptr;
   ~Program() {
@@ -33,10 +34,12 @@ using Clock = std::chrono::steady_clock;
 class Stopwatch {
  public:
   Stopwatch() : t_(Clock::now()) {}
-  void lap(double& into) {
+  double lap(double& into) {
     const auto now = Clock::now();
-    into += std::chrono::duration<double>(now - t_).count();
+    const double d = std::chrono::duration<double>(now - t_).count();
+    into += d;
     t_ = now;
+    return d;
   }
 
  private:
@@ -57,44 +60,111 @@ validate::Stage validator_stage(GLenum type) {
                                     : validate::Stage::frag;
 }
 
-// Texel (or element) layout of the inputs: chunk c of sample s of a batch of n samples.
-// sample_major: sample s's floats at s * stride (storage buffers); else chunk-major texels,
-// chunk c of sample s at texel c * stride + s (stride: samples per chunk). Every float of `out`
-// is written: the inputs, and zeros in the unused lanes and samples.
-void pack(const std::vector<float>& inputs, std::size_t base, std::size_t n, std::size_t in_floats,
-          std::size_t stride, std::vector<float>& out, bool sample_major) {
-  const float* src = inputs.data() + base * in_floats;
-  float* dst = out.data();
-  if (sample_major) {
-    for (std::size_t s = 0; s < n; ++s, dst += stride) {
-      std::memcpy(dst, src + s * in_floats, in_floats * sizeof(float));
-      std::fill(dst + in_floats, dst + stride, 0.f);
-    }
-    std::fill(dst, out.data() + out.size(), 0.f);
-    return;
+// A batch's sizes in what the executor moves: per member its floats and chunks, and where its
+// chunks sit among the batch's; samples per draw.
+struct Sizes {
+  struct Part {
+    std::size_t in_floats, out_floats, in_chunk, in_chunks, out_chunk, out_chunks;
+  };
+  Sizes(const Batch& b, const Grid& g)
+      : in_chunks(static_cast<std::size_t>(std::max(1, b.in_chunks))),
+        out_chunks(static_cast<std::size_t>(b.out_chunks)),
+        per_draw(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height)) {
+    for (const Member& m : b.members)
+      parts.push_back({static_cast<std::size_t>(m.layout.in_floats), static_cast<std::size_t>(m.layout.out_floats),
+                       static_cast<std::size_t>(m.in_chunk), static_cast<std::size_t>(m.layout.in_chunks()),
+                       static_cast<std::size_t>(m.out_chunk), static_cast<std::size_t>(m.layout.out_chunks())});
   }
-  const std::size_t chunks = out.size() / (stride * 4);
-  for (std::size_t c = 0; c < chunks; ++c) {
-    float* texel = out.data() + c * stride * 4;
-    const std::size_t first = 4 * c, lanes = first < in_floats ? std::min<std::size_t>(4, in_floats - first) : 0;
-    for (std::size_t s = 0; s < n; ++s, texel += 4) {
-      const float* from = src + s * in_floats + first;
-      for (std::size_t k = 0; k < 4; ++k) texel[k] = k < lanes ? from[k] : 0.f;
-    }
-    std::fill(texel, out.data() + (c + 1) * stride * 4, 0.f);
+  std::vector<Part> parts;
+  std::size_t in_chunks, out_chunks, per_draw;
+  // The member whose outputs hold batch output chunk c.
+  std::size_t owner(std::size_t c) const {
+    std::size_t m = 0;
+    while (m + 1 < parts.size() && parts[m + 1].out_chunk <= c) ++m;
+    return m;
   }
+};
+
+// How many of member m's samples a draw from sample `base` holds.
+std::size_t in_draw(const std::vector<Executor::Samples>& in, std::size_t m, std::size_t base, std::size_t per_draw) {
+  return in[m].count > base ? std::min(per_draw, in[m].count - base) : 0;
+}
+// The samples a draw from `base` covers: the most any member has there.
+std::size_t draw_size(const std::vector<Executor::Samples>& in, std::size_t base, std::size_t per_draw) {
+  std::size_t n = 0;
+  for (std::size_t m = 0; m < in.size(); ++m) n = std::max(n, in_draw(in, m, base, per_draw));
+  return n;
+}
+std::size_t most_samples(const std::vector<Executor::Samples>& in) {
+  std::size_t n = 0;
+  for (const auto& x : in) n = std::max(n, x.count);
+  return n;
 }
 
-// A function's sizes in what the executor moves: floats, vec4 chunks, samples per draw.
-struct Sizes {
-  Sizes(const Layout& l, const Grid& g)
-      : in_floats(static_cast<std::size_t>(l.in_floats)),
-        out_floats(static_cast<std::size_t>(l.out_floats)),
-        in_chunks(static_cast<std::size_t>(std::max(1, l.in_chunks()))),
-        out_chunks(static_cast<std::size_t>(l.out_chunks())),
-        per_draw(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height)) {}
-  std::size_t in_floats, out_floats, in_chunks, out_chunks, per_draw;
-};
+// Texel (or element) layout of the inputs of the draw from sample `base`: chunk c of sample s.
+// sample_major: sample s's chunks at s * in_chunks (storage buffers); else chunk-major texels,
+// chunk c of sample s at texel c * per_draw + s. A member's chunks are its own span of the
+// batch's. Every float of `out` is written: the inputs, and zeros in the unused lanes, chunks and
+// samples.
+void pack(const Sizes& z, const std::vector<Executor::Samples>& in, std::size_t base, std::vector<float>& out,
+          bool sample_major) {
+  if (sample_major) {
+    const std::size_t stride = z.in_chunks * 4, n = draw_size(in, base, z.per_draw);
+    std::fill(out.begin() + static_cast<std::ptrdiff_t>(n * stride), out.end(), 0.f);
+    for (std::size_t s = 0; s < n; ++s) {
+      float* dst = out.data() + s * stride;
+      std::size_t end = 0;  // floats of this sample written so far
+      for (std::size_t m = 0; m < z.parts.size(); ++m) {
+        const auto& p = z.parts[m];
+        float* span = dst + p.in_chunk * 4;
+        std::fill(dst + end, span, 0.f);
+        if (s < in_draw(in, m, base, z.per_draw)) {
+          std::memcpy(span, in[m].values->data() + (base + s) * p.in_floats, p.in_floats * sizeof(float));
+          std::fill(span + p.in_floats, span + p.in_chunks * 4, 0.f);
+        } else {
+          std::fill(span, span + p.in_chunks * 4, 0.f);
+        }
+        end = (p.in_chunk + p.in_chunks) * 4;
+      }
+      std::fill(dst + end, dst + stride, 0.f);
+    }
+    return;
+  }
+  const std::size_t chunks = out.size() / (z.per_draw * 4);
+  std::vector<char> written(chunks, 0);
+  for (std::size_t m = 0; m < z.parts.size(); ++m) {
+    const auto& p = z.parts[m];
+    const std::size_t n = in_draw(in, m, base, z.per_draw);
+    const float* src = in[m].values ? in[m].values->data() + base * p.in_floats : nullptr;
+    for (std::size_t c = 0; c < p.in_chunks; ++c) {
+      float* texel = out.data() + (p.in_chunk + c) * z.per_draw * 4;
+      const std::size_t first = 4 * c, lanes = first < p.in_floats ? std::min<std::size_t>(4, p.in_floats - first) : 0;
+      for (std::size_t s = 0; s < n; ++s, texel += 4) {
+        const float* from = src + s * p.in_floats + first;
+        for (std::size_t k = 0; k < 4; ++k) texel[k] = k < lanes ? from[k] : 0.f;
+      }
+      std::fill(texel, out.data() + (p.in_chunk + c + 1) * z.per_draw * 4, 0.f);
+      written[p.in_chunk + c] = 1;
+    }
+  }
+  for (std::size_t c = 0; c < chunks; ++c)
+    if (!written[c])
+      std::fill(out.begin() + static_cast<std::ptrdiff_t>(c * z.per_draw * 4),
+                out.begin() + static_cast<std::ptrdiff_t>((c + 1) * z.per_draw * 4), 0.f);
+}
+
+// Results of the draw from `base`, sample-major as buffers hold them (each sample's out_chunks
+// vec4s), into each member's outputs.
+void unpack(const Sizes& z, const std::vector<Executor::Samples>& in, std::size_t base, std::size_t n, const float* from,
+            Executor::Outputs& out) {
+  for (std::size_t m = 0; m < z.parts.size(); ++m) {
+    const auto& p = z.parts[m];
+    const std::size_t k = std::min(n, in_draw(in, m, base, z.per_draw));
+    for (std::size_t s = 0; s < k; ++s)
+      std::memcpy(out[m].data() + (base + s) * p.out_floats, from + (s * z.out_chunks + p.out_chunk) * 4,
+                  p.out_floats * sizeof(float));
+  }
+}
 
 // Releases a run's GL objects however the run ends; done() releases them now and checks GL.
 class Release {
@@ -115,14 +185,14 @@ class Release {
   std::function<void()> f_;
 };
 
-// Samples [base, base + n) into the RGBA32F input texture `tex`: chunk c of sample s at texel
+// The draw from sample `base` into the RGBA32F input texture `tex`: chunk c of sample s at texel
 // (s % width, s / width + c * height). `rows` is the texture's height now; it is reallocated only
-// when a function needs another (glTexSubImage2D otherwise): the kernels before GLSL 1.30 address
-// it in normalised coordinates, so its height must be exactly the function's.
+// when a batch needs another (glTexSubImage2D otherwise): the kernels before GLSL 1.30 address
+// it in normalised coordinates, so its height must be exactly the batch's.
 void upload_texture(const Gl& gl, GLuint tex, GLsizei& rows, const Grid& g, const Sizes& z,
-                    const std::vector<float>& inputs, std::size_t base, std::size_t n, std::vector<float>& texels) {
+                    const std::vector<Executor::Samples>& inputs, std::size_t base, std::vector<float>& texels) {
   texels.resize(z.per_draw * z.in_chunks * 4);
-  pack(inputs, base, n, z.in_floats, z.per_draw, texels, false);
+  pack(z, inputs, base, texels, false);
   gl.BindTexture(GL_TEXTURE_2D, tex);
   const GLsizei need = g.height * static_cast<GLsizei>(z.in_chunks);
   if (need != rows) {
@@ -134,16 +204,42 @@ void upload_texture(const Gl& gl, GLuint tex, GLsizei& rows, const Grid& g, cons
   check_gl(gl, "uploading the inputs");
 }
 
-// Maps the buffer bound to `binding` and copies n samples of results out of it: each sample's
-// out_floats floats from its out_chunks vec4s.
-void read_mapped(const Gl& gl, GLenum binding, std::size_t n, std::size_t out_chunks, std::size_t out_floats, float* out) {
-  const auto bytes = static_cast<GLsizeiptr>(n * out_chunks * 4 * sizeof(float));
+// Maps the buffer bound to `binding` and hands its first n samples of results (out_chunks vec4s
+// each) to unpack.
+void read_mapped(const Gl& gl, GLenum binding, const Sizes& z, const std::vector<Executor::Samples>& in, std::size_t base,
+                 std::size_t n, Executor::Outputs& out) {
+  const auto bytes = static_cast<GLsizeiptr>(n * z.out_chunks * 4 * sizeof(float));
   const auto* mapped = static_cast<const float*>(gl.MapBufferRange(binding, 0, bytes, GL_MAP_READ_BIT));
   check_gl(gl, "mapping the results");
   if (!mapped) throw GlError("glMapBufferRange returned null for the results");
-  for (std::size_t s = 0; s < n; ++s) std::memcpy(out + s * out_floats, mapped + s * out_chunks * 4, out_floats * sizeof(float));
+  unpack(z, in, base, n, mapped, out);
   gl.UnmapBuffer(binding);
   check_gl(gl, "unmapping the results");
+}
+
+Executor::Outputs sized_outputs(const Sizes& z, const std::vector<Executor::Samples>& in) {
+  Executor::Outputs out(z.parts.size());
+  for (std::size_t m = 0; m < out.size(); ++m) out[m].resize(in[m].count * z.parts[m].out_floats);
+  return out;
+}
+
+// The limits the context reports; what it does not say stays GL's minimum.
+KernelLimits read_limits(const Gl& gl, const ContextInfo& info) {
+  KernelLimits l;
+  auto get = [&](GLenum e, GLint fallback) {
+    GLint v = 0;
+    gl.GetIntegerv(e, &v);
+    return gl.GetError() == GL_NO_ERROR && v > 0 ? v : fallback;
+  };
+  const bool es = info.version.find("OpenGL ES") != std::string::npos;
+  l.draw_buffers = std::min(get(GL_MAX_DRAW_BUFFERS, 4), get(GL_MAX_COLOR_ATTACHMENTS, 4));
+  l.feedback_chunks = get(GL_MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS, 64) / 4;
+  // Vertex outputs besides gl_Position: GL_MAX_VARYING_VECTORS exists in GL 4.1+ and ES; the
+  // components count everywhere from GL 3.2 and ES 3.0.
+  l.vertex_outputs = get(GL_MAX_VERTEX_OUTPUT_COMPONENTS, es ? 64 : 64) / 4 - 1;
+  l.texture_rows = get(GL_MAX_TEXTURE_SIZE, 2048);
+  if (es && has_extension(info.extensions, "GL_EXT_draw_buffers")) l.es100_draw_buffers = l.draw_buffers;
+  return l;
 }
 
 }  // namespace
@@ -180,6 +276,8 @@ Executor::Executor(Context& context, std::string glsl_root, Grid grid)
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl.BindTexture(GL_TEXTURE_2D, 0);
   check_gl(gl, "input texture setup");
+  limits_ = read_limits(gl, ctx_.info());
+  check_gl(gl, "reading the context's limits");
 }
 
 Executor::~Executor() {
@@ -204,19 +302,22 @@ GLuint Executor::shader(const KernelText& k, GLenum type, const std::string& tex
   return spirv_shader(gl, type, spv.words, what);
 }
 
-Executor::Program& Executor::program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
+Executor::Program& Executor::program(const Batch& b, const StructTable& structs, pp::Target target, Stage stage,
                                      int pass) {
-  std::string key = fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target)) + "|" +
-                    std::string(stage_name(stage)) + "|" + std::to_string(pass) +
-                    (includes_ == Includes::driver ? "|driver" : "");
+  std::string key;
+  for (const Member& m : b.members) key += m.fn->file + "|" + m.fn->sig.key() + "|";
+  key += std::string(pp::target_name(target)) + "|" + std::string(stage_name(stage)) + "|" + std::to_string(pass) + "/" +
+         std::to_string(b.outputs_per_pass) + (includes_ == Includes::driver ? "|driver" : "");
   auto it = programs_.find(key);
   if (it != programs_.end()) return *it->second;
 
+  const Function& fn = *b.members[0].fn;
+  const bool one = b.members.size() == 1;
   Stopwatch watch;
   const Gl& gl = ctx_.gl();
   auto p = std::make_unique<Program>();
   p->gl = &gl;
-  p->text = generate(fn, structs, target, stage, grid_, pass);
+  p->text = one ? generate(fn, structs, target, stage, grid_, pass) : generate(b, structs, target, stage, grid_, pass);
 
   if (includes_ == Includes::driver) {
     // The driver's own #include: no preprocessor, no SourceMap (its log names its own strings).
@@ -244,13 +345,16 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
     return ref;
   }
 
-  const std::string name = "<harness " + fn.sig.name + " " + std::string(pp::target_name(target)) + ">";
+  std::string listed = fn.sig.name;
+  for (std::size_t i = 1; i < b.members.size(); ++i) listed += "," + b.members[i].fn->sig.name;
+  const std::string name = "<harness " + listed + " " + std::string(pp::target_name(target)) + ">";
+  const std::string display = one ? fn.sig.display() : std::to_string(b.members.size()) + " functions (" + listed + ")";
   host_.diagnostics.clear();
   pp::Result r = preprocessor(target).run_text(p->text.wrapper, name, root_);
   if (!r.ok) {
     std::string log;
     for (const auto& d : host_.diagnostics) log += pp::format(d);
-    throw CompileError("the kernel for " + fn.sig.display() + " does not preprocess:\n" + log);
+    throw CompileError("the kernel for " + display + " does not preprocess:\n" + log);
   }
   // ES 3.00 has no compute stage: its kernel runs as ES 3.10, whose language is a superset.
   constexpr std::string_view kEs300 = "#version 300 es";
@@ -266,7 +370,7 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
     }
   }
   watch.lap(timings_.generate);
-  const std::string what = std::string(stage_name(stage)) + " kernel of " + fn.sig.display() + " for " +
+  const std::string what = std::string(stage_name(stage)) + " kernel of " + display + " for " +
                            std::string(pp::target_name(target));
   // The library kernel is the stage under test; the other one is the harness's own.
   const GLenum kernel_type = stage == Stage::comp ? GL_COMPUTE_SHADER
@@ -320,6 +424,11 @@ pp::Preprocessor& Executor::preprocessor(pp::Target target) {
   return *pre;
 }
 
+void Executor::first_draw(Program& p, double seconds) {
+  if (!p.drawn) timings_.first_draw += seconds;
+  p.drawn = true;
+}
+
 void Executor::register_named_strings() {
   if (named_strings_) return;
   const Gl& gl = ctx_.gl();
@@ -340,31 +449,89 @@ void Executor::register_named_strings() {
 }
 
 void Executor::compile(const Function& fn, const StructTable& structs, pp::Target target, Stage stage) {
-  const int n = passes(layout_of(fn.sig, structs), target, stage);
-  for (int pass = 0; pass < n; ++pass) program(fn, structs, target, stage, pass);
+  if (std::string why = stage_unsupported(target, stage); !why.empty()) throw std::runtime_error(why);
+  const Batch b = single(fn, structs, target, stage);
+  const int n = passes(b, target, stage);
+  for (int pass = 0; pass < n; ++pass) program(b, structs, target, stage, pass);
 }
 
 std::vector<float> Executor::run(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
                                  const std::vector<float>& inputs, std::size_t count) {
   if (std::string why = context_unsupported(ctx_.info(), target, stage); !why.empty()) throw GlError(why);
-  timings_.samples += count;
-  if (stage == Stage::comp) return run_compute(fn, structs, target, inputs, count);
+  if (std::string why = stage_unsupported(target, stage); !why.empty()) throw std::runtime_error(why);
+  return std::move(run(single(fn, structs, target, stage), structs, target, stage, {Samples{&inputs, count}})[0]);
+}
+
+std::vector<std::vector<float>> Executor::run(const Batch& b, const StructTable& structs, pp::Target target, Stage stage,
+                                              const std::vector<Samples>& inputs) {
+  if (std::string why = context_unsupported(ctx_.info(), target, stage); !why.empty()) throw GlError(why);
+  if (inputs.size() != b.members.size()) throw std::invalid_argument("Executor::run: one input set per member of the batch");
+  for (const auto& in : inputs) timings_.samples += in.count;
+  if (stage == Stage::comp) return run_compute(b, structs, target, inputs);
   if (stage == Stage::vert && vertex_capture(target) == VertexCapture::transform_feedback)
-    return run_feedback(fn, structs, target, inputs, count);
-  return run_targets(fn, structs, target, stage, inputs, count);
+    return run_feedback(b, structs, target, inputs);
+  return run_targets(b, structs, target, stage, inputs);
+}
+
+std::vector<Executor::Outcome> Executor::run_all(const std::vector<Job>& jobs, const StructTable& structs, pp::Target target,
+                                                 Stage stage, const std::function<void(const Function&, std::size_t)>& starting) {
+  std::vector<Outcome> out(jobs.size());
+  auto alone = [&](std::size_t i) {
+    try {
+      out[i].outputs = run(*jobs[i].fn, structs, target, stage, *jobs[i].inputs.values, jobs[i].inputs.count);
+    } catch (const std::exception& e) {
+      out[i].error = e.what();
+      if (out[i].error.empty()) out[i].error = "unknown error";
+    }
+  };
+  std::vector<const Function*> fns;
+  for (const auto& j : jobs) fns.push_back(j.fn);
+  std::vector<Batch> batches;
+  try {
+    if (includes_ == Includes::flatten && stage_unsupported(target, stage).empty())
+      batches = plan_batches(fns, structs, target, stage, grid_, limits_);
+  } catch (const std::exception&) {
+    batches.clear();  // each function alone says what is wrong
+  }
+  if (batches.empty()) {
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      if (starting) starting(*jobs[i].fn, 1);
+      alone(i);
+    }
+    return out;
+  }
+  std::size_t next = 0;  // plan_batches keeps the order: batch members are consecutive jobs
+  for (const Batch& b : batches) {
+    const std::size_t first = next;
+    next += b.members.size();
+    if (starting) starting(*b.members[0].fn, b.members.size());
+    if (b.members.size() == 1) {
+      alone(first);
+      continue;
+    }
+    std::vector<Samples> in;
+    for (std::size_t i = first; i < next; ++i) in.push_back(jobs[i].inputs);
+    try {
+      auto results = run(b, structs, target, stage, in);
+      for (std::size_t i = first; i < next; ++i) out[i].outputs = std::move(results[i - first]);
+    } catch (const std::exception&) {
+      for (std::size_t i = first; i < next; ++i) alone(i);
+    }
+  }
+  return out;
 }
 
 // The compute stage: inputs and results in storage buffers, one invocation per sample.
-std::vector<float> Executor::run_compute(const Function& fn, const StructTable& structs, pp::Target target,
-                                         const std::vector<float>& inputs, std::size_t count) {
+Executor::Outputs Executor::run_compute(const Batch& b, const StructTable& structs, pp::Target target,
+                                       const std::vector<Samples>& inputs) {
   const Gl& gl = ctx_.gl();
   if (!gl.DispatchCompute || !gl.MemoryBarrier) throw GlError("the context offers no glDispatchCompute");
-  const Sizes z(layout_of(fn.sig, structs), grid_);
-  const std::size_t batch = z.per_draw;
+  const Sizes z(b, grid_);
+  const std::size_t batch = z.per_draw, count = most_samples(inputs);
   const std::size_t groups_per_batch = (batch + kComputeGroup - 1) / kComputeGroup;
   const std::size_t padded = groups_per_batch * kComputeGroup;  // every invocation has its element
-  std::vector<float> out(count * z.out_floats);
-  Program& p = program(fn, structs, target, Stage::comp, 0);
+  Outputs out = sized_outputs(z, inputs);
+  Program& p = program(b, structs, target, Stage::comp, 0);
   GLuint bufs[2] = {0, 0};
   gl.GenBuffers(2, bufs);
   Release release(gl, [&] {
@@ -380,9 +547,9 @@ std::vector<float> Executor::run_compute(const Function& fn, const StructTable& 
                   GL_STREAM_READ);
     check_gl(gl, "storage buffer setup");
     for (std::size_t base = 0; base < count; base += batch) {
-      const std::size_t n = std::min(batch, count - base);
+      const std::size_t n = draw_size(inputs, base, batch);
       Stopwatch watch;
-      pack(inputs, base, n, z.in_floats, z.in_chunks * 4, elements, true);
+      pack(z, inputs, base, elements, true);
       gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[0]);
       gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(elements.size() * sizeof(float)), elements.data(),
                     GL_STREAM_DRAW);
@@ -396,9 +563,9 @@ std::vector<float> Executor::run_compute(const Function& fn, const StructTable& 
       gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
       gl.Finish();
       check_gl(gl, "dispatching the compute kernel");
-      watch.lap(timings_.execute);
+      first_draw(p, watch.lap(timings_.execute));
       gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[1]);
-      read_mapped(gl, GL_SHADER_STORAGE_BUFFER, n, z.out_chunks, z.out_floats, &out[base * z.out_floats]);
+      read_mapped(gl, GL_SHADER_STORAGE_BUFFER, z, inputs, base, n, out);
       watch.lap(timings_.readback);
     }
   }
@@ -408,12 +575,13 @@ std::vector<float> Executor::run_compute(const Function& fn, const StructTable& 
 
 // The vertex stage through transform feedback: one point per sample, inputs by gl_VertexID,
 // every output chunk captured (interleaved) into one buffer; nothing is rasterised.
-std::vector<float> Executor::run_feedback(const Function& fn, const StructTable& structs, pp::Target target,
-                                          const std::vector<float>& inputs, std::size_t count) {
+Executor::Outputs Executor::run_feedback(const Batch& b, const StructTable& structs, pp::Target target,
+                                        const std::vector<Samples>& inputs) {
   const Gl& gl = ctx_.gl();
-  const Sizes z(layout_of(fn.sig, structs), grid_);
-  std::vector<float> out(count * z.out_floats);
-  Program& p = program(fn, structs, target, Stage::vert, 0);
+  const Sizes z(b, grid_);
+  const std::size_t count = most_samples(inputs);
+  Outputs out = sized_outputs(z, inputs);
+  Program& p = program(b, structs, target, Stage::vert, 0);
   GLuint buf = 0, vao = 0, fbo = 0, rt = 0;
   gl.GenBuffers(1, &buf);
   gl.GenVertexArrays(1, &vao);  // no attributes: the sample is gl_VertexID
@@ -446,9 +614,9 @@ std::vector<float> Executor::run_feedback(const Function& fn, const StructTable&
     check_gl(gl, "transform feedback setup");
     std::vector<float> texels;
     for (std::size_t base = 0; base < count; base += z.per_draw) {
-      const std::size_t n = std::min(z.per_draw, count - base);
+      const std::size_t n = draw_size(inputs, base, z.per_draw);
       Stopwatch watch;
-      upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, n, texels);
+      upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, texels);
       watch.lap(timings_.upload);
       gl.UseProgram(p.id);
       GLint loc = gl.GetUniformLocation(p.id, "sb_harness_in");
@@ -467,8 +635,8 @@ std::vector<float> Executor::run_feedback(const Function& fn, const StructTable&
         gl.Disable(GL_RASTERIZER_DISCARD);
         gl.Finish();
         check_gl(gl, "drawing with transform feedback");
-        watch.lap(timings_.execute);
-        read_mapped(gl, GL_TRANSFORM_FEEDBACK_BUFFER, m, z.out_chunks, z.out_floats, &out[(base + sub) * z.out_floats]);
+        first_draw(p, watch.lap(timings_.execute));
+        read_mapped(gl, GL_TRANSFORM_FEEDBACK_BUFFER, z, inputs, base + sub, m, out);
         watch.lap(timings_.readback);
       }
     }
@@ -479,14 +647,15 @@ std::vector<float> Executor::run_feedback(const Function& fn, const StructTable&
 
 // Results in RGBA32F render targets, inputs in a texture: the fragment stage (a triangle covering
 // the viewport) and the vertex stage through varyings (one point per sample, on its pixel).
-std::vector<float> Executor::run_targets(const Function& fn, const StructTable& structs, pp::Target target,
-                                         Stage stage, const std::vector<float>& inputs, std::size_t count) {
+Executor::Outputs Executor::run_targets(const Batch& b, const StructTable& structs, pp::Target target, Stage stage,
+                                       const std::vector<Samples>& inputs) {
   const Gl& gl = ctx_.gl();
-  const Layout l = layout_of(fn.sig, structs);
-  const Sizes z(l, grid_);
+  const Sizes z(b, grid_);
   const int W = grid_.width, H = grid_.height;
-  std::vector<float> out(count * z.out_floats);
-  const int npass = passes(l, target, stage);
+  const std::size_t count = most_samples(inputs);
+  Outputs out = sized_outputs(z, inputs);
+  const int npass = passes(b, target, stage);
+  const int attachments = std::max(4, std::min(b.outputs_per_pass, b.out_chunks));  // render targets this batch draws to
   const bool points = stage == Stage::vert;  // one point per sample, which fetches its inputs itself
   if (points) {
     GLint units = 0;
@@ -495,9 +664,9 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
   }
 
   GLuint fbo = 0, pvao = 0, pvbo = 0;
-  std::vector<GLuint> targets(4);
+  std::vector<GLuint> targets(static_cast<std::size_t>(attachments));
   gl.GenFramebuffers(1, &fbo);
-  gl.GenTextures(4, targets.data());
+  gl.GenTextures(attachments, targets.data());
   if (points) {
     gl.GenVertexArrays(1, &pvao);
     gl.GenBuffers(1, &pvbo);
@@ -505,7 +674,7 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
   Release release(gl, [&] {
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl.DeleteFramebuffers(1, &fbo);
-    gl.DeleteTextures(4, targets.data());
+    gl.DeleteTextures(attachments, targets.data());
     if (points) {
       gl.DeleteBuffers(1, &pvbo);
       gl.DeleteVertexArrays(1, &pvao);
@@ -516,7 +685,7 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
   {
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < attachments; ++i) {
       gl.BindTexture(GL_TEXTURE_2D, targets[static_cast<std::size_t>(i)]);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -556,14 +725,14 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
     std::vector<float> texels;
     std::vector<float> readback(z.per_draw * 4);
     for (std::size_t base = 0; base < count; base += z.per_draw) {
-      const std::size_t n = std::min(z.per_draw, count - base);
-      // Only the rows this batch fills: a short last batch costs what it holds, not a full draw.
+      const std::size_t n = draw_size(inputs, base, z.per_draw);
+      // Only the rows this draw fills: a short last draw costs what it holds, not a full one.
       const auto rows = static_cast<GLsizei>((n + static_cast<std::size_t>(W) - 1) / static_cast<std::size_t>(W));
       Stopwatch watch;
-      upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, n, texels);
+      upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, texels);
       watch.lap(timings_.upload);
       for (int pass = 0; pass < npass; ++pass) {
-        Program& p = program(fn, structs, target, stage, pass);
+        Program& p = program(b, structs, target, stage, pass);
         watch = Stopwatch();
         gl.UseProgram(p.id);
         GLint loc = p.text.spirv ? -1 : gl.GetUniformLocation(p.id, "sb_harness_in");
@@ -575,7 +744,7 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
                                   targets[static_cast<std::size_t>(i)], 0);
           bufs.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
         }
-        for (int i = p.text.chunks; i < 4; ++i)
+        for (int i = p.text.chunks; i < attachments; ++i)
           gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), GL_TEXTURE_2D, 0, 0);
         gl.DrawBuffers(static_cast<GLsizei>(bufs.size()), bufs.data());
         check_gl(gl, "attaching the render targets");
@@ -592,16 +761,20 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
         }
         gl.Finish();
         check_gl(gl, "drawing");
-        watch.lap(timings_.execute);
+        first_draw(p, watch.lap(timings_.execute));
         for (int i = 0; i < p.text.chunks; ++i) {
           gl.ReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
           gl.ReadPixels(0, 0, W, rows, GL_RGBA, GL_FLOAT, readback.data());
           check_gl(gl, "reading back the results");
-          const std::size_t c = static_cast<std::size_t>(p.text.first_chunk + i);
-          for (std::size_t s = 0; s < n; ++s)
+          // Batch chunk c is chunk c - out_chunk of the member that owns it.
+          const std::size_t c = static_cast<std::size_t>(p.text.first_chunk + i), m = z.owner(c);
+          const auto& part = z.parts[m];
+          const std::size_t k = in_draw(inputs, m, base, z.per_draw), lc = c - part.out_chunk;
+          float* dst = out[m].data() + base * part.out_floats;
+          for (std::size_t s = 0; s < k; ++s)
             for (std::size_t j = 0; j < 4; ++j) {
-              std::size_t f = c * 4 + j;
-              if (f < z.out_floats) out[(base + s) * z.out_floats + f] = readback[s * 4 + j];
+              std::size_t f = lc * 4 + j;
+              if (f < part.out_floats) dst[s * part.out_floats + f] = readback[s * 4 + j];
             }
         }
         watch.lap(timings_.readback);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -25,6 +26,7 @@ struct Timings {
   double compile = 0;   // compile (glslang to SPIR-V included) and link
   double upload = 0;    // packing the inputs and handing them to GL
   double execute = 0;   // draws and dispatches, to glFinish
+  double first_draw = 0; // of execute, each program's first draw or dispatch (llvmpipe compiles there)
   double readback = 0;  // reading the results back and unpacking them
   std::size_t samples = 0;
   int programs = 0;
@@ -51,6 +53,39 @@ class Executor {
   // Compiles and links every pass of fn's kernel now (run() does so on first use).
   void compile(const Function& fn, const StructTable& structs, pp::Target target, Stage stage);
 
+  // A batch of functions in one kernel (plan_batches): member m's `count` samples of its
+  // layout's in_floats each in inputs[m]; returns each member's count * out_floats floats.
+  // Throws CompileError or GlError.
+  struct Samples {
+    const std::vector<float>* values = nullptr;
+    std::size_t count = 0;
+  };
+  using Outputs = std::vector<std::vector<float>>;
+  std::vector<std::vector<float>> run(const Batch& batch, const StructTable& structs, pp::Target target, Stage stage,
+                                      const std::vector<Samples>& inputs);
+
+  // What one kernel may hold on this context, read from GL (draw buffers, transform feedback,
+  // vertex outputs, texture size).
+  const KernelLimits& limits() const { return limits_; }
+  void set_limits(const KernelLimits& l) { limits_ = l; }
+
+  // Every function of `jobs` for one target and stage, in as few kernels as limits() allow
+  // (plan_batches): llvmpipe's cost of a program is mostly fixed, so a cold check compiles one
+  // program for several functions instead of one each. The results are each function's own, as
+  // run() gives them; a batch that fails in any way is run again one function at a time, so a
+  // failure is the failing function's, with the message run() gives. `starting` (may be empty)
+  // is called before each batch runs, with its first function and its size.
+  struct Job {
+    const Function* fn = nullptr;
+    Samples inputs;
+  };
+  struct Outcome {
+    std::vector<float> outputs;
+    std::string error;  // non-empty: run() threw this
+  };
+  std::vector<Outcome> run_all(const std::vector<Job>& jobs, const StructTable& structs, pp::Target target, Stage stage,
+                               const std::function<void(const Function& first, std::size_t members)>& starting = {});
+
   const Grid& grid() const { return grid_; }
   const Timings& timings() const { return timings_; }
   void reset_timings() { timings_ = {}; }
@@ -64,13 +99,11 @@ class Executor {
 
  private:
   struct Program;
-  std::vector<float> run_targets(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
-                                 const std::vector<float>& inputs, std::size_t count);
-  std::vector<float> run_feedback(const Function& fn, const StructTable& structs, pp::Target target,
-                                  const std::vector<float>& inputs, std::size_t count);
-  std::vector<float> run_compute(const Function& fn, const StructTable& structs, pp::Target target,
-                                 const std::vector<float>& inputs, std::size_t count);
-  Program& program(const Function& fn, const StructTable& structs, pp::Target target, Stage stage, int pass);
+  Outputs run_targets(const Batch& b, const StructTable& structs, pp::Target target, Stage stage,
+                      const std::vector<Samples>& inputs);
+  Outputs run_feedback(const Batch& b, const StructTable& structs, pp::Target target, const std::vector<Samples>& inputs);
+  Outputs run_compute(const Batch& b, const StructTable& structs, pp::Target target, const std::vector<Samples>& inputs);
+  Program& program(const Batch& b, const StructTable& structs, pp::Target target, Stage stage, int pass);
   GLuint shader(const KernelText& k, GLenum type, const std::string& text, const pp::SourceMap* map,
                 const std::string& what);
   pp::Preprocessor& preprocessor(pp::Target target);
@@ -85,9 +118,11 @@ class Executor {
   Includes includes_ = Includes::flatten;
   bool named_strings_ = false;  // the library is registered with glNamedStringARB
   void register_named_strings();
+  void first_draw(Program& p, double seconds);
   GLuint vao_ = 0, vbo_ = 0;  // the triangle that covers the viewport
   GLuint inputs_ = 0;         // the RGBA32F texture of the inputs (fragment and vertex stages)
   GLsizei input_rows_ = 0;    // its height (grid height x the last function's input chunks)
+  KernelLimits limits_;
   Timings timings_;
 };
 
