@@ -4,6 +4,7 @@
 #include <fnmatch.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -68,6 +69,7 @@ void add(Timings& into, const Timings& t) {
   into.compile += t.compile;
   into.upload += t.upload;
   into.execute += t.execute;
+  into.first_draw += t.first_draw;
   into.readback += t.readback;
   into.samples += t.samples;
   into.programs += t.programs;
@@ -247,8 +249,9 @@ json timings_json(const ConfigTimings& t) {
   const Timings& e = t.executor;
   return json{{"config", t.config},       {"wall_s", t.wall},         {"context_s", t.context},
               {"compare_s", t.compare},   {"generate_s", e.generate}, {"compile_s", e.compile},
-              {"upload_s", e.upload},     {"execute_s", e.execute},   {"readback_s", e.readback},
-              {"programs", e.programs},   {"samples", e.samples}};
+              {"upload_s", e.upload},     {"execute_s", e.execute},   {"first_draw_s", e.first_draw},
+              {"readback_s", e.readback}, {"programs", e.programs},   {"samples", e.samples},
+              {"cpu_s", t.cpu}};
 }
 
 ConfigTimings timings_from_json(const json& j) {
@@ -261,6 +264,8 @@ ConfigTimings timings_from_json(const json& j) {
   t.executor.compile = j.value("compile_s", 0.0);
   t.executor.upload = j.value("upload_s", 0.0);
   t.executor.execute = j.value("execute_s", 0.0);
+  t.executor.first_draw = j.value("first_draw_s", 0.0);
+  t.cpu = j.value("cpu_s", 0.0);
   t.executor.readback = j.value("readback_s", 0.0);
   t.executor.programs = j.value("programs", 0);
   t.executor.samples = j.value("samples", std::size_t{0});
@@ -394,6 +399,10 @@ using io::write_all;
   try {
     ConfigTimings timings;
     auto results = run_config(c, lib, o, pre, &timings);
+    struct rusage ru {};  // a forked child's own: its usage starts at zero
+    if (::getrusage(RUSAGE_SELF, &ru) == 0)
+      timings.cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                    static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
     json arr = json::array();
     for (const auto& r : results) arr.push_back(to_json(r));
     write_all(fd, json{{"results", arr}, {"timings", timings_json(timings)}}.dump() + "\n");

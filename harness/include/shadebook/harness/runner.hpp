@@ -72,6 +72,7 @@ struct ConfigTimings {
   double wall = 0;       // the worker's run_config, start to end
   double context = 0;    // opening the backend, making contexts and executors
   double compare = 0;    // the oracle's comparison of the results
+  double cpu = 0;        // the worker process's CPU seconds (user + system, its threads too)
   Timings executor;      // generate, compile, upload, execute, readback
 };
 struct RunStats {
