@@ -202,8 +202,14 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
         }
       }
       tm.context += since(t0);
+      // The cells in order; those that can run go to the executor together, which runs them in
+      // batches (Executor::run_all) and gives each its own outputs or error.
+      std::vector<Result> cells;
+      std::vector<const Prepared*> inputs;
+      std::vector<Executor::Job> jobs;
       for (const Function* f : here) {
         Result r = blank(*f, c, t, s, o);
+        const Prepared* p = nullptr;
         if (ctx) {
           r.renderer = ctx->info().renderer;
           r.platform = ctx->info().platform;
@@ -216,16 +222,36 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
           r.status = Status::error;
           r.message = ctx_error;
         } else {
-          if (o.progress) o.progress(c.name(), f->sig.name + " " + r.target);
-          const Prepared& p = prepared(*f);
-          if (!p.error.empty()) {
+          p = &prepared(*f);
+          if (!p->error.empty()) {
             r.status = Status::error;
-            r.message = p.error;
+            r.message = p->error;
+            p = nullptr;
+          } else {
+            jobs.push_back({f, {&p->inputs.values, p->inputs.count}});
+          }
+        }
+        cells.push_back(std::move(r));
+        inputs.push_back(p);
+      }
+      std::vector<Executor::Outcome> outcomes;
+      if (ex && !jobs.empty())
+        outcomes = ex->run_all(jobs, lib.structs, t, s, [&](const Function& f, std::size_t n) {
+          if (o.progress)
+            o.progress(c.name(), f.sig.name + (n > 1 ? " and " + std::to_string(n - 1) + " more" : "") + " " +
+                                     std::string(pp::target_name(t)));
+        });
+      for (std::size_t i = 0, j = 0; i < cells.size(); ++i) {
+        Result& r = cells[i];
+        if (const Prepared* p = inputs[i]) {
+          Executor::Outcome& out = outcomes[j++];
+          if (!out.error.empty()) {
+            r.status = Status::error;
+            r.message = out.error;
           } else {
             try {
-              auto gpu = ex->run(*f, lib.structs, t, s, p.inputs.values, p.inputs.count);
               t0 = Clock::now();
-              compare(p.layout, p.inputs, p.expected, gpu, r);
+              compare(p->layout, p->inputs, p->expected, out.outputs, r);
               tm.compare += since(t0);
             } catch (const std::exception& e) {
               r.status = Status::error;
