@@ -15,6 +15,11 @@ target_link_libraries(shadebook PRIVATE shadebook::validate shadebook::harness s
 include(CheckPIESupported)
 check_pie_supported(OUTPUT_VARIABLE pie_output LANGUAGES CXX)
 set_target_properties(shadebook PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+# The floor the benchmarks measure that start-up against (bench_support.cpp finds it beside the
+# program): a minimal C++ program with the same compiler and link options. Not installed.
+add_executable(shadebook-startup-floor startup_floor.cpp)
+set_target_properties(shadebook-startup-floor PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+add_dependencies(shadebook shadebook-startup-floor)
 if(SHADEBOOK_INSTALL)
   install(TARGETS shadebook EXPORT shadebookTargets)
 endif()

@@ -1,5 +1,7 @@
 #include "bench_support.hpp"
 
+#include "shadebook/io/text.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -9,6 +11,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <utility>
 
 extern char** environ;
 
@@ -76,6 +80,66 @@ std::string scratch_dir(const std::string& what) {
     return "";
   }
   return tmpl;
+}
+
+std::string cxx_floor() {
+  const std::filesystem::path p = std::filesystem::path(self_exe()).parent_path() / "shadebook-startup-floor";
+  std::error_code ec;
+  return std::filesystem::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0 ? p.string() : "";
+}
+
+Startup startup(const std::vector<std::pair<std::string, std::vector<std::string>>>& commands, int rounds,
+                const std::string& cwd) {
+  Startup s;
+  s.rounds = rounds;
+  s.rows.push_back({"/bin/true", {"/bin/true"}, 0, 0, 0});
+  if (std::string f = cxx_floor(); !f.empty()) {
+    s.cxx_floor = true;
+    s.rows.push_back({"minimal C++ program (iostream, the build's compiler)", {f, "a", "b"}, 0, 0, 0});
+  }
+  for (const auto& [what, argv] : commands) s.rows.push_back({what, argv, 0, 0, 0});
+  std::vector<std::vector<double>> cpu(s.rows.size()), wall(s.rows.size());
+  for (int r = 0; r < rounds; ++r)
+    for (std::size_t i = 0; i < s.rows.size(); ++i) {
+      const Timed t = run(s.rows[i].argv, cwd);
+      cpu[i].push_back(t.cpu_s);
+      wall[i].push_back(t.wall_s);
+      if (t.status != 0) ++s.rows[i].failures;
+    }
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    s.rows[i].cpu_ms = median(cpu[i]) * 1e3;
+    s.rows[i].wall_ms = median(wall[i]) * 1e3;
+  }
+  s.load = load_average();
+  return s;
+}
+
+std::string startup_text(const Startup& s) {
+  std::string out = "start-up (CPU time of the process, user + system, and wall time; medians of " + std::to_string(s.rounds) +
+                    " interleaved runs, load average " + s.load + " after them):\n";
+  const StartupRow* f = s.floor();
+  for (const auto& r : s.rows) {
+    char line[512];
+    std::snprintf(line, sizeof line, "  %-58s %7.3f ms CPU %7.3f ms wall", r.what.c_str(), r.cpu_ms, r.wall_ms);
+    out += line;
+    if (f && &r != f && f->cpu_ms > 0) out += "  " + fixed(r.cpu_ms / f->cpu_ms, 2) + "x the C++ floor";
+    if (r.failures) out += "  (" + std::to_string(r.failures) + " failed)";
+    out += "\n";
+  }
+  if (!f) out += "  (the minimal C++ program, shadebook-startup-floor, is built beside the program in a build tree only)\n";
+  return out;
+}
+
+std::string startup_json(const Startup& s) {
+  std::string out = "{\"rounds\": " + std::to_string(s.rounds) + ", \"load_average_1min\": " + s.load + ", \"rows\": [";
+  const StartupRow* f = s.floor();
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    const auto& r = s.rows[i];
+    out += std::string(i ? ", " : "") + "{\"what\": " + io::json_quote(r.what) + ", \"cpu_ms\": " + fixed(r.cpu_ms, 4) +
+           ", \"wall_ms\": " + fixed(r.wall_ms, 4) + ", \"failures\": " + std::to_string(r.failures) +
+           (f && f->cpu_ms > 0 ? ", \"cpu_over_cxx_floor\": " + fixed(r.cpu_ms / f->cpu_ms, 3) : std::string()) + "}";
+  }
+  return out + "]}";
 }
 
 }  // namespace shadebook::cli::bench

@@ -18,9 +18,12 @@
 //                        its cost per sample relative to the pass-through kernel
 //   lighting             each library lighting function against the notes' formula, interleaved
 //                        runs, and Blinn-Phong against Phong
-//   check                `shadebook check --format json` as a subprocess: its wall time, and how
-//                        that splits between the harness's own work and the driver's (the
-//                        report's "timings": RunStats from harness/src/runner.cpp)
+//   check                `shadebook check --format json` as a subprocess, twice: cold, with Mesa's
+//                        shader cache in a new, empty folder (a fresh machine's first run, CI's
+//                        every run), then warm, with the same folder as the cold run left it; the
+//                        wall and CPU time of each, and how it splits between the harness's own work
+//                        and the driver's (the report's "timings": RunStats from
+//                        harness/src/runner.cpp, with each worker's CPU seconds and first draws)
 #include <signal.h>
 #include <time.h>
 #include <sys/wait.h>
@@ -68,7 +71,8 @@ using pp::Target;
 // Targets of issue 6, on this project's 2-core machine.
 constexpr double kPassthroughTarget = 10e6;   // samples per second through the pass-through kernel, llvmpipe frag
 constexpr double kOverheadTarget = 0.25;      // the harness's share of a check's wall time
-constexpr double kCheckTarget = 90;           // seconds for the full default check
+constexpr double kColdCheckTarget = 45;       // seconds for the full default check, cold (issue 15)
+constexpr double kWarmCheckTarget = 20;       // and warm
 
 constexpr const char* kIdentity = R"(/* shadebook_bench/identity.glsl: a pass-through kernel, for shadebook bench check only.
  * use:      vec4 sb_benchIdentity(vec4 x)
@@ -622,13 +626,22 @@ json in_child(const harness::Config& c, const std::string& root, const Settings&
 
 // --- the check as a subprocess -----------------------------------------------------------------
 
-json measure_check(const std::string& scratch, bool quick) {
+// `cache`: the folder Mesa's shader cache is in for this run (MESA_SHADER_CACHE_DIR).
+json measure_check(const std::string& scratch, bool quick, const std::string& cache) {
   const std::string report = scratch + "/check.json";
   std::vector<std::string> argv{bench::self_exe(), "check", "--format", "json", "-o", report};
   if (quick) {  // a small check: the same machinery, one file's functions, few samples
     for (const char* a : {"--filter", "shadebook/lighting/lambert.glsl", "--samples", "1024"}) argv.push_back(a);
   }
+  const char* had_dir = std::getenv("MESA_SHADER_CACHE_DIR");
+  const char* had_off = std::getenv("MESA_SHADER_CACHE_DISABLE");
+  const std::string saved_dir = had_dir ? had_dir : "", saved_off = had_off ? had_off : "";
+  ::setenv("MESA_SHADER_CACHE_DIR", cache.c_str(), 1);
+  ::unsetenv("MESA_SHADER_CACHE_DISABLE");
   bench::Timed t = bench::run(argv);
+  if (had_dir) ::setenv("MESA_SHADER_CACHE_DIR", saved_dir.c_str(), 1);
+  else ::unsetenv("MESA_SHADER_CACHE_DIR");
+  if (had_off) ::setenv("MESA_SHADER_CACHE_DISABLE", saved_off.c_str(), 1);
   std::string shown = "shadebook";
   for (std::size_t i = 1; i < argv.size(); ++i) shown += " " + (argv[i] == report ? std::string("REPORT.json") : argv[i]);
   json out{{"command", shown}, {"full", !quick}, {"wall_s", t.wall_s}, {"cpu_s", t.cpu_s}, {"status", t.status},
@@ -648,7 +661,8 @@ json measure_check(const std::string& scratch, bool quick) {
   // what the worker does besides: results, JSON) against the driver's (contexts, compile, execute).
   double harness_w = 0, driver_w = 0, wall_w = 0;
   json phases = json::object();
-  for (const char* k : {"context_s", "compile_s", "execute_s", "generate_s", "upload_s", "readback_s", "compare_s", "wall_s"})
+  for (const char* k : {"context_s", "compile_s", "execute_s", "first_draw_s", "generate_s", "upload_s", "readback_s", "compare_s",
+                        "wall_s", "cpu_s"})
     phases[k] = 0.0;
   for (const auto& c : tm["configs"]) {
     for (auto& [k, v] : phases.items()) v = v.get<double>() + c.value(k, 0.0);
@@ -695,7 +709,7 @@ const json* find_passthrough(const json& d, const std::string& stage, const std:
   return nullptr;
 }
 
-json verdicts(const json& drivers, const json& check) {
+json verdicts(const json& drivers, const json& cold, const json& check) {
   json t = json::array();
   if (const json* d = find_driver(drivers, "egl", "llvmpipe"))
     if (const json* p = find_passthrough(*d, "frag")) {
@@ -714,18 +728,48 @@ json verdicts(const json& drivers, const json& check) {
   if (!check.contains("error")) {
     t.push_back(json{{"name", "harness overhead, share of the check's wall time"}, {"value", num(check, "harness_fraction")},
                      {"unit", "fraction"}, {"target", "< 25%"}, {"met", num(check, "harness_fraction") < kOverheadTarget}});
-    if (check.value("full", false))
-      t.push_back(json{{"name", "full default check"}, {"value", num(check, "wall_s")}, {"unit", "s"}, {"target", "< 90 s"},
-                       {"met", num(check, "wall_s") < kCheckTarget && check.value("status", -1) == 0}});
   }
+  auto full = [&](const json& run, const char* name, double target) {
+    if (run.contains("error") || !run.value("full", false)) return;
+    t.push_back(json{{"name", name}, {"value", num(run, "wall_s")}, {"unit", "s"},
+                     {"target", "< " + bench::fixed(target, 0) + " s"},
+                     {"met", num(run, "wall_s") < target && run.value("status", -1) == 0}});
+  };
+  full(cold, "full default check, cold (an empty shader cache)", kColdCheckTarget);
+  full(check, "full default check, warm (the cold run's cache)", kWarmCheckTarget);
   return t;
+}
+
+void check_text(std::ostringstream& o, const json& c) {
+  const json& w = c["worker_sums_s"];
+  o << fmt(num(c, "wall_s")) << " s wall, " << fmt(num(c, "cpu_s")) << " s CPU (exit " << c["status"] << ")\n"
+    << "  validator " << fmt(num(c, "validate_s"), 2) << " s, inputs and references " << fmt(num(c, "prepare_s"), 2)
+    << " s, workers side by side " << fmt(num(c, "run_isolated_s") - num(c, "prepare_s"), 2) << " s, start-up and report "
+    << fmt(num(c, "outside_run_s"), 2) << " s\n"
+    << "  worker seconds, summed: contexts " << fmt(num(w, "context_s"), 2) << ", compile " << fmt(num(w, "compile_s"), 2)
+    << ", execute " << fmt(num(w, "execute_s"), 2) << " (of which first draws " << fmt(num(w, "first_draw_s"), 2)
+    << ") (driver); generate " << fmt(num(w, "generate_s"), 2) << ", upload "
+    << fmt(num(w, "upload_s"), 2) << ", readback " << fmt(num(w, "readback_s"), 2) << ", compare " << fmt(num(w, "compare_s"), 2)
+    << " (harness), of " << fmt(num(w, "wall_s"), 2) << "\n"
+    << "  wall time: harness " << fmt(num(c, "harness_s"), 1) << " s (" << fmt(num(c, "harness_fraction") * 100) << "%), driver "
+    << fmt(num(c, "driver_s"), 1) << " s (" << fmt(num(c, "driver_fraction") * 100) << "%), validator "
+    << fmt(num(c, "validate_s"), 1) << " s (" << fmt(num(c, "validate_fraction") * 100) << "%)\n";
+  for (const auto& wk : c["workers"]) {
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "  %-16s %5.1f s wall, %5.1f s CPU: %4d programs, compile %5.2f s, execute %6.2f s (first draws %6.2f s)\n",
+                  wk.value("config", "?").c_str(), num(wk, "wall_s"), num(wk, "cpu_s"), wk.value("programs", 0), num(wk, "compile_s"),
+                  num(wk, "execute_s"), num(wk, "first_draw_s"));
+    o << line;
+  }
 }
 
 std::string text_report(const json& j) {
   std::ostringstream o;
   o << "shadebook bench check: " << j["cores"] << " cores, load average " << j["load_average_1min"].dump() << " at start, "
     << j["load_average_1min_end"].dump() << " at the end" << (j["quick"].get<bool>() ? " (--quick: reduced sample counts)" : "")
-    << "\nMesa's shader cache off in the measuring processes; medians of repeated runs\n\n";
+    << "\nMesa's shader cache off in the measuring processes; medians of repeated runs; the full check cold (an empty\n"
+       "shader cache) then warm (the cache the cold run left)\n\n";
   o << "targets\n";
   for (const auto& t : j["targets"]) {
     const std::string unit = t["unit"];
@@ -808,24 +852,15 @@ std::string text_report(const json& j) {
     }
     for (const auto& e : d["errors"]) o << "  error: " << e.get<std::string>() << "\n";
   }
-  const json& c = j["check"];
-  o << "\n" << c["command"].get<std::string>() << ": ";
-  if (c.contains("error")) {
-    o << c["error"].get<std::string>() << "\n";
-    return o.str();
+  for (const char* which : {"check_cold", "check"}) {
+    const json& c = j[which];
+    o << "\n" << c["command"].get<std::string>() << ", " << c.value("cache", "") << ": ";
+    if (c.contains("error")) {
+      o << c["error"].get<std::string>() << "\n";
+      continue;
+    }
+    check_text(o, c);
   }
-  const json& w = c["worker_sums_s"];
-  o << fmt(num(c, "wall_s")) << " s wall, " << fmt(num(c, "cpu_s")) << " s CPU (exit " << c["status"] << ")\n"
-    << "  validator " << fmt(num(c, "validate_s"), 2) << " s, inputs and references " << fmt(num(c, "prepare_s"), 2)
-    << " s, workers side by side " << fmt(num(c, "run_isolated_s") - num(c, "prepare_s"), 2) << " s, start-up and report "
-    << fmt(num(c, "outside_run_s"), 2) << " s\n"
-    << "  worker seconds, summed: contexts " << fmt(num(w, "context_s"), 2) << ", compile " << fmt(num(w, "compile_s"), 2)
-    << ", execute " << fmt(num(w, "execute_s"), 2) << " (driver); generate " << fmt(num(w, "generate_s"), 2) << ", upload "
-    << fmt(num(w, "upload_s"), 2) << ", readback " << fmt(num(w, "readback_s"), 2) << ", compare " << fmt(num(w, "compare_s"), 2)
-    << " (harness), of " << fmt(num(w, "wall_s"), 2) << "\n"
-    << "  wall time: harness " << fmt(num(c, "harness_s"), 1) << " s (" << fmt(num(c, "harness_fraction") * 100) << "%), driver "
-    << fmt(num(c, "driver_s"), 1) << " s (" << fmt(num(c, "driver_fraction") * 100) << "%), validator "
-    << fmt(num(c, "validate_s"), 1) << " s (" << fmt(num(c, "validate_fraction") * 100) << "%)\n";
   return o.str();
 }
 
@@ -914,10 +949,17 @@ int bench_check(Args args) {
     drivers.back()["seconds"] = seconds_since(t0);
   }
   j["drivers"] = drivers;
-  std::fprintf(stderr, "shadebook bench check: shadebook check%s\n", st.quick ? " (one file)" : "");
-  j["check"] = measure_check(scratch, st.quick);
+  // The check cold, then warm: Mesa's shader cache in a folder of the scratch one, empty at first.
+  const std::string cache = scratch + "/mesa-shader-cache";
+  fs::create_directories(cache, ec);
+  std::fprintf(stderr, "shadebook bench check: shadebook check%s, cold (an empty shader cache)\n", st.quick ? " (one file)" : "");
+  j["check_cold"] = measure_check(scratch, st.quick, cache);
+  j["check_cold"]["cache"] = "cold (an empty shader cache)";
+  std::fprintf(stderr, "shadebook bench check: shadebook check%s, warm\n", st.quick ? " (one file)" : "");
+  j["check"] = measure_check(scratch, st.quick, cache);
+  j["check"]["cache"] = "warm (the cache the cold run left)";
   j["load_average_1min_end"] = load();
-  j["targets"] = verdicts(drivers, j["check"]);
+  j["targets"] = verdicts(drivers, j["check_cold"], j["check"]);
   fs::remove_all(scratch, ec);
 
   const std::string text = json_out ? j.dump(2) + "\n" : text_report(j);
@@ -927,7 +969,7 @@ int bench_check(Args args) {
   }
   bool fatal = false;
   for (const auto& d : drivers) fatal |= d.contains("fatal");
-  return fatal || j["check"].contains("error") ? 1 : 0;
+  return fatal || j["check"].contains("error") || j["check_cold"].contains("error") ? 1 : 0;
 }
 
 }  // namespace shadebook::cli

@@ -12,9 +12,12 @@
 //   glslangValidator -E, once per file            median and mean per file
 //   shadebook include --out-dir, whole tree       one process, median of --repeat runs, peak memory
 //   glslangValidator -E, whole tree               one invocation, median of --repeat runs
+//   start-up, apart                               shadebook include of a small shader beside the floors,
+//                                                 /bin/true and a minimal C++ program (bench_support.hpp)
 // Ratios use medians (the machine is shared and noisy). Targets (the spine issue): once per file
 // at least 20x faster than the faster per-file peer; the whole tree at least 10x faster than
-// glslangValidator in one invocation; peak memory under 64 MiB.
+// glslangValidator in one invocation; peak memory under 64 MiB. Issue 15: the start-up of
+// `shadebook include` of a small shader within 1.25x the minimal C++ program's (CPU time).
 #include <unistd.h>
 
 #include <algorithm>
@@ -76,7 +79,7 @@ std::string json_whole(const Whole& w) {
 
 int bench_include(Args args) {
   bool json = false;
-  unsigned files = 650, repeat = 5, sample = 0;
+  unsigned files = 650, repeat = 5, sample = 0, rounds = 200;
   bool keep = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     auto number = [&](unsigned& out) {
@@ -92,15 +95,20 @@ int bench_include(Args args) {
       if (!number(repeat)) return usage_error("bench", "include: --repeat needs a positive number");
     } else if (args[i] == "--sample") {
       if (!number(sample)) return usage_error("bench", "include: --sample needs a positive number");
+    } else if (args[i] == "--startup-rounds") {
+      if (!number(rounds)) return usage_error("bench", "include: --startup-rounds needs a positive number");
     } else if (args[i] == "--keep") {
       keep = true;
     } else if (args[i] == "-h" || args[i] == "--help") {
       std::puts(
-          "usage: shadebook bench include [--format text|json] [--files N] [--sample N] [--repeat R] [--keep]\n\n"
+          "usage: shadebook bench include [--format text|json] [--files N] [--sample N] [--repeat R]\n"
+          "                               [--startup-rounds S] [--keep]\n\n"
           "Flattens every file of a synthetic include tree (N files, default 650) as a root with\n"
           "shadebook include, glslc -E and glslangValidator -E, once per file (--sample N: only N of the\n"
           "files, evenly spaced, for the per-file runs), and the whole tree in one process (R runs,\n"
-          "default 5); prints medians, ratios and peak memory. --keep leaves the tree in /tmp and says where.");
+          "default 5); prints medians, ratios and peak memory. Start-up apart: shadebook include of a small\n"
+          "shader beside /bin/true and a minimal C++ program, S interleaved runs each (default 200), CPU\n"
+          "and wall medians. --keep leaves the tree in /tmp and says where.");
       return 0;
     } else {
       return usage_error("bench", "include: unknown option '" + args[i] + "'");
@@ -169,6 +177,17 @@ int bench_include(Args args) {
       if (tm.status != 0) w->status = tm.status;
     }
   }
+  // Start-up, apart: what a build system pays per file before any preprocessing.
+  const std::string small = scratch + "/small.glsl";
+  err = io::atomic_write(small, "#version 330\nfloat sb_benchSmall(float x) { return 2.0 * x; }\n");
+  if (!err.empty()) {
+    std::fprintf(stderr, "shadebook bench include: error: %s\n", err.c_str());
+    return 1;
+  }
+  const bench::Startup up = bench::startup({{"shadebook include small.glsl (two lines)", {exe, "include", small}}}, static_cast<int>(rounds));
+  const double up_ratio = up.floor() ? up.rows.back().cpu_ms / up.floor()->cpu_ms : 0;
+  const bool up_met = up.floor() && up_ratio <= 1.25 && up.rows.back().failures == 0;
+
   std::error_code ec;
   if (keep) std::fprintf(stderr, "shadebook bench include: the tree is in %s\n", scratch.c_str());
   else fs::remove_all(scratch, ec);
@@ -190,7 +209,9 @@ int bench_include(Args args) {
           bench::fixed(per_file_ratio, 2) + ", \"whole_tree_vs_glslangValidator\": " + bench::fixed(whole_ratio, 2) +
           "},\n  \"peak_rss_mib\": " + bench::fixed(peak_mib, 2) + ",\n  \"targets\": {\"per_file_20x\": " +
           (per_file_met ? "true" : "false") + ", \"whole_tree_10x\": " + (whole_met ? "true" : "false") +
-          ", \"memory_under_64_mib\": " + (memory_met ? "true" : "false") + "}\n}\n";
+          ", \"memory_under_64_mib\": " + (memory_met ? "true" : "false") +
+          ", \"startup_within_1_25x_cxx_floor\": " + (up_met ? "true" : "false") + "},\n  \"startup\": " +
+          bench::startup_json(up) + ",\n  \"startup_over_cxx_floor\": " + bench::fixed(up_ratio, 3) + "\n}\n";
   } else {
     auto row = [](const std::string& what, const std::string& value) {
       std::string s = "  " + what;
@@ -212,6 +233,10 @@ int bench_include(Args args) {
     out += row("ratio", bench::fixed(whole_ratio, 1) + "x  (target 10x: " + (whole_met ? "met" : "NOT met") + ")");
     out += "\n" + row("peak memory of shadebook", bench::fixed(peak_mib, 1) + " MiB  (target < 64 MiB: " +
                                                    (memory_met ? "met" : "NOT met") + ")");
+    out += "\n" + bench::startup_text(up);
+    out += row("start-up of include vs the C++ floor", up.floor() ? bench::fixed(up_ratio, 2) + "x CPU  (target <= 1.25x: " +
+                                                             std::string(up_met ? "met" : "NOT met") + ")"
+                                                       : std::string("no C++ floor beside the program"));
   }
   std::fputs(out.c_str(), stdout);
   return sb.failures || sb_all.status ? 1 : 0;

@@ -12,6 +12,9 @@
 //   batch          glslangValidator -t given every GL-target unit in one invocation; vk450 is left
 //                  out of this one because glslangValidator -V links all its inputs into one module
 //                  (so shadebook is timed on the six GL targets for this ratio).
+//   start-up       apart, beside the floors (/bin/true, a minimal C++ program: bench_support.hpp):
+//                  shadebook validate --help (the program's start-up) and one small file for one
+//                  target (what a build system pays per file and target).
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -64,6 +67,7 @@ struct Figures {
   std::string name;
   std::size_t files = 0, units = 0, gl_units = 0;
   double shadebook_s = 0, shadebook_gl_s = 0, shadebook_full_s = 0, shadebook_full_cpu = 0;
+  double shadebook_gl_threads_s = 0, shadebook_gl_threads_cpu = 0;  // --workers threads: one process
   double shadebook_cpu = 0, shadebook_gl_cpu = 0, per_invocation_cpu = 0, batch_cpu = 0;  // user + system
   int shadebook_status = 0;
   double per_invocation_s = 0;  // total, scaled when sampled
@@ -114,6 +118,9 @@ Figures measure(const std::string& name, const std::string& folder, const std::v
                              &fg.shadebook_status, &fg.shadebook_cpu);
   fg.shadebook_gl_s = run_timed(split_args({exe, "validate", "--targets", "gl110,gl120,gl330,gl450,es100,es300", "--no-lint", "-j", j},
                                            split_args(inc, {folder})), nullptr, &fg.shadebook_gl_cpu);
+  fg.shadebook_gl_threads_s =
+      run_timed(split_args({exe, "validate", "--targets", "gl110,gl120,gl330,gl450,es100,es300", "--no-lint", "-j", j, "--workers", "threads"},
+                           split_args(inc, {folder})), nullptr, &fg.shadebook_gl_threads_cpu);
 
   // The plain path (every unit the whole flattened closure), to show what reusing included bodies buys.
   fg.shadebook_full_s = run_timed(split_args({exe, "validate", "--full-closures", "--targets", "all", "--no-lint", "-j", j},
@@ -164,6 +171,7 @@ int bench_validate(Args args) {
   bool json = false;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   double budget = 120;
+  unsigned rounds = 100;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--format" && i + 1 < args.size() && (args[i + 1] == "json" || args[i + 1] == "text")) {
       json = args[++i] == "json";
@@ -171,11 +179,15 @@ int bench_validate(Args args) {
       jobs = static_cast<unsigned>(std::atoi(args[++i].c_str()));
     } else if (args[i] == "--budget" && i + 1 < args.size() && std::atof(args[i + 1].c_str()) > 0) {
       budget = std::atof(args[++i].c_str());
+    } else if (args[i] == "--startup-rounds" && i + 1 < args.size() && std::atoi(args[i + 1].c_str()) > 0) {
+      rounds = static_cast<unsigned>(std::atoi(args[++i].c_str()));
     } else if (args[i] == "-h" || args[i] == "--help") {
-      std::puts("usage: shadebook bench validate [--format text|json] [-j N] [--budget SECONDS]\n\n"
+      std::puts("usage: shadebook bench validate [--format text|json] [-j N] [--budget SECONDS] [--startup-rounds S]\n\n"
                 "Times shadebook validate over the library and a synthetic include tree, all targets, against\n"
                 "glslangValidator once per file and target (sampled and scaled past --budget, default 120 s)\n"
-                "and glslangValidator -t over all GL-target units in one invocation.");
+                "and glslangValidator -t over all GL-target units in one invocation. Start-up apart: shadebook\n"
+                "validate --help and one small file for one target, beside /bin/true and a minimal C++ program,\n"
+                "S interleaved runs each (default 100), CPU and wall medians.");
       return 0;
     } else {
       return usage_error("bench", "validate: unknown option '" + args[i] + "'");
@@ -198,6 +210,17 @@ int bench_validate(Args args) {
   const std::string lib = pp::library_glsl_dir();
   if (!lib.empty() && fs::is_directory(lib + "/shadebook")) all.push_back(measure("library", lib + "/shadebook", {}, scratch, jobs, budget));
   all.push_back(measure("synthetic", tree + "/synthetic", {tree}, scratch, jobs, budget));
+  // Start-up, apart.
+  const std::string small = scratch + "/small.glsl";
+  if (auto e = io::atomic_write(small, "/* small.glsl: one function.\n * targets: gl330 */\nfloat sb_benchSmall(float x) { return 2.0 * x; }\n");
+      !e.empty()) {
+    std::fprintf(stderr, "shadebook bench validate: error: %s\n", e.c_str());
+    return 1;
+  }
+  const bench::Startup up = bench::startup({{"shadebook validate --help", {self_exe(), "validate", "--help"}},
+                                            {"shadebook validate small.glsl (one function, gl330)",
+                                             {self_exe(), "validate", "--no-lint", small}}},
+                                           static_cast<int>(rounds));
   std::error_code ec;
   fs::remove_all(scratch, ec);
 
@@ -213,6 +236,7 @@ int bench_validate(Args args) {
              ", \"units\": " + std::to_string(f.units) + ", \"gl_units\": " + std::to_string(f.gl_units) +
              ",\n     \"shadebook_s\": " + fmt(f.shadebook_s, 4) + ", \"shadebook_status\": " + std::to_string(f.shadebook_status) +
              ", \"shadebook_gl_targets_s\": " + fmt(f.shadebook_gl_s, 4) +
+             ", \"shadebook_gl_targets_threads_s\": " + fmt(f.shadebook_gl_threads_s, 4) +
              ", \"shadebook_full_closures_s\": " + fmt(f.shadebook_full_s, 4) +
              ",\n     \"glslang_per_invocation_s\": " + fmt(f.per_invocation_s, 4) + ", \"per_invocation_sampled\": " +
              std::to_string(f.sampled) + ", \"per_invocation_scaled\": " + (f.sampled < f.units ? "true" : "false") +
@@ -220,13 +244,15 @@ int bench_validate(Args args) {
              ",\n     \"glslang_batch_gl_targets_s\": " + fmt(f.batch_s, 4) + ", \"batch_status\": " + std::to_string(f.batch_status) +
              ",\n     \"ratio_vs_per_invocation\": " + fmt(f.per_invocation_s / f.shadebook_s, 2) +
              ", \"ratio_vs_batch\": " + fmt(f.batch_s / f.shadebook_gl_s, 2) +
+             ", \"ratio_vs_batch_threads\": " + fmt(f.batch_s / f.shadebook_gl_threads_s, 2) +
              ",\n     \"cpu_s\": {\"shadebook\": " + fmt(f.shadebook_cpu, 4) + ", \"shadebook_gl_targets\": " + fmt(f.shadebook_gl_cpu, 4) +
+             ", \"shadebook_gl_targets_threads\": " + fmt(f.shadebook_gl_threads_cpu, 4) +
              ", \"shadebook_full_closures\": " + fmt(f.shadebook_full_cpu, 4) +
              ", \"glslang_per_invocation\": " + fmt(f.per_invocation_cpu, 4) + ", \"glslang_batch_gl_targets\": " + fmt(f.batch_cpu, 4) +
              "}, \"cpu_ratio_vs_per_invocation\": " + fmt(f.per_invocation_cpu / f.shadebook_cpu, 2) +
              ", \"cpu_ratio_vs_batch\": " + fmt(f.batch_cpu / f.shadebook_gl_cpu, 2) + "}";
     }
-    out += "\n  ]\n}\n";
+    out += "\n  ],\n  \"startup\": " + bench::startup_json(up) + "\n}\n";
   } else {
     out = "shadebook bench validate: " + std::to_string(std::thread::hardware_concurrency()) + " cores, -j " +
           std::to_string(jobs) + ", all seven targets, load average " + load + "\n";
@@ -240,15 +266,18 @@ int bench_validate(Args args) {
              (f.sampled < f.units ? "  (sampled " + std::to_string(f.sampled) + " of " + std::to_string(f.units) + ", scaled)" : "") +
              "\n";
       out += "  ratio                                              " + fmt(f.per_invocation_s / f.shadebook_s, 1) + "x\n";
-      out += "  shadebook validate (six GL targets)                " + fmt(f.shadebook_gl_s) + " s\n";
+      out += "  shadebook validate (six GL targets)                " + fmt(f.shadebook_gl_s) + " s (worker processes; threads: " +
+             fmt(f.shadebook_gl_threads_s) + " s)\n";
       out += "  glslangValidator -t, " + std::to_string(f.gl_units) + " GL units in one invocation   " + fmt(f.batch_s) + " s" +
              (f.batch_status ? " (exit " + std::to_string(f.batch_status) + ")" : "") + "\n";
-      out += "  ratio                                              " + fmt(f.batch_s / f.shadebook_gl_s, 1) + "x\n";
+      out += "  ratio                                              " + fmt(f.batch_s / f.shadebook_gl_s, 1) + "x (threads: " +
+             fmt(f.batch_s / f.shadebook_gl_threads_s, 1) + "x)\n";
       out += "  CPU seconds (user + system): shadebook " + fmt(f.shadebook_cpu) + " / " + fmt(f.shadebook_gl_cpu) +
              " (GL), per invocation " + fmt(f.per_invocation_cpu) + ", batch " + fmt(f.batch_cpu) + "; ratios " +
              fmt(f.per_invocation_cpu / f.shadebook_cpu, 1) + "x and " + fmt(f.batch_cpu / f.shadebook_gl_cpu, 1) + "x\n";
     }
     out += "\n(vk450 is not in the batch figure: glslangValidator -V links all its inputs into one module.)\n";
+    out += "\n" + bench::startup_text(up);
   }
   std::fputs(out.c_str(), stdout);
   return 0;

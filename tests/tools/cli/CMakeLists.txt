@@ -31,3 +31,9 @@ find_package(nlohmann_json CONFIG REQUIRED)
 shadebook_test(bench_check_test SOURCES bench_check_test.cpp LIBS nlohmann_json::nlohmann_json LABELS gl)
 add_dependencies(bench_check_test shadebook)
 target_compile_definitions(bench_check_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+
+# shadebook bench include: start-up apart, beside /bin/true and the minimal C++ program
+# (shadebook-startup-floor, built beside the program); never a timed assertion.
+shadebook_test(bench_startup_test SOURCES bench_startup_test.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(bench_startup_test shadebook shadebook-startup-floor)
+target_compile_definitions(bench_startup_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")

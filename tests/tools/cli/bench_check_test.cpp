@@ -122,6 +122,20 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
     EXPECT_TRUE(positive(c["worker_sums_s"], k, "check workers"));
   EXPECT_GE(c["workers"].size(), 4u);  // egl and osmesa, llvmpipe and softpipe (and vendor where there is one)
 
+  for (const auto& w : c["workers"]) {
+    EXPECT_TRUE(positive(w, "cpu_s", "check worker " + w.value("config", "?")));
+    EXPECT_TRUE(positive(w, "first_draw_s", "check worker " + w.value("config", "?")));
+  }
+
+  // The same check cold first (Mesa's shader cache in an empty folder), then warm from its cache.
+  const json& cold = j["check_cold"];
+  ASSERT_FALSE(cold.contains("error")) << cold["error"];
+  EXPECT_EQ(cold["status"], 0);
+  EXPECT_EQ(cold["command"], c["command"]);
+  EXPECT_THAT(cold.value("cache", ""), HasSubstr("cold"));
+  EXPECT_THAT(c.value("cache", ""), HasSubstr("warm"));
+  for (const char* k : {"wall_s", "cpu_s", "harness_s", "driver_s"}) EXPECT_TRUE(positive(cold, k, "cold check"));
+
   // The targets, each with its figure and whether it is met.
   std::set<std::string> names;
   for (const auto& t : j["targets"]) {
