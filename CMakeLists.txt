@@ -40,8 +40,9 @@ endif()
 if(SHADEBOOK_INSTALL)
   include(CMakePackageConfigHelpers)
   install(DIRECTORY glsl/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook/glsl)
-  # The driver deviations shadebook check knows about, beside the library it checks.
-  install(FILES harness/known_deviations.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook)
+  # The driver deviations shadebook check knows about, beside the library it checks, and the cost
+  # table check --shard deals its shares by (shadebook bench check --costs-out).
+  install(FILES harness/known_deviations.txt harness/check_costs.json DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook)
   install(TARGETS shadebook_glsl EXPORT shadebookTargets)
   install(EXPORT shadebookTargets NAMESPACE shadebook:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shadebook)
   configure_package_config_file(cmake/shadebookConfig.cmake.in

@@ -240,6 +240,7 @@ std::string report_json(const std::vector<Result>& results, const RunInfo& info)
   j["glsl"] = info.glsl_root;
   j["seconds"] = info.seconds;
   j["notes"] = info.notes;
+  if (!info.shard.empty()) j["shard"] = nlohmann::json::parse(info.shard);
   if (info.timings) {
     j["timings"] = to_json(*info.timings);
     j["timings"]["validate_s"] = info.validate_seconds;

@@ -58,6 +58,10 @@ bool matches(const std::vector<std::string>& filters, const Function& fn) {
   return false;
 }
 
+bool selected(const RunOptions& o, const Function& fn) {
+  return matches(o.filters, fn) && (o.only_units.empty() || o.only_units.count(fn.file + "|" + fn.sig.key()) != 0);
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -120,7 +124,7 @@ Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o) {
 PreparedSet prepare_all(const Library& lib, const RunOptions& o) {
   std::vector<const Function*> fns;
   for (const Function* f : lib.functions())
-    if (matches(o.filters, *f)) fns.push_back(f);
+    if (selected(o, *f)) fns.push_back(f);
   // Each function's inputs and references depend on it and the seed alone: one thread per core,
   // before any worker forks (threads end here), the same set whatever the thread count.
   std::vector<Prepared> done(fns.size());
@@ -145,7 +149,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
   tm.config = c.name();
   std::vector<const Function*> fns;
   for (const Function* f : lib.functions())
-    if (matches(o.filters, *f)) fns.push_back(f);
+    if (selected(o, *f)) fns.push_back(f);
   std::vector<Result> results;
 
   std::unique_ptr<Backend> backend;

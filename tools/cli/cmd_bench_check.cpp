@@ -871,9 +871,35 @@ json load() {
 }
 
 struct BenchCheck {
-  std::string format = "text", output;
+  std::string format = "text", output, costs_out;
   bool quick = false;
 };
+
+// The cost table `shadebook check --shard K/N` deals its shares by (tools/cli/check_shard.cpp):
+// per EGL driver, each library function's measured compile and first draw, and its time per
+// sample through Executor::run (upload, execute, readback), as "file|signature key".
+json cost_table(const json& drivers, const json& load_start, const json& load_end, bool quick) {
+  json by_driver = json::object();
+  for (const auto& d : drivers) {
+    if (d.value("backend", "") != "egl" || !d.contains("functions")) continue;
+    json fns = json::object();
+    for (const auto& f : d["functions"]) {
+      if (f.contains("error") || !f.contains("compile_ms") || !f.contains("ns_per_sample")) continue;
+      fns[f["file"].get<std::string>() + "|" + f["key"].get<std::string>()] =
+          json{{"compile_s", (f["compile_ms"].get<double>() + f.value("first_draw_ms", 0.0)) / 1e3},
+               {"sample_s", f["ns_per_sample"].get<double>() / 1e9}};
+    }
+    by_driver[d.value("driver", "?")] = fns;
+  }
+  return json{{"tool", "shadebook bench check"},
+              {"format", "shadebook check costs"},
+              {"version", 1},
+              {"command", std::string("shadebook bench check") + (quick ? " --quick" : "") + " --costs-out FILE"},
+              {"cores", std::thread::hardware_concurrency()},
+              {"load_average_1min", load_start},
+              {"load_average_1min_end", load_end},
+              {"drivers", by_driver}};
+}
 
 int bench_check(const BenchCheck& o) {
   const bool json_out = o.format == "json";
@@ -923,6 +949,14 @@ int bench_check(const BenchCheck& o) {
     drivers.back()["seconds"] = seconds_since(t0);
   }
   j["drivers"] = drivers;
+  if (!o.costs_out.empty()) {
+    if (std::string err = io::atomic_write(o.costs_out, cost_table(drivers, j["load_average_1min"], load(), st.quick).dump(1) + "\n");
+        !err.empty()) {
+      std::fprintf(stderr, "shadebook bench check: error: %s\n", err.c_str());
+      return 1;
+    }
+    std::fprintf(stderr, "shadebook bench check: the cost table for check --shard is in %s\n", o.costs_out.c_str());
+  }
   // The check cold, then warm: Mesa's shader cache in a folder of the scratch one, empty at first.
   const std::string cache = scratch + "/mesa-shader-cache";
   fs::create_directories(cache, ec);
@@ -950,18 +984,23 @@ int bench_check(const BenchCheck& o) {
 
 Runner define_bench_check(Definition& d) {
   auto o = std::make_shared<BenchCheck>();
-  d.usage("shadebook bench check [--format text|json] [--quick] [-o FILE]");
+  d.usage("shadebook bench check [--format text|json] [--quick] [-o FILE] [--costs-out FILE]");
   d.description(
       "Measures the harness per driver (EGL llvmpipe and softpipe; OSMesa's context creation and\n"
       "pass-through kernel): context creation, shader compile time per kernel, samples per second through\n"
       "a pass-through kernel in each stage and through every library function, the library's lighting\n"
       "functions against the notes' formulas (and Blinn-Phong against Phong), then runs the full default\n"
-      "`shadebook check --format json` and splits its wall time between the harness and the driver.\n"
-      "Targets (issue 6): >= 10 M samples/s pass-through on llvmpipe, harness overhead < 25% of a\n"
-      "check, the full check < 90 s. About three minutes.");
+      "`shadebook check --format json` twice, cold (an empty shader cache) then warm, and splits its wall\n"
+      "time between the harness and the driver. Targets (issues 6 and 15): >= 10 M samples/s pass-through\n"
+      "on llvmpipe, harness overhead < 25% of a check, the full check cold < 45 s and warm < 20 s.");
   d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
   d.flag("--quick", o->quick, "reduced sample counts and a one-file check instead of the full one (seconds; for tests)");
   d.output(o->output, "write the report to FILE (default: standard output)");
+  d.output(o->costs_out,
+           "also write the cost table shadebook check --shard deals its shares by\n"
+           "(each library function's compile and per-sample time, per driver;\n"
+           "harness/check_costs.json is one)",
+           "--costs-out");
   return [o] { return bench_check(*o); };
 }
 

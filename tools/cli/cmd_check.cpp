@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "reports.hpp"
 #include "shadebook/harness/report.hpp"
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -25,7 +26,7 @@ namespace shadebook::cli {
 namespace {
 
 struct Cli {
-  std::string backend = "all", driver = "all", format = "text", output, glsl, known_file;
+  std::string backend = "all", driver = "all", format = "text", output, glsl, known_file, shard, costs;
   std::vector<std::string> stages;
   bool strict = false, no_validate = false;
   harness::RunOptions o;
@@ -72,16 +73,38 @@ int run_check(Cli& cli) {
   }
   if (strict) known_file.clear();
   std::vector<harness::KnownFailure> known;
+  std::string known_text;
   if (!known_file.empty()) {
     std::ifstream in(known_file);
     if (!in) return usage_error("check", "cannot read --known file '" + known_file + "'");
     std::stringstream ss;
     ss << in.rdbuf();
+    known_text = ss.str();
     std::vector<std::string> bad;
-    known = harness::parse_known_failures(ss.str(), &bad);
+    known = harness::parse_known_failures(known_text, &bad);
     if (!bad.empty()) return usage_error("check", known_file + ": " + bad.front());
   }
   o.glsl_root = glsl;
+  // --shard K/N: checked before anything runs; the share is dealt once the cells are known.
+  shard::Spec spec;
+  nlohmann::json costs;
+  std::string cost_source = "estimates (no cost table)";
+  if (!cli.shard.empty()) {
+    std::string why;
+    auto s = shard::parse(cli.shard, why);
+    if (!s) return usage_error("check", "--shard " + why);
+    spec = *s;
+    std::string file = !cli.costs.empty() ? cli.costs : check_shard::default_costs_file(glsl);
+    if (!file.empty()) {
+      if (std::string err = check_shard::load_costs(file, costs); !err.empty()) {
+        std::fprintf(stderr, "shadebook check: %s\n", err.c_str());
+        return 2;
+      }
+      cost_source = "the cost table " + (cli.costs.empty() ? std::string("shipped beside the library") : file);
+    }
+  } else if (!cli.costs.empty()) {
+    return usage_error("check", "--costs is for --shard K/N");
+  }
 
   double validate_seconds = 0;
   if (validate) {
@@ -124,6 +147,14 @@ int run_check(Cli& cli) {
     if (!harness::has_vendor_device(&name)) info.notes.push_back("no hardware EGL device: Mesa's drivers only");
   }
   if (configs.empty()) return usage_error("check", "no configuration matches --backend " + backend + " --driver " + driver);
+  if (spec.active()) {
+    check_shard::Plan plan;
+    if (std::string err = check_shard::plan(spec, lib, o, configs, costs, cost_source, known_text, strict, plan); !err.empty())
+      return usage_error("check", err);
+    o.only_units = plan.only;
+    info.shard = plan.shard;
+    info.notes.push_back(plan.note);
+  }
 
   const bool tty = ::isatty(2) != 0;
   if (tty) {
@@ -140,23 +171,31 @@ int run_check(Cli& cli) {
   info.timings = &stats;
   info.validate_seconds = validate_seconds;
 
+  return write_check_report(results, info, format, output);
+}
+
+}  // namespace
+
+int write_check_report(const std::vector<harness::Result>& results, const harness::RunInfo& info, const std::string& format,
+                       const std::string& output, const char* command) {
   std::string text = format == "json" ? harness::report_json(results, info)
                      : format == "md" ? harness::report_markdown(results, info)
                      : format == "html" ? harness::report_html(results, info)
                                         : harness::report_text(results, info);
   std::string err = io::atomic_write(output.empty() ? "-" : output, text);
   if (!err.empty()) {
-    std::fprintf(stderr, "shadebook check: error: %s\n", err.c_str());
+    std::fprintf(stderr, "shadebook %s: error: %s\n", command, err.c_str());
     return 1;
   }
   harness::Summary s = harness::summarize(results);
   if (!output.empty() || format != "text") {
-    std::fprintf(stderr, "shadebook check: %zu of %zu cells pass, %zu fail, %zu known failures, %zu errors (seed %llu)\n",
-                 s.passed, s.cells - s.unsupported, s.failed, s.known, s.errors, static_cast<unsigned long long>(o.seed));
+    std::fprintf(stderr, "shadebook %s: %zu of %zu cells pass, %zu fail, %zu known failures, %zu errors (seed %llu)\n", command,
+                 s.passed, s.cells - s.unsupported, s.failed, s.known, s.errors, static_cast<unsigned long long>(info.seed));
   }
   return s.ok() ? 0 : 1;
 }
 
+namespace {
 
 Runner define(Definition& d) {
   auto cli = std::make_shared<Cli>();
@@ -193,6 +232,14 @@ Runner define(Definition& d) {
          Complete::file);
   d.flag("--strict", cli->strict, "known deviations fail the check too");
   d.flag("--no-validate", cli->no_validate, "skip the validator (glslang for every claimed target, and the lint)");
+  d.text("--shard", cli->shard, "K/N",
+         "run shard K of N: a share of the functions (all their cells), dealt by\n"
+         "measured cost, the same on every machine; its JSON report joins the others'\n"
+         "with shadebook report merge (a CI job matrix: docs/sharding.md)");
+  d.text("--costs", cli->costs, "FILE",
+         "--shard's cost table (shadebook bench check --costs-out FILE; default: the\n"
+         "table shipped beside the library, harness/check_costs.json)",
+         Complete::file);
   d.footer("exit status: 0 every cell passes, 1 any failure or error (or nothing could run), 2 usage errors");
   return [cli] { return run_check(*cli); };
 }

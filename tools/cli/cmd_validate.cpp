@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "reports.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
@@ -22,7 +23,7 @@ namespace {
 struct Cli {
   validate::Options o;
   std::vector<std::string> paths, targets, defines;
-  std::string format = "text", output, depfile, dep_target;
+  std::string format = "text", output, depfile, dep_target, shard, costs;
   bool matrix = false, md = false, full_closures = false, no_lint = false;
 };
 
@@ -68,10 +69,35 @@ int run(Cli& cli) {
       return usage_error("validate", "-o " + output + ": folder '" + dir + "' is not writable");
   }
   o.matrix = matrix;
+  shard::Spec spec;
+  if (!cli.shard.empty()) {
+    std::string why;
+    auto s = shard::parse(cli.shard, why);
+    if (!s) return usage_error("validate", "--shard " + why);
+    spec = *s;
+  } else if (!cli.costs.empty()) {
+    return usage_error("validate", "--costs is for --shard K/N");
+  }
 
   std::vector<pp::Diagnostic> input_errors;
   std::vector<std::string> files = validate::collect(paths, input_errors);
+  // --shard K/N: this shard's files (and the paths that were not there, in shard 1).
+  validate_shard::Plan share;
+  std::string strip;  // the matrix's paths are shown without the one folder given
+  if (matrix && paths.size() == 1) strip = paths[0].back() == '/' ? paths[0] : paths[0] + "/";
+  if (spec.active()) {
+    if (std::string err = validate_shard::plan(spec, input_errors, files, o, cli.costs, strip, share); !err.empty()) {
+      if (err.find(": error: ") != std::string::npos) {  // a --costs file that is not a report
+        std::fprintf(stderr, "shadebook validate: %s\n", err.c_str());
+        return 2;
+      }
+      return usage_error("validate", err);
+    }
+    files = share.mine;
+    if (!share.errors_mine) input_errors.clear();
+  }
   validate::Report r = validate::run(files, o);
+  r.shard = share.shard;
   // Paths that were not there, or folders without shaders, are failures of the run too.
   for (auto it = input_errors.rbegin(); it != input_errors.rend(); ++it) {
     validate::FileReport fr;
@@ -95,10 +121,16 @@ int run(Cli& cli) {
     }
   }
 
+  // --matrix --format json: that run's JSON report (a shard's, for report merge --format md).
+  return write_validate_report(r, matrix && format != "json" ? "md" : format, output, strip);
+}
+
+}  // namespace
+
+int write_validate_report(const validate::Report& r, const std::string& format, const std::string& output, const std::string& strip,
+                          const char* command) {
   std::string report;
-  if (matrix) {
-    std::string strip;
-    if (paths.size() == 1) strip = paths[0].back() == '/' ? paths[0] : paths[0] + "/";
+  if (format == "md") {
     report = validate::format_matrix(r, strip);
   } else if (format == "json") {
     report = validate::format_json(r);
@@ -107,24 +139,26 @@ int run(Cli& cli) {
   } else if (format == "sarif") {
     report = validate::format_sarif(r);
   }
-  if (format == "text" && !matrix) {
+  if (format == "text") {
     std::string diags = validate::format_text(r), summary = validate::format_summary(r);
     if (output.empty()) {
       std::fputs(diags.c_str(), stderr);  // findings to stderr, the result to stdout
       std::fputs(summary.c_str(), stdout);
     } else if (auto err = io::atomic_write(output, diags + summary); !err.empty()) {
-      std::fprintf(stderr, "shadebook validate: error: %s\n", err.c_str());
+      std::fprintf(stderr, "shadebook %s: error: %s\n", command, err.c_str());
       return 2;
     }
   } else {
     if (auto err = io::atomic_write(output.empty() ? "-" : output, report); !err.empty()) {
-      std::fprintf(stderr, "shadebook validate: error: %s\n", err.c_str());
+      std::fprintf(stderr, "shadebook %s: error: %s\n", command, err.c_str());
       return 2;
     }
-    if (matrix || !output.empty()) std::fputs(validate::format_text(r).c_str(), stderr);
+    if (format == "md" || !output.empty()) std::fputs(validate::format_text(r).c_str(), stderr);
   }
   return r.passed() ? 0 : 1;
 }
+
+namespace {
 
 Runner define(Definition& d) {
   auto cli = std::make_shared<Cli>();
@@ -174,9 +208,17 @@ Runner define(Definition& d) {
            "given whole targets, so that glslang builds their built-in tables\n"
            "side by side; threads: N threads in one process. The same report.",
            "kind of workers", "W");
+  d.text("--shard", cli->shard, "K/N",
+         "check shard K of N: a share of the files, dealt by cost (--costs, else\n"
+         "each file's size and targets), the same on every machine; its JSON report\n"
+         "joins the others' with shadebook report merge (docs/sharding.md)");
+  d.text("--costs", cli->costs, "REPORT.json",
+         "--shard's costs: the seconds an earlier JSON report of validate measured\n"
+         "per file (unsharded or merged)",
+         Complete::file);
   d.flag("--matrix", cli->matrix,
          "print the portability matrix (file x target: pass / fail / not\n"
-         "claimed) as a Markdown table");
+         "claimed) as a Markdown table (with --format json: that run's JSON)");
   d.positionals("PATH", cli->paths);
   d.footer("exit status: 0 all passed, 1 a file failed (or could not be read), 2 usage errors");
   return [cli] { return run(*cli); };

@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 find_package(glslang CONFIG REQUIRED)
 find_package(SPIRV-Tools CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)  # report.cpp reads JSON reports back (header-only)
 add_library(shadebook_validate STATIC src/validate.cpp src/glslang_unit.cpp src/lint.cpp src/reuse.cpp src/report.cpp src/synthetic.cpp)
 add_library(shadebook::validate ALIAS shadebook_validate)
 shadebook_warnings(shadebook_validate)
@@ -10,7 +11,7 @@ target_include_directories(shadebook_validate PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(shadebook_validate PUBLIC shadebook::preprocess
-  PRIVATE shadebook::io glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static)
+  PRIVATE shadebook::io $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static)
 set_target_properties(shadebook_validate PROPERTIES EXPORT_NAME validate POSITION_INDEPENDENT_CODE ON)
 if(SHADEBOOK_INSTALL)
   install(TARGETS shadebook_validate EXPORT shadebookTargets)

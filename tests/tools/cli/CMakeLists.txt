@@ -48,3 +48,11 @@ target_compile_definitions(cli_conventions_test PRIVATE SHADEBOOK_EXE="$<TARGET_
 # and enumerated values complete (tests/tools/cli/completion_test.sh sources it in bash).
 add_test(NAME cli.bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:shadebook>)
 set_tests_properties(cli.bash_completion PROPERTIES LABELS cli)
+
+# Sharding (tools/cli/shard.cpp, check_shard.cpp, validate_shard.cpp) and report merge: the shares
+# (unit tests of shard.cpp), three shards merged against the unsharded run for validate (every
+# format) and a small check, and every bad input. The check's cases make GL contexts: label gl.
+shadebook_test(shard_test SOURCES shard_test.cpp ${PROJECT_SOURCE_DIR}/tools/cli/shard.cpp
+  LIBS shadebook::io nlohmann_json::nlohmann_json LABELS gl)
+add_dependencies(shard_test shadebook)
+target_compile_definitions(shard_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")

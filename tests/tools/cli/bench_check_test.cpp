@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -46,7 +48,10 @@ const json* stage(const json& driver, const std::string& s, const std::string& g
 }
 
 TEST(BenchCheck, QuickReportHasEveryFigure) {
-  const Output r = shadebook("bench check --quick --format json");
+  const std::string costs = SHADEBOOK_BINARY_DIR "/test-scratch/bench-check-costs.json";
+  std::filesystem::create_directories(SHADEBOOK_BINARY_DIR "/test-scratch");
+  std::remove(costs.c_str());
+  const Output r = shadebook("bench check --quick --format json --costs-out '" + costs + "'");
   ASSERT_EQ(r.rc, 0) << r.out;
   const json j = json::parse(r.out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << r.out;
@@ -148,6 +153,23 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
     for (const char* form : {"H per sample", "H given"})
       EXPECT_TRUE(names.count(std::string("Blinn-Phong (") + form + ") cheaper than Phong, " + driver)) << form << driver;
   EXPECT_TRUE(names.count("harness overhead, share of the check's wall time"));
+
+  // The cost table check --shard deals by: every function timed on each EGL driver, positive figures.
+  std::ifstream in(costs);
+  ASSERT_TRUE(in) << costs;
+  const json t = json::parse(in, nullptr, false);
+  ASSERT_FALSE(t.is_discarded());
+  EXPECT_EQ(t["format"], "shadebook check costs");
+  for (const char* d : {"llvmpipe", "softpipe"}) {
+    ASSERT_TRUE(t["drivers"].contains(d)) << d;
+    EXPECT_GT(t["drivers"][d].size(), 50u) << d;
+    for (const auto& [unit, cost] : t["drivers"][d].items()) {
+      EXPECT_NE(unit.find(".glsl|sb_"), std::string::npos) << unit;
+      EXPECT_TRUE(positive(cost, "compile_s", std::string(d) + " " + unit));
+      EXPECT_TRUE(positive(cost, "sample_s", std::string(d) + " " + unit));
+    }
+  }
+  std::remove(costs.c_str());
 }
 
 TEST(BenchCheck, IsInTheTableAndRejectsUnknownOptions) {

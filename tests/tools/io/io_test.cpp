@@ -60,6 +60,13 @@ TEST(Text, Base64RoundTripsEveryByteAndRejectsWhatIsNotBase64) {
   for (const char* bad : {"Zg=", "Zm9v!A==", "Z===", "Zg==Zg==", "Zm 9v"}) EXPECT_FALSE(base64_decode(bad, back)) << bad;
 }
 
+TEST(Text, Fnv1a64IsTheStandardDigest) {
+  // The published FNV-1a 64 test vectors.
+  EXPECT_EQ(io::fnv1a64(""), "cbf29ce484222325");
+  EXPECT_EQ(io::fnv1a64("a"), "af63dc4c8601ec8c");
+  EXPECT_EQ(io::fnv1a64("foobar"), "85944171f73967e8");
+}
+
 TEST(Files, MakeDirsAndAtomicWriteSayWhatIsInTheWay) {
   const fs::path tmp = fs::temp_directory_path() / ("sb_io_" + std::to_string(::getpid()));
   fs::remove_all(tmp);

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 
@@ -117,6 +118,18 @@ bool base64_decode(std::string_view text, std::string& bytes) {
     if (pad < 1) bytes += static_cast<char>(v & 255);
   }
   return true;
+}
+
+std::string fnv1a64(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = hex[h & 0xf];
+  return out;
 }
 
 std::string make_dirs(const std::string& dir) {

@@ -4,6 +4,8 @@
 #include <map>
 #include <tuple>
 
+#include <nlohmann/json.hpp>
+
 #include "shadebook/io/text.hpp"
 #include "shadebook/validate/validate.hpp"
 
@@ -94,12 +96,13 @@ std::string format_summary(const Report& r) {
 std::string format_json(const Report& r) {
   std::string o = "{\n  \"tool\": \"shadebook validate\",\n  \"passed\": " + std::string(r.passed() ? "true" : "false") +
                   ",\n  \"errors\": " + std::to_string(r.errors) + ",\n  \"warnings\": " + std::to_string(r.warnings) +
-                  ",\n  \"files\": [";
+                  (r.shard.empty() ? std::string() : ",\n  \"shard\": " + r.shard) + ",\n  \"files\": [";
   for (std::size_t i = 0; i < r.files.size(); ++i) {
     const auto& f = r.files[i];
     o += i ? ",\n    {" : "\n    {";
     o += "\"path\": " + json_str(f.path) + ", \"stage\": " + json_str(stage_name(f.stage)) +
-         ", \"passed\": " + (f.passed ? "true" : "false") + ",\n     \"diagnostics\": [";
+         ", \"passed\": " + (f.passed ? "true" : "false") + ", \"library\": " + (f.library ? "true" : "false") +
+         ",\n     \"diagnostics\": [";
     for (std::size_t k = 0; k < f.diagnostics.size(); ++k) o += (k ? ",\n       " : "\n       ") + json_diag(f.diagnostics[k], "");
     o += "],\n     \"checks\": [";
     for (std::size_t k = 0; k < f.checks.size(); ++k) {
@@ -107,14 +110,71 @@ std::string format_json(const Report& r) {
       char secs[32];
       std::snprintf(secs, sizeof secs, "%.6f", c.seconds);
       o += (k ? ",\n       " : "\n       ") + std::string("{\"target\": ") + json_str(c.target) +
-           ", \"claimed\": " + (c.claimed ? "true" : "false") + ", \"passed\": " + (c.passed ? "true" : "false") +
-           ", \"seconds\": " + secs + ", \"diagnostics\": [";
+           ", \"claimed\": " + (c.claimed ? "true" : "false") + ", \"compiled\": " + (c.compiled ? "true" : "false") +
+           ", \"passed\": " + (c.passed ? "true" : "false") + ", \"seconds\": " + secs + ", \"diagnostics\": [";
       for (std::size_t m = 0; m < c.diagnostics.size(); ++m) o += (m ? ", " : "") + json_diag(c.diagnostics[m], c.target);
+      o += "], \"includes\": [";
+      for (std::size_t m = 0; m < c.includes.size(); ++m) o += (m ? ", " : "") + json_str(c.includes[m]);
       o += "]}";
     }
     o += "]}";
   }
   return o + "\n  ]\n}\n";
+}
+
+Report parse_json(std::string_view text, std::string& error) {
+  using nlohmann::json;
+  Report r;
+  error.clear();
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) {
+    error = "not JSON";
+    return r;
+  }
+  if (j.value("tool", "") != "shadebook validate" || !j.contains("files") || !j["files"].is_array()) {
+    error = "not a JSON report of shadebook validate (no \"files\")";
+    return r;
+  }
+  auto diag = [](const json& d) {
+    pp::Diagnostic x;
+    const std::string sev = d.value("severity", "error");
+    x.severity = sev == "warning" ? pp::Severity::warning : sev == "note" ? pp::Severity::note : pp::Severity::error;
+    x.file = d.value("file", "");
+    x.line = d.value("line", 0);
+    x.column = d.value("column", 0);
+    x.message = d.value("message", "");
+    for (const auto& site : d.value("included_from", json::array())) x.chain.push_back({site.value("file", ""), site.value("line", 0)});
+    for (const auto& n : d.value("notes", json::array())) x.notes.push_back(n.get<std::string>());
+    return x;
+  };
+  try {
+    r.errors = j.value("errors", 0);
+    r.warnings = j.value("warnings", 0);
+    if (j.contains("shard")) r.shard = j["shard"].dump();
+    for (const auto& f : j["files"]) {
+      FileReport fr;
+      fr.path = f.at("path").get<std::string>();
+      fr.stage = parse_stage(f.value("stage", "auto")).value_or(Stage::automatic);
+      fr.passed = f.value("passed", false);
+      fr.library = f.value("library", false);
+      for (const auto& d : f.value("diagnostics", json::array())) fr.diagnostics.push_back(diag(d));
+      for (const auto& c : f.value("checks", json::array())) {
+        Check k;
+        k.target = c.at("target").get<std::string>();
+        k.claimed = c.value("claimed", true);
+        k.compiled = c.value("compiled", false);
+        k.passed = c.value("passed", false);
+        k.seconds = c.value("seconds", 0.0);
+        for (const auto& d : c.value("diagnostics", json::array())) k.diagnostics.push_back(diag(d));
+        for (const auto& i : c.value("includes", json::array())) k.includes.push_back(i.get<std::string>());
+        fr.checks.push_back(std::move(k));
+      }
+      r.files.push_back(std::move(fr));
+    }
+  } catch (const json::exception& e) {
+    error = std::string("a file or check the report does not describe as validate writes them: ") + e.what();
+  }
+  return r;
 }
 
 std::string format_junit(const Report& r) {

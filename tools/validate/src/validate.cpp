@@ -769,6 +769,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
     pl.code = strip_comments(data);
     pl.main = has_main(pl.code);
     pl.library = under_library(fr.path, o.library_dir);
+    fr.library = pl.library;
     {
       char buf[4096];
       pl.canonical = ::realpath(fr.path.c_str(), buf) != nullptr ? buf : fr.path;
@@ -808,7 +809,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
       std::string name = std::string(version->second ? "es" : "gl") + std::to_string(version->first);
       if (o.targets == TargetMode::list) {
         for (pp::Target t : o.target_list) {
-          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}});
+          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}, 0, {}});
           fr.checks.back().diagnostics.push_back(
               {pp::Severity::error, fr.path, 0, 0,
                "does not claim target " + std::string(pp::target_name(t)) + ": its #version says " + name, {}, {}});
@@ -823,7 +824,7 @@ Report run(const std::vector<std::string>& files, const Options& o) {
         if (is_claimed(t)) {
           add(t, std::string(pp::target_name(t)), true);
         } else {
-          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}});
+          fr.checks.push_back({std::string(pp::target_name(t)), false, false, false, 0, {}, {}, 0, {}});
           std::string why = fr.stage == Stage::lib ? "its header claims: " + target_list(claimed)
                                                    : "its #version means " + target_list(claimed);
           fr.checks.back().diagnostics.push_back(
@@ -855,24 +856,57 @@ Report run(const std::vector<std::string>& files, const Options& o) {
   } else {
     execute(rep, plan, jobs, o, n);
   }
-  // Not self-contained: a library file fails alone for a target while a file that includes it passes.
-  for (std::size_t f = 0; f < rep.files.size(); ++f) {
-    if (!plan[f].library) continue;
-    FileReport& fr = rep.files[f];
+  // Which other input files each check read (Check::includes), by their canonical paths.
+  std::map<std::string, std::string> inputs;  // canonical -> as given
+  for (std::size_t f = 0; f < files.size(); ++f)
+    if (!plan[f].canonical.empty()) inputs.emplace(plan[f].canonical, files[f]);
+  for (const auto& p : o.peers) {
     char buf[4096];
-    std::string canon = ::realpath(fr.path.c_str(), buf) != nullptr ? buf : fr.path;
-    for (std::size_t ci = 0; ci < fr.checks.size(); ++ci) {
-      Check& c = fr.checks[ci];
+    inputs.emplace(::realpath(p.c_str(), buf) != nullptr ? buf : p, p);
+  }
+  for (auto& fr : rep.files)
+    for (auto& c : fr.checks) {
+      if (!c.compiled) continue;
+      for (const auto& d : c.dependencies)
+        if (auto it = inputs.find(d); it != inputs.end() && it->second != fr.path &&
+                                      std::find(c.includes.begin(), c.includes.end(), it->second) == c.includes.end())
+          c.includes.push_back(it->second);
+    }
+  finish(rep, o.werror, o.targets);
+  return rep;
+}
+
+namespace {
+constexpr std::string_view kNotSelfContained = "not self-contained: ";
+}
+
+void finish(Report& rep, bool werror, TargetMode targets) {
+  // Not self-contained: a library file fails alone for a target while a file that includes it
+  // passes (the first such file in the report's order is named). Redone from scratch: a shard's
+  // report has those its own files show, the merged one those of all.
+  for (auto& fr : rep.files)
+    for (auto& c : fr.checks)
+      c.diagnostics.erase(std::remove_if(c.diagnostics.begin(), c.diagnostics.end(),
+                                         [&](const pp::Diagnostic& d) {
+                                           return d.line == 0 && d.file == fr.path &&
+                                                  std::string_view(d.message).substr(0, kNotSelfContained.size()) == kNotSelfContained;
+                                         }),
+                          c.diagnostics.end());
+  for (std::size_t f = 0; f < rep.files.size(); ++f) {
+    FileReport& fr = rep.files[f];
+    if (!fr.library) continue;
+    for (auto& c : fr.checks) {
       if (c.compiled || !c.claimed) continue;
-      for (std::size_t k = 0; k < jobs.size(); ++k) {
-        const Job& j = jobs[k];
-        if (j.file == f) continue;
-        const Check& other = rep.files[j.file].checks[j.check];
-        if (other.target != c.target || !other.compiled) continue;
-        if (std::find(other.dependencies.begin(), other.dependencies.end(), canon) == other.dependencies.end()) continue;
-        c.diagnostics.push_back({o.werror ? pp::Severity::error : pp::Severity::warning, fr.path, 0, 0,
-                                 "not self-contained: fails on its own for " + c.target + " but compiles when " +
-                                     rep.files[j.file].path + " includes it first; include what it uses",
+      for (std::size_t g = 0; g < rep.files.size(); ++g) {
+        if (g == f) continue;
+        const auto& includer = rep.files[g];
+        auto other = std::find_if(includer.checks.begin(), includer.checks.end(), [&](const Check& k) {
+          return k.target == c.target && k.compiled && std::find(k.includes.begin(), k.includes.end(), fr.path) != k.includes.end();
+        });
+        if (other == includer.checks.end()) continue;
+        c.diagnostics.push_back({werror ? pp::Severity::error : pp::Severity::warning, fr.path, 0, 0,
+                                 std::string(kNotSelfContained) + "fails on its own for " + c.target + " but compiles when " +
+                                     includer.path + " includes it first; include what it uses",
                                  {}, {}});
         break;
       }
@@ -880,10 +914,11 @@ Report run(const std::vector<std::string>& files, const Options& o) {
   }
 
   // Tally: werror turns warnings into errors; a file passes when none of its claimed checks fail.
+  rep.errors = rep.warnings = 0;
   for (auto& fr : rep.files) {
     auto count = [&](std::vector<pp::Diagnostic>& ds) {
       for (auto& d : ds) {
-        if (d.severity == pp::Severity::warning && o.werror) d.severity = pp::Severity::error;
+        if (d.severity == pp::Severity::warning && werror) d.severity = pp::Severity::error;
         if (d.severity == pp::Severity::error) ++rep.errors;
         else if (d.severity == pp::Severity::warning) ++rep.warnings;
       }
@@ -896,12 +931,13 @@ Report run(const std::vector<std::string>& files, const Options& o) {
       count(c.diagnostics);
       bool errs = std::any_of(c.diagnostics.begin(), c.diagnostics.end(),
                               [](const pp::Diagnostic& d) { return d.severity == pp::Severity::error; });
-      c.passed = c.claimed ? c.compiled && !errs && !file_errors : (o.targets == TargetMode::all ? c.compiled && !errs : false);
-      bool counts = c.claimed || o.targets == TargetMode::all || !c.diagnostics.empty();
+      c.passed = c.claimed ? c.compiled && !errs && !file_errors : (targets == TargetMode::all ? c.compiled && !errs : false);
+      bool counts = c.claimed || targets == TargetMode::all || !c.diagnostics.empty();
       if (counts && !c.passed) fr.passed = false;
     }
   }
-  return rep;
 }
+
+double estimated_unit_ms(std::optional<pp::Target> t) { return estimated_ms(t, 1) - estimated_ms(t, 0); }
 
 }  // namespace shadebook::validate

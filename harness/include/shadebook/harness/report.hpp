@@ -26,6 +26,9 @@ struct RunInfo {
   // the validator's seconds before the run.
   const RunStats* timings = nullptr;
   double validate_seconds = 0;
+  // A shard's share (check --shard K/N): the JSON report's "shard" object, as JSON text; "" for a
+  // whole run. What report merge needs to join the shards (tools/cli/shard.hpp).
+  std::string shard;
 };
 
 struct Summary {

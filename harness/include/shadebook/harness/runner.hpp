@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct RunOptions {
   std::size_t samples = 16384;           // random samples per function, on top of specials and edges
   std::uint64_t seed = 0x5eedb00c;
   std::vector<std::string> filters;      // globs over names, keys or files; empty: all
+  // A shard's share (check --shard K/N): only these of the functions the filters select, each as
+  // "file|signature key"; empty: all of them.
+  std::set<std::string> only_units;
   const Registry* registry = nullptr;    // null: Registry::library()
   Grid grid{};
   int jobs = 2;                          // worker processes at once
@@ -51,6 +55,8 @@ ContextRequest request_for(pp::Target t, Stage s = Stage::frag);
 std::string unsupported_reason(const Config& c, pp::Target t, Stage s);
 
 bool matches(const std::vector<std::string>& filters, const Function& fn);
+// Whether the run `o` runs `fn`: the filters select it, and it is in the shard's share.
+bool selected(const RunOptions& o, const Function& fn);
 
 // A function's inputs and expectations: the same for every configuration, so run_isolated
 // computes them once, before it forks its workers. Keyed by file + "|" + signature key.

@@ -24,6 +24,10 @@ std::string markup_escape(std::string_view s);
 std::string base64_encode(std::string_view bytes);
 bool base64_decode(std::string_view text, std::string& bytes);
 
+// FNV-1a, 64 bits, as 16 lowercase hex digits: a digest of a text that stays the same on every
+// machine and build (a run's inputs in a shard's report; not for security).
+std::string fnv1a64(std::string_view text);
+
 // Creates `dir` and the folders above it that do not exist; returns "" or why not
 // ("cannot create folder 'out/x': a file is in the way").
 std::string make_dirs(const std::string& dir);

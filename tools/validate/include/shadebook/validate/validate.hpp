@@ -57,6 +57,9 @@ struct Options {
   std::size_t max_file_size = 16u << 20;
   // The library root (glsl/): files under <root>/shadebook/ get the library lint rules.
   std::string library_dir = pp::library_glsl_dir();
+  // The other input files of the whole run when this one is a shard of it (validate --shard):
+  // what Check::includes names besides the files given to run().
+  std::vector<std::string> peers;
 };
 
 // One file checked for one target (a JUnit test case; a cell of the portability matrix).
@@ -69,6 +72,10 @@ struct Check {
   std::vector<pp::Diagnostic> diagnostics;  // mapped to the user's files
   std::vector<std::string> dependencies;    // canonical paths of every file the check read
   int reused_bodies = 0;     // included function bodies given as prototypes (Options::reuse_included_bodies)
+  // The other input files of the run (paths as given, Options::peers included) this check read:
+  // what the not-self-contained check looks at, kept in the JSON report so that report merge can
+  // look across shards.
+  std::vector<std::string> includes;
 };
 
 struct FileReport {
@@ -77,6 +84,7 @@ struct FileReport {
   std::vector<Check> checks;
   std::vector<pp::Diagnostic> diagnostics;  // about the whole file: input errors, lint
   bool passed = false;
+  bool library = false;  // under the library's shadebook/ folder: library rules
 };
 
 struct Report {
@@ -84,6 +92,7 @@ struct Report {
   int errors = 0;
   int warnings = 0;
   bool passed() const { return errors == 0; }
+  std::string shard;  // a shard's share (validate --shard K/N): the JSON report's "shard" object
 };
 
 // Expands folders (recursively, sorted; .glsl .vert .frag .comp .geom .tesc .tese). Problems (no
@@ -92,6 +101,20 @@ std::vector<std::string> collect(const std::vector<std::string>& paths, std::vec
 
 // Validates the files (not folders: call collect first). Deterministic whatever o.jobs.
 Report run(const std::vector<std::string>& files, const Options& o);
+
+// What run() does once every check has run, over the whole report: a library file that fails alone
+// for a target while another file that includes it passes is "not self-contained" (a warning, an
+// error with `werror`), then the tally (errors, warnings, each check's and file's verdict). It
+// looks at the report only, and redoes both from scratch, so report merge calls it on the shards
+// joined.
+void finish(Report& r, bool werror, TargetMode targets);
+
+// A JSON report (format_json) read back: "" in `error`, or what is wrong with it.
+Report parse_json(std::string_view text, std::string& error);
+
+// What one more file x target unit costs glslang, in the development machine's milliseconds
+// (the figures run() balances its worker processes with): validate --shard's estimates.
+double estimated_unit_ms(std::optional<pp::Target> t);
 
 // glslang's process-wide initialisation, once (thread-safe; run() calls it).
 void initialize();

@@ -1,0 +1,195 @@
+// shadebook check --shard K/N and report merge of its shards (reports.hpp, shard.hpp).
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "reports.hpp"
+#include "shadebook/io/text.hpp"
+
+namespace shadebook::cli::check_shard {
+
+using nlohmann::json;
+
+namespace {
+
+// When the table has no figure for a driver at all: the development machine's typical figures
+// for a library function on llvmpipe (bench check: about 40 ms to compile and draw first, about
+// 150 ns per sample through a batch).
+constexpr double kCompileS = 0.04, kSampleS = 150e-9;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
+struct Cost {
+  double compile = kCompileS, sample = kSampleS;
+};
+
+// The table's figures per driver, with each driver's medians for functions it does not list.
+struct Table {
+  std::map<std::string, std::map<std::string, Cost>> by_driver;
+  std::map<std::string, Cost> medians;
+  Cost lookup(const std::string& driver, const std::string& unit) const {
+    auto d = by_driver.find(driver);
+    if (d == by_driver.end()) d = by_driver.find("llvmpipe");  // vendor, or a driver never measured
+    if (d == by_driver.end()) return {};
+    auto f = d->second.find(unit);
+    return f != d->second.end() ? f->second : medians.at(d->first);
+  }
+};
+
+Table read_table(const json& t) {
+  Table out;
+  if (!t.is_object() || !t.contains("drivers") || !t["drivers"].is_object()) return out;
+  for (const auto& [driver, fns] : t["drivers"].items()) {
+    if (!fns.is_object()) continue;
+    std::vector<double> compile, sample;
+    for (const auto& [unit, c] : fns.items()) {
+      Cost k{c.value("compile_s", kCompileS), c.value("sample_s", kSampleS)};
+      out.by_driver[driver][unit] = k;
+      compile.push_back(k.compile);
+      sample.push_back(k.sample);
+    }
+    out.medians[driver] = compile.empty() ? Cost{} : Cost{median(compile), median(sample)};
+  }
+  return out;
+}
+
+std::string unit_of(const harness::Function& f) { return f.file + "|" + f.sig.key(); }
+
+std::vector<pp::Target> targets_of(const harness::Function& fn, const harness::RunOptions& o) {
+  std::vector<pp::Target> out;
+  for (auto t : fn.contract.targets)
+    if (o.targets.empty() || std::find(o.targets.begin(), o.targets.end(), t) != o.targets.end()) out.push_back(t);
+  return out;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return in ? ss.str() : std::string("(unreadable)");
+}
+
+}  // namespace
+
+std::string load_costs(const std::string& file, json& table) {
+  shard::Input in;  // a JSON file with a "tool", as the reports are
+  if (std::string err = shard::read(file, in); !err.empty()) return err;
+  if (!in.report.is_object() || in.report.value("format", "") != "shadebook check costs" || !in.report.contains("drivers") ||
+      !in.report["drivers"].is_object())
+    return file + ": error: not a cost table of shadebook check (write one with shadebook bench check --costs-out FILE)";
+  table = in.report;
+  return "";
+}
+
+std::string default_costs_file(const std::string& glsl_root) {
+  for (const char* rel : {"/../harness/check_costs.json", "/../check_costs.json"})
+    if (std::ifstream(glsl_root + rel)) return glsl_root + rel;
+  return "";
+}
+
+std::string plan(const shard::Spec& s, const harness::Library& lib, const harness::RunOptions& o,
+                 const std::vector<harness::Config>& configs, const json& costs, const std::string& cost_source,
+                 const std::string& known, bool strict, Plan& out) {
+  const Table table = read_table(costs);
+  std::vector<const harness::Function*> fns;
+  for (const harness::Function* f : lib.functions())
+    if (harness::matches(o.filters, *f)) fns.push_back(f);
+  if (fns.size() < s.count)
+    return "--shard " + std::to_string(s.index) + "/" + std::to_string(s.count) + ": only " + std::to_string(fns.size()) +
+           " functions to share out among " + std::to_string(s.count) + " shards";
+  std::vector<double> cost(fns.size(), 0.0);
+  json units = json::array();
+  for (std::size_t i = 0; i < fns.size(); ++i) {
+    const harness::Function& f = *fns[i];
+    units.push_back(unit_of(f));
+    for (const auto& c : configs)
+      for (pp::Target t : targets_of(f, o))
+        for (harness::Stage st : o.stages) {
+          if (!harness::unsupported_reason(c, t, st).empty()) continue;  // a row, no work
+          const Cost k = table.lookup(c.driver, unit_of(f));
+          cost[i] += k.compile + static_cast<double>(o.samples) * k.sample;
+        }
+  }
+  const std::vector<unsigned> owner = shard::partition(cost, s.count);
+
+  // What every shard of the run must share: everything that decides the cells and their results.
+  std::string library;
+  for (const auto& file : lib.files) library += file.file + "\n" + read_text(lib.root + "/" + file.file) + "\n";
+  json configs_j = json::array(), targets_j = json::array(), stages_j = json::array();
+  for (const auto& c : configs) configs_j.push_back(c.name());
+  for (pp::Target t : o.targets) targets_j.push_back(std::string(pp::target_name(t)));
+  for (harness::Stage st : o.stages) stages_j.push_back(std::string(harness::stage_name(st)));
+  json run{{"seed", o.seed},
+           {"samples", o.samples},
+           {"configs", configs_j},
+           {"targets", targets_j},
+           {"stages", stages_j},
+           {"filters", o.filters},
+           {"known_deviations", strict ? std::string("none (--strict)") : known.empty() ? std::string("none") : io::fnv1a64(known)},
+           {"library", io::fnv1a64(library)},
+           {"units", units}};
+  out.units = fns.size();
+  out.only.clear();
+  for (std::size_t u : shard::share(s, owner)) out.only.insert(unit_of(*fns[u]));
+  out.mine = out.only.size();
+  out.note = "shard " + std::to_string(s.index) + "/" + std::to_string(s.count) + ": " + std::to_string(out.mine) + " of " +
+             std::to_string(out.units) + " functions; shadebook report merge joins the shards' JSON reports";
+  json d = shard::describe(s, run, owner, cost, cost_source);
+  d["note"] = out.note;  // in the shard's notes, which the merge leaves out
+  out.shard = d.dump();
+  return "";
+}
+
+int merge(const std::vector<shard::Input>& inputs, const std::string& format, const std::string& output) {
+  const json& run = inputs.front().report["shard"]["run"];
+  std::map<std::string, int> config, stage, unit;
+  for (const auto& c : run.value("configs", json::array())) config.emplace(c.get<std::string>(), static_cast<int>(config.size()));
+  for (const auto& s : run.value("stages", json::array())) stage.emplace(s.get<std::string>(), static_cast<int>(stage.size()));
+  for (const auto& u : run["units"]) unit.emplace(u.get<std::string>(), static_cast<int>(unit.size()));
+  auto index = [](const std::map<std::string, int>& m, const std::string& k) {
+    auto it = m.find(k);
+    return it == m.end() ? -1 : it->second;
+  };
+  // The order of one unsharded run: configurations, then targets, stages, and functions in
+  // library order (harness::run_isolated, run_config); a worker's own error row first.
+  using Key = std::tuple<int, int, int, int>;
+  std::vector<std::pair<Key, harness::Result>> rows;
+  harness::RunInfo info;
+  std::vector<std::string> notes;
+  for (const auto& in : inputs) {
+    const json& r = in.report;
+    if (!r.contains("results") || !r["results"].is_array())
+      return std::fprintf(stderr, "shadebook report merge: %s: error: no \"results\" in the report\n", in.file.c_str()), 2;
+    for (const auto& j : r["results"]) {
+      harness::Result x = harness::result_from_json(j);
+      const auto t = pp::parse_target(x.target);
+      Key k{index(config, x.backend + "/" + x.driver), t ? static_cast<int>(*t) : -1, index(stage, x.stage),
+            x.key.empty() ? -1 : index(unit, x.file + "|" + x.key)};
+      rows.emplace_back(k, std::move(x));
+    }
+    const std::string own = r["shard"].value("note", "");
+    for (const auto& n : r.value("notes", json::array())) {
+      const std::string s = n.is_string() ? n.get<std::string>() : n.dump();
+      if (s == own) continue;
+      if (std::find(notes.begin(), notes.end(), s) == notes.end()) notes.push_back(s);
+    }
+    info.seconds = std::max(info.seconds, r.value("seconds", 0.0));  // the matrix's jobs run side by side
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<harness::Result> results;
+  for (auto& [k, r] : rows) results.push_back(std::move(r));
+  const json& first = inputs.front().report;
+  info.seed = run.value("seed", std::uint64_t{0});
+  info.samples = run.value("samples", std::size_t{0});
+  info.glsl_root = first.value("glsl", "");
+  info.notes = notes;
+  return write_check_report(results, info, format, output, "report merge");
+}
+
+}  // namespace shadebook::cli::check_shard
