@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "shadebook/validate/validate.hpp"
+#include "staging.hpp"
 
 namespace shadebook::harness {
 
@@ -61,7 +62,9 @@ validate::Stage validator_stage(GLenum type) {
 }
 
 // A batch's sizes in what the executor moves: per member its floats and chunks, and where its
-// chunks sit among the batch's; samples per draw.
+// chunks sit among the batch's; samples per draw. For a batch of one function the layout, packing
+// and unpacking below are staging.hpp's, which the other engines use (they run one function per
+// kernel); a batch puts each member's chunks in its own span of the texture or buffer.
 struct Sizes {
   struct Part {
     std::size_t in_floats, out_floats, in_chunk, in_chunks, out_chunk, out_chunks;
@@ -255,15 +258,14 @@ std::string context_unsupported(const ContextInfo& info, pp::Target target, Stag
 }
 
 Executor::Executor(Context& context, std::string glsl_root, Grid grid)
-    : ctx_(context), root_(std::move(glsl_root)), grid_(grid) {
+    : ctx_(context), root_(glsl_root), grid_(grid), flattener_(std::move(glsl_root)) {
   const Gl& gl = ctx_.gl();
   // One triangle that covers the viewport.
-  const float tri[] = {-1.f, -1.f, 3.f, -1.f, -1.f, 3.f};
   gl.GenVertexArrays(1, &vao_);
   gl.BindVertexArray(vao_);
   gl.GenBuffers(1, &vbo_);
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo_);
-  gl.BufferData(GL_ARRAY_BUFFER, sizeof tri, tri, GL_STATIC_DRAW);
+  gl.BufferData(GL_ARRAY_BUFFER, sizeof staging::kTriangle, staging::kTriangle, GL_STATIC_DRAW);
   gl.EnableVertexAttribArray(0);
   gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
   check_gl(gl, "vertex buffer setup");
@@ -347,28 +349,10 @@ Executor::Program& Executor::program(const Batch& b, const StructTable& structs,
 
   std::string listed = fn.sig.name;
   for (std::size_t i = 1; i < b.members.size(); ++i) listed += "," + b.members[i].fn->sig.name;
-  const std::string name = "<harness " + listed + " " + std::string(pp::target_name(target)) + ">";
   const std::string display = one ? fn.sig.display() : std::to_string(b.members.size()) + " functions (" + listed + ")";
-  host_.diagnostics.clear();
-  pp::Result r = preprocessor(target).run_text(p->text.wrapper, name, root_);
-  if (!r.ok) {
-    std::string log;
-    for (const auto& d : host_.diagnostics) log += pp::format(d);
-    throw CompileError("the kernel for " + display + " does not preprocess:\n" + log);
-  }
-  // ES 3.00 has no compute stage: its kernel runs as ES 3.10, whose language is a superset.
-  constexpr std::string_view kEs300 = "#version 300 es";
-  if (stage == Stage::comp && target == pp::Target::es300 && r.text.compare(0, kEs300.size(), kEs300) == 0)
-    r.text.replace(0, kEs300.size(), "#version 310 es");
-  if (const char* keep = std::getenv("SHADEBOOK_KEEP_KERNELS")) {  // debugging: the exact text compiled
-    std::string path = std::string(keep) + "/" + fn.sig.name + "_" + std::to_string(std::hash<std::string>{}(key) % 100000) +
-                       "_" + std::string(pp::target_name(target)) + "_" + std::string(stage_name(stage)) + "_" +
-                       std::to_string(pass) + ".glsl";
-    if (std::FILE* f = std::fopen(path.c_str(), "w")) {
-      std::fputs(r.text.c_str(), f);
-      std::fclose(f);
-    }
-  }
+  // A batch is flattened under its first function's name; one that does not preprocess is run
+  // again one function at a time (run_all), so the error a cell gets is its own function's.
+  const FlatKernel r = flattener_.flatten(fn, p->text, target, stage, pass);
   watch.lap(timings_.generate);
   const std::string what = std::string(stage_name(stage)) + " kernel of " + display + " for " +
                            std::string(pp::target_name(target));
@@ -407,21 +391,6 @@ Executor::Program& Executor::program(const Batch& b, const StructTable& structs,
   auto& ref = *p;
   programs_[key] = std::move(p);
   return ref;
-}
-
-pp::Preprocessor& Executor::preprocessor(pp::Target target) {
-  auto& pre = preprocessors_[target];
-  if (!pre) {
-    pp::Options opt;
-    opt.include_dirs = {root_};
-    opt.target = target;
-    // No #line directives: Mesa 22.3 applies "#line N S"'s line but prints source 0 in its logs,
-    // so numeric mode would map library errors to the wrapper. Without them, the driver reports
-    // the flattened text's own lines in source 0, which the SourceMap maps to the file the user wrote.
-    opt.lines = pp::LineMode::none;
-    pre = std::make_unique<pp::Preprocessor>(host_, opt);
-  }
-  return *pre;
 }
 
 void Executor::first_draw(Program& p, double seconds) {
@@ -700,16 +669,7 @@ Executor::Outputs Executor::run_targets(const Batch& b, const StructTable& struc
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
     if (points) {
       // Point s: its pixel's centre in clip space (x, y), then in pixels (the texel it fetches).
-      std::vector<float> vertices(z.per_draw * 4);
-      for (std::size_t s = 0; s < z.per_draw; ++s) {
-        const auto x = static_cast<float>(s % static_cast<std::size_t>(W)) + 0.5f;
-        const auto y = static_cast<float>(s / static_cast<std::size_t>(W)) + 0.5f;
-        float* v = &vertices[s * 4];
-        v[0] = 2.f * x / static_cast<float>(W) - 1.f;
-        v[1] = 2.f * y / static_cast<float>(H) - 1.f;
-        v[2] = x;
-        v[3] = y;
-      }
+      const std::vector<float> vertices = staging::point_vertices(grid_);
       gl.BindVertexArray(pvao);
       gl.BindBuffer(GL_ARRAY_BUFFER, pvbo);
       gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
@@ -727,7 +687,7 @@ Executor::Outputs Executor::run_targets(const Batch& b, const StructTable& struc
     for (std::size_t base = 0; base < count; base += z.per_draw) {
       const std::size_t n = draw_size(inputs, base, z.per_draw);
       // Only the rows this draw fills: a short last draw costs what it holds, not a full one.
-      const auto rows = static_cast<GLsizei>((n + static_cast<std::size_t>(W) - 1) / static_cast<std::size_t>(W));
+      const auto rows = static_cast<GLsizei>(staging::rows_for(n, grid_));
       Stopwatch watch;
       upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, texels);
       watch.lap(timings_.upload);

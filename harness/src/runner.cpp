@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "shadebook/harness/executor.hpp"
+#include "shadebook/harness/engine.hpp"
 #include "shadebook/io/atomic_file.hpp"
 
 namespace shadebook::harness {
@@ -38,14 +38,6 @@ ContextRequest request_for(pp::Target t, Stage s) {
     case pp::Target::es300: return {Api::gles, 3, 0};
   }
   return {};
-}
-
-std::string unsupported_reason(const Config& c, pp::Target t, Stage s) {
-  if (std::string why = stage_unsupported(t, s); !why.empty()) return why;
-  if (c.backend == "osmesa" && pp::target_is_es(t)) return "OSMesa makes desktop GL contexts only";
-  if (c.driver == "softpipe" && (t == pp::Target::gl450 || t == pp::Target::vk450))
-    return "softpipe offers OpenGL 3.3 at most";
-  return "";
 }
 
 bool matches(const std::vector<std::string>& filters, const Function& fn) {
@@ -152,13 +144,17 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
     if (selected(o, *f)) fns.push_back(f);
   std::vector<Result> results;
 
-  std::unique_ptr<Backend> backend;
-  std::string backend_error;
+  std::unique_ptr<Engine> engine;
+  std::string engine_error;
   auto t0 = Clock::now();
   try {
-    backend = open_backend(c.backend, c.driver);
+    EngineOptions eo;
+    eo.glsl_root = o.glsl_root;
+    eo.grid = o.grid;
+    eo.kernel_timeout_s = o.kernel_timeout_s;
+    engine = open_engine(c, eo);
   } catch (const std::exception& e) {
-    backend_error = e.what();
+    engine_error = e.what();
   }
   tm.context += since(t0);
 
@@ -174,6 +170,15 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
     return it->second;
   };
 
+  // Every function run (function x target x stage) this configuration makes, for the progress.
+  Progress progress{c.name(), "", 0, 0};
+  for (pp::Target t : pp::all_targets)
+    if (o.targets.empty() || std::find(o.targets.begin(), o.targets.end(), t) != o.targets.end())
+      for (const Function* f : fns) {
+        auto ts = targets_of(*f, o);
+        if (std::find(ts.begin(), ts.end(), t) != ts.end()) progress.total += o.stages.size();
+      }
+
   for (pp::Target t : pp::all_targets) {
     if (!o.targets.empty() && std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) continue;
     for (Stage s : o.stages) {
@@ -184,47 +189,39 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
       }
       if (here.empty()) continue;
       std::string why = unsupported_reason(c, t, s);
-      std::unique_ptr<Context> ctx;
-      std::string ctx_error = backend_error;
+      std::unique_ptr<Session> session;
+      std::string session_error = engine_error;
       t0 = Clock::now();
-      if (why.empty() && backend) {
+      if (why.empty() && engine) {
         try {
-          ctx = backend->create(request_for(t, s));
-          // What this context cannot do (compute, GL_ARB_gl_spirv) is unsupported, not an error.
-          why = context_unsupported(ctx->info(), t, s);
-          if (!why.empty()) ctx.reset();
+          // Null with `why`: what the engine made cannot run this stage (no compute, no
+          // GL_ARB_gl_spirv), which is unsupported, not an error.
+          session = engine->open(t, s, why);
         } catch (const std::exception& e) {
-          ctx_error = e.what();
-        }
-      }
-      std::unique_ptr<Executor> ex;
-      if (ctx) {
-        try {
-          ex = std::make_unique<Executor>(*ctx, o.glsl_root, o.grid);
-        } catch (const std::exception& e) {
-          ctx_error = e.what();
+          session_error = e.what();
         }
       }
       tm.context += since(t0);
-      // The cells in order; those that can run go to the executor together, which runs them in
-      // batches (Executor::run_all) and gives each its own outputs or error.
+      // The cells in order; those that can run go to the session together, which runs them in as
+      // few kernels as its engine can (Session::run_all; the GL engine batches several functions
+      // per kernel) and gives each its own outputs or error.
       std::vector<Result> cells;
       std::vector<const Prepared*> inputs;
-      std::vector<Executor::Job> jobs;
+      std::vector<Session::Job> jobs;
       for (const Function* f : here) {
         Result r = blank(*f, c, t, s, o);
         const Prepared* p = nullptr;
-        if (ctx) {
-          r.renderer = ctx->info().renderer;
-          r.platform = ctx->info().platform;
-          r.gl_version = ctx->info().version;
+        if (session) {
+          r.renderer = session->info().renderer;
+          r.platform = session->info().platform;
+          r.gl_version = session->info().version;
         }
         if (!why.empty()) {
           r.status = Status::unsupported;
           r.message = why;
-        } else if (!ex) {
+        } else if (!session) {
           r.status = Status::error;
-          r.message = ctx_error;
+          r.message = session_error;
         } else {
           p = &prepared(*f);
           if (!p->error.empty()) {
@@ -238,17 +235,21 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
         cells.push_back(std::move(r));
         inputs.push_back(p);
       }
-      std::vector<Executor::Outcome> outcomes;
-      if (ex && !jobs.empty())
-        outcomes = ex->run_all(jobs, lib.structs, t, s, [&](const Function& f, std::size_t n) {
-          if (o.progress)
-            o.progress(c.name(), f.sig.name + (n > 1 ? " and " + std::to_string(n - 1) + " more" : "") + " " +
-                                     std::string(pp::target_name(t)));
+      const std::size_t done_before = progress.done;
+      std::vector<Session::Outcome> outcomes;
+      if (session && !jobs.empty())
+        outcomes = session->run_all(jobs, lib.structs, [&](const Function& f, std::size_t n) {
+          if (!o.progress) return;
+          // "sb_lerp +3 gl330 frag": the kernel's first function and how many more it holds.
+          progress.what = f.sig.name + (n > 1 ? " +" + std::to_string(n - 1) : "") + " " +
+                          std::string(pp::target_name(t)) + " " + std::string(stage_name(s));
+          o.progress(progress);
+          progress.done += n;
         });
       for (std::size_t i = 0, j = 0; i < cells.size(); ++i) {
         Result& r = cells[i];
         if (const Prepared* p = inputs[i]) {
-          Executor::Outcome& out = outcomes[j++];
+          Session::Outcome& out = outcomes[j++];
           if (!out.error.empty()) {
             r.status = Status::error;
             r.message = out.error;
@@ -265,7 +266,8 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
         }
         results.push_back(std::move(r));
       }
-      if (ex) add(tm.executor, ex->timings());
+      progress.done = done_before + here.size();
+      if (session) add(tm.executor, session->timings());
     }
   }
   tm.wall = since(started);
@@ -422,8 +424,8 @@ using io::write_all;
 [[noreturn]] void worker_main(int fd, const Config& c, const Library& lib, RunOptions o, const PreparedSet* pre) {
   if (c.driver == "vendor") ::unsetenv("GALLIUM_DRIVER");
   else ::setenv("GALLIUM_DRIVER", c.driver.c_str(), 1);
-  o.progress = [fd](const std::string&, const std::string& what) {
-    write_all(fd, json{{"progress", what}}.dump() + "\n");
+  o.progress = [fd](const Progress& p) {
+    write_all(fd, json{{"progress", p.what}, {"done", p.done}, {"total", p.total}}.dump() + "\n");
   };
   int status = 0;
   try {
@@ -454,7 +456,7 @@ void consume(Worker& w, const RunOptions& o) {
     if (j.is_discarded()) continue;
     if (j.contains("progress")) {
       w.last = j["progress"].get<std::string>();
-      if (o.progress) o.progress(w.config.name(), w.last);
+      if (o.progress) o.progress({w.config.name(), w.last, j.value("done", std::size_t{0}), j.value("total", std::size_t{0})});
     } else if (j.contains("results")) {
       for (const auto& r : j["results"]) w.results.push_back(result_from_json(r));
       if (j.contains("timings")) w.timings = timings_from_json(j["timings"]);
@@ -473,15 +475,24 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   std::vector<Worker> workers(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) workers[i].config = configs[i];
   // Inputs and expectations once, in the parent: every worker inherits them.
-  if (o.progress) o.progress("reference", "inputs and double-precision references");
+  if (o.progress) o.progress({"reference", "inputs and double-precision references", 0, 0});
   const PreparedSet pre = prepare_all(lib, o);
   const double prepared = since(started);
   std::size_t next = 0, running = 0;
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, o.jobs));
+  // The longest workers start first, so that the others run beside them rather than after: a
+  // browser's WebGL, then Vulkan, then GL in the given order. Results stay in config order.
+  std::vector<std::size_t> launch(workers.size());
+  for (std::size_t i = 0; i < launch.size(); ++i) launch[i] = i;
+  auto weight = [&](std::size_t i) {
+    const std::string& b = workers[i].config.backend;
+    return b == "webgl" ? 0 : b == "vulkan" ? 1 : 2;
+  };
+  std::stable_sort(launch.begin(), launch.end(), [&](std::size_t a, std::size_t b) { return weight(a) < weight(b); });
   std::fflush(nullptr);
   while (next < workers.size() || running > 0) {
     while (next < workers.size() && running < jobs) {
-      Worker& w = workers[next++];
+      Worker& w = workers[launch[next++]];
       int fds[2];
       if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
       pid_t pid = ::fork();
@@ -561,17 +572,31 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   return all;
 }
 
-std::vector<Config> default_configs() {
-  std::vector<Config> c;
-  for (const auto& b : backend_names())
-    for (const char* d : {"llvmpipe", "softpipe"}) c.push_back({b, d});
-  // Probed in a child: enumerating EGL devices loads drivers, and workers fork from this process.
+std::vector<Config> default_configs(std::vector<std::string>* notes) {
+  // Probed in a child: enumerating EGL and Vulkan devices loads drivers (and their threads), and
+  // workers fork from this process. Bit 0: a hardware EGL device; bit 1: no Vulkan lavapipe.
   std::fflush(nullptr);
   pid_t pid = ::fork();
-  if (pid == 0) ::_exit(has_vendor_device() ? 0 : 1);
-  int status = 0;
-  if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
-    c.push_back({"egl", "vendor"});
+  if (pid == 0) {
+    int bits = has_vendor_device() ? 1 : 0;
+    if (!engine_absent("vulkan").empty()) bits |= 2;
+    std::fflush(nullptr);
+    ::_exit(bits);
+  }
+  int status = 0, bits = 2;
+  if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status)) bits = WEXITSTATUS(status);
+  std::vector<Config> c;
+  for (const auto& b : engine_backends()) {
+    std::string why = b == "vulkan" ? ((bits & 2) ? "no Vulkan lavapipe device (Debian package mesa-vulkan-drivers)" : "")
+                                    : engine_absent(b);
+    if (!why.empty()) {
+      if (notes) notes->push_back(why + ": the " + b + " backend is not run");
+      continue;
+    }
+    for (const auto& d : default_drivers(b)) c.push_back({b, d});
+  }
+  if (bits & 1) c.push_back({"egl", "vendor"});
+  else if (notes) notes->push_back("no hardware EGL device: Mesa's drivers only");
   return c;
 }
 

@@ -45,6 +45,13 @@ struct Table {
 Table read_table(const json& t) {
   Table out;
   if (!t.is_object() || !t.contains("drivers") || !t["drivers"].is_object()) return out;
+  // A driver timed by kernel rather than by function (bench check's engines): one figure for all.
+  static const json none = json::object();
+  const json& defaults = t.contains("defaults") && t["defaults"].is_object() ? t["defaults"] : none;
+  for (const auto& [driver, c] : defaults.items()) {
+    out.by_driver[driver];
+    out.medians[driver] = Cost{c.value("compile_s", kCompileS), c.value("sample_s", kSampleS)};
+  }
   for (const auto& [driver, fns] : t["drivers"].items()) {
     if (!fns.is_object()) continue;
     std::vector<double> compile, sample;
@@ -54,7 +61,7 @@ Table read_table(const json& t) {
       compile.push_back(k.compile);
       sample.push_back(k.sample);
     }
-    out.medians[driver] = compile.empty() ? Cost{} : Cost{median(compile), median(sample)};
+    if (!out.medians.count(driver)) out.medians[driver] = compile.empty() ? Cost{} : Cost{median(compile), median(sample)};
   }
   return out;
 }
@@ -146,11 +153,14 @@ std::string plan(const shard::Spec& s, const harness::Library& lib, const harnes
   return "";
 }
 
-int merge(const std::vector<shard::Input>& inputs, const std::string& format, const std::string& output) {
+int merge(const std::vector<shard::Input>& inputs, const std::string& format, const std::string& output, bool verbose) {
   const json& run = inputs.front().report["shard"]["run"];
   std::map<std::string, int> config, stage, unit;
-  for (const auto& c : run.value("configs", json::array())) config.emplace(c.get<std::string>(), static_cast<int>(config.size()));
-  for (const auto& s : run.value("stages", json::array())) stage.emplace(s.get<std::string>(), static_cast<int>(stage.size()));
+  for (const char* k : {"configs", "stages"}) {
+    if (!run.contains(k) || !run[k].is_array()) continue;
+    auto& into = std::string(k) == "configs" ? config : stage;
+    for (const auto& x : run[k]) into.emplace(x.get<std::string>(), static_cast<int>(into.size()));
+  }
   for (const auto& u : run["units"]) unit.emplace(u.get<std::string>(), static_cast<int>(unit.size()));
   auto index = [](const std::map<std::string, int>& m, const std::string& k) {
     auto it = m.find(k);
@@ -174,7 +184,8 @@ int merge(const std::vector<shard::Input>& inputs, const std::string& format, co
       rows.emplace_back(k, std::move(x));
     }
     const std::string own = r["shard"].value("note", "");
-    for (const auto& n : r.value("notes", json::array())) {
+    static const json no_notes = json::array();
+    for (const auto& n : r.contains("notes") && r["notes"].is_array() ? r["notes"] : no_notes) {
       const std::string s = n.is_string() ? n.get<std::string>() : n.dump();
       if (s == own) continue;
       if (std::find(notes.begin(), notes.end(), s) == notes.end()) notes.push_back(s);
@@ -189,7 +200,7 @@ int merge(const std::vector<shard::Input>& inputs, const std::string& format, co
   info.samples = run.value("samples", std::size_t{0});
   info.glsl_root = first.value("glsl", "");
   info.notes = notes;
-  return write_check_report(results, info, format, output, "report merge");
+  return write_check_report(results, info, format, output, verbose, false, "report merge");
 }
 
 }  // namespace shadebook::cli::check_shard

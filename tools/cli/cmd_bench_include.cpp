@@ -226,7 +226,7 @@ Runner define_bench_include(Definition& d) {
       "files, evenly spaced, for the per-file runs), and the whole tree in one process (R runs,\n"
       "default 5); prints medians, ratios and peak memory. Start-up apart: shadebook include of a small\n"
       "shader beside /bin/true and a minimal C++ program, S interleaved runs each (default 200), CPU\n"
-      "and wall medians. --keep leaves the tree in /tmp and says where.");
+      "and wall medians. --keep leaves the tree in $TMPDIR (else /tmp) and says where.");
   d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
   d.number("--files", o->files, 1, 100000, "N", "files in the synthetic tree (default 650)");
   d.number("--sample", o->sample, 1, 100000, "N", "time only N of the files, evenly spaced, once per file");

@@ -1,7 +1,9 @@
 // shadebook check: the main job. Validates the library (tools/validate), then runs
 // every library function on real GL (Mesa llvmpipe and softpipe through EGL and OSMesa, a vendor
-// driver through EGL's device platform where there is one) and compares it with its CPU
+// driver through EGL's device platform where there is one), on Mesa's Vulkan (lavapipe) and on
+// Chrome's WebGL (ANGLE on SwiftShader, docs/backends.md) and compares it with its CPU
 // reference under error budgets derived from the GLSL spec (harness/README.md).
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 
 #include "cli_support.hpp"
 #include "reports.hpp"
+#include "shadebook/harness/engine.hpp"
 #include "shadebook/harness/report.hpp"
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -26,10 +29,66 @@ namespace shadebook::cli {
 namespace {
 
 struct Cli {
-  std::string backend = "all", driver = "all", format = "text", output, glsl, known_file, shard, costs;
+  std::vector<std::string> backends;  // empty: all
+  std::string driver = "all", format = "text", output, glsl, known_file, shard, costs;
   std::vector<std::string> stages;
-  bool strict = false, no_validate = false;
+  bool strict = false, no_validate = false, quiet = false, verbose = false;
   harness::RunOptions o;
+};
+
+// On a terminal, one line on stderr redrawn as the check runs: the phase or, per configuration,
+// the function runs done of its total, the running one, and the time since the start.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool on) : on_(on), start_(std::chrono::steady_clock::now()) {}
+  ~ProgressLine() { clear(); }
+  void phase(const std::string& what) {
+    phase_ = what;
+    draw();
+  }
+  void update(const harness::Progress& p) {
+    if (p.config == "reference") {
+      phase(p.what);
+      return;
+    }
+    phase_.clear();
+    auto it = std::find_if(configs_.begin(), configs_.end(), [&](const auto& c) { return c.config == p.config; });
+    if (it == configs_.end()) configs_.push_back(p);
+    else *it = p;
+    draw();
+  }
+  void clear() {
+    if (on_ && drawn_) std::fputs("\r\033[K", stderr), std::fflush(stderr);
+    drawn_ = false;
+  }
+
+ private:
+  void draw() {
+    if (!on_) return;
+    const long s = static_cast<long>(std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    char clock[32];
+    std::snprintf(clock, sizeof clock, "%ld:%02ld", s / 60, s % 60);
+    std::string line = std::string("shadebook check ") + clock + "  ";
+    if (!phase_.empty()) {
+      line += phase_;
+    } else {
+      for (const auto& c : configs_) {
+        line += c.config + " " + std::to_string(c.done) + "/" + std::to_string(c.total) + " functions";
+        if (c.done < c.total) line += " (" + c.what + ")";
+        line += "  ";
+      }
+    }
+    struct winsize ws {};
+    const std::size_t width = ::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1 ? ws.ws_col - 1u : 79u;
+    if (line.size() > width) line.resize(width);
+    std::fprintf(stderr, "\r\033[K%s", line.c_str());
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  bool on_, drawn_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::string phase_;
+  std::vector<harness::Progress> configs_;
 };
 
 // The validator first (tools/validate): every library file compiled by glslang for every target
@@ -55,9 +114,11 @@ int validate_first(const std::string& glsl_root) {
 
 int run_check(Cli& cli) {
   harness::RunOptions& o = cli.o;
-  const std::string &backend = cli.backend, &driver = cli.driver, &format = cli.format, &output = cli.output;
+  const std::string &driver = cli.driver, &format = cli.format, &output = cli.output;
   std::string &glsl = cli.glsl, &known_file = cli.known_file;
   const bool strict = cli.strict, validate = !cli.no_validate;
+  // Progress only for a person watching: stderr a terminal, and not --quiet.
+  ProgressLine progress(!cli.quiet && ::isatty(2) != 0);
   if (!cli.stages.empty()) {
     o.stages.clear();
     for (const auto& s : cli.stages) o.stages.push_back(*harness::parse_stage(s));
@@ -109,7 +170,9 @@ int run_check(Cli& cli) {
   double validate_seconds = 0;
   if (validate) {
     const auto t0 = std::chrono::steady_clock::now();
+    progress.phase("validating the library (glslang, every target each file claims)");
     int v = validate_first(glsl);
+    progress.clear();
     if (v != 0) return v;
     validate_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -133,20 +196,36 @@ int run_check(Cli& cli) {
   for (const harness::Function* f : lib.functions()) selected += harness::matches(o.filters, *f);
   if (selected == 0) return usage_error("check", "no library function matches the --filter given");
 
+  // --backend: one, several (egl,webgl), or all; the configurations in the default order.
+  const std::vector<std::string>& backends = cli.backends;
+  const bool all_backends = backends.empty() || std::find(backends.begin(), backends.end(), "all") != backends.end();
+  auto wanted = [&](const std::string& b) {
+    return all_backends || std::find(backends.begin(), backends.end(), b) != backends.end();
+  };
   std::vector<harness::Config> configs;
-  for (const auto& c : harness::default_configs()) {
-    if (backend != "all" && c.backend != backend) continue;
+  std::vector<std::string> absent;
+  for (const auto& c : harness::default_configs(&absent)) {
+    if (!wanted(c.backend)) continue;
     if (driver != "all" && c.driver != driver) continue;
     configs.push_back(c);
   }
-  if (driver == "vendor" && configs.empty()) {
-    configs.push_back({"egl", "vendor"});  // asked for: its worker says why there is none
+  // Asked for by name but not on this machine: its worker says why it cannot run.
+  if (configs.empty() && driver == "vendor" && wanted("egl")) configs.push_back({"egl", "vendor"});
+  if (!all_backends)
+    for (const auto& b : backends) {
+      if (b == "egl" || b == "osmesa") continue;
+      if (std::any_of(configs.begin(), configs.end(), [&](const harness::Config& c) { return c.backend == b; })) continue;
+      for (const auto& d : harness::default_drivers(b))
+        if (driver == "all" || driver == d) configs.push_back({b, d});
+    }
+  // What the default run leaves out, and why (a machine without a browser, a GPU or lavapipe).
+  if (all_backends && driver == "all")
+    for (const auto& n : absent) info.notes.push_back(n);
+  if (configs.empty()) {
+    std::string asked;
+    for (const auto& b : backends) asked += (asked.empty() ? "" : ",") + b;
+    return usage_error("check", "no configuration matches --backend " + (asked.empty() ? "all" : asked) + " --driver " + driver);
   }
-  if (driver == "all") {
-    std::string name;
-    if (!harness::has_vendor_device(&name)) info.notes.push_back("no hardware EGL device: Mesa's drivers only");
-  }
-  if (configs.empty()) return usage_error("check", "no configuration matches --backend " + backend + " --driver " + driver);
   if (spec.active()) {
     check_shard::Plan plan;
     if (std::string err = check_shard::plan(spec, lib, o, configs, costs, cost_source, known_text, strict, plan); !err.empty())
@@ -156,39 +235,33 @@ int run_check(Cli& cli) {
     info.notes.push_back(plan.note);
   }
 
-  const bool tty = ::isatty(2) != 0;
-  if (tty) {
-    o.progress = [](const std::string& config, const std::string& what) {
-      std::fprintf(stderr, "\r\033[K[%s] %s", config.c_str(), what.c_str());
-      std::fflush(stderr);
-    };
-  }
+  o.progress = [&progress](const harness::Progress& p) { progress.update(p); };
   harness::RunStats stats;  // where the time went: the JSON report's "timings" (shadebook bench check)
   std::vector<harness::Result> results = harness::run_isolated(configs, lib, o, &stats);
-  if (tty) std::fprintf(stderr, "\r\033[K");
+  progress.clear();
   harness::mark_known(known, results);
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.timings = &stats;
   info.validate_seconds = validate_seconds;
 
-  return write_check_report(results, info, format, output);
+  return write_check_report(results, info, format, output, cli.verbose, cli.quiet);
 }
 
 }  // namespace
 
 int write_check_report(const std::vector<harness::Result>& results, const harness::RunInfo& info, const std::string& format,
-                       const std::string& output, const char* command) {
+                       const std::string& output, bool verbose, bool quiet, const char* command) {
   std::string text = format == "json" ? harness::report_json(results, info)
                      : format == "md" ? harness::report_markdown(results, info)
                      : format == "html" ? harness::report_html(results, info)
-                                        : harness::report_text(results, info);
-  std::string err = io::atomic_write(output.empty() ? "-" : output, text);
+                                        : harness::report_text(results, info, verbose);
+  std::string err = io::write_output(output.empty() ? "-" : output, text, "shadebook " + std::string(command));
   if (!err.empty()) {
     std::fprintf(stderr, "shadebook %s: error: %s\n", command, err.c_str());
     return 1;
   }
   harness::Summary s = harness::summarize(results);
-  if (!output.empty() || format != "text") {
+  if (!quiet && (!output.empty() || format != "text")) {
     std::fprintf(stderr, "shadebook %s: %zu of %zu cells pass, %zu fail, %zu known failures, %zu errors (seed %llu)\n", command,
                  s.passed, s.cells - s.unsupported, s.failed, s.known, s.errors, static_cast<unsigned long long>(info.seed));
   }
@@ -202,13 +275,20 @@ Runner define(Definition& d) {
   harness::RunOptions& o = cli->o;
   d.usage("shadebook check [options]");
   d.description(
-      "Runs every function of the library on real OpenGL and compares it with its CPU reference in\n"
-      "double precision, under a per-sample error budget derived from the GLSL spec's precision table.\n"
-      "Each configuration (backend x driver) runs in its own worker process.");
-  d.choice("--backend", cli->backend, {"egl", "osmesa", "all"}, "egl|osmesa|all (default all)", "backend", "B");
-  d.choice("--driver", cli->driver, {"llvmpipe", "softpipe", "vendor", "all"},
-           "llvmpipe|softpipe|vendor|all (default all: llvmpipe and softpipe, and vendor\n"
-           "where an EGL device with a hardware driver exists)",
+      "Runs every function of the library on real OpenGL, Vulkan (lavapipe) and WebGL (Chromium's ANGLE\n"
+      "on SwiftShader) and compares it with its CPU reference in double precision, under a per-sample\n"
+      "error budget derived from the GLSL spec's precision table. Each configuration (backend x driver)\n"
+      "runs in its own worker process.");
+  std::vector<std::string> backend_names = harness::engine_backends();  // the engines open_engine knows
+  backend_names.push_back("all");
+  d.list("--backend", cli->backends, backend_names, "B,...",
+         "egl, osmesa, vulkan, webgl or all (default all: every backend present on this\n"
+         "machine; one asked for by name that is not present is an error row saying why)",
+         "backend");
+  d.choice("--driver", cli->driver, {"llvmpipe", "softpipe", "vendor", "lavapipe", "swiftshader", "all"},
+           "llvmpipe|softpipe|vendor|lavapipe|swiftshader|all (default all: llvmpipe and\n"
+           "softpipe for egl and osmesa, and vendor where an EGL device with a hardware driver\n"
+           "exists; lavapipe for vulkan; swiftshader for webgl)",
            "driver", "D");
   d.targets("--targets,--target", o.targets, "T,...",
             "among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)");
@@ -225,6 +305,9 @@ Runner define(Definition& d) {
   d.jobs(o.jobs, 1, 64, "worker processes at once (default 2)", "the number of worker processes");
   d.number("--timeout", o.timeout_s, 1, 86400, "S",
            "kill a configuration's worker after S seconds: an error, not a hang (default 900)");
+  d.number("--kernel-timeout", o.kernel_timeout_s, 1, 86400, "S",
+           "one function's run on the Vulkan device or in the browser: past S seconds it is an\n"
+           "error row naming it, and the browser is killed and restarted (default 120)");
   d.text("--known", cli->known_file, "FILE",
          "failures listed in FILE (\"CONFIG TARGET[/STAGE] FUNCTION-KEY  # why\", globs) are\n"
          "shown as known and do not fail the check (default: the known driver\n"
@@ -232,6 +315,11 @@ Runner define(Definition& d) {
          Complete::file);
   d.flag("--strict", cli->strict, "known deviations fail the check too");
   d.flag("--no-validate", cli->no_validate, "skip the validator (glslang for every claimed target, and the lint)");
+  d.flag("-v,--verbose", cli->verbose,
+         "the text report with the whole matrix (every configuration side by side,\n"
+         "then function x target x stage per configuration; json, md and html always\n"
+         "have it)");
+  d.flag("-q,--quiet", cli->quiet, "no progress on the terminal, no summary line on stderr");
   d.text("--shard", cli->shard, "K/N",
          "run shard K of N: a share of the functions (all their cells), dealt by\n"
          "measured cost, the same on every machine; its JSON report joins the others'\n"
@@ -244,7 +332,7 @@ Runner define(Definition& d) {
   return [cli] { return run_check(*cli); };
 }
 
-Registration reg{"check", "run the library on real GL against its CPU references", define};
+Registration reg{"check", "run the library on real GL, Vulkan and WebGL against its CPU references", define};
 
 }  // namespace
 

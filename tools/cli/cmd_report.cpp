@@ -15,6 +15,7 @@ namespace {
 struct Merge {
   std::vector<std::string> files;
   std::string format = "text", output;
+  bool verbose = false;
 };
 
 int merge(const Merge& m) {
@@ -35,7 +36,7 @@ int merge(const Merge& m) {
   };
   if (tool == "shadebook check") {
     if (m.format == "junit" || m.format == "sarif") return refuse("text, json, md or html");
-    return check_shard::merge(inputs, m.format, m.output);
+    return check_shard::merge(inputs, m.format, m.output, m.verbose);
   }
   if (tool == "shadebook validate") {
     if (m.format == "html") return refuse("text, json, junit, sarif or md (the portability matrix)");
@@ -59,6 +60,7 @@ Runner define_merge(Definition& d) {
            "portability matrix)",
            "format", "F");
   d.output(m->output, "write the report to FILE, atomically (default: standard output)");
+  d.flag("-v,--verbose", m->verbose, "check's text report with the whole matrix, as check --verbose writes it");
   d.positionals("SHARD.json", m->files);
   d.footer("exit status: 0 the merged run passes, 1 it does not, 2 usage errors or shard reports that do not fit together");
   return [m] { return merge(*m); };

@@ -19,11 +19,11 @@ namespace shadebook::cli {
 
 // --- writing (cmd_check.cpp, cmd_validate.cpp) --------------------------------------------------
 
-// The check's report in `format` (text, json, md, html) to `output` ("" : standard output),
-// atomically, and the summary line on stderr when the report goes elsewhere; returns the exit
-// status: 0 every cell passes, 1 not.
+// The check's report in `format` (text, json, md, html; `verbose`: the text with the whole matrix)
+// to `output` ("" : standard output), atomically, and the summary line on stderr when the report
+// goes elsewhere (not when `quiet`); returns the exit status: 0 every cell passes, 1 not.
 int write_check_report(const std::vector<harness::Result>& results, const harness::RunInfo& info, const std::string& format,
-                       const std::string& output, const char* command = "check");
+                       const std::string& output, bool verbose = false, bool quiet = false, const char* command = "check");
 // validate's report in `format` (text: findings to stderr and the summary to stdout, or both to
 // `output`; json, junit, sarif; md: the portability matrix, with `strip` taken off the paths);
 // returns 0 passed, 1 failed, 2 the output could not be written.
@@ -58,7 +58,7 @@ std::string plan(const shard::Spec& s, const harness::Library& lib, const harnes
                  const std::string& known, bool strict, Plan& out);
 
 // `shadebook report merge` of check shards: the report one unsharded run gives, in `format`.
-int merge(const std::vector<shard::Input>& inputs, const std::string& format, const std::string& output);
+int merge(const std::vector<shard::Input>& inputs, const std::string& format, const std::string& output, bool verbose);
 
 }  // namespace check_shard
 

@@ -17,8 +17,13 @@ namespace {
 // all of them as asked; else what a library file's header claims, one for a full shader, every
 // target for a header-less library file.
 std::size_t target_count(const std::string& text, const validate::Options& o, std::vector<pp::Target>& out) {
-  if (o.targets == validate::TargetMode::list) out = o.target_list;
-  else if (o.targets == validate::TargetMode::all) out.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
+  if (o.targets == validate::TargetMode::list) {
+    out = o.target_list;
+    for (validate::WebTarget w : o.web_targets) out.push_back(validate::web_target_base(w));  // ANGLE: counted as its ES target
+  } else if (o.targets == validate::TargetMode::all) {
+    out.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
+    for (validate::WebTarget w : validate::all_web_targets) out.push_back(validate::web_target_base(w));
+  }
   else if (auto c = validate::claimed_targets(text)) out = *c;
   else if (text.find("#version") != std::string::npos || text.find("main") != std::string::npos) out = {pp::Target::gl110};
   else out.assign(std::begin(pp::all_targets), std::end(pp::all_targets));
@@ -96,6 +101,7 @@ std::string plan(const shard::Spec& s, const std::vector<pp::Diagnostic>& input_
   }
   json targets = json::array();
   for (pp::Target t : o.target_list) targets.push_back(std::string(pp::target_name(t)));
+  for (validate::WebTarget w : o.web_targets) targets.push_back(std::string(validate::web_target_name(w)));
   json defines = json::array();
   for (const auto& [k, v] : o.defines) defines.push_back(k + "=" + v);
   const char* mode = o.targets == validate::TargetMode::all ? "all" : o.targets == validate::TargetMode::list ? "list" : "auto";

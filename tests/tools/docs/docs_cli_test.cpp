@@ -83,9 +83,14 @@ TEST(DocsCli, TheSameInputsGiveTheSameBytes) {
   ASSERT_EQ(a.status, 0) << a.err;
   EXPECT_NE(a.out.find("index.html:"), std::string::npos) << a.out;
   EXPECT_NE(a.out.find("1 check reports"), std::string::npos) << a.out;
-  // The only warnings: the test notes lack equations glsl/README.md cites.
+  // The folder made, said once; the only warnings: the test notes lack equations glsl/README.md cites.
+  EXPECT_NE(a.err.find("shadebook docs: created folder '" + (s.dir / "a" / "nested" / "site").string() + "'"),
+            std::string::npos) << a.err;
   std::istringstream lines(a.err);
-  for (std::string l; std::getline(lines, l);) EXPECT_NE(l.find("is not an equation of the notes"), std::string::npos) << l;
+  for (std::string l; std::getline(lines, l);)
+    if (l.find("shadebook docs: created folder") == std::string::npos) {
+      EXPECT_NE(l.find("is not an equation of the notes"), std::string::npos) << l;
+    }
   fs::remove_all(kSite);
   CliRun b = shadebook("docs --output=" + q(kSite) + " --results=" + q(report) + " --notes " + notes);
   ASSERT_EQ(b.status, 0) << b.err;

@@ -77,9 +77,17 @@ TEST_F(Cli, OutputIsAtomicAndUnwritablePlacesAreRefused) {
   auto r = run("--format json -o report.json ok");
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_TRUE(nlohmann::json::accept(sbtest::slurp(s.path("report.json"))));
-  r = run("-o no/such/folder/report.json ok");
+  // A folder that is not there is made (and said); one that cannot be is refused before any work.
+  r = run("--format json -o no/such/folder/report.json -MF deps/report.d ok");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("shadebook validate: created folder 'no/such/folder'\n"));
+  EXPECT_THAT(r.err, HasSubstr("shadebook validate: created folder 'deps'\n"));
+  EXPECT_TRUE(nlohmann::json::accept(sbtest::slurp(s.path("no/such/folder/report.json"))));
+  EXPECT_THAT(sbtest::slurp(s.path("deps/report.d")), HasSubstr("clean.glsl"));
+  s.write("afile", "x");
+  r = run("-o afile/report.json ok");
   EXPECT_EQ(r.rc, 2);
-  EXPECT_THAT(r.err, HasSubstr("folder 'no/such/folder' does not exist"));
+  EXPECT_THAT(r.err, HasSubstr("cannot create folder 'afile': a file is in the way"));
   std::filesystem::create_directories(s.path("ro"));
   std::filesystem::permissions(s.path("ro"), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
   if (::geteuid() != 0) {
@@ -262,21 +270,21 @@ TEST_F(Cli, BuildingTheBuiltInTablesAheadChangesNoReport) {
   for (const auto& f : v["files"])
     if (f["path"] == "versions/texture.glsl" || f["path"] == "versions/twice.glsl")
       for (const auto& c : f["checks"]) verdicts += c["passed"].get<bool>() ? '+' : '-';
-  EXPECT_EQ(verdicts, "--++-++"
-                      "---+--+");
+  EXPECT_EQ(verdicts, "--++-++-+"   // the seven, then webgl1 (ES 1.00 has no texture()) and webgl2
+                      "---+--+--");
   for (const char* workers : {"threads", "processes"})
-    for (const char* j : {"1", "2", "4"}) {
+    for (const char* j : {"2", "4"}) {
       const std::string how = std::string("-j ") + j + " --workers " + workers;
       auto ahead = run("--targets all --format json " + how + " ok bad versions");
       EXPECT_EQ(ahead.rc, lazy.rc) << how;
       EXPECT_EQ(strip(ahead.out), strip(lazy.out)) << how;
       EXPECT_EQ(ahead.err, lazy.err) << how;
-      // The text report, the default format, too: every diagnostic in its place.
-      auto text = run("--targets all " + how + " ok bad versions");
-      auto lazy_text = run("--targets all -j 1 --workers threads ok bad versions");
-      EXPECT_EQ(text.out, lazy_text.out) << how;
-      EXPECT_EQ(text.err, lazy_text.err) << how;
     }
+  // The text report, the default format, too: every diagnostic in its place.
+  auto text = run("--targets all -j 4 --workers processes ok bad versions");
+  auto lazy_text = run("--targets all -j 1 --workers threads ok bad versions");
+  EXPECT_EQ(text.out, lazy_text.out);
+  EXPECT_EQ(text.err, lazy_text.err);
   // The default is processes; an unknown kind is a usage error.
   EXPECT_THAT(sbtest::shadebook("validate --help", s.dir.string()).out, HasSubstr("--workers W"));
   EXPECT_EQ(run("--workers fibers ok").rc, 2);

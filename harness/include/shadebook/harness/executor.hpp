@@ -1,6 +1,7 @@
-// shadebook/harness/executor.hpp: runs a generated kernel on a Context (Amber's executor).
+// shadebook/harness/executor.hpp: runs a generated kernel on a GL Context (Amber's executor): the
+// egl and osmesa engines' Session (engine.hpp) is a Context and an Executor.
 //
-// Each kernel is flattened by the preprocessor (the wrapper #includes the library file; the
+// Each kernel is flattened by the Flattener (the wrapper #includes the library file; the
 // harness never pastes files), compiled and linked with GL errors checked after every step; a
 // compile or link log is mapped to the library's file:line through the preprocessor's SourceMap.
 // vk450 kernels are compiled by glslang to SPIR-V for OpenGL (the validator's own glslang setup)
@@ -16,22 +17,11 @@
 #include <vector>
 
 #include "shadebook/harness/backend.hpp"
+#include "shadebook/harness/engine.hpp"
+#include "shadebook/harness/flatten.hpp"
 #include "shadebook/harness/generator.hpp"
 
 namespace shadebook::harness {
-
-// Where an executor's time went (seconds, summed over every run() since the last reset).
-struct Timings {
-  double generate = 0;  // kernel text and the preprocessor
-  double compile = 0;   // compile (glslang to SPIR-V included) and link
-  double upload = 0;    // packing the inputs and handing them to GL
-  double execute = 0;   // draws and dispatches, to glFinish
-  double first_draw = 0; // of execute, each program's first draw or dispatch (llvmpipe compiles there)
-  double readback = 0;  // reading the results back and unpacking them
-  std::size_t samples = 0;
-  int programs = 0;
-  double total() const { return generate + compile + upload + execute + readback; }
-};
 
 // "" when the context can run this stage and target, else why not (no compute shaders before GL
 // 4.3 / GLES 3.1, no GL_ARB_gl_spirv for vk450).
@@ -56,10 +46,7 @@ class Executor {
   // A batch of functions in one kernel (plan_batches): member m's `count` samples of its
   // layout's in_floats each in inputs[m]; returns each member's count * out_floats floats.
   // Throws CompileError or GlError.
-  struct Samples {
-    const std::vector<float>* values = nullptr;
-    std::size_t count = 0;
-  };
+  using Samples = Session::Samples;
   using Outputs = std::vector<std::vector<float>>;
   std::vector<std::vector<float>> run(const Batch& batch, const StructTable& structs, pp::Target target, Stage stage,
                                       const std::vector<Samples>& inputs);
@@ -75,14 +62,8 @@ class Executor {
   // run() gives them; a batch that fails in any way is run again one function at a time, so a
   // failure is the failing function's, with the message run() gives. `starting` (may be empty)
   // is called before each batch runs, with its first function and its size.
-  struct Job {
-    const Function* fn = nullptr;
-    Samples inputs;
-  };
-  struct Outcome {
-    std::vector<float> outputs;
-    std::string error;  // non-empty: run() threw this
-  };
+  using Job = Session::Job;
+  using Outcome = Session::Outcome;
   std::vector<Outcome> run_all(const std::vector<Job>& jobs, const StructTable& structs, pp::Target target, Stage stage,
                                const std::function<void(const Function& first, std::size_t members)>& starting = {});
 
@@ -106,15 +87,11 @@ class Executor {
   Program& program(const Batch& b, const StructTable& structs, pp::Target target, Stage stage, int pass);
   GLuint shader(const KernelText& k, GLenum type, const std::string& text, const pp::SourceMap* map,
                 const std::string& what);
-  pp::Preprocessor& preprocessor(pp::Target target);
   Context& ctx_;
   std::string root_;
   Grid grid_;
   std::map<std::string, std::unique_ptr<Program>> programs_;
-  // One preprocessor per target, kept: it reads and analyses each library file once, not once
-  // per kernel. Its host collects the diagnostics of the current run only.
-  pp::FileSystemHost host_;
-  std::map<pp::Target, std::unique_ptr<pp::Preprocessor>> preprocessors_;
+  Flattener flattener_;
   Includes includes_ = Includes::flatten;
   bool named_strings_ = false;  // the library is registered with glNamedStringARB
   void register_named_strings();
