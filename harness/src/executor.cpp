@@ -309,7 +309,7 @@ Executor::Program& Executor::program(const Batch& b, const StructTable& structs,
   std::string key;
   for (const Member& m : b.members) key += m.fn->file + "|" + m.fn->sig.key() + "|";
   key += std::string(pp::target_name(target)) + "|" + std::string(stage_name(stage)) + "|" + std::to_string(pass) + "/" +
-         std::to_string(b.outputs_per_pass) + (includes_ == Includes::driver ? "|driver" : "");
+         std::to_string(b.outputs_per_pass) + (includes_ == Includes::driver ? "|driver" : "") + (sources_ ? "|export" : "");
   auto it = programs_.find(key);
   if (it != programs_.end()) return *it->second;
 
@@ -319,7 +319,10 @@ Executor::Program& Executor::program(const Batch& b, const StructTable& structs,
   const Gl& gl = ctx_.gl();
   auto p = std::make_unique<Program>();
   p->gl = &gl;
-  p->text = one ? generate(fn, structs, target, stage, grid_, pass) : generate(b, structs, target, stage, grid_, pass);
+  // An export holds one function (run_all does not batch them).
+  const KernelSource* src = one ? find_kernel_source(sources_, fn, target) : nullptr;
+  if (!one && sources_) throw GlError("a batch of exported functions");
+  p->text = one ? generate(fn, structs, target, stage, grid_, pass, Dialect::gl, src) : generate(b, structs, target, stage, grid_, pass);
 
   if (includes_ == Includes::driver) {
     // The driver's own #include: no preprocessor, no SourceMap (its log names its own strings).
@@ -457,7 +460,9 @@ std::vector<Executor::Outcome> Executor::run_all(const std::vector<Job>& jobs, c
   for (const auto& j : jobs) fns.push_back(j.fn);
   std::vector<Batch> batches;
   try {
-    if (includes_ == Includes::flatten && stage_unsupported(target, stage).empty())
+    // Not the driver's #include, and not exports (each is one function's code: two in one kernel
+    // would define their helpers twice): those run one function per kernel.
+    if (includes_ == Includes::flatten && !sources_ && stage_unsupported(target, stage).empty())
       batches = plan_batches(fns, structs, target, stage, grid_, limits_);
   } catch (const std::exception&) {
     batches.clear();  // each function alone says what is wrong

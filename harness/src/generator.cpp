@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "shadebook/harness/gl.hpp"  // CompileError
+
 namespace shadebook::harness {
 namespace {
 
@@ -17,8 +19,15 @@ std::string flt(double v) {
   return s;
 }
 
+// A struct's name where the kernel's code has it (an export may have renamed it).
+std::string type_name(const Type& t, const KernelSource* src) {
+  if (src == nullptr || t.kind != Type::Kind::structure) return t.name;
+  auto it = src->types.find(t.name);
+  return it == src->types.end() ? t.name : it->second;
+}
+
 // A GLSL expression that builds a value of type t from input floats starting at k.
-std::string build(const Type& t, int& k, const StructTable& structs, int chunk0) {
+std::string build(const Type& t, int& k, const StructTable& structs, int chunk0, const KernelSource* src) {
   auto conv = [&](Scalar s) {
     std::string e = scalar_in(k++, chunk0);
     if (s == Scalar::int_) return "int(" + e + ")";
@@ -37,10 +46,10 @@ std::string build(const Type& t, int& k, const StructTable& structs, int chunk0)
     case Type::Kind::structure: {
       auto it = structs.find(t.name);
       if (it == structs.end()) throw std::runtime_error("unknown struct " + t.name);
-      std::string e = t.name + "(";
+      std::string e = type_name(t, src) + "(";
       bool first = true;
       for (const auto& f : it->second.fields) {
-        e += (first ? "" : ", ") + build(f.type, k, structs, chunk0);
+        e += (first ? "" : ", ") + build(f.type, k, structs, chunk0, src);
         first = false;
       }
       return e + ")";
@@ -149,11 +158,24 @@ int passes(const Layout& l, pp::Target t, Stage s, Dialect d) {
   return std::max(1, (l.out_chunks() + m - 1) / m);
 }
 
-std::string call_block(const Function& fn, const StructTable& structs, const Layout& l) {
-  return call_block(Member{&fn, l, 0, 0}, 0, structs);
+std::string kernel_source_key(const Function& fn, pp::Target target) {
+  return fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target));
 }
 
-std::string call_block(const Member& member, int m, const StructTable& structs) {
+const KernelSource* find_kernel_source(const KernelSources* sources, const Function& fn, pp::Target target) {
+  if (sources == nullptr) return nullptr;
+  const std::string where = fn.sig.display() + " for " + std::string(pp::target_name(target));
+  auto s = sources->find(kernel_source_key(fn, target));
+  if (s == sources->end()) throw CompileError("no exported form of " + where);
+  if (!s->second.error.empty()) throw CompileError("the export of " + where + " failed: " + s->second.error);
+  return &s->second;
+}
+
+std::string call_block(const Function& fn, const StructTable& structs, const Layout& l, const KernelSource* src) {
+  return call_block(Member{&fn, l, 0, 0}, 0, structs, src);
+}
+
+std::string call_block(const Member& member, int m, const StructTable& structs, const KernelSource* src) {
   const Function& fn = *member.fn;
   const Layout& l = member.layout;
   const std::string tag = m == 0 ? "" : std::to_string(m);  // member 0 as a kernel of its own
@@ -163,13 +185,13 @@ std::string call_block(const Member& member, int m, const StructTable& structs) 
   for (const auto& p : fn.sig.params) {
     std::string var = "sb_harness_a" + tag + "_" + p.name;
     if (p.dir == Dir::out) {
-      b += "    " + p.type.name + " " + var + ";\n";
+      b += "    " + type_name(p.type, src) + " " + var + ";\n";
     } else {
-      b += "    " + p.type.name + " " + var + " = " + build(p.type, k, structs, member.in_chunk) + ";\n";
+      b += "    " + type_name(p.type, src) + " " + var + " = " + build(p.type, k, structs, member.in_chunk, src) + ";\n";
     }
     args.push_back(var);
   }
-  std::string call = fn.sig.name + "(";
+  std::string call = (src ? src->function : fn.sig.name) + "(";
   for (std::size_t i = 0; i < args.size(); ++i) call += (i ? ", " : "") + args[i];
   call += ")";
   std::vector<std::string> outs;
@@ -177,7 +199,7 @@ std::string call_block(const Member& member, int m, const StructTable& structs) 
     b += "    " + call + ";\n";
   } else {
     const std::string ret = "sb_harness_ret" + tag;
-    b += "    " + fn.sig.ret.name + " " + ret + " = " + call + ";\n";
+    b += "    " + type_name(fn.sig.ret, src) + " " + ret + " = " + call + ";\n";
     flatten(fn.sig.ret, ret, structs, outs);
   }
   for (std::size_t i = 0; i < fn.sig.params.size(); ++i)
@@ -262,15 +284,17 @@ std::vector<Batch> plan_batches(const std::vector<const Function*>& fns, const S
 }
 
 KernelText generate(const Function& fn, const StructTable& structs, pp::Target target, Stage stage, const Grid& grid,
-                    int pass, Dialect dialect) {
+                    int pass, Dialect dialect, const KernelSource* src) {
   if (std::string why = stage_unsupported(target, stage); !why.empty()) throw std::runtime_error(why);
-  return generate(single(fn, structs, target, stage, dialect), structs, target, stage, grid, pass, dialect);
+  return generate(single(fn, structs, target, stage, dialect), structs, target, stage, grid, pass, dialect, src);
 }
 
 KernelText generate(const Batch& batch, const StructTable& structs, pp::Target target, Stage stage, const Grid& grid,
-                    int pass, Dialect dialect) {
+                    int pass, Dialect dialect, const KernelSource* src) {
   if (std::string why = stage_unsupported(target, stage); !why.empty()) throw std::runtime_error(why);
   if (batch.members.empty()) throw std::runtime_error("an empty batch of functions");
+  // An export is one function's code: two exports in one kernel would define their helpers twice.
+  if (src && batch.members.size() > 1) throw std::runtime_error("a batch of exported functions");
   const Function& fn = *batch.members[0].fn;
   const bool one = batch.members.size() == 1;
   KernelText k;
@@ -326,8 +350,8 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
 
   std::string w;
   if (one) {
-    w += "// generated by shadebook's harness: " + fn.sig.display() + " from " + fn.file + " (" +
-         std::string(stage_name(stage)) + ")\n";
+    w += "// generated by shadebook's harness: " + fn.sig.display() + " from " + fn.file + (src ? ", as exported" : "") +
+         " (" + std::string(stage_name(stage)) + ")\n";
   } else {
     w += "// generated by shadebook's harness (" + std::string(stage_name(stage)) + "): " +
          std::to_string(batch.members.size()) + " functions, each with its own inputs and outputs\n";
@@ -339,7 +363,10 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
   // fp16 (about 11 bits), which would be measured as the library's error.
   if (stage == Stage::frag) w += ext;
   w += prec;
-  {
+  if (src) {
+    w += src->text;  // the function's shadebook export, in place of its file
+    if (!src->text.empty() && src->text.back() != '\n') w += "\n";
+  } else {
     std::vector<std::string> files;
     for (const auto& mb : batch.members)
       if (std::find(files.begin(), files.end(), mb.fn->file) == files.end()) files.push_back(mb.fn->file);
@@ -360,7 +387,7 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
     for (std::size_t i = 0; i < batch.members.size(); ++i) {
       const Member& mb = batch.members[i];
       if (mb.out_chunk + mb.layout.out_chunks() <= first || mb.out_chunk >= first + count) continue;
-      b += call_block(mb, static_cast<int>(i), structs);
+      b += call_block(mb, static_cast<int>(i), structs, src);
     }
     return b;
   };

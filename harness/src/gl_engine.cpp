@@ -12,6 +12,7 @@ class GlSession : public Session {
  public:
   GlSession(std::unique_ptr<Context> ctx, const EngineOptions& o, pp::Target t, Stage s)
       : ctx_(std::move(ctx)), ex_(*ctx_, o.glsl_root, o.grid), target_(t), stage_(s) {
+    ex_.set_sources(o.sources);
     info_.platform = ctx_->info().platform;
     info_.renderer = ctx_->info().renderer;
     info_.version = ctx_->info().version;

@@ -1,18 +1,19 @@
 # The shadebook program: one executable, one file per subcommand (cmd_*.cpp).
 add_executable(shadebook main.cpp cli_support.cpp
   cmd_include.cpp
+  cmd_export.cpp
   cmd_validate.cpp
   cmd_check.cpp
   cmd_render.cpp
   cmd_docs.cpp
   cmd_completion.cpp
   cmd_report.cpp shard.cpp check_shard.cpp validate_shard.cpp
-  cmd_bench.cpp cmd_bench_include.cpp cmd_bench_validate.cpp cmd_bench_check.cpp bench_support.cpp)
+  cmd_bench.cpp cmd_bench_export.cpp cmd_bench_include.cpp cmd_bench_validate.cpp cmd_bench_check.cpp bench_support.cpp)
 shadebook_warnings(shadebook)
 # Every command's arguments are parsed by CLI11 (header-only) through cli_support.hpp.
 find_package(CLI11 CONFIG REQUIRED)
 target_link_libraries(shadebook PRIVATE CLI11::CLI11 shadebook::validate shadebook::harness shadebook::render shadebook::docs shadebook::preprocess
-  shadebook::io)
+  shadebook::export shadebook::io)
 # Start-up (shadebook bench include): a build system runs `shadebook include` once per file, so
 # the program is linked as a position-dependent executable where the toolchain can (-no-pie): a
 # position-independent one of this size has about 25,000 relative relocations, and the pages they
@@ -37,4 +38,18 @@ add_custom_target(shadebook_bash_completion ALL DEPENDS ${completion})
 if(SHADEBOOK_INSTALL)
   install(TARGETS shadebook EXPORT shadebookTargets)
   install(FILES ${completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME shadebook)
+endif()
+
+# glslang's answers about the library (every file's call graph per target, the built-in functions),
+# recorded at build time so that `shadebook export` of library functions asks glslang only for what
+# the record lacks (an entry counts only for the exact text it was made from: tools/export).
+file(GLOB_RECURSE shadebook_library_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/glsl/*.glsl)
+set(export_index ${CMAKE_CURRENT_BINARY_DIR}/export_index.txt)
+add_custom_command(OUTPUT ${export_index}
+  COMMAND shadebook export --glsl ${PROJECT_SOURCE_DIR}/glsl --write-index ${export_index}
+  DEPENDS shadebook ${shadebook_library_files}
+  COMMENT "shadebook export --write-index (glslang's call graphs of the library)")
+add_custom_target(shadebook_export_index ALL DEPENDS ${export_index})
+if(SHADEBOOK_INSTALL)
+  install(FILES ${export_index} DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook)
 endif()

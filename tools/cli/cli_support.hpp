@@ -54,11 +54,14 @@
 //   number      --samples N                 an integer in [lo, hi] (hex with 0x allowed)
 //   jobs        -j N, --jobs N              number() named -j/--jobs
 //   positionals FILE...                     the operands (completion: files)
+//   arguments                               the words after the command path, as given (a banner
+//                                           that quotes the command line)
 //
 // Names: "-o" (short), "--format" (long), "-j,--jobs" (both), and multi-letter single-dash names
 // as compilers spell them ("-MD", "-MF"): declared as such, they are accepted exactly as written.
 // Help text: `help` is one option's text; a '\n' in it starts a continuation line, aligned.
 // Values are checked while parsing: a bad one is a usage error naming the option and the value.
+// `--opt=` is the empty value (as `--opt ''` is), never the next word.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -142,6 +145,8 @@ class Definition {
     return number("-j,--jobs", into, lo, hi, "N", help, what);
   }
   CLI::Option* positionals(const std::string& name, std::vector<std::string>& into, Complete complete = Complete::file);
+  // The command's words after its path, exactly as given ("--prefix=my_ sb_lambert"), set before it runs.
+  void arguments(std::vector<std::string>& into);
 
   // A subcommand ("bench check"), declared by its own define function.
   using Define = Runner (*)(Definition&);
@@ -183,6 +188,7 @@ class Program {
     std::string operands;  // the positional's name, "" when the command takes none
     Complete operand_complete = Complete::none;
     std::map<std::string, std::string> aliases;  // "-MD" -> "--MD"
+    std::vector<std::string>* arguments = nullptr;  // Definition::arguments
   };
 
  private:

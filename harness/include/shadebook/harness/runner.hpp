@@ -46,6 +46,8 @@ struct RunOptions {
   // "file|signature key"; empty: all of them.
   std::set<std::string> only_units;
   const Registry* registry = nullptr;    // null: Registry::library()
+  // Each function's kernel takes its library code from its export (shadebook check --export).
+  const KernelSources* sources = nullptr;
   Grid grid{};
   int jobs = 2;                          // worker processes at once
   int timeout_s = 900;                   // a worker still running after this is killed (an error row)
