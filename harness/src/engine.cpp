@@ -9,6 +9,19 @@
 
 namespace shadebook::harness {
 
+std::vector<Session::Outcome> Session::run_all(const std::vector<Job>& jobs, const StructTable& structs, const Starting& starting) {
+  std::vector<Outcome> out(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (starting) starting(*jobs[i].fn, 1);
+    try {
+      out[i].outputs = run(*jobs[i].fn, structs, *jobs[i].inputs.values, jobs[i].inputs.count);
+    } catch (const std::exception& e) {
+      out[i].error = e.what();
+    }
+  }
+  return out;
+}
+
 const std::vector<std::string>& engine_backends() {
   static const std::vector<std::string> names{"egl", "osmesa", "vulkan", "webgl"};
   return names;

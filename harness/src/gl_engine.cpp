@@ -22,6 +22,10 @@ class GlSession : public Session {
                          std::size_t count) override {
     return ex_.run(fn, structs, target_, stage_, inputs, count);
   }
+  // Several functions per kernel, as many as this context allows (Executor::run_all).
+  std::vector<Outcome> run_all(const std::vector<Job>& jobs, const StructTable& structs, const Starting& starting) override {
+    return ex_.run_all(jobs, structs, target_, stage_, starting);
+  }
   const Timings& timings() const override { return ex_.timings(); }
   void reset_timings() override { ex_.reset_timings(); }
 

@@ -4,6 +4,7 @@
 #include <fnmatch.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,6 +50,10 @@ bool matches(const std::vector<std::string>& filters, const Function& fn) {
   return false;
 }
 
+bool selected(const RunOptions& o, const Function& fn) {
+  return matches(o.filters, fn) && (o.only_units.empty() || o.only_units.count(fn.file + "|" + fn.sig.key()) != 0);
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -60,6 +65,7 @@ void add(Timings& into, const Timings& t) {
   into.compile += t.compile;
   into.upload += t.upload;
   into.execute += t.execute;
+  into.first_draw += t.first_draw;
   into.readback += t.readback;
   into.samples += t.samples;
   into.programs += t.programs;
@@ -110,7 +116,7 @@ Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o) {
 PreparedSet prepare_all(const Library& lib, const RunOptions& o) {
   std::vector<const Function*> fns;
   for (const Function* f : lib.functions())
-    if (matches(o.filters, *f)) fns.push_back(f);
+    if (selected(o, *f)) fns.push_back(f);
   // Each function's inputs and references depend on it and the seed alone: one thread per core,
   // before any worker forks (threads end here), the same set whatever the thread count.
   std::vector<Prepared> done(fns.size());
@@ -135,7 +141,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
   tm.config = c.name();
   std::vector<const Function*> fns;
   for (const Function* f : lib.functions())
-    if (matches(o.filters, *f)) fns.push_back(f);
+    if (selected(o, *f)) fns.push_back(f);
   std::vector<Result> results;
 
   std::unique_ptr<Engine> engine;
@@ -197,8 +203,15 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
         }
       }
       tm.context += since(t0);
+      // The cells in order; those that can run go to the session together, which runs them in as
+      // few kernels as its engine can (Session::run_all; the GL engine batches several functions
+      // per kernel) and gives each its own outputs or error.
+      std::vector<Result> cells;
+      std::vector<const Prepared*> inputs;
+      std::vector<Session::Job> jobs;
       for (const Function* f : here) {
         Result r = blank(*f, c, t, s, o);
+        const Prepared* p = nullptr;
         if (session) {
           r.renderer = session->info().renderer;
           r.platform = session->info().platform;
@@ -211,19 +224,40 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
           r.status = Status::error;
           r.message = session_error;
         } else {
-          if (o.progress) {
-            progress.what = f->sig.name + " " + r.target + " " + r.stage;
-            o.progress(progress);
-          }
-          const Prepared& p = prepared(*f);
-          if (!p.error.empty()) {
+          p = &prepared(*f);
+          if (!p->error.empty()) {
             r.status = Status::error;
-            r.message = p.error;
+            r.message = p->error;
+            p = nullptr;
+          } else {
+            jobs.push_back({f, {&p->inputs.values, p->inputs.count}});
+          }
+        }
+        cells.push_back(std::move(r));
+        inputs.push_back(p);
+      }
+      const std::size_t done_before = progress.done;
+      std::vector<Session::Outcome> outcomes;
+      if (session && !jobs.empty())
+        outcomes = session->run_all(jobs, lib.structs, [&](const Function& f, std::size_t n) {
+          if (!o.progress) return;
+          // "sb_lerp +3 gl330 frag": the kernel's first function and how many more it holds.
+          progress.what = f.sig.name + (n > 1 ? " +" + std::to_string(n - 1) : "") + " " +
+                          std::string(pp::target_name(t)) + " " + std::string(stage_name(s));
+          o.progress(progress);
+          progress.done += n;
+        });
+      for (std::size_t i = 0, j = 0; i < cells.size(); ++i) {
+        Result& r = cells[i];
+        if (const Prepared* p = inputs[i]) {
+          Session::Outcome& out = outcomes[j++];
+          if (!out.error.empty()) {
+            r.status = Status::error;
+            r.message = out.error;
           } else {
             try {
-              auto gpu = session->run(*f, lib.structs, p.inputs.values, p.inputs.count);
               t0 = Clock::now();
-              compare(p.layout, p.inputs, p.expected, gpu, r);
+              compare(p->layout, p->inputs, p->expected, out.outputs, r);
               tm.compare += since(t0);
             } catch (const std::exception& e) {
               r.status = Status::error;
@@ -232,8 +266,8 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
           }
         }
         results.push_back(std::move(r));
-        ++progress.done;
       }
+      progress.done = done_before + here.size();
       if (session) add(tm.executor, session->timings());
     }
   }
@@ -248,8 +282,9 @@ json timings_json(const ConfigTimings& t) {
   const Timings& e = t.executor;
   return json{{"config", t.config},       {"wall_s", t.wall},         {"context_s", t.context},
               {"compare_s", t.compare},   {"generate_s", e.generate}, {"compile_s", e.compile},
-              {"upload_s", e.upload},     {"execute_s", e.execute},   {"readback_s", e.readback},
-              {"programs", e.programs},   {"samples", e.samples}};
+              {"upload_s", e.upload},     {"execute_s", e.execute},   {"first_draw_s", e.first_draw},
+              {"readback_s", e.readback}, {"programs", e.programs},   {"samples", e.samples},
+              {"cpu_s", t.cpu}};
 }
 
 ConfigTimings timings_from_json(const json& j) {
@@ -262,6 +297,8 @@ ConfigTimings timings_from_json(const json& j) {
   t.executor.compile = j.value("compile_s", 0.0);
   t.executor.upload = j.value("upload_s", 0.0);
   t.executor.execute = j.value("execute_s", 0.0);
+  t.executor.first_draw = j.value("first_draw_s", 0.0);
+  t.cpu = j.value("cpu_s", 0.0);
   t.executor.readback = j.value("readback_s", 0.0);
   t.executor.programs = j.value("programs", 0);
   t.executor.samples = j.value("samples", std::size_t{0});
@@ -395,6 +432,10 @@ using io::write_all;
   try {
     ConfigTimings timings;
     auto results = run_config(c, lib, o, pre, &timings);
+    struct rusage ru {};  // a forked child's own: its usage starts at zero
+    if (::getrusage(RUSAGE_SELF, &ru) == 0)
+      timings.cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                    static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
     json arr = json::array();
     for (const auto& r : results) arr.push_back(to_json(r));
     write_all(fd, json{{"results", arr}, {"timings", timings_json(timings)}}.dump() + "\n");

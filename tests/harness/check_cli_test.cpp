@@ -160,15 +160,15 @@ TerminalRun run_on_terminal(const std::string& args) {
   return t;
 }
 
-// Progress on a terminal only: the configuration, its function runs done of their total and the
-// time since the start, redrawn on one line and erased at the end; none with --quiet or when
+// Progress on a terminal only: the configuration, its function runs done of their total (the
+// kernel running: its first function and how many more it holds) and the time since the start, redrawn on one line and erased at the end; none with --quiet or when
 // stderr is not a terminal. The report is the same either way.
 TEST(CheckCli, ProgressShowsOnATerminalOnly) {
   TerminalRun t = run_on_terminal(kQuick);
   EXPECT_EQ(t.status, 0) << t.terminal << t.out;
   EXPECT_NE(t.terminal.find("shadebook check 0:0"), std::string::npos) << t.terminal;
   EXPECT_NE(t.terminal.find("validating the library"), std::string::npos) << t.terminal;
-  EXPECT_TRUE(std::regex_search(t.terminal, std::regex("egl/llvmpipe [0-9]+/24 functions \\(sb_lerp (gl330|es300) (frag|vert|comp)\\)")))
+  EXPECT_TRUE(std::regex_search(t.terminal, std::regex("egl/llvmpipe [0-9]+/24 functions \\(sb_lerp( \\+[0-9]+)? (gl330|es300) (frag|vert|comp)\\)")))
       << t.terminal;
   EXPECT_EQ(t.terminal.substr(t.terminal.size() - 4), "\r\033[K") << "the line is not erased at the end";
   EXPECT_NE(t.out.find("shadebook check: PASSED"), std::string::npos) << t.out;

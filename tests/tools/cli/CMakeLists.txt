@@ -11,11 +11,19 @@ shadebook_test(include_cli_test SOURCES include_cli_test.cpp ${generated} LIBS s
 target_include_directories(include_cli_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(include_cli_test shadebook)
 
-# The program starts small: GL drivers (OSMesa pulls in Mesa and LLVM) are opened only by the
-# commands that use them, so `shadebook include` in a build pays nothing for them.
+# The program starts small: GL (libEGL and its libGLdispatch; OSMesa, which pulls in Mesa and
+# LLVM) is opened only by the commands that use it, so `shadebook include` in a build pays
+# nothing for it.
 add_test(NAME cli.no_gl_driver_linked
-  COMMAND sh -c "! ldd '$<TARGET_FILE:shadebook>' | grep -E 'libOSMesa|libLLVM|libGLX_mesa|libEGL_mesa'")
+  COMMAND sh -c "! ldd '$<TARGET_FILE:shadebook>' | grep -E 'libEGL|libGLdispatch|libGL[.X]|libOpenGL|libOSMesa|libLLVM|libgallium'")
 set_tests_properties(cli.no_gl_driver_linked PROPERTIES LABELS cli)
+# ... and is a position-dependent executable (tools/cli/CMakeLists.txt), which has no relative
+# relocations to apply at every start, where the toolchain links one.
+if(CMAKE_CXX_LINK_NO_PIE_SUPPORTED)
+  add_test(NAME cli.position_dependent
+    COMMAND sh -c "readelf -h '$<TARGET_FILE:shadebook>' | grep -Eq 'Type: +EXEC' && ! readelf -r '$<TARGET_FILE:shadebook>' | grep -q R_X86_64_RELATIVE")
+  set_tests_properties(cli.position_dependent PROPERTIES LABELS cli)
+endif()
 
 # shadebook bench check --quick: every figure of its JSON report present and positive, for every
 # driver (makes GL contexts, so label gl); never a timed assertion.
@@ -23,6 +31,12 @@ find_package(nlohmann_json CONFIG REQUIRED)
 shadebook_test(bench_check_test SOURCES bench_check_test.cpp LIBS nlohmann_json::nlohmann_json LABELS gl)
 add_dependencies(bench_check_test shadebook)
 target_compile_definitions(bench_check_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+
+# shadebook bench include: start-up apart, beside /bin/true and the minimal C++ program
+# (shadebook-startup-floor, built beside the program); never a timed assertion.
+shadebook_test(bench_startup_test SOURCES bench_startup_test.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(bench_startup_test shadebook shadebook-startup-floor)
+target_compile_definitions(bench_startup_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
 
 # The conventions every command shares (tools/cli/cli_support.hpp): --opt=value, -j4, --, the
 # nearest option for a mistyped one, enumerated values in the error, exit status 2, one help layout.
@@ -34,3 +48,11 @@ target_compile_definitions(cli_conventions_test PRIVATE SHADEBOOK_EXE="$<TARGET_
 # and enumerated values complete (tests/tools/cli/completion_test.sh sources it in bash).
 add_test(NAME cli.bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:shadebook>)
 set_tests_properties(cli.bash_completion PROPERTIES LABELS cli)
+
+# Sharding (tools/cli/shard.cpp, check_shard.cpp, validate_shard.cpp) and report merge: the shares
+# (unit tests of shard.cpp), three shards merged against the unsharded run for validate (every
+# format) and a small check, and every bad input. The check's cases make GL contexts: label gl.
+shadebook_test(shard_test SOURCES shard_test.cpp ${PROJECT_SOURCE_DIR}/tools/cli/shard.cpp
+  LIBS shadebook::io nlohmann_json::nlohmann_json LABELS gl)
+add_dependencies(shard_test shadebook)
+target_compile_definitions(shard_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")

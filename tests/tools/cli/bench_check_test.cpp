@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -46,7 +48,10 @@ const json* stage(const json& driver, const std::string& s, const std::string& g
 }
 
 TEST(BenchCheck, QuickReportHasEveryFigure) {
-  const Output r = shadebook("bench check --quick --format json");
+  const std::string costs = SHADEBOOK_BINARY_DIR "/test-scratch/bench-check-costs.json";
+  std::filesystem::create_directories(SHADEBOOK_BINARY_DIR "/test-scratch");
+  std::remove(costs.c_str());
+  const Output r = shadebook("bench check --quick --format json --costs-out '" + costs + "'");
   ASSERT_EQ(r.rc, 0) << r.out;
   const json j = json::parse(r.out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << r.out;
@@ -142,6 +147,25 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
     EXPECT_TRUE(positive(c["worker_sums_s"], k, "check workers"));
   EXPECT_GE(c["workers"].size(), 4u);  // egl and osmesa, llvmpipe and softpipe (and vendor where there is one)
 
+  for (const auto& w : c["workers"]) {
+    const std::string cfg = w.value("config", "?");
+    EXPECT_TRUE(positive(w, "cpu_s", "check worker " + cfg));
+    // The GL engine times each program's first draw apart (llvmpipe compiles there); the Vulkan
+    // and WebGL engines do not split their draws.
+    if (cfg.rfind("egl/", 0) == 0 || cfg.rfind("osmesa/", 0) == 0) {
+      EXPECT_TRUE(positive(w, "first_draw_s", "check worker " + cfg));
+    }
+  }
+
+  // The same check cold first (Mesa's shader cache in an empty folder), then warm from its cache.
+  const json& cold = j["check_cold"];
+  ASSERT_FALSE(cold.contains("error")) << cold["error"];
+  EXPECT_EQ(cold["status"], 0);
+  EXPECT_EQ(cold["command"], c["command"]);
+  EXPECT_THAT(cold.value("cache", ""), HasSubstr("cold"));
+  EXPECT_THAT(c.value("cache", ""), HasSubstr("warm"));
+  for (const char* k : {"wall_s", "cpu_s", "harness_s", "driver_s"}) EXPECT_TRUE(positive(cold, k, "cold check"));
+
   // The targets, each with its figure and whether it is met.
   std::set<std::string> names;
   for (const auto& t : j["targets"]) {
@@ -154,6 +178,29 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
     for (const char* form : {"H per sample", "H given"})
       EXPECT_TRUE(names.count(std::string("Blinn-Phong (") + form + ") cheaper than Phong, " + driver)) << form << driver;
   EXPECT_TRUE(names.count("harness overhead, share of the check's wall time"));
+
+  // The cost table check --shard deals by: every function timed on each EGL driver, positive figures.
+  std::ifstream in(costs);
+  ASSERT_TRUE(in) << costs;
+  const json t = json::parse(in, nullptr, false);
+  ASSERT_FALSE(t.is_discarded());
+  EXPECT_EQ(t["format"], "shadebook check costs");
+  for (const char* d : {"llvmpipe", "softpipe"}) {
+    ASSERT_TRUE(t["drivers"].contains(d)) << d;
+    EXPECT_GT(t["drivers"][d].size(), 50u) << d;
+    for (const auto& [unit, cost] : t["drivers"][d].items()) {
+      EXPECT_NE(unit.find(".glsl|sb_"), std::string::npos) << unit;
+      EXPECT_TRUE(positive(cost, "compile_s", std::string(d) + " " + unit));
+      EXPECT_TRUE(positive(cost, "sample_s", std::string(d) + " " + unit));
+    }
+  }
+  // The engines, timed by kernel: one figure each for every function.
+  for (const char* d : {"lavapipe", "swiftshader"}) {
+    ASSERT_TRUE(t["defaults"].contains(d)) << d;
+    EXPECT_TRUE(positive(t["defaults"][d], "compile_s", d));
+    EXPECT_TRUE(positive(t["defaults"][d], "sample_s", d));
+  }
+  std::remove(costs.c_str());
 }
 
 TEST(BenchCheck, IsInTheTableAndRejectsUnknownOptions) {

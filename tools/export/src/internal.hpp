@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "shadebook/export/export.hpp"
+#include "shadebook/io/text.hpp"
 #include "shadebook/validate/validate.hpp"
 #include "shadebook_build_info.hpp"
 
@@ -116,7 +117,7 @@ class Oracle {
   void attach(const Flat& flat, const validate::CallGraph& cg, UnitGraph& g) const;
 };
 
-std::string fnv1a64(std::string_view text);  // 16 hex digits
+using io::fnv1a64;  // the digests of units and exports (shadebook::io: 16 hex digits)
 
 // The selection without the banner's proofs (those are computed from selections of their own).
 Export select_only(const Library& lib, const Options& o, Oracle& oracle);

@@ -26,18 +26,6 @@
 
 namespace shadebook::exporter {
 
-std::string fnv1a64(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  static const char* const hex = "0123456789abcdef";
-  std::string out(16, '0');
-  for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = hex[h & 15u];
-  return out;
-}
-
 namespace {
 
 std::string glslang_version() {

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -42,6 +43,7 @@ struct Timings {
   double compile = 0;   // compile (glslang to SPIR-V included) and link, or pipeline creation
   double upload = 0;    // packing the inputs and handing them to the driver (or the page)
   double execute = 0;   // draws and dispatches, until they are done
+  double first_draw = 0; // of execute, each program's first draw or dispatch (llvmpipe compiles there)
   double readback = 0;  // reading the results back and unpacking them
   std::size_t samples = 0;
   int programs = 0;
@@ -75,6 +77,27 @@ class Session {
                                  std::size_t count) = 0;
   virtual const Timings& timings() const = 0;
   virtual void reset_timings() = 0;
+
+  // Every function of a target and stage at once (the runner's cells), each with its own inputs:
+  // the engine runs them in as few kernels as it can and gives each its own outputs, as run()
+  // would, or the error run() would throw. The GL engine puts several functions in one kernel
+  // (Executor::run_all: a cold check compiles one program for several functions, not one each);
+  // this default runs them one by one. `starting` (may be empty) is called before each kernel
+  // runs, with its first function and how many functions it holds.
+  struct Samples {
+    const std::vector<float>* values = nullptr;
+    std::size_t count = 0;
+  };
+  struct Job {
+    const Function* fn = nullptr;
+    Samples inputs;
+  };
+  struct Outcome {
+    std::vector<float> outputs;
+    std::string error;  // non-empty: running it threw this
+  };
+  using Starting = std::function<void(const Function& first, std::size_t functions)>;
+  virtual std::vector<Outcome> run_all(const std::vector<Job>& jobs, const StructTable& structs, const Starting& starting = {});
 
  protected:
   SessionInfo info_;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct RunOptions {
   std::size_t samples = 16384;           // random samples per function, on top of specials and edges
   std::uint64_t seed = 0x5eedb00c;
   std::vector<std::string> filters;      // globs over names, keys or files; empty: all
+  // A shard's share (check --shard K/N): only these of the functions the filters select, each as
+  // "file|signature key"; empty: all of them.
+  std::set<std::string> only_units;
   const Registry* registry = nullptr;    // null: Registry::library()
   // Each function's kernel takes its library code from its export (shadebook check --export).
   const KernelSources* sources = nullptr;
@@ -56,6 +60,8 @@ struct RunOptions {
 ContextRequest request_for(pp::Target t, Stage s = Stage::frag);
 
 bool matches(const std::vector<std::string>& filters, const Function& fn);
+// Whether the run `o` runs `fn`: the filters select it, and it is in the shard's share.
+bool selected(const RunOptions& o, const Function& fn);
 
 // A function's inputs and expectations: the same for every configuration, so run_isolated
 // computes them once, before it forks its workers. Keyed by file + "|" + signature key.
@@ -77,6 +83,7 @@ struct ConfigTimings {
   double wall = 0;       // the worker's run_config, start to end
   double context = 0;    // opening the backend, making contexts and executors
   double compare = 0;    // the oracle's comparison of the results
+  double cpu = 0;        // the worker process's CPU seconds (user + system, its threads too)
   Timings executor;      // generate, compile, upload, execute, readback
 };
 struct RunStats {
