@@ -12,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/validate/validate.hpp"
 
 namespace shadebook::harness {
@@ -209,6 +210,7 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   std::string key = fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target)) + "|" +
                     std::string(stage_name(stage)) + "|" + std::to_string(pass) +
                     (includes_ == Includes::driver ? "|driver" : "");
+  if (hlsl_) key += "|hlsl " + hlsl_->model + " " + std::to_string(std::hash<std::string>{}(hlsl_->source));
   auto it = programs_.find(key);
   if (it != programs_.end()) return *it->second;
 
@@ -216,6 +218,44 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   const Gl& gl = ctx_.gl();
   auto p = std::make_unique<Program>();
   p->gl = &gl;
+  if (hlsl_) {
+    // HLSL: glslang's HLSL front end for the kernel, its GLSL front end for the harness's vertex
+    // shader, both SPIR-V for OpenGL; nothing to preprocess (the export is self-contained).
+    p->text = generate_hlsl(fn, structs, hlsl_->source, hlsl_->function, stage, grid_, pass);
+    const std::string what = std::string(stage_name(stage)) + " HLSL kernel of " + fn.sig.display() + " (shader model " +
+                             hlsl_->model + ")";
+    watch.lap(timings_.generate);
+    const GLenum type = stage == Stage::comp ? GL_COMPUTE_SHADER : GL_FRAGMENT_SHADER;
+    std::vector<GLuint> shaders;
+    try {
+      validate::Spirv spv = validate::spirv_for_opengl_from_hlsl(p->text.wrapper, stage == Stage::comp ? validate::Stage::comp
+                                                                                                       : validate::Stage::frag,
+                                                                "<" + what + ">");
+      if (!spv.ok()) {
+        std::string log;
+        for (const auto& d : spv.diagnostics) log += pp::format(d);
+        throw CompileError(what + " does not compile to SPIR-V (glslang's HLSL front end):\n" + log);
+      }
+      shaders.push_back(spirv_shader(gl, type, spv.words, what));
+      if (!p->text.other.empty()) shaders.push_back(shader(p->text, GL_VERTEX_SHADER, p->text.other, nullptr, "the harness's shader for " + what));
+    } catch (...) {
+      for (GLuint sh : shaders) gl.DeleteShader(sh);
+      throw;
+    }
+    p->id = gl.CreateProgram();
+    for (GLuint sh : shaders) gl.AttachShader(p->id, sh);
+    gl.LinkProgram(p->id);
+    for (GLuint sh : shaders) gl.DeleteShader(sh);
+    check_gl(gl, ("linking " + what).c_str());
+    GLint linked = 0;
+    gl.GetProgramiv(p->id, GL_LINK_STATUS, &linked);
+    if (!linked) throw CompileError(what + " does not link:\n" + program_log(gl, p->id));
+    watch.lap(timings_.compile);
+    ++timings_.programs;
+    auto& ref = *p;
+    programs_[key] = std::move(p);
+    return ref;
+  }
   p->text = generate(fn, structs, target, stage, grid_, pass);
 
   if (includes_ == Includes::driver) {
@@ -352,6 +392,20 @@ std::vector<float> Executor::run(const Function& fn, const StructTable& structs,
   if (stage == Stage::vert && vertex_capture(target) == VertexCapture::transform_feedback)
     return run_feedback(fn, structs, target, inputs, count);
   return run_targets(fn, structs, target, stage, inputs, count);
+}
+
+std::vector<float> Executor::run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src, Stage stage,
+                                      const std::vector<float>& inputs, std::size_t count) {
+  if (std::string why = hlsl_stage_unsupported(stage); !why.empty()) throw GlError(why);
+  if (std::string why = context_unsupported(ctx_.info(), pp::Target::vk450, stage); !why.empty()) throw GlError(why);
+  struct Reset {
+    const HlslSource*& p;
+    ~Reset() { p = nullptr; }
+  } reset{hlsl_};
+  hlsl_ = &src;
+  timings_.samples += count;
+  if (stage == Stage::comp) return run_compute(fn, structs, pp::Target::vk450, inputs, count);
+  return run_targets(fn, structs, pp::Target::vk450, stage, inputs, count);
 }
 
 // The compute stage: inputs and results in storage buffers, one invocation per sample.
@@ -494,10 +548,11 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
     if (units < 1) throw GlError("the context has no vertex texture units (GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS is 0)");
   }
 
-  GLuint fbo = 0, pvao = 0, pvbo = 0;
+  GLuint fbo = 0, pvao = 0, pvbo = 0, ssbo = 0;
   std::vector<GLuint> targets(4);
   gl.GenFramebuffers(1, &fbo);
   gl.GenTextures(4, targets.data());
+  if (hlsl_) gl.GenBuffers(1, &ssbo);  // HLSL kernels read their inputs from a structured buffer
   if (points) {
     gl.GenVertexArrays(1, &pvao);
     gl.GenBuffers(1, &pvbo);
@@ -506,6 +561,10 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl.DeleteFramebuffers(1, &fbo);
     gl.DeleteTextures(4, targets.data());
+    if (ssbo) {
+      gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+      gl.DeleteBuffers(1, &ssbo);
+    }
     if (points) {
       gl.DeleteBuffers(1, &pvbo);
       gl.DeleteVertexArrays(1, &pvao);
@@ -560,7 +619,18 @@ std::vector<float> Executor::run_targets(const Function& fn, const StructTable& 
       // Only the rows this batch fills: a short last batch costs what it holds, not a full draw.
       const auto rows = static_cast<GLsizei>((n + static_cast<std::size_t>(W) - 1) / static_cast<std::size_t>(W));
       Stopwatch watch;
-      upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, n, texels);
+      if (ssbo) {
+        // Sample s's chunks at elements s * in_chunks ..: the layout of the compute stage.
+        texels.resize(z.per_draw * z.in_chunks * 4);
+        pack(inputs, base, n, z.in_floats, z.in_chunks * 4, texels, true);
+        gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, ssbo);
+        gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(texels.size() * sizeof(float)), texels.data(),
+                      GL_STREAM_DRAW);
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ssbo);
+        check_gl(gl, "uploading the inputs");
+      } else {
+        upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, n, texels);
+      }
       watch.lap(timings_.upload);
       for (int pass = 0; pass < npass; ++pass) {
         Program& p = program(fn, structs, target, stage, pass);

@@ -28,7 +28,8 @@ std::string row_key(const Result& r) { return r.file + "|" + r.function; }
 Matrix build(const std::vector<Result>& results) {
   Matrix m;
   std::set<std::string> seen_rows;
-  static const char* order[] = {"gl110", "gl120", "gl330", "gl450", "es100", "es300", "vk450"};
+  // GLSL's targets, then HLSL's shader models (their own columns).
+  static const char* order[] = {"gl110", "gl120", "gl330", "gl450", "es100", "es300", "vk450", "hlsl5.0", "hlsl6.0"};
   std::set<std::string> cols;
   for (const auto& r : results) {
     if (r.target.empty()) continue;  // a worker that died: reported in the failures list
@@ -195,8 +196,10 @@ std::string report_text(const std::vector<Result>& results, const RunInfo& info)
     char buf[512];
     std::snprintf(buf, sizeof buf, "  %-*s", static_cast<int>(w), "function");
     o << buf;
+    int cw = 11;
+    for (const auto& c : m.columns) cw = std::max(cw, static_cast<int>(column_title(m, c).size()));
     for (const auto& c : m.columns) {
-      std::snprintf(buf, sizeof buf, " %11s", column_title(m, c).c_str());
+      std::snprintf(buf, sizeof buf, " %*s", cw, column_title(m, c).c_str());
       o << buf;
     }
     o << "\n";
@@ -211,7 +214,7 @@ std::string report_text(const std::vector<Result>& results, const RunInfo& info)
       o << buf;
       for (const auto& c : m.columns) {
         auto it = m.cell.find({row.first + "|" + row.second, cfg, c});
-        std::snprintf(buf, sizeof buf, " %11s", cell_text(it == m.cell.end() ? nullptr : it->second).c_str());
+        std::snprintf(buf, sizeof buf, " %*s", cw, cell_text(it == m.cell.end() ? nullptr : it->second).c_str());
         o << buf;
       }
       o << "\n";

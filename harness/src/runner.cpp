@@ -15,10 +15,14 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "shadebook/export/export.hpp"
 #include "shadebook/harness/executor.hpp"
+#include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/io/atomic_file.hpp"
 
 namespace shadebook::harness {
@@ -96,6 +100,62 @@ std::vector<pp::Target> targets_of(const Function& fn, const RunOptions& o) {
 
 }  // namespace
 
+std::string hlsl_target(const std::string& model) { return "hlsl" + model; }
+std::string hlsl_model_of(const std::string& target) { return target.rfind("hlsl", 0) == 0 ? target.substr(4) : ""; }
+
+namespace {
+
+bool wants(const RunOptions& o, const char* lang) {
+  return std::find(o.langs.begin(), o.langs.end(), lang) != o.langs.end();
+}
+
+// The export's view of the library, once per folder (prepare runs on several threads).
+const exporter::Library* export_library(const std::string& root, std::string& error) {
+  static std::mutex m;
+  static std::map<std::string, std::unique_ptr<exporter::Library>> libs;
+  static std::map<std::string, std::string> errors;
+  std::lock_guard<std::mutex> lock(m);
+  auto it = libs.find(root);
+  if (it == libs.end()) {
+    std::string e;
+    it = libs.emplace(root, exporter::Library::open(root, &e)).first;
+    errors[root] = e;
+  }
+  error = errors[root];
+  return it->second.get();
+}
+
+void prepare_hlsl(const Function& fn, const RunOptions& o, Prepared& p) {
+  std::string err;
+  const exporter::Library* elib = export_library(o.glsl_root, err);
+  const exporter::LibraryFunction* ef = nullptr;
+  if (elib)
+    for (const auto& x : elib->functions())
+      if (x.file->name == fn.file && x.signature == fn.sig.key()) ef = &x;
+  for (const auto& model : o.shader_models) {
+    Prepared::Hlsl& h = p.hlsl[model];
+    if (!elib) {
+      h.error = "shadebook export cannot read the library: " + err;
+      continue;
+    }
+    if (!ef) {
+      h.error = "shadebook export does not find " + fn.sig.key() + " in " + fn.file;
+      continue;
+    }
+    exporter::Export e = exporter::export_function(*elib, *ef, "hlsl", model);
+    if (!e.ok) {
+      h.error = "shadebook export --lang hlsl --shader-model " + model + " fails:\n";
+      for (const auto& d : e.diagnostics) h.error += pp::format(d);
+      continue;
+    }
+    h.text = e.text;
+    auto r = e.selection.renames.find(fn.sig.name);
+    h.function = r == e.selection.renames.end() ? fn.sig.name : r->second;
+  }
+}
+
+}  // namespace
+
 Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o) {
   const Registry& reg = o.registry ? *o.registry : Registry::library();
   Prepared p;
@@ -109,6 +169,7 @@ Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o) {
     p.inputs = make_inputs(fn, p.layout, o.samples, o.seed);
     Reference rf = e->make_float ? e->make_float(fn.sig) : Reference{};
     p.expected = expect(fn, p.layout, p.inputs, e->make(fn.sig), e->make_float ? &rf : nullptr);
+    if (wants(o, "hlsl")) prepare_hlsl(fn, o, p);
   } catch (const std::exception& ex) {
     p.error = ex.what();
   }
@@ -169,6 +230,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
   };
 
   for (pp::Target t : pp::all_targets) {
+    if (!wants(o, "glsl")) break;
     if (!o.targets.empty() && std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) continue;
     for (Stage s : o.stages) {
       std::vector<const Function*> here;
@@ -222,6 +284,77 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
           } else {
             try {
               auto gpu = ex->run(*f, lib.structs, t, s, p.inputs.values, p.inputs.count);
+              t0 = Clock::now();
+              compare(p.layout, p.inputs, p.expected, gpu, r);
+              tm.compare += since(t0);
+            } catch (const std::exception& e) {
+              r.status = Status::error;
+              r.message = e.what();
+            }
+          }
+        }
+        results.push_back(std::move(r));
+      }
+      if (ex) add(tm.executor, ex->timings());
+    }
+  }
+  // HLSL: each function's HLSL export per shader model, in the vk450 context (GL 4.5 core with
+  // GL_ARB_gl_spirv), fragment and compute stages.
+  for (const std::string& model : wants(o, "hlsl") ? o.shader_models : std::vector<std::string>{}) {
+    for (Stage s : o.stages) {
+      if (!hlsl_stage_unsupported(s).empty()) continue;
+      const pp::Target t = pp::Target::vk450;
+      std::string why = unsupported_reason(c, t, s);
+      std::unique_ptr<Context> ctx;
+      std::string ctx_error = backend_error;
+      t0 = Clock::now();
+      if (why.empty() && backend) {
+        try {
+          ctx = backend->create(request_for(t, s));
+          why = context_unsupported(ctx->info(), t, s);
+          if (!why.empty()) ctx.reset();
+        } catch (const std::exception& e) {
+          ctx_error = e.what();
+        }
+      }
+      std::unique_ptr<Executor> ex;
+      if (ctx) {
+        try {
+          ex = std::make_unique<Executor>(*ctx, o.glsl_root, o.grid);
+        } catch (const std::exception& e) {
+          ctx_error = e.what();
+        }
+      }
+      tm.context += since(t0);
+      for (const Function* f : fns) {
+        Result r = blank(*f, c, t, s, o);
+        r.lang = "hlsl";
+        r.target = hlsl_target(model);
+        if (ctx) {
+          r.renderer = ctx->info().renderer;
+          r.platform = ctx->info().platform;
+          r.gl_version = ctx->info().version;
+        }
+        if (!why.empty()) {
+          r.status = Status::unsupported;
+          r.message = why;
+        } else if (!ex) {
+          r.status = Status::error;
+          r.message = ctx_error;
+        } else {
+          if (o.progress) o.progress(c.name(), f->sig.name + " " + r.target);
+          const Prepared& p = prepared(*f);
+          auto h = p.hlsl.find(model);
+          if (!p.error.empty()) {
+            r.status = Status::error;
+            r.message = p.error;
+          } else if (h == p.hlsl.end() || !h->second.error.empty()) {
+            r.status = Status::error;
+            r.message = h == p.hlsl.end() ? "no HLSL export prepared" : h->second.error;
+          } else {
+            try {
+              const Executor::HlslSource src{h->second.text, h->second.function, model};
+              auto gpu = ex->run_hlsl(*f, lib.structs, src, s, p.inputs.values, p.inputs.count);
               t0 = Clock::now();
               compare(p.layout, p.inputs, p.expected, gpu, r);
               tm.compare += since(t0);
@@ -296,6 +429,7 @@ json to_json(const Result& r) {
          {"gl_version", r.gl_version},
          {"target", r.target},
          {"stage", r.stage},
+         {"lang", r.lang},
          {"seed", r.seed},
          {"status", std::string(status_name(r.status))},
          {"pass", r.pass()},
@@ -330,6 +464,7 @@ Result result_from_json(const json& j) {
   r.gl_version = j.value("gl_version", "");
   r.target = j.value("target", "");
   r.stage = j.value("stage", "");
+  r.lang = j.value("lang", "glsl");
   r.seed = j.value("seed", std::uint64_t{0});
   std::string st = j.value("status", "error");
   r.status = st == "pass" ? Status::pass : st == "fail" ? Status::fail : st == "unsupported" ? Status::unsupported : Status::error;

@@ -35,6 +35,10 @@ options:
                    where an EGL device with a hardware driver exists)
   --targets T,...  among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)
   --stages S,...   frag, vert, comp (default: all three, where target and context have them)
+  --lang L         glsl|hlsl|all (default glsl): hlsl runs every function's `shadebook export --lang
+                   hlsl` in an HLSL kernel (glslang's HLSL front end, GL_ARB_gl_spirv), fragment and
+                   compute stages, as its own columns (hlsl5.0, hlsl6.0; docs/hlsl.md)
+  --shader-model M 5.0|6.0|all (default all): the shader models of the HLSL cells
   --samples N      random samples per function and configuration, on top of the special values
                    and edges (default 16384)
   --seed S         the seed of the random samples (default 1592635404); printed in every report
@@ -122,6 +126,16 @@ int run_check(Args args) {
         if (!pt) return usage_error("check", "unknown target '" + t + "'");
         o.targets.push_back(*pt);
       }
+    } else if (a == "--lang") {
+      if (!value(v)) return usage_error("check", "--lang needs a value");
+      if (v == "all") o.langs = {"glsl", "hlsl"};
+      else if (v == "glsl" || v == "hlsl") o.langs = {v};
+      else return usage_error("check", "unknown language '" + v + "' (glsl, hlsl, all)");
+    } else if (a == "--shader-model") {
+      if (!value(v)) return usage_error("check", "--shader-model needs a value");
+      if (v == "all") o.shader_models = {"5.0", "6.0"};
+      else if (v == "5.0" || v == "6.0") o.shader_models = {v};
+      else return usage_error("check", "unknown shader model '" + v + "' (5.0, 6.0, all)");
     } else if (a == "--stages") {
       if (!value(v)) return usage_error("check", "--stages needs a value");
       o.stages.clear();

@@ -2,6 +2,7 @@
 // engine's names, with a banner that says what was measured (tools/export does the work).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 
 #include "command.hpp"
 #include "shadebook/export/export.hpp"
+#include "shadebook/export/hlsl.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
@@ -23,7 +25,8 @@ constexpr const char* kUsage = R"(usage: shadebook export [options] ROOT...
 Writes one self-contained GLSL text with exactly the library functions the roots reach (every call
 resolved to its overload by glslang), the structs, macros and globals they use, each function's
 doc comment and its file's header lines, under a banner that says where it came from and what
-`shadebook check --export` measured for exactly this text.
+`shadebook check --export` measured for exactly this text. --lang hlsl writes the same selection as
+HLSL, translated from the GLSL (docs/hlsl.md).
 
 ROOT: a function (sb_blinnPhong; every overload), a glob ('sb_quat*'), a signature
 ('sb_safeNormalize(vec3,vec3)'), a struct or macro (sb_Light, SB_PI), or a library file
@@ -76,7 +79,8 @@ int run_export(Args args) {
                  "writes them, and that GLSL's rules; without it a block without #version to paste into a shader");
   app.add_option("--prefix", prefix, "rename sb_ to P and SB_ to P's upper case ('' drops it)")->type_name("P");
   app.add_option("--guard", o.guard, "wrap the code in #ifndef NAME / #define NAME / #endif")->type_name("NAME");
-  app.add_option("--lang", o.language, "the language: glsl (default)");
+  app.add_option("--lang", o.language, "the language: glsl (default) or hlsl (docs/hlsl.md)");
+  app.add_option("--shader-model", o.shader_model, "hlsl: the shader model, 5.0 (default) or 6.0")->type_name("M");
   app.add_option("--emit", emit, "glsl (default) or cpp: a C++ header holding the text")->check(CLI::IsMember({"glsl", "cpp"}));
   app.add_option("--symbol", symbol, "the C++ name for --emit cpp (may contain '::')")->type_name("NS::NAME");
   app.add_option("-o", output, "write to FILE, atomically (default: standard output)")->type_name("FILE");
@@ -112,6 +116,23 @@ int run_export(Args args) {
     return usage_error("export", e.what());
   }
   if (!depfile_name.empty()) depfile = true;
+  {
+    const auto langs = exporter::languages();
+    if (std::find(langs.begin(), langs.end(), o.language) == langs.end()) {
+      std::string have;
+      for (const auto& l : langs) have += (have.empty() ? "" : ", ") + l;
+      return usage_error("export", "unknown language '" + o.language + "' (" + have + ")");
+    }
+  }
+  if (!o.shader_model.empty() && o.language != "hlsl")
+    return usage_error("export", "--shader-model is for --lang hlsl");
+  if (o.language == "hlsl") {
+    const auto& models = exporter::hlsl::shader_models();
+    if (!o.shader_model.empty() && std::find(models.begin(), models.end(), o.shader_model) == models.end())
+      return usage_error("export", "unknown shader model '" + o.shader_model + "' (5.0, 6.0)");
+    if (!target.empty())
+      return usage_error("export", "--target names a GLSL version; HLSL takes --shader-model 5.0|6.0");
+  }
   if (!target.empty()) {
     o.target = pp::parse_target(target);
     if (!o.target) return usage_error("export", "unknown target '" + target + "' (gl110 gl120 gl330 gl450 es100 es300 vk450)");

@@ -3,7 +3,7 @@
 find_package(Threads REQUIRED)
 find_package(glslang CONFIG REQUIRED)
 find_package(SPIRV-Tools CONFIG REQUIRED)
-add_library(shadebook_validate STATIC src/validate.cpp src/glslang_unit.cpp src/lint.cpp src/reuse.cpp src/report.cpp src/synthetic.cpp)
+add_library(shadebook_validate STATIC src/validate.cpp src/glslang_unit.cpp src/lint.cpp src/reuse.cpp src/report.cpp src/synthetic.cpp src/hlsl_unit.cpp)
 add_library(shadebook::validate ALIAS shadebook_validate)
 shadebook_warnings(shadebook_validate)
 target_include_directories(shadebook_validate PUBLIC

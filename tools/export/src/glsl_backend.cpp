@@ -40,6 +40,8 @@ std::string version_name(pp::Target t) {
          std::to_string(v % 100) + (t == pp::Target::vk450 ? " for Vulkan" : "");
 }
 
+}  // namespace
+
 // Renames every identifier of `text` that `renames` has, in code and in comments.
 std::string apply_renames(const std::string& text, const std::map<std::string, std::string>& renames) {
   if (renames.empty()) return text;
@@ -73,6 +75,8 @@ std::string apply_renames(const std::string& text, const std::map<std::string, s
   out.append(text, at, std::string::npos);
   return out;
 }
+
+namespace {
 
 class GlslBackend : public Backend {
  public:
@@ -117,6 +121,7 @@ std::vector<std::unique_ptr<Backend>>& registry() {
   static std::vector<std::unique_ptr<Backend>> r = [] {
     std::vector<std::unique_ptr<Backend>> v;
     v.push_back(std::make_unique<GlslBackend>());
+    v.push_back(make_hlsl_backend());
     return v;
   }();
   return r;

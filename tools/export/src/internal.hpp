@@ -88,6 +88,14 @@ class Oracle {
 
 std::string fnv1a64(std::string_view text);  // 16 hex digits
 
+// Renames every identifier of `text` that `renames` has, in code and in comments.
+std::string apply_renames(const std::string& text, const std::map<std::string, std::string>& renames);
+
+// HLSL (hlsl_backend.cpp, hlsl_translate.cpp): the back end, and the selection's pieces as HLSL
+// before renaming (problems, each naming the function and the construct, into `errors`).
+std::unique_ptr<Backend> make_hlsl_backend();
+std::string hlsl_translate(const Selection& s, const std::string& shader_model, std::vector<pp::Diagnostic>& errors);
+
 // The selection without the banner's proofs (those are computed from selections of their own).
 Export select_only(const Library& lib, const Options& o);
 // The banner's proof of every exported public function, from the record Options::proof names.

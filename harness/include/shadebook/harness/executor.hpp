@@ -48,6 +48,18 @@ class Executor {
   std::vector<float> run(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
                          const std::vector<float>& inputs, std::size_t count);
 
+  // HLSL (shadebook check --lang hlsl): fn's kernel is the HLSL wrapper (hlsl_kernel.hpp) around
+  // `source`, fn's HLSL export, in which it is called `function`; it runs in the GL 4.5 context of
+  // vk450 (GL_ARB_gl_spirv), fragment or compute stage. `model` names the shader model the export
+  // was written for (part of the program's identity). Throws CompileError or GlError.
+  struct HlslSource {
+    std::string source;
+    std::string function;
+    std::string model;
+  };
+  std::vector<float> run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src, Stage stage,
+                              const std::vector<float>& inputs, std::size_t count);
+
   // Compiles and links every pass of fn's kernel now (run() does so on first use).
   void compile(const Function& fn, const StructTable& structs, pp::Target target, Stage stage);
 
@@ -83,6 +95,7 @@ class Executor {
   pp::FileSystemHost host_;
   std::map<pp::Target, std::unique_ptr<pp::Preprocessor>> preprocessors_;
   Includes includes_ = Includes::flatten;
+  const HlslSource* hlsl_ = nullptr;  // during run_hlsl
   bool named_strings_ = false;  // the library is registered with glNamedStringARB
   void register_named_strings();
   GLuint vao_ = 0, vbo_ = 0;  // the triangle that covers the viewport

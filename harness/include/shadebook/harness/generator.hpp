@@ -59,6 +59,7 @@ struct KernelText {
   std::string other;     // the other stage's shader, complete (#version included); empty for compute
   Capture capture = Capture::render_targets;
   bool spirv = false;    // vk450: both shaders go through glslang to SPIR-V for OpenGL
+  bool hlsl = false;     // the kernel is HLSL (hlsl_kernel.hpp): glslang's HLSL front end, inputs in a buffer
   std::vector<std::string> attributes;  // vertex attributes, bound to locations 0, 1, ...
   std::vector<std::string> captured;  // vertex stage: the varyings transform feedback captures, in order
   int first_chunk = 0;   // output chunks [first_chunk, first_chunk + chunks) are written by this pass

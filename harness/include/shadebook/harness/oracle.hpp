@@ -115,6 +115,7 @@ struct Result {
   std::string key;       // "sb_attenuation(float,float,float,float)"
   std::string file;
   std::string backend, driver, platform, renderer, gl_version, target, stage;
+  std::string lang = "glsl";  // "hlsl": the function's HLSL export ran (target "hlsl5.0", "hlsl6.0")
   std::uint64_t seed = 0;
   // findings
   Status status = Status::error;

@@ -35,6 +35,11 @@ struct RunOptions {
   std::string glsl_root;                 // the library (or a copy of it)
   std::vector<pp::Target> targets;       // empty: every target a function claims
   std::vector<Stage> stages{Stage::frag, Stage::vert, Stage::comp};  // each where the target and context have it
+  // The languages the functions run in: "glsl" (the library's text, every target), "hlsl" (each
+  // function's shadebook export --lang hlsl in an HLSL kernel: hlsl_kernel.hpp), for each of
+  // `shader_models`, in the fragment and compute stages of the vk450 context.
+  std::vector<std::string> langs{"glsl"};
+  std::vector<std::string> shader_models{"5.0", "6.0"};
   std::size_t samples = 16384;           // random samples per function, on top of specials and edges
   std::uint64_t seed = 0x5eedb00c;
   std::vector<std::string> filters;      // globs over names, keys or files; empty: all
@@ -59,7 +64,17 @@ struct Prepared {
   Inputs inputs;
   Expected expected;
   std::string error;  // no reference, a type the harness cannot flatten
+  // With "hlsl" among the languages: the function's HLSL export per shader model.
+  struct Hlsl {
+    std::string text;      // without banner
+    std::string function;  // its name there
+    std::string error;     // why there is none (export's diagnostics)
+  };
+  std::map<std::string, Hlsl> hlsl;
 };
+// The target name of an HLSL cell ("hlsl5.0") and the shader model of one ("" for a GLSL target).
+std::string hlsl_target(const std::string& model);
+std::string hlsl_model_of(const std::string& target);
 using PreparedSet = std::map<std::string, Prepared>;
 Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o);
 PreparedSet prepare_all(const Library& lib, const RunOptions& o);  // the functions o.filters selects

@@ -110,6 +110,7 @@ struct Options {
   std::optional<std::string> prefix;
   std::string guard;             // wrap the code in #ifndef GUARD / #define GUARD / #endif
   std::string language = "glsl";  // the Backend that renders it
+  std::string shader_model;       // HLSL: "5.0" (the default when empty) or "6.0" (shadebook/export/hlsl.hpp)
   // The proof record (shadebook check --export --proof-out); "" for the one shipped beside the
   // library, "-" for none (every proof "not measured").
   std::string proof;
@@ -173,6 +174,13 @@ Export select(const Library& lib, const Options& o);
 // #version) when !version_line, the banner left out when !banner.
 Export export_function(const Library& lib, const LibraryFunction& fn, pp::Target target,
                        const std::optional<std::string>& prefix, bool version_line = false, bool banner = false);
+
+// One function exported alone in `language` ("glsl": a block for every target it claims, no
+// #version; "hlsl": for `shader_model`, "" its default), renamed with `prefix`, the banner left out
+// when !banner: what shadebook docs shows and shadebook check --lang hlsl runs.
+Export export_function(const Library& lib, const LibraryFunction& fn, std::string_view language,
+                       const std::string& shader_model = "", const std::optional<std::string>& prefix = std::nullopt,
+                       bool banner = false);
 
 // The hash the proof record keeps for a function and target: of exactly the text of its export
 // alone, before renaming, without banner, #version or guard ("fnv1a64:0123456789abcdef").

@@ -101,6 +101,15 @@ struct Spirv {
 };
 Spirv spirv_for_opengl(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name);
 
+// HLSL (shadebook export --lang hlsl): `text`, a complete HLSL shader whose entry point is main,
+// compiled by glslang's HLSL front end to SPIR-V for Vulkan 1.0 (its only client for HLSL) and
+// checked by the SPIR-V validator. keep_uncalled: every function into the module (a library's
+// text with an empty main), so the validator sees every body. Diagnostics name `name` and line.
+Spirv spirv_from_hlsl(const std::string& text, Stage stage, const std::string& name, bool keep_uncalled = false);
+// The same module made what OpenGL's GL_ARB_gl_spirv takes (the harness's HLSL kernels): no
+// DescriptorSet decorations, OriginLowerLeft; checked by the validator for OpenGL 4.5.
+Spirv spirv_for_opengl_from_hlsl(const std::string& text, Stage stage, const std::string& name);
+
 // --- what glslang resolves (shadebook export asks it) ------------------------------------------
 
 // A function definition in a compiled unit and the user-defined functions it calls, as glslang's
