@@ -31,4 +31,6 @@ add_dependencies(harness_check_cli_test shadebook)
 # The fixed-function proof (issue 7): Mesa's fixed-function pipeline against shadebook's GLSL.
 shadebook_test(fixed_function_gl_test SOURCES fixed_function_gl_test.cpp LIBS shadebook::render LABELS gl)
 shadebook_test(render_test SOURCES render_test.cpp LIBS shadebook::render LABELS gl)
+# HLSL exports on the GPU path: the matrix convention their comments give, in parameters that stay the caller's.
+shadebook_test(harness_hlsl_gl_test SOURCES hlsl_gl_test.cpp LIBS shadebook::harness shadebook::export LABELS gl)
 shadebook_test(harness_driver_include_test SOURCES driver_include_test.cpp LIBS shadebook::harness LABELS gl)

@@ -17,17 +17,26 @@ struct Cell {
   std::string key, name, file, backend, driver;
   pp::Target target;
   Stage stage;
+  std::string model;  // an HLSL cell's shader model ("" for GLSL): its target is hlsl_target(model)
+  std::string target_name() const { return model.empty() ? std::string(pp::target_name(target)) : hlsl_target(model); }
 };
 
-inline std::vector<Cell> cells_of(const Library& lib) {
+// With `hlsl_on` ("egl/llvmpipe"), that configuration's HLSL cells too: every shader model, the
+// fragment and compute stages.
+inline std::vector<Cell> cells_of(const Library& lib, const std::string& hlsl_on = "") {
   std::vector<Cell> out;
   for (const Function* f : lib.functions())
     for (const auto& b : backend_names())
-      for (std::string d : {"llvmpipe", "softpipe"})
+      for (std::string d : {"llvmpipe", "softpipe"}) {
         for (auto t : f->contract.targets)
           for (Stage s : RunOptions{}.stages)  // the default: every stage
             if (unsupported_reason({b, d}, t, s).empty())
-              out.push_back({f->sig.key(), f->sig.name, f->file, b, d, t, s});
+              out.push_back({f->sig.key(), f->sig.name, f->file, b, d, t, s, ""});
+        if (b + "/" + d != hlsl_on) continue;
+        for (const auto& m : RunOptions{}.shader_models)
+          for (Stage s : {Stage::frag, Stage::comp})
+            out.push_back({f->sig.key(), f->sig.name, f->file, b, d, pp::Target::vk450, s, m});
+      }
   return out;
 }
 
@@ -35,13 +44,15 @@ inline std::vector<Cell> cells_of(const Library& lib) {
 inline std::string cell_name(const Cell& c) {
   std::string o;
   for (char ch : c.key) o += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-  return o + "_" + c.backend + "_" + c.driver + "_" + std::string(pp::target_name(c.target)) + "_" +
-         std::string(stage_name(c.stage));
+  std::string t = c.target_name();
+  for (char& ch : t)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return o + "_" + c.backend + "_" + c.driver + "_" + t + "_" + std::string(stage_name(c.stage));
 }
 
 inline const Result* find_result(const std::vector<Result>& results, const Cell& c) {
   for (const auto& x : results)
-    if (x.key == c.key && x.file == c.file && x.target == pp::target_name(c.target) && x.stage == stage_name(c.stage))
+    if (x.key == c.key && x.file == c.file && x.target == c.target_name() && x.stage == stage_name(c.stage))
       return &x;
   return nullptr;
 }

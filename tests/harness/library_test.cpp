@@ -19,13 +19,22 @@ const Library& library() {
   return lib;
 }
 
+// HLSL cells (every function's shadebook export --lang hlsl) on egl/llvmpipe: GL_ARB_gl_spirv.
+const std::string kHlslOn = "egl/llvmpipe";
+
 const std::vector<Result>& results_for(const Cell& c) {
   static const RunOptions o = [] {
     RunOptions r;
     r.glsl_root = kRoot;
     return r;
   }();
-  return testing::run_once(c, library(), o);
+  static const RunOptions with_hlsl = [] {
+    RunOptions r;
+    r.glsl_root = kRoot;
+    r.langs = {"glsl", "hlsl"};
+    return r;
+  }();
+  return testing::run_once(c, library(), c.backend + "/" + c.driver == kHlslOn ? with_hlsl : o);
 }
 
 class Conformance : public ::testing::TestWithParam<Cell> {};
@@ -48,7 +57,7 @@ TEST_P(Conformance, MatchesItsReferenceWithinBudget) {
   EXPECT_TRUE(r->pass()) << describe(*r);
 }
 
-INSTANTIATE_TEST_SUITE_P(Stages, Conformance, ::testing::ValuesIn(testing::cells_of(library())),
+INSTANTIATE_TEST_SUITE_P(Stages, Conformance, ::testing::ValuesIn(testing::cells_of(library(), kHlslOn)),
                          [](const auto& i) { return testing::cell_name(i.param); });
 
 TEST(LibraryCoverage, EveryPublicFunctionHasAReferenceAndAContract) {

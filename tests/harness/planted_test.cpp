@@ -86,7 +86,7 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
 
   const std::string json_out = (tmp / "report.json").string(), text_out = (tmp / "report.txt").string();
   const std::string common = std::string(SHADEBOOK_EXE) + " check --glsl " + (tmp / "glsl").string() +
-                             " --backend egl --samples 4096 --filter '" + p.filter + "'";
+                             " --backend egl --lang all --samples 4096 --filter '" + p.filter + "'";
   int status = std::system((common + " --format json -o " + json_out + " 2>/dev/null").c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1) << "check must exit 1 on the planted mistake";
@@ -114,9 +114,12 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
     }
   }
   // Fragment and vertex: llvmpipe every target (vk450 as SPIR-V), softpipe all but gl450 and vk450
-  // (GL 3.3 at most); compute: llvmpipe gl450 es300 vk450, softpipe es300 (GLES 3.1).
-  EXPECT_EQ(victim_cells, 2 * (7u + 5u) + 3u + 1u) << "the planted function must run on both drivers, every target and stage";
-  for (const char* where : {"frag vk450", "vert vk450", "comp vk450", "vert gl110", "vert es100", "comp es300", "comp gl450"})
+  // (GL 3.3 at most); compute: llvmpipe gl450 es300 vk450, softpipe es300 (GLES 3.1); HLSL (the
+  // mistake planted in the GLSL, caught in its HLSL export): llvmpipe, two shader models, fragment
+  // and compute.
+  EXPECT_EQ(victim_cells, 2 * (7u + 5u) + 3u + 1u + 4u) << "the planted function must run on both drivers, every target and stage";
+  for (const char* where : {"frag vk450", "vert vk450", "comp vk450", "vert gl110", "vert es100", "comp es300", "comp gl450",
+                            "frag hlsl5.0", "comp hlsl5.0", "frag hlsl6.0", "comp hlsl6.0"})
     EXPECT_TRUE(victim_where.count(where)) << "the planted mistake was not run in " << where;
   const std::string report = slurp(text_out);
   EXPECT_NE(report.find(p.victim.substr(0, p.victim.find('('))), std::string::npos);
