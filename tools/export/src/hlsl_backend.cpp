@@ -169,7 +169,8 @@ Export export_function(const Library& lib, const LibraryFunction& fn, std::strin
   o.banner = banner;
   o.proof = banner ? "" : "-";
   if (banner) return run(lib, o);
-  Export e = select_only(lib, o);
+  Oracle oracle(lib);
+  Export e = select_only(lib, o, oracle);
   if (e.ok) {
     e.text = backend(o.language)->render(e.selection, o, e.diagnostics);
     e.ok = e.diagnostics.empty();

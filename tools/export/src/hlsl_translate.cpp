@@ -1440,12 +1440,12 @@ std::pair<int, int> where(const Piece& p, std::size_t at) {
   // The piece's text starts at the beginning of a line of the file: find that line.
   const std::string& ft = p.file->text;
   std::size_t start = 0;
-  if (p.kind != Piece::Kind::header && p.decl < p.file->unit.decls.size()) {
-    const auto& d = p.file->unit.decls[p.decl];
+  if (p.kind != Piece::Kind::header && p.decl < p.file->unit().decls.size()) {
+    const auto& d = p.file->unit().decls[p.decl];
     start = d.doc_begin != d.doc_end ? d.doc_begin : d.begin;
     while (start > 0 && ft[start - 1] != '\n') --start;
   } else {
-    start = p.file->header.begin;
+    start = p.file->header().begin;
   }
   int line = 1 + static_cast<int>(std::count(ft.begin(), ft.begin() + static_cast<std::ptrdiff_t>(start), '\n'));
   int col = 1;
@@ -1532,7 +1532,7 @@ void Translator::collect() {
   // Structs first (signatures use them), in text order.
   for (const auto& p : s_.pieces) {
     if (p.kind != Piece::Kind::declaration || !p.file) continue;
-    const auto& d = p.file->unit.decls[p.decl];
+    const auto& d = p.file->unit().decls[p.decl];
     if (d.kind == syntax::DeclKind::structure) {
       StructInfo si;
       g.structs[d.name] = si;  // known as a type while its fields are read
@@ -1548,7 +1548,7 @@ void Translator::collect() {
       }
       g.structs[d.name] = si;
     } else if (d.kind == syntax::DeclKind::macro && d.keyword == "define") {
-      syntax::DirectiveText dt = syntax::directive_text(p.file->text, p.file->unit.tokens[d.first_token]);
+      syntax::DirectiveText dt = syntax::directive_text(p.file->text, p.file->unit().tokens[d.first_token]);
       std::string rest = dt.rest;
       while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.erase(0, 1);
       std::size_t k = 0;
@@ -1564,7 +1564,7 @@ void Translator::collect() {
   }
   for (const auto& p : s_.pieces) {
     if (p.kind != Piece::Kind::declaration || !p.file) continue;
-    const auto& d = p.file->unit.decls[p.decl];
+    const auto& d = p.file->unit().decls[p.decl];
     if (d.kind == syntax::DeclKind::function || d.kind == syntax::DeclKind::prototype) {
       if (auto f = signature_of(d, g)) {
         bool dup = false;
@@ -1575,7 +1575,7 @@ void Translator::collect() {
     } else if (d.kind == syntax::DeclKind::variable) {
       // Its type: the first type word.
       for (std::uint32_t k = d.first_token; k < d.end_token; ++k) {
-        const auto& t = p.file->unit.tokens[k];
+        const auto& t = p.file->unit().tokens[k];
         if (t.kind != syntax::TokenKind::identifier) continue;
         const std::string w(t.text(p.file->text));
         std::optional<Ty> ty = glsl_type(w);
@@ -1606,7 +1606,7 @@ bool has_matrix(const FnSig& f) {
 }
 
 std::string Translator::function(const Piece& p, const syntax::Unit& u, const syntax::Declaration& d, bool prototype) {
-  const std::string what = d.name + (p.file ? " (" + p.file->name + ":" + std::to_string(p.file->unit.decls[p.decl].line) + ")" : "");
+  const std::string what = d.name + (p.file ? " (" + p.file->name + ":" + std::to_string(p.file->unit().decls[p.decl].line) + ")" : "");
   PieceParser pp(*this, p.text, lex(u.text, u.tokens, d.first_token, d.end_token), what);
   std::vector<int> top;
   pp.scopes.emplace_back();

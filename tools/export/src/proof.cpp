@@ -26,7 +26,8 @@ Export export_function(const Library& lib, const LibraryFunction& fn, pp::Target
   o.banner = banner;
   o.proof = banner ? "" : "-";
   if (!banner) {
-    Export e = select_only(lib, o);
+    Oracle oracle(lib);
+    Export e = select_only(lib, o, oracle);
     if (e.ok) {
       e.text = backend(o.language)->render(e.selection, o, e.diagnostics);
       e.ok = e.diagnostics.empty();
@@ -36,37 +37,52 @@ Export export_function(const Library& lib, const LibraryFunction& fn, pp::Target
   return run(lib, o);
 }
 
-std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target) {
+std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target, Oracle& oracle) {
   Options o;
   o.roots = {fn.signature};
   o.target = target;
   o.proof = "-";
-  Export e = select_only(lib, o);
+  Export e = select_only(lib, o, oracle);
   if (!e.ok) return "";
   return text_hash(e.selection.closure_text());
 }
 
+std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target) {
+  Oracle oracle(lib);
+  return closure_hash(lib, fn, target, oracle);
+}
+
+// The record is JSON, one function a line (it is kept in git: a regenerated record diffs by
+// function): each cell "CONFIG TARGET STAGE STATUS RATIO", the contexts' GL versions apart.
 std::string proof_to_json(const ProofRecord& r) {
-  json fns = json::array();
+  std::map<std::string, std::string> versions;  // "CONFIG TARGET" -> GL version
+  std::string fns;
   for (const auto& f : r.functions) {
     json cells = json::array();
-    for (const auto& c : f.cells)
-      cells.push_back(json{{"config", c.config},
-                           {"target", c.target},
-                           {"stage", c.stage},
-                           {"status", c.status},
-                           {"budget_ratio", c.budget_ratio},
-                           {"gl_version", c.gl_version}});
-    fns.push_back(json{{"key", f.key}, {"hashes", f.hashes}, {"cells", cells}});
+    for (const auto& c : f.cells) {
+      if (c.status == "unsupported") continue;
+      char ratio[32];
+      std::snprintf(ratio, sizeof ratio, "%.4g", c.budget_ratio);
+      cells.push_back(c.config + " " + c.target + " " + c.stage + " " + c.status + " " + ratio);
+      if (!c.gl_version.empty()) versions[c.config + " " + c.target] = c.gl_version;
+    }
+    json one{{"key", f.key}, {"hashes", f.hashes}, {"cells", cells}};
+    fns += (fns.empty() ? "\n  " : ",\n  ") + one.dump();
   }
-  json j{{"shadebook", r.shadebook}, {"command", r.command}, {"seed", r.seed},
-         {"samples", r.samples},     {"prefix", r.prefix},   {"functions", fns}};
-  return j.dump(1) + "\n";
+  std::string out = "{\n";
+  out += " \"shadebook\": " + json(r.shadebook).dump() + ",\n";
+  out += " \"command\": " + json(r.command).dump() + ",\n";
+  out += " \"seed\": " + std::to_string(r.seed) + ",\n";
+  out += " \"samples\": " + std::to_string(r.samples) + ",\n";
+  out += " \"prefix\": " + json(r.prefix).dump() + ",\n";
+  out += " \"gl_versions\": " + json(versions).dump() + ",\n";
+  out += " \"functions\": [" + fns + "\n ]\n}\n";
+  return out;
 }
 
 std::optional<ProofRecord> proof_from_json(const std::string& text, std::string* error) {
   json j = json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("functions")) {
+  if (j.is_discarded() || !j.is_object() || !j.contains("functions") || !j["functions"].is_array()) {
     if (error) *error = "not a proof record (shadebook check --export --proof-out writes one)";
     return std::nullopt;
   }
@@ -76,20 +92,26 @@ std::optional<ProofRecord> proof_from_json(const std::string& text, std::string*
   r.seed = j.value("seed", std::uint64_t{0});
   r.samples = j.value("samples", std::size_t{0});
   r.prefix = j.value("prefix", "");
+  std::map<std::string, std::string> versions;
+  if (j.contains("gl_versions") && j["gl_versions"].is_object())
+    for (auto it = j["gl_versions"].begin(); it != j["gl_versions"].end(); ++it)
+      if (it.value().is_string()) versions[it.key()] = it.value().get<std::string>();
   for (const auto& f : j["functions"]) {
+    if (!f.is_object()) continue;
     ProofFunction pf;
     pf.key = f.value("key", "");
     if (f.contains("hashes") && f["hashes"].is_object())
-      for (auto it = f["hashes"].begin(); it != f["hashes"].end(); ++it) pf.hashes[it.key()] = it.value().get<std::string>();
-    if (f.contains("cells"))
+      for (auto it = f["hashes"].begin(); it != f["hashes"].end(); ++it)
+        if (it.value().is_string()) pf.hashes[it.key()] = it.value().get<std::string>();
+    if (f.contains("cells") && f["cells"].is_array())
       for (const auto& c : f["cells"]) {
+        if (!c.is_string()) continue;
+        std::istringstream in(c.get<std::string>());
         ProofCell pc;
-        pc.config = c.value("config", "");
-        pc.target = c.value("target", "");
-        pc.stage = c.value("stage", "");
-        pc.status = c.value("status", "");
-        pc.budget_ratio = c.contains("budget_ratio") && c["budget_ratio"].is_number() ? c["budget_ratio"].get<double>() : 0.0;
-        pc.gl_version = c.value("gl_version", "");
+        in >> pc.config >> pc.target >> pc.stage >> pc.status >> pc.budget_ratio;
+        if (!in) continue;
+        auto v = versions.find(pc.config + " " + pc.target);
+        if (v != versions.end()) pc.gl_version = v->second;
         pf.cells.push_back(std::move(pc));
       }
     r.functions.push_back(std::move(pf));
@@ -107,6 +129,7 @@ std::string shipped_proof(const std::string& glsl_root) {
 }
 
 std::vector<std::string> stale_proofs(const Library& lib, const ProofRecord& r) {
+  Oracle oracle(lib);
   std::map<std::string, const ProofFunction*> by_key;
   for (const auto& f : r.functions) by_key[f.key] = &f;
   std::vector<std::string> out;
@@ -115,7 +138,7 @@ std::vector<std::string> stale_proofs(const Library& lib, const ProofRecord& r) 
     const std::string key = fn.file->name + "|" + fn.signature;
     auto it = by_key.find(key);
     for (pp::Target t : fn.targets.empty() ? std::vector<pp::Target>(std::begin(pp::all_targets), std::end(pp::all_targets)) : fn.targets) {
-      const std::string now = closure_hash(lib, fn, t);
+      const std::string now = closure_hash(lib, fn, t, oracle);
       const std::string tn(pp::target_name(t));
       if (it == by_key.end()) {
         out.push_back(key + " " + tn + ": not in the record (its export is " + now + ")");
@@ -174,8 +197,15 @@ std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRec
     for (const auto& x : s) o += (o.empty() ? "" : " ") + x;
     return o;
   };
-  std::string s = "passed in " + std::to_string(pass) + " of " + std::to_string(measured) + " cells (" + join(targets) +
-                  " x " + join(stages) + " on " + join(configs) + ")";
+  auto in_order = [](const std::set<std::string>& s, std::initializer_list<std::string_view> order) {
+    std::string o;
+    for (auto x : order)
+      if (s.count(std::string(x))) o += (o.empty() ? "" : " ") + std::string(x);
+    return o;
+  };
+  std::string s = "passed in " + std::to_string(pass) + " of " + std::to_string(measured) + " cells (" +
+                  in_order(targets, {"gl110", "gl120", "gl330", "gl450", "es100", "es300", "vk450"}) + " x " +
+                  in_order(stages, {"frag", "vert", "comp"}) + " on " + join(configs) + ")";
   if (worst) s += ", worst " + ratio(worst->budget_ratio) + " of its error budget (" + worst->config + " " + worst->target + " " + worst->stage + ")";
   for (const auto& o : other) s += "; " + o;
   s += "; seed " + std::to_string(r.seed) + ", " + std::to_string(r.samples) + " random samples";
@@ -185,7 +215,7 @@ std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRec
 
 }  // namespace
 
-void read_proofs(const Library& lib, const Options& o, Selection& s) {
+void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& oracle) {
   std::optional<ProofRecord> record;
   std::string path = o.proof.empty() ? shipped_proof(lib.root()) : o.proof == "-" ? "" : o.proof;
   if (!path.empty()) {
@@ -215,7 +245,7 @@ void read_proofs(const Library& lib, const Options& o, Selection& s) {
       for (pp::Target t : s.targets) {
         const std::string tn(pp::target_name(t));
         auto h = pf->hashes.find(tn);
-        if (h == pf->hashes.end() || h->second != closure_hash(lib, *fn, t)) {
+        if (h == pf->hashes.end() || h->second != closure_hash(lib, *fn, t, oracle)) {
           stale.push_back(tn);
           continue;
         }
