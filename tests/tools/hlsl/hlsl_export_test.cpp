@@ -217,6 +217,26 @@ TEST(HlslConstructs, WithoutAnHlslFormAreErrorsNamingFunctionAndConstruct) {
   EXPECT_TRUE(compile(e6.text).ok()) << messages(compile(e6.text));
 }
 
+TEST(HlslConstructs, TheRequiresLineNamesTheLowestShaderModelTheTextNeeds) {
+  auto lib = data_library("bad");
+  ASSERT_TRUE(lib);
+  // A file whose text relies on 6.0's short-circuit says 6.0, and is an error under 5.0.
+  Export e6 = hlsl(*lib, {"sb_shortCircuit"}, "6.0");
+  ASSERT_TRUE(e6.ok) << diagnostics(e6);
+  EXPECT_NE(e6.text.find(" * requires: HLSL, shader model 6.0 and later"), std::string::npos) << e6.text;
+  EXPECT_NE(e6.text.find("bool c = b && (++j > 2);"), std::string::npos) << e6.text;
+  Export e5 = hlsl(*lib, {"sb_shortCircuit"}, "5.0");
+  EXPECT_FALSE(e5.ok);
+  EXPECT_NE(diagnostics(e5).find("shadebook/hlsl/short_circuit.glsl:11:"), std::string::npos) << diagnostics(e5);
+  // The library needs nothing of 6.0: its files say 5.0 whichever model is asked for.
+  for (const char* model : {"5.0", "6.0"}) {
+    Export e = hlsl(library(), {"sb_lambert"}, model);
+    ASSERT_TRUE(e.ok) << diagnostics(e);
+    EXPECT_NE(e.text.find(" * requires: HLSL, shader model 5.0 and later"), std::string::npos) << model << "\n" << e.text;
+    EXPECT_EQ(e.text.find("6.0"), std::string::npos) << model << "\n" << e.text;
+  }
+}
+
 TEST(HlslConstructs, TheLibrarysUniformBlockIsAnErrorNamingIt) {
   Options o;
   o.roots = {"sb_fixedFunction_lightingBlock"};

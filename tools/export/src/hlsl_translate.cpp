@@ -372,6 +372,7 @@ class Translator {
 
   std::string run();
   Globals g;
+  bool needs_sm6 = false;  // the text relies on shader model 6.0 (HLSL 2021's short-circuit)
   const std::string& shader_model() const { return sm_; }
   // The type of a macro used in an expression (its replacement read as one), or none.
   Ty macro_type(const std::string& name);
@@ -662,8 +663,11 @@ int PieceParser::conditional() {
   if (b < 0) return -1;
   const Ty& ct = at_node(c).ty;
   if (ct.kind != Ty::scalar || ct.base != Base::bool_) return fail("the condition of '?:' is not a bool", q), -1;
-  if (sm5() && (!at_node(a).pure || !at_node(b).pure))
-    return fail("an operand of '?:' has a side effect: HLSL before 2021 (shader model 5.0) evaluates both; write an if", q), -1;
+  if (!at_node(a).pure || !at_node(b).pure) {
+    if (sm5())
+      return fail("an operand of '?:' has a side effect: HLSL before 2021 (shader model 5.0) evaluates both; write an if", q), -1;
+    tr_.needs_sm6 = true;
+  }
   Ty t = at_node(a).ty;
   if (t.kind == Ty::scalar && at_node(b).ty.kind == Ty::scalar) t.base = promote(t.base, at_node(b).ty.base);
   return make(at_node(c).b, at_node(b).e, {c, a, b}, t);
@@ -698,9 +702,12 @@ int PieceParser::binop(const std::string& op, int a, int b, std::size_t op_b) {
   if (op == "&&" || op == "||" || op == "^^") {
     if (ta.kind != Ty::scalar || ta.base != Base::bool_ || tb.kind != Ty::scalar || tb.base != Base::bool_)
       return fail("'" + op + "' needs bool operands", op_b), -1;
-    if (sm5() && op != "^^" && !at_node(b).pure)
-      return fail("the right operand of '" + op + "' has a side effect: HLSL before 2021 (shader model 5.0) evaluates it "
-                  "whatever the left one is; write an if", op_b), -1;
+    if (op != "^^" && !at_node(b).pure) {
+      if (sm5())
+        return fail("the right operand of '" + op + "' has a side effect: HLSL before 2021 (shader model 5.0) evaluates it "
+                    "whatever the left one is; write an if", op_b), -1;
+      tr_.needs_sm6 = true;
+    }
     int n = make(B, E, {a, b}, scalar_ty(Base::bool_));
     if (op == "^^") templ(n, "(" + kid(0) + " != " + kid(1) + ")");  // HLSL has no ^^
     return n;
@@ -1822,7 +1829,9 @@ std::string Translator::header(const Piece& p) {
     if (e.key == "requires") {
       std::size_t colon = lines.find("requires:");
       std::string lead = lines.substr(0, colon);
-      out += lead + "requires: HLSL, shader model " + sm_ + " and later (shadebook export's translation of the GLSL)\n";
+      // The model the text needs: 5.0 unless it relies on 6.0's short-circuit (known once every
+      // piece is translated: run() fills it in).
+      out += lead + "requires: HLSL, shader model \x02 and later (shadebook export's translation of the GLSL)\n";
       continue;
     }
     if (e.key == "use") {
@@ -1898,6 +1907,8 @@ std::string Translator::run() {
     if (p.blank_before && !out.empty() && !ends_blank) out += "\n";
     out += t;
   }
+  const std::string need = needs_sm6 ? "6.0" : "5.0";
+  for (std::size_t at; (at = out.find('\x02')) != std::string::npos;) out.replace(at, 1, need);
   return out;
 }
 
