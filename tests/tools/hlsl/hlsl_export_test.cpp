@@ -93,31 +93,57 @@ TEST(HlslLibrary, ShaderModelsGiveTheSameCodeForTheLibrary) {
   EXPECT_EQ(code("5.0"), code("6.0"));
 }
 
-TEST(HlslLibrary, HasNoneOfASpirvRoundTripsArtefacts) {
-  Export e = hlsl(library(), every_public_function());
-  ASSERT_TRUE(e.ok) << diagnostics(e);
-  // param / param_1 copies, _128 temporaries, a_1 renames, SPIRV_Cross_ stage structs, inout
-  // where GLSL says in, literals spelt in 30 digits.
-  std::size_t params = 0, temporaries = 0, suffixed = 0, cross = 0, inouts = 0, long_literals = 0;
+// What a literal SPIR-V round trip leaves in HLSL: param / param_1 copies, _128 temporaries, N_1 / a_1
+// renames, SPIRV_Cross_ stage structs, inout where GLSL says in, literals spelt in 30 digits.
+struct Artefacts {
+  std::size_t params = 0, temporaries = 0, renames = 0, cross = 0, inouts = 0, long_literals = 0;
+};
+
+Artefacts artefacts(const std::string& text) {
+  Artefacts a;
   static const std::regex ident(R"([A-Za-z_][A-Za-z0-9_]*)"), literal(R"(\b[0-9]\.[0-9]{12,}e[-+]?[0-9]+f\b)");
-  for (auto it = std::sregex_iterator(e.text.begin(), e.text.end(), ident); it != std::sregex_iterator(); ++it) {
+  static const std::regex param(R"(param(_[0-9]+)?)"), temporary(R"(_[0-9]+)"), rename(R"([A-Za-z][A-Za-z0-9]*_[0-9]+)");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), ident); it != std::sregex_iterator(); ++it) {
     const std::string w = it->str();
-    if (std::regex_match(w, std::regex(R"(param(_[0-9]+)?)"))) ++params;
-    if (std::regex_match(w, std::regex(R"(_[0-9]+)"))) ++temporaries;
-    if (std::regex_match(w, std::regex(R"([a-z][A-Za-z0-9]*_[0-9]+)"))) ++suffixed;
-    if (w.rfind("SPIRV_Cross", 0) == 0) ++cross;
-    if (w == "inout") ++inouts;
+    if (std::regex_match(w, param)) ++a.params;
+    else if (std::regex_match(w, temporary)) ++a.temporaries;
+    else if (std::regex_match(w, rename)) ++a.renames;
+    if (w.rfind("SPIRV_Cross", 0) == 0) ++a.cross;
+    if (w == "inout") ++a.inouts;
   }
-  long_literals = static_cast<std::size_t>(std::distance(std::sregex_iterator(e.text.begin(), e.text.end(), literal), std::sregex_iterator()));
-  EXPECT_EQ(params, 0u);
-  EXPECT_EQ(temporaries, 0u);
-  EXPECT_EQ(suffixed, 0u);
-  EXPECT_EQ(cross, 0u);
-  EXPECT_EQ(inouts, 0u);  // the library has no inout parameter
-  EXPECT_EQ(long_literals, 0u);
-  // The macros stay macros, the doc comments stay.
-  EXPECT_NE(e.text.find("#define SB_PI      3.14159265358979323846f"), std::string::npos);
-  EXPECT_NE(e.text.find("// Shepperd's method: divide by the largest of 4w^2"), std::string::npos);
+  a.long_literals = static_cast<std::size_t>(std::distance(std::sregex_iterator(text.begin(), text.end(), literal), std::sregex_iterator()));
+  return a;
+}
+
+TEST(HlslLibrary, HasNoneOfASpirvRoundTripsArtefacts) {
+  // The counter finds each artefact in what spirv-cross writes for sb_blinnPhongHalfway (STYLE.md).
+  const Artefacts rt = artefacts(
+      "float sb_blinnPhongHalfway(float3 N_1, float3 L_1, float3 H, float shininess)\n{\n"
+      "    if (dot(N_1, L_1) <= 0.0f) { return 0.0f; }\n    float param = min(dot(N_1, H), 1.0f);\n"
+      "    float param_1 = shininess;\n    float _52 = 1.0000000458137049657431332655433e-18f;\n"
+      "    return sb_safePow(param, param_1);\n}\nstruct SPIRV_Cross_Input { float4 x : TEXCOORD0; };\n"
+      "float4 sb_quatSlerp(float4 q0, inout float4 q1, float t);\n");
+  EXPECT_GT(rt.params, 0u);
+  EXPECT_GT(rt.temporaries, 0u);
+  EXPECT_GT(rt.renames, 0u);
+  EXPECT_GT(rt.cross, 0u);
+  EXPECT_GT(rt.inouts, 0u);
+  EXPECT_GT(rt.long_literals, 0u);
+  // The whole library's HLSL has none of them.
+  for (const auto& model : hlsl::shader_models()) {
+    Export e = hlsl(library(), every_public_function(), model);
+    ASSERT_TRUE(e.ok) << diagnostics(e);
+    const Artefacts a = artefacts(e.text);
+    EXPECT_EQ(a.params, 0u) << model;
+    EXPECT_EQ(a.temporaries, 0u) << model;
+    EXPECT_EQ(a.renames, 0u) << model;
+    EXPECT_EQ(a.cross, 0u) << model;
+    EXPECT_EQ(a.inouts, 0u) << model;  // the library has no inout parameter
+    EXPECT_EQ(a.long_literals, 0u) << model;
+    // The macros stay macros, the doc comments stay.
+    EXPECT_NE(e.text.find("#define SB_PI      3.14159265358979323846f"), std::string::npos);
+    EXPECT_NE(e.text.find("// Shepperd's method: divide by the largest of 4w^2"), std::string::npos);
+  }
 }
 
 TEST(HlslLibrary, AnInParameterWrittenInTheBodyStaysIn) {
