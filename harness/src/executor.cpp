@@ -210,7 +210,8 @@ Executor::Program& Executor::program(const Function& fn, const StructTable& stru
   std::string key = fn.file + "|" + fn.sig.key() + "|" + std::string(pp::target_name(target)) + "|" +
                     std::string(stage_name(stage)) + "|" + std::to_string(pass) +
                     (includes_ == Includes::driver ? "|driver" : "") + (sources_ ? "|export" : "");
-  if (hlsl_) key += "|hlsl " + hlsl_->model + " " + std::to_string(std::hash<std::string>{}(hlsl_->source));
+  // HLSL: the text is the program's identity (shader models whose texts are the same share it).
+  if (hlsl_) key += "|hlsl " + hlsl_->function + "|" + hlsl_->source;
   auto it = programs_.find(key);
   if (it != programs_.end()) return *it->second;
 

@@ -132,6 +132,16 @@ void prepare_hlsl(const Function& fn, const RunOptions& o, Prepared& p) {
   if (elib)
     for (const auto& x : elib->functions())
       if (x.file->name == fn.file && x.signature == fn.sig.key()) ef = &x;
+  // One selection (the function and what it reaches), rendered once per shader model.
+  exporter::Export sel;
+  if (elib && ef) {
+    exporter::Options so;
+    so.roots = {ef->signature};
+    so.language = "hlsl";
+    so.banner = false;
+    so.proof = "-";
+    sel = exporter::select(*elib, so);
+  }
   for (const auto& model : o.shader_models) {
     Prepared::Hlsl& h = p.hlsl[model];
     if (!elib) {
@@ -142,15 +152,22 @@ void prepare_hlsl(const Function& fn, const RunOptions& o, Prepared& p) {
       h.error = "shadebook export does not find " + fn.sig.key() + " in " + fn.file;
       continue;
     }
-    exporter::Export e = exporter::export_function(*elib, *ef, "hlsl", model);
-    if (!e.ok) {
+    std::vector<pp::Diagnostic> problems = sel.diagnostics;
+    if (sel.ok) {
+      exporter::Options ro;
+      ro.language = "hlsl";
+      ro.shader_model = model;
+      ro.banner = false;
+      h.text = exporter::backend("hlsl")->render(sel.selection, ro, problems);
+    }
+    if (!sel.ok || !problems.empty()) {
+      h.text.clear();
       h.error = "shadebook export --lang hlsl --shader-model " + model + " fails:\n";
-      for (const auto& d : e.diagnostics) h.error += pp::format(d);
+      for (const auto& d : problems) h.error += pp::format(d);
       continue;
     }
-    h.text = e.text;
-    auto r = e.selection.renames.find(fn.sig.name);
-    h.function = r == e.selection.renames.end() ? fn.sig.name : r->second;
+    auto r = sel.selection.renames.find(fn.sig.name);
+    h.function = r == sel.selection.renames.end() ? fn.sig.name : r->second;
   }
 }
 
@@ -301,9 +318,10 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
   }
   // HLSL: each function's HLSL export per shader model, in the vk450 context (GL 4.5 core with
   // GL_ARB_gl_spirv), fragment and compute stages.
-  for (const std::string& model : wants(o, "hlsl") ? o.shader_models : std::vector<std::string>{}) {
-    for (Stage s : o.stages) {
-      if (!hlsl_stage_unsupported(s).empty()) continue;
+  // One context per stage for every shader model: a text the models share is compiled once.
+  for (Stage s : wants(o, "hlsl") ? o.stages : std::vector<Stage>{}) {
+    if (!hlsl_stage_unsupported(s).empty()) continue;
+    {
       const pp::Target t = pp::Target::vk450;
       std::string why = unsupported_reason(c, t, s);
       std::unique_ptr<Context> ctx;
@@ -327,45 +345,47 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
         }
       }
       tm.context += since(t0);
-      for (const Function* f : fns) {
-        Result r = blank(*f, c, t, s, o);
-        r.lang = "hlsl";
-        r.target = hlsl_target(model);
-        if (ctx) {
-          r.renderer = ctx->info().renderer;
-          r.platform = ctx->info().platform;
-          r.gl_version = ctx->info().version;
-        }
-        if (!why.empty()) {
-          r.status = Status::unsupported;
-          r.message = why;
-        } else if (!ex) {
-          r.status = Status::error;
-          r.message = ctx_error;
-        } else {
-          if (o.progress) o.progress(c.name(), f->sig.name + " " + r.target);
-          const Prepared& p = prepared(*f);
-          auto h = p.hlsl.find(model);
-          if (!p.error.empty()) {
+      for (const std::string& model : o.shader_models) {
+        for (const Function* f : fns) {
+          Result r = blank(*f, c, t, s, o);
+          r.lang = "hlsl";
+          r.target = hlsl_target(model);
+          if (ctx) {
+            r.renderer = ctx->info().renderer;
+            r.platform = ctx->info().platform;
+            r.gl_version = ctx->info().version;
+          }
+          if (!why.empty()) {
+            r.status = Status::unsupported;
+            r.message = why;
+          } else if (!ex) {
             r.status = Status::error;
-            r.message = p.error;
-          } else if (h == p.hlsl.end() || !h->second.error.empty()) {
-            r.status = Status::error;
-            r.message = h == p.hlsl.end() ? "no HLSL export prepared" : h->second.error;
+            r.message = ctx_error;
           } else {
-            try {
-              const Executor::HlslSource src{h->second.text, h->second.function, model};
-              auto gpu = ex->run_hlsl(*f, lib.structs, src, s, p.inputs.values, p.inputs.count);
-              t0 = Clock::now();
-              compare(p.layout, p.inputs, p.expected, gpu, r);
-              tm.compare += since(t0);
-            } catch (const std::exception& e) {
+            if (o.progress) o.progress(c.name(), f->sig.name + " " + r.target);
+            const Prepared& p = prepared(*f);
+            auto h = p.hlsl.find(model);
+            if (!p.error.empty()) {
               r.status = Status::error;
-              r.message = e.what();
+              r.message = p.error;
+            } else if (h == p.hlsl.end() || !h->second.error.empty()) {
+              r.status = Status::error;
+              r.message = h == p.hlsl.end() ? "no HLSL export prepared" : h->second.error;
+            } else {
+              try {
+                const Executor::HlslSource src{h->second.text, h->second.function, model};
+                auto gpu = ex->run_hlsl(*f, lib.structs, src, s, p.inputs.values, p.inputs.count);
+                t0 = Clock::now();
+                compare(p.layout, p.inputs, p.expected, gpu, r);
+                tm.compare += since(t0);
+              } catch (const std::exception& e) {
+                r.status = Status::error;
+                r.message = e.what();
+              }
             }
           }
+          results.push_back(std::move(r));
         }
-        results.push_back(std::move(r));
       }
       if (ex) add(tm.executor, ex->timings());
     }
