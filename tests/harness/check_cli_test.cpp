@@ -113,6 +113,40 @@ TEST(CheckCli, TextMarkdownAndHtmlShowTheMatrix) {
   EXPECT_EQ(html.out.find("<link"), std::string::npos);
 }
 
+// HLSL (issue 13): every format shows the HLSL cells as columns of their own (hlsl5.0, hlsl6.0),
+// and each JSON record says its language.
+TEST(CheckCli, EveryFormatShowsHlslAsItsOwnColumns) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_check_hlsl_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  const std::string all = "--lang all --backend egl --driver llvmpipe --targets gl330,vk450 --samples 256 "
+                          "--no-validate --filter 'sb_lambert*' ";
+  for (const char* f : {"json", "text", "md", "html"}) {
+    CliRun r = run(all + "--format " + f + " -o " + (tmp / (std::string("report.") + f)).string());
+    ASSERT_EQ(r.status, 0) << f << ":\n" << r.out;
+  }
+  nlohmann::json j = nlohmann::json::parse(slurp(tmp / "report.json"));
+  std::set<std::string> hlsl_cells, glsl_cells;
+  for (const auto& rec : j["results"]) {
+    ASSERT_TRUE(rec.contains("lang")) << rec.dump();
+    const std::string cell = rec["target"].get<std::string>() + " " + rec["stage"].get<std::string>();
+    (rec["lang"] == "hlsl" ? hlsl_cells : glsl_cells).insert(cell);
+    EXPECT_EQ(rec["status"], cell == "gl330 comp" ? "unsupported" : "pass") << rec.dump(2);
+  }
+  EXPECT_EQ(hlsl_cells, (std::set<std::string>{"hlsl5.0 frag", "hlsl5.0 comp", "hlsl6.0 frag", "hlsl6.0 comp"}));
+  EXPECT_EQ(glsl_cells, (std::set<std::string>{"gl330 frag", "gl330 vert", "gl330 comp", "vk450 frag", "vk450 vert",
+                                               "vk450 comp"}));
+  for (const char* f : {"text", "md", "html"}) {
+    const std::string rep = slurp(tmp / (std::string("report.") + f));
+    for (const char* col : {"hlsl5.0", "hlsl6.0", "gl330", "vk450"})
+      EXPECT_NE(rep.find(col), std::string::npos) << f << " has no column " << col << ":\n" << rep;
+  }
+  // --lang glsl (the default) has no HLSL cell.
+  CliRun glsl = run("--backend egl --driver llvmpipe --targets gl330 --samples 256 --no-validate --filter 'sb_lambert*'");
+  EXPECT_EQ(glsl.status, 0) << glsl.out;
+  EXPECT_EQ(glsl.out.find("hlsl"), std::string::npos) << glsl.out;
+  fs::remove_all(tmp);
+}
+
 TEST(CheckCli, AFailedWriteLeavesTheOldFileAndExitsOne) {
   CliRun r = run(kQuick + "-o /nonexistent-folder/report.txt");
   EXPECT_EQ(r.status, 1);
