@@ -372,6 +372,23 @@ TEST(HlslCli, ConstructWithoutHlslFormWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The whole library through the program, which reads its build's index of glslang's answers: every
+// file's graph is its own (an index read for several files once gave one file another's, and the
+// export stopped with "compiled out for every target").
+TEST(HlslCli, TheWholeLibraryExportsInBothLanguages) {
+  for (const char* lang : {"glsl", "hlsl"}) {
+    Cli r = shadebook(std::string("export --lang ") + lang + " 'sb_*'");
+    ASSERT_EQ(r.status, 0) << lang << ":\n" << r.err;
+    for (const auto& f : library().functions())
+      if (f.is_public) {
+        EXPECT_NE(r.out.find(" " + f.name + "("), std::string::npos) << lang << ": " << f.signature;
+      }
+  }
+  // The bundle file in GLSL (in HLSL it brings fixed_function.glsl's uniform block: an error).
+  Cli bundle = shadebook("export shadebook.glsl");
+  EXPECT_EQ(bundle.status, 0) << bundle.err;
+}
+
 TEST(HlslCli, WritesHlslWithItsBanner) {
   Cli r = shadebook("export --lang hlsl --shader-model 6.0 --guard MY_LIGHTING_HLSL sb_phong");
   ASSERT_EQ(r.status, 0) << r.err;

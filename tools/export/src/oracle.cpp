@@ -143,6 +143,7 @@ bool Oracle::from_index(const std::string& key, UnitGraph& g) {
     g = done->second;
     return true;
   }
+  const std::size_t block = i;  // the key the graph is kept under (i moves on below)
   g.compiled = true;
   while (i < ix.size()) {
     std::size_t nl = ix.find('\n', i);
@@ -175,7 +176,7 @@ bool Oracle::from_index(const std::string& key, UnitGraph& g) {
     for (std::size_t k = 4; k < f.size(); ++k) fn.calls.emplace_back(f[k]);
     g.functions.push_back(std::move(fn));
   }
-  read_.emplace(i, g);
+  read_.emplace(block, g);
   return true;
 }
 
