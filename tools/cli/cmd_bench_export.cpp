@@ -9,6 +9,9 @@
 // (SHADEBOOK_EXPORT_INDEX=none: glslang asked every time, the cold case). Medians of wall and CPU
 // time (user + system: the load on a shared machine inflates wall time more). Targets (issue 12):
 // one function's export under 2x the include of its file; --from on the whole library under 3x.
+// HLSL (issue 13): `export --lang hlsl SIGNATURE` of every function beside its GLSL export, and the
+// whole library (every public function and struct, 'sb_*') in both; target: one function's HLSL
+// export under 3x its GLSL export.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -85,7 +88,9 @@ int bench_export(Args args) {
           "Times `shadebook export SIGNATURE` of every public function (--sample N: N of them, evenly\n"
           "spaced) against `shadebook include` of its file, and `export --from` on a shader including the\n"
           "whole library against `include` of that shader (R runs, default 3), each in its own process,\n"
-          "with the build's index of glslang's answers and without it (cold); medians of wall and CPU time.");
+          "with the build's index of glslang's answers and without it (cold); `export --lang hlsl SIGNATURE`\n"
+          "of each against its GLSL export, and the whole library ('sb_*') in both languages; medians of\n"
+          "wall and CPU time.");
       return 0;
     } else {
       return usage_error("bench", "export: unknown option '" + args[i] + "'");
@@ -118,16 +123,25 @@ int bench_export(Args args) {
   const std::string load_start = bench::load_average();
 
   // Per function, interleaved: export (index), include of its file, export (cold).
-  Side fn_export, fn_include, fn_cold;
-  std::vector<double> ratios;
+  Side fn_export, fn_include, fn_cold, fn_hlsl;
+  std::vector<double> ratios, hlsl_ratios;
   for (const auto* f : picks) {
     bench::Timed e = timed({exe, "export", f->signature}, scratch, false);
     bench::Timed i = timed({exe, "include", f->file->path}, scratch, false);
     bench::Timed c = timed({exe, "export", f->signature}, scratch, true);
+    bench::Timed h = timed({exe, "export", "--lang", "hlsl", f->signature}, scratch, false);
     fn_export.add(e);
     fn_include.add(i);
     fn_cold.add(c);
+    fn_hlsl.add(h);
     if (i.cpu_s > 0) ratios.push_back(e.wall_s / i.wall_s);
+    if (e.wall_s > 0) hlsl_ratios.push_back(h.wall_s / e.wall_s);
+  }
+  // The whole library in each language: every public function and struct.
+  Side lib_glsl, lib_hlsl;
+  for (unsigned k = 0; k < repeat; ++k) {
+    lib_glsl.add(timed({exe, "export", "sb_*"}, scratch, false));
+    lib_hlsl.add(timed({exe, "export", "--lang", "hlsl", "sb_*"}, scratch, false));
   }
   // --from on the whole library; and glslang's floor: a shader that is only main(), compiled in
   // one process (shadebook validate), which pays glslang's built-in tables for the target as
@@ -147,6 +161,10 @@ int bench_export(Args args) {
   const double from_ratio = from_export.wall_ms() / from_include.wall_ms();
   const double from_ratio_cpu = from_export.cpu_ms() / std::max(1e-3, from_include.cpu_ms());
   const bool fn_met = fn_ratio < 2, from_met = from_ratio < 3;
+  const double hlsl_ratio = fn_hlsl.wall_ms() / fn_export.wall_ms();
+  const double hlsl_ratio_cpu = fn_hlsl.cpu_ms() / std::max(1e-3, fn_export.cpu_ms());
+  const double lib_ratio = lib_hlsl.wall_ms() / std::max(1e-3, lib_glsl.wall_ms());
+  const bool hlsl_met = hlsl_ratio < 3;
   std::string out;
   if (json) {
     auto side = [](const Side& s) {
@@ -163,8 +181,14 @@ int bench_export(Args args) {
           ", \"glslang_floor\": " + side(floor) + ", \"floor_vs_include_cpu\": " +
           bench::fixed(floor.cpu_ms() / std::max(1e-3, from_include.cpu_ms()), 3) +
           ", \"ratio_wall\": " + bench::fixed(from_ratio, 3) + ", \"ratio_cpu\": " + bench::fixed(from_ratio_cpu, 3) +
-          "},\n  \"targets\": {\"function_under_2x_include\": " + (fn_met ? "true" : "false") +
-          ", \"from_under_3x_include\": " + (from_met ? "true" : "false") + "}\n}\n";
+          "},\n  \"hlsl\": {\"per_function\": {\"hlsl\": " + side(fn_hlsl) + ", \"glsl\": " + side(fn_export) +
+          ", \"ratio_wall\": " + bench::fixed(hlsl_ratio, 3) + ", \"ratio_cpu\": " + bench::fixed(hlsl_ratio_cpu, 3) +
+          ", \"median_per_function_ratio\": " + bench::fixed(bench::median(hlsl_ratios), 3) +
+          "}, \"whole_library\": {\"hlsl\": " + side(lib_hlsl) + ", \"glsl\": " + side(lib_glsl) +
+          ", \"ratio_wall\": " + bench::fixed(lib_ratio, 3) + "}}" +
+          ",\n  \"targets\": {\"function_under_2x_include\": " + (fn_met ? "true" : "false") +
+          ", \"from_under_3x_include\": " + (from_met ? "true" : "false") +
+          ", \"hlsl_function_under_3x_glsl\": " + (hlsl_met ? "true" : "false") + "}\n}\n";
   } else {
     auto row = [](const std::string& what, const Side& s) {
       std::string r = "  " + what;
@@ -187,10 +211,22 @@ int bench_export(Args args) {
     out += row("floor: glslang on a shader that is only main()", floor);
     out += "  ratio " + bench::fixed(from_ratio, 2) + "x wall (" + bench::fixed(from_ratio_cpu, 2) +
            "x CPU)  target < 3x: " + (from_met ? "met" : "NOT met") + "; glslang's floor alone is " +
-           bench::fixed(floor.cpu_ms() / std::max(1e-3, from_include.cpu_ms()), 2) + "x the include (CPU)\n";
+           bench::fixed(floor.cpu_ms() / std::max(1e-3, from_include.cpu_ms()), 2) + "x the include (CPU)\n\n";
+    out += "HLSL (medians):\n";
+    out += row("shadebook export --lang hlsl SIGNATURE", fn_hlsl);
+    out += row("shadebook export SIGNATURE (GLSL)", fn_export);
+    out += "  ratio " + bench::fixed(hlsl_ratio, 2) + "x wall (" + bench::fixed(hlsl_ratio_cpu, 2) +
+           "x CPU; median of the per-function ratios " + bench::fixed(bench::median(hlsl_ratios), 2) +
+           "x)  target < 3x: " + (hlsl_met ? "met" : "NOT met") + "\n";
+    out += row("shadebook export --lang hlsl 'sb_*' (the library)", lib_hlsl);
+    out += row("shadebook export 'sb_*' (GLSL)", lib_glsl);
+    out += "  ratio " + bench::fixed(lib_ratio, 2) + "x wall\n";
   }
   std::fputs(out.c_str(), stdout);
-  return fn_export.failures || fn_include.failures || from_export.failures || from_include.failures ? 1 : 0;
+  return fn_export.failures || fn_include.failures || from_export.failures || from_include.failures || fn_hlsl.failures ||
+                 lib_hlsl.failures
+             ? 1
+             : 0;
 }
 
 }  // namespace shadebook::cli

@@ -23,3 +23,8 @@ find_package(nlohmann_json CONFIG REQUIRED)
 shadebook_test(bench_check_test SOURCES bench_check_test.cpp LIBS nlohmann_json::nlohmann_json LABELS gl)
 add_dependencies(bench_check_test shadebook)
 target_compile_definitions(bench_check_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+
+# shadebook bench export on a two-function sample: every figure present and positive (HLSL's too).
+shadebook_test(bench_export_test SOURCES bench_export_test.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(bench_export_test shadebook)
+target_compile_definitions(bench_export_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
