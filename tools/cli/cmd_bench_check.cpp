@@ -21,6 +21,8 @@
 //   check                `shadebook check --format json` as a subprocess: its wall time, and how
 //                        that splits between the harness's own work and the driver's (the
 //                        report's "timings": RunStats from harness/src/runner.cpp)
+//   languages            `shadebook check --lang glsl` against `--lang all` (HLSL too, issue 13):
+//                        the first (cold) run of each, then the median of warm runs
 #include <signal.h>
 #include <time.h>
 #include <sys/wait.h>
@@ -677,6 +679,64 @@ json measure_check(const std::string& scratch, bool quick) {
   return out;
 }
 
+// --- the check with HLSL beside GLSL --------------------------------------------------------------
+
+// `check --lang glsl` against `check --lang all` (every function's HLSL export too: issue 13), each
+// with a Mesa shader cache of its own that starts empty: its first run is the cold one (every kernel
+// compiled by the driver, as on a fresh machine), the next `warm_runs` (interleaved, glsl then all)
+// find the driver's code in that cache; medians of those. glslang (the SPIR-V of vk450 and of the
+// HLSL kernels) runs in every run: no cache holds its work. Target: --lang all under 1.5x.
+json measure_languages(const std::string& scratch, bool quick, int warm_runs) {
+  const std::vector<std::string> langs{"glsl", "all"};
+  auto check = [&](const std::string& lang) {
+    const std::string report = scratch + "/lang-" + lang + ".json", cache = scratch + "/mesa-cache-" + lang;
+    std::vector<std::string> argv{bench::self_exe(), "check", "--lang", lang, "--format", "json", "-o", report};
+    if (quick)
+      for (const char* a : {"--filter", "shadebook/lighting/lambert.glsl", "--samples", "1024"}) argv.push_back(a);
+    ::unsetenv("MESA_SHADER_CACHE_DISABLE");
+    ::setenv("MESA_SHADER_CACHE_DIR", cache.c_str(), 1);
+    const bench::Timed t = bench::run(argv);
+    ::unsetenv("MESA_SHADER_CACHE_DIR");
+    return t;
+  };
+  json out = json::object();
+  std::map<std::string, std::vector<double>> wall, cpu;
+  std::map<std::string, int> failures;
+  for (const auto& lang : langs) {
+    const bench::Timed t = check(lang);
+    out["cold"][lang] = json{{"wall_s", t.wall_s}, {"cpu_s", t.cpu_s}, {"status", t.status}};
+    // What the run covered: its report's cells.
+    std::ifstream in(scratch + "/lang-" + lang + ".json");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    json r = json::parse(ss.str(), nullptr, false);
+    if (!r.is_discarded() && r.contains("summary")) out["cells"][lang] = r["summary"]["cells"];
+  }
+  for (int k = 0; k < warm_runs; ++k)
+    for (const auto& lang : langs) {
+      const bench::Timed t = check(lang);
+      wall[lang].push_back(t.wall_s);
+      cpu[lang].push_back(t.cpu_s);
+      if (t.status != 0) ++failures[lang];
+    }
+  for (const auto& lang : langs)
+    out["warm"][lang] = json{{"wall_s", bench::median(wall[lang])}, {"cpu_s", bench::median(cpu[lang])}, {"runs", warm_runs},
+                             {"failures", failures[lang]}};
+  for (const char* mode : {"cold", "warm"}) {
+    json& m = out[mode];
+    auto ratio = [&](const char* k) {
+      const double g = m["glsl"][k].get<double>(), a = m["all"][k].get<double>();
+      return g > 0 ? a / g : 0.0;
+    };
+    m["ratio_wall"] = ratio("wall_s");
+    m["ratio_cpu"] = ratio("cpu_s");
+  }
+  std::string shown = "shadebook check --lang glsl|all --format json";
+  if (quick) shown += " --filter shadebook/lighting/lambert.glsl --samples 1024";
+  out["command"] = shown;
+  return out;
+}
+
 // --- output ------------------------------------------------------------------------------------
 
 std::string fmt(double v, int d = 1) { return bench::fixed(v, d); }
@@ -711,6 +771,12 @@ json verdicts(const json& drivers, const json& check) {
                          {"value", num(b, "blinn_phong_over_phong")}, {"unit", "cost ratio"}, {"target", "< 1"},
                          {"met", b.value("blinn_phong_cheaper", false)}});
       }
+  if (check.contains("languages"))
+    for (const char* mode : {"cold", "warm"}) {
+      const double r = num(check["languages"][mode], "ratio_wall");
+      t.push_back(json{{"name", std::string("check --lang all against --lang glsl, ") + mode + " (wall)"}, {"value", r},
+                       {"unit", "x"}, {"target", "< 1.5x"}, {"met", r > 0 && r < 1.5}});
+    }
   if (!check.contains("error")) {
     t.push_back(json{{"name", "harness overhead, share of the check's wall time"}, {"value", num(check, "harness_fraction")},
                      {"unit", "fraction"}, {"target", "< 25%"}, {"met", num(check, "harness_fraction") < kOverheadTarget}});
@@ -826,6 +892,20 @@ std::string text_report(const json& j) {
     << "  wall time: harness " << fmt(num(c, "harness_s"), 1) << " s (" << fmt(num(c, "harness_fraction") * 100) << "%), driver "
     << fmt(num(c, "driver_s"), 1) << " s (" << fmt(num(c, "driver_fraction") * 100) << "%), validator "
     << fmt(num(c, "validate_s"), 1) << " s (" << fmt(num(c, "validate_fraction") * 100) << "%)\n";
+  if (c.contains("languages")) {
+    const json& l = c["languages"];
+    o << "\ncheck with HLSL (" << l.value("command", "") << "; each language a Mesa shader cache of its own, empty at first)\n";
+    if (l.contains("cells"))
+      o << "  cells: --lang glsl " << l["cells"].value("glsl", 0) << ", --lang all " << l["cells"].value("all", 0) << "\n";
+    for (const char* mode : {"cold", "warm"}) {
+      const json& m = l[mode];
+      const bool cold = std::string(mode) == "cold";
+      o << "  " << (cold ? "cold (the first run)" : "warm (median of " + std::to_string(m["glsl"].value("runs", 0)) + " runs)")
+        << ": --lang glsl " << fmt(num(m["glsl"], "wall_s")) << " s, --lang all " << fmt(num(m["all"], "wall_s"))
+        << " s wall (CPU " << fmt(num(m["glsl"], "cpu_s")) << " s, " << fmt(num(m["all"], "cpu_s")) << " s): "
+        << fmt(num(m, "ratio_wall"), 2) << "x wall, " << fmt(num(m, "ratio_cpu"), 2) << "x CPU; target < 1.5x\n";
+    }
+  }
   return o.str();
 }
 
@@ -916,6 +996,8 @@ int bench_check(Args args) {
   j["drivers"] = drivers;
   std::fprintf(stderr, "shadebook bench check: shadebook check%s\n", st.quick ? " (one file)" : "");
   j["check"] = measure_check(scratch, st.quick);
+  std::fprintf(stderr, "shadebook bench check: shadebook check --lang glsl and --lang all, cold and warm\n");
+  j["check"]["languages"] = measure_languages(scratch, st.quick, st.quick ? 1 : 3);
   j["load_average_1min_end"] = load();
   j["targets"] = verdicts(drivers, j["check"]);
   fs::remove_all(scratch, ec);

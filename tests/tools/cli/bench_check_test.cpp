@@ -122,6 +122,21 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
     EXPECT_TRUE(positive(c["worker_sums_s"], k, "check workers"));
   EXPECT_GE(c["workers"].size(), 4u);  // egl and osmesa, llvmpipe and softpipe (and vendor where there is one)
 
+  // check --lang glsl against --lang all (HLSL too): each language's cold first run and warm median.
+  ASSERT_TRUE(c.contains("languages"));
+  const json& l = c["languages"];
+  for (const char* mode : {"cold", "warm"}) {
+    for (const char* lang : {"glsl", "all"}) {
+      const std::string where = std::string("check --lang ") + lang + ", " + mode;
+      EXPECT_TRUE(positive(l[mode][lang], "wall_s", where));
+      EXPECT_TRUE(positive(l[mode][lang], "cpu_s", where));
+      EXPECT_EQ(l[mode][lang].value(mode == std::string("cold") ? "status" : "failures", -1), 0) << where;
+    }
+    EXPECT_TRUE(positive(l[mode], "ratio_wall", mode));
+    EXPECT_TRUE(positive(l[mode], "ratio_cpu", mode));
+  }
+  EXPECT_GT(l["cells"].value("all", 0), l["cells"].value("glsl", 0)) << l.dump();  // the HLSL cells
+
   // The targets, each with its figure and whether it is met.
   std::set<std::string> names;
   for (const auto& t : j["targets"]) {
@@ -134,6 +149,8 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
     for (const char* form : {"H per sample", "H given"})
       EXPECT_TRUE(names.count(std::string("Blinn-Phong (") + form + ") cheaper than Phong, " + driver)) << form << driver;
   EXPECT_TRUE(names.count("harness overhead, share of the check's wall time"));
+  for (const char* mode : {"cold", "warm"})
+    EXPECT_TRUE(names.count(std::string("check --lang all against --lang glsl, ") + mode + " (wall)")) << mode;
 }
 
 TEST(BenchCheck, IsInTheTableAndRejectsUnknownOptions) {
