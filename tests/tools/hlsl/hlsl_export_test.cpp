@@ -389,6 +389,34 @@ TEST(HlslCli, TheWholeLibraryExportsInBothLanguages) {
   EXPECT_EQ(bundle.status, 0) << bundle.err;
 }
 
+// The GLSL export's outputs in HLSL: -o written whole, its depfile, a C++ header, --prefix.
+TEST(HlslCli, WritesAFileADepfileAndACppHeader) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::temp_directory_path() / ("shadebook_hlsl_files_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  const std::string hlsl_out = (tmp / "lighting.hlsl").string(), hpp = (tmp / "lighting.hpp").string();
+  Cli r = shadebook("export --lang hlsl --prefix eng_ -o " + hlsl_out + " -MD sb_blinnPhong");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string text = slurp(hlsl_out);
+  EXPECT_NE(text.find("float eng_blinnPhong(float3 N, float3 L, float3 V, float shininess)"), std::string::npos) << text;
+  const std::string dep = slurp(hlsl_out + ".d");
+  EXPECT_EQ(dep.rfind(hlsl_out + ":", 0), 0u) << dep;
+  EXPECT_NE(dep.find("glsl/shadebook/lighting/blinn_phong.glsl"), std::string::npos) << dep;
+  Cli c = shadebook("export --lang hlsl --emit cpp --symbol engine::hlsl::lighting -o " + hpp + " sb_blinnPhong");
+  ASSERT_EQ(c.status, 0) << c.err;
+  const std::string header = slurp(hpp);
+  EXPECT_NE(header.find("namespace engine::hlsl {"), std::string::npos) << header;
+  EXPECT_NE(header.find("inline constexpr std::string_view lighting ="), std::string::npos) << header;
+  EXPECT_NE(header.find("float3 N, float3 L"), std::string::npos) << header;
+  fs::remove_all(tmp);
+}
+
 TEST(HlslCli, WritesHlslWithItsBanner) {
   Cli r = shadebook("export --lang hlsl --shader-model 6.0 --guard MY_LIGHTING_HLSL sb_phong");
   ASSERT_EQ(r.status, 0) << r.err;
