@@ -123,7 +123,7 @@ int bench_export(Args args) {
   const std::string load_start = bench::load_average();
 
   // Per function, interleaved: export (index), include of its file, export (cold).
-  Side fn_export, fn_include, fn_cold, fn_hlsl;
+  Side fn_export, fn_include, fn_cold, fn_hlsl, fn_hlsl_cold;
   std::vector<double> ratios, hlsl_ratios;
   for (const auto* f : picks) {
     bench::Timed e = timed({exe, "export", f->signature}, scratch, false);
@@ -134,6 +134,7 @@ int bench_export(Args args) {
     fn_include.add(i);
     fn_cold.add(c);
     fn_hlsl.add(h);
+    fn_hlsl_cold.add(timed({exe, "export", "--lang", "hlsl", f->signature}, scratch, true));
     if (i.cpu_s > 0) ratios.push_back(e.wall_s / i.wall_s);
     if (e.wall_s > 0) hlsl_ratios.push_back(h.wall_s / e.wall_s);
   }
@@ -184,6 +185,8 @@ int bench_export(Args args) {
           "},\n  \"hlsl\": {\"per_function\": {\"hlsl\": " + side(fn_hlsl) + ", \"glsl\": " + side(fn_export) +
           ", \"ratio_wall\": " + bench::fixed(hlsl_ratio, 3) + ", \"ratio_cpu\": " + bench::fixed(hlsl_ratio_cpu, 3) +
           ", \"median_per_function_ratio\": " + bench::fixed(bench::median(hlsl_ratios), 3) +
+          ", \"hlsl_cold\": " + side(fn_hlsl_cold) + ", \"glsl_cold\": " + side(fn_cold) +
+          ", \"ratio_cold_wall\": " + bench::fixed(fn_hlsl_cold.wall_ms() / std::max(1e-3, fn_cold.wall_ms()), 3) +
           "}, \"whole_library\": {\"hlsl\": " + side(lib_hlsl) + ", \"glsl\": " + side(lib_glsl) +
           ", \"ratio_wall\": " + bench::fixed(lib_ratio, 3) + "}}" +
           ",\n  \"targets\": {\"function_under_2x_include\": " + (fn_met ? "true" : "false") +
@@ -192,7 +195,7 @@ int bench_export(Args args) {
   } else {
     auto row = [](const std::string& what, const Side& s) {
       std::string r = "  " + what;
-      r.resize(52, ' ');
+      r.resize(std::max<std::size_t>(r.size() + 1, 52), ' ');
       return r + bench::fixed(s.wall_ms(), 2) + " ms wall, " + bench::fixed(s.cpu_ms(), 2) + " ms CPU" +
              (s.failures ? "  (" + std::to_string(s.failures) + " failed)" : "") + "\n";
     };
@@ -218,12 +221,15 @@ int bench_export(Args args) {
     out += "  ratio " + bench::fixed(hlsl_ratio, 2) + "x wall (" + bench::fixed(hlsl_ratio_cpu, 2) +
            "x CPU; median of the per-function ratios " + bench::fixed(bench::median(hlsl_ratios), 2) +
            "x)  target < 3x: " + (hlsl_met ? "met" : "NOT met") + "\n";
+    out += row("shadebook export --lang hlsl SIGNATURE, no index (cold)", fn_hlsl_cold);
+    out += row("shadebook export SIGNATURE, no index (cold)", fn_cold);
+    out += "  ratio " + bench::fixed(fn_hlsl_cold.wall_ms() / std::max(1e-3, fn_cold.wall_ms()), 2) + "x wall (cold)\n";
     out += row("shadebook export --lang hlsl 'sb_*' (the library)", lib_hlsl);
     out += row("shadebook export 'sb_*' (GLSL)", lib_glsl);
     out += "  ratio " + bench::fixed(lib_ratio, 2) + "x wall\n";
   }
   std::fputs(out.c_str(), stdout);
-  return fn_export.failures || fn_include.failures || from_export.failures || from_include.failures || fn_hlsl.failures ||
+  return fn_export.failures || fn_include.failures || from_export.failures || from_include.failures || fn_hlsl.failures || fn_hlsl_cold.failures ||
                  lib_hlsl.failures
              ? 1
              : 0;

@@ -28,9 +28,11 @@ TEST(BenchExport, SampleReportHasEveryFigureHlslIncluded) {
   const json& h = j.at("hlsl");
   positive(h.at("per_function").at("hlsl"), "one function, HLSL");
   positive(h.at("per_function").at("glsl"), "one function, GLSL");
+  positive(h.at("per_function").at("hlsl_cold"), "one function, HLSL, no index");
+  positive(h.at("per_function").at("glsl_cold"), "one function, GLSL, no index");
   positive(h.at("whole_library").at("hlsl"), "the library, HLSL");
   positive(h.at("whole_library").at("glsl"), "the library, GLSL");
-  for (const char* k : {"ratio_wall", "ratio_cpu", "median_per_function_ratio"})
+  for (const char* k : {"ratio_wall", "ratio_cpu", "median_per_function_ratio", "ratio_cold_wall"})
     EXPECT_GT(h["per_function"].value(k, 0.0), 0.0) << k;
   EXPECT_GT(h["whole_library"].value("ratio_wall", 0.0), 0.0);
   EXPECT_TRUE(j.at("targets").at("hlsl_function_under_3x_glsl").is_boolean());
