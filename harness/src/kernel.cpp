@@ -217,7 +217,8 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
   const syntax::Header header = syntax::header(text, unit.tokens);
   for (const auto& line : header.entries) {
     const std::string& key = line.key;
-    if (key != "targets" && key != "domain" && key != "edges" && key != "ops" && key != "offdomain") continue;
+    if (key != "targets" && key != "summary" && key != "domain" && key != "edges" && key != "ops" && key != "offdomain")
+      continue;
     const int lineno = line.line;
     const std::string& value = line.value;
     std::smatch fm;
@@ -285,6 +286,8 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
       }
     } else if (key == "offdomain") {
       c.offdomain = body;
+    } else if (key == "summary") {
+      c.summary = body;
     }
   }
 

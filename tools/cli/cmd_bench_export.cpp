@@ -13,13 +13,14 @@
 // whole library (every public function and struct, 'sb_*') in both; target: one function's HLSL
 // export under 3x its GLSL export.
 #include <algorithm>
+#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "bench_support.hpp"
-#include "command.hpp"
+#include "cli_support.hpp"
 #include "shadebook/export/export.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
@@ -67,35 +68,16 @@ void main() {
 
 }  // namespace
 
-int bench_export(Args args) {
-  bool json = false;
+namespace {
+
+struct BenchExport {
+  std::string format = "text";
   unsigned repeat = 3, sample = 0;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    auto number = [&](unsigned& out) {
-      if (i + 1 >= args.size() || std::atoi(args[i + 1].c_str()) <= 0) return false;
-      out = static_cast<unsigned>(std::atoi(args[++i].c_str()));
-      return true;
-    };
-    if (args[i] == "--format" && i + 1 < args.size() && (args[i + 1] == "json" || args[i + 1] == "text")) {
-      json = args[++i] == "json";
-    } else if (args[i] == "--repeat") {
-      if (!number(repeat)) return usage_error("bench", "export: --repeat needs a positive number");
-    } else if (args[i] == "--sample") {
-      if (!number(sample)) return usage_error("bench", "export: --sample needs a positive number");
-    } else if (args[i] == "-h" || args[i] == "--help") {
-      std::puts(
-          "usage: shadebook bench export [--format text|json] [--sample N] [--repeat R]\n\n"
-          "Times `shadebook export SIGNATURE` of every public function (--sample N: N of them, evenly\n"
-          "spaced) against `shadebook include` of its file, and `export --from` on a shader including the\n"
-          "whole library against `include` of that shader (R runs, default 3), each in its own process,\n"
-          "with the build's index of glslang's answers and without it (cold); `export --lang hlsl SIGNATURE`\n"
-          "of each against its GLSL export, and the whole library ('sb_*') in both languages; medians of\n"
-          "wall and CPU time.");
-      return 0;
-    } else {
-      return usage_error("bench", "export: unknown option '" + args[i] + "'");
-    }
-  }
+};
+
+int bench_export(const BenchExport& opt) {
+  const bool json = opt.format == "json";
+  const unsigned repeat = opt.repeat, sample = opt.sample;
   const std::string glsl = pp::library_glsl_dir();
   std::string err;
   auto lib = exporter::Library::open(glsl, &err);
@@ -233,6 +215,25 @@ int bench_export(Args args) {
                  lib_hlsl.failures
              ? 1
              : 0;
+}
+
+}  // namespace
+
+Runner define_bench_export(Definition& d) {
+  auto o = std::make_shared<BenchExport>();
+  d.usage("shadebook bench export [--format text|json] [--sample N] [--repeat R]");
+  d.description(
+      "Times `shadebook export SIGNATURE` of every public function (--sample N: N of them, evenly\n"
+      "spaced) against `shadebook include` of its file, and `export --from` on a shader including the\n"
+      "whole library against `include` of that shader (R runs, default 3), each in its own process,\n"
+      "with the build's index of glslang's answers and without it (cold), and glslang's floor (a shader\n"
+      "that is only main()); `export --lang hlsl SIGNATURE` of each beside its GLSL export (with the\n"
+      "index and without), and the whole library ('sb_*', R runs) in both languages; medians of wall\n"
+      "and CPU time.");
+  d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
+  d.number("--sample", o->sample, 1, 100000, "N", "time only N of the public functions, evenly spaced");
+  d.number("--repeat", o->repeat, 1, 1000, "R", "runs of --from and of 'sb_*' on the whole library (default 3)");
+  return [o] { return bench_export(*o); };
 }
 
 }  // namespace shadebook::cli

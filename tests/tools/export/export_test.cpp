@@ -198,6 +198,7 @@ TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
   EXPECT_EQ(v.rc, 1);
   EXPECT_THAT(v.err, HasSubstr("shadebook/lighting/blinn_phong.glsl|sb_halfway(vec3,vec3) gl330: the record proves fnv1a64:0000000000000000"));
   EXPECT_THAT(v.err, HasSubstr("tools/shadebook check --export --proof-out harness/export_proof.json"));
+  EXPECT_EQ(sbtest::shadebook("export --proof '" + stale + "' --verify-proof", s.dir.string()).err, v.err);
 }
 
 // --- the proof over the whole library -----------------------------------------------------------
@@ -269,11 +270,18 @@ TEST_F(ExportCli, WritesAtomicallyWithADepfileGuardAndCppHeader) {
   EXPECT_THAT(hpp, HasSubstr("namespace engine::shaders {"));
   EXPECT_THAT(hpp, HasSubstr("inline constexpr std::string_view lambert ="));
   EXPECT_EQ(sbtest::slurp(s.path("deps.d")).rfind("lambert.hpp:", 0), 0u);
-  // Both spellings of an option's value.
+  // Both spellings of an option's value, an empty one too.
+  auto empty = run("--prefix= --emit=cpp --symbol=a::b sb_lambert");
+  ASSERT_EQ(empty.rc, 0) << empty.err;
+  EXPECT_THAT(empty.out, HasSubstr("float lambert("));
   auto eq = run("--target=gl330 --prefix=eng_ sb_lambert");
   ASSERT_EQ(eq.rc, 0) << eq.err;
   EXPECT_THAT(eq.out, HasSubstr("#version 330 core"));
   EXPECT_THAT(eq.out, HasSubstr("float eng_lambert("));
+  // The banner quotes the command line as it was given.
+  auto q = run("--prefix=my_ -MD -o quat.glsl 'sb_quat*'");
+  ASSERT_EQ(q.rc, 0) << q.err;
+  EXPECT_THAT(sbtest::slurp(s.path("quat.glsl")), HasSubstr("//   command:   shadebook export --prefix=my_ -MD -o quat.glsl 'sb_quat*'\n"));
 }
 
 TEST_F(ExportCli, UsageErrorsExitTwo) {
@@ -293,6 +301,7 @@ TEST_F(ExportCli, UsageErrorsExitTwo) {
 // was there before is still there).
 TEST_F(ExportCli, BadInputIsAClearErrorAndNothingIsWritten) {
   s.write("out.glsl", "before\n");
+  s.write("a_file", "x");
   s.write("locked.frag", "#version 330 core\nvoid main() {}\n");
   fs::create_directories(s.dir / "a_folder.frag");
   struct Case {
@@ -322,15 +331,27 @@ TEST_F(ExportCli, BadInputIsAClearErrorAndNothingIsWritten) {
       {"--from '" + kData + "/shaders/nothing.frag'", {"uses nothing from the library", "nothing to export"}},
       {"--from missing.frag", {"missing.frag: error: no such file"}},
       {"--from a_folder.frag", {"a_folder.frag: error: is a folder, not a file"}},
-      {"-o no/such/folder/out.glsl sb_lambert", {"folder 'no/such/folder' does not exist"}},
+      {"-o a_file/out.glsl sb_lambert", {"cannot write 'a_file/out.glsl': cannot create folder 'a_file': a file is in the way"}},
   };
   for (const auto& c : cases) {
     auto r = run(c.args + (c.args.find(" -o ") == std::string::npos && c.args.rfind("-o ", 0) != 0 ? " -o out.glsl" : ""));
     EXPECT_EQ(r.rc, 1) << c.args << "\n" << r.err;
     for (const auto& say : c.says) EXPECT_THAT(r.err, HasSubstr(say)) << c.args;
     EXPECT_EQ(sbtest::slurp(s.path("out.glsl")), "before\n") << c.args << ": the output changed";
-    EXPECT_FALSE(fs::exists(s.dir / "no")) << c.args;
+    EXPECT_EQ(sbtest::slurp(s.path("a_file")), "x") << c.args;
+    EXPECT_THAT(r.err, Not(HasSubstr("created folder"))) << c.args;
   }
+  // An output folder that does not exist is made, and said, as every command does (issue 11); a
+  // failed export makes none.
+  auto bad = run("sb_blinPhong -o no/such/folder/out.glsl -MD");
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_FALSE(fs::exists(s.dir / "no"));
+  auto made = run("sb_lambert -o new/dir/out.glsl -MD -MF deps/out.d");
+  ASSERT_EQ(made.rc, 0) << made.err;
+  EXPECT_THAT(sbtest::slurp(s.path("new/dir/out.glsl")), HasSubstr("float sb_lambert("));
+  EXPECT_EQ(sbtest::slurp(s.path("deps/out.d")).rfind("new/dir/out.glsl:", 0), 0u);
+  EXPECT_THAT(made.err, HasSubstr("shadebook export: created folder 'new/dir'\n"));
+  EXPECT_THAT(made.err, HasSubstr("shadebook export: created folder 'deps'\n"));
   // An unreadable file, where the system can make one (root reads every file).
   if (::geteuid() != 0) {
     fs::permissions(s.dir / "locked.frag", fs::perms::none);
