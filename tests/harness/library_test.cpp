@@ -3,6 +3,9 @@
 // process (all its cells together, in a worker), so ctest runs this binary as one test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+
 #include "cells.hpp"
 #include "known_failures.hpp"
 #include "shadebook/harness/runner.hpp"
@@ -19,23 +22,23 @@ const Library& library() {
   return lib;
 }
 
-// HLSL cells (every function's shadebook export --lang hlsl) on egl/llvmpipe: GL_ARB_gl_spirv.
-const std::string kHlslOn = "egl/llvmpipe";
+// HLSL cells (every function's shadebook export --lang hlsl) where an engine runs HLSL kernels:
+// egl/llvmpipe through GL_ARB_gl_spirv.
+const std::vector<std::string> kHlslOn{"egl/llvmpipe"};
 
-const std::vector<Result>& results_for(const Cell& c) {
-  static const RunOptions o = [] {
-    RunOptions r;
-    r.glsl_root = kRoot;
-    return r;
-  }();
-  static const RunOptions with_hlsl = [] {
-    RunOptions r;
-    r.glsl_root = kRoot;
-    r.langs = {"glsl", "hlsl"};
-    return r;
-  }();
-  return testing::run_once(c, library(), c.backend + "/" + c.driver == kHlslOn ? with_hlsl : o);
+const RunOptions& options_for(const Cell& c) {
+  static std::map<std::string, RunOptions> per_config;
+  const std::string config = c.backend + "/" + c.driver;
+  auto [it, fresh] = per_config.try_emplace(config);
+  if (fresh) {
+    it->second.glsl_root = kRoot;
+    it->second.samples = testing::suite_samples(c.backend);
+    if (std::find(kHlslOn.begin(), kHlslOn.end(), config) != kHlslOn.end()) it->second.langs = {"glsl", "hlsl"};
+  }
+  return it->second;
 }
+
+const std::vector<Result>& results_for(const Cell& c) { return testing::run_once(c, library(), options_for(c)); }
 
 class Conformance : public ::testing::TestWithParam<Cell> {};
 
@@ -46,7 +49,8 @@ TEST_P(Conformance, MatchesItsReferenceWithinBudget) {
   ASSERT_NE(r, nullptr) << "no result for " << c.key << " (" << results.size() << " results; first: "
                         << (results.empty() ? "none" : describe(results.front())) << ")";
   ASSERT_NE(r->status, Status::error) << describe(*r);  // a context, compile or reference problem
-  EXPECT_GE(r->samples, 16384u);
+  EXPECT_GE(r->samples, testing::suite_samples(c.backend));
+  EXPECT_TRUE(testing::renderer_is(c.driver, r->renderer)) << r->renderer;
   std::string known = testing::known_reason(*r);
   if (!known.empty()) {
     if (r->pass()) std::printf("fixed: %s %s/%s %s passes; remove it from harness/known_deviations.txt\n", c.key.c_str(),

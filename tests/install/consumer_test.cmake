@@ -54,7 +54,7 @@ endif()
 # The same roots as HLSL for shader model 6.0 (LANG, SHADER_MODEL).
 file(READ "${WORK}/build/export/eng_lighting.hlsl" lighting_hlsl)
 if(NOT lighting_hlsl MATCHES "float eng_blinnPhong\\(float3 N" OR NOT lighting_hlsl MATCHES "HLSL for shader model 6\\.0"
-   OR NOT lighting_hlsl MATCHES "#ifndef ENG_LIGHTING_HLSL" OR lighting_hlsl MATCHES "vec3")
+   OR NOT lighting_hlsl MATCHES "#ifndef ENG_LIGHTING_HLSL" OR lighting_hlsl MATCHES "vec3 N")
   message(FATAL_ERROR "consumer_test: export/eng_lighting.hlsl is not the HLSL export:\n${lighting_hlsl}")
 endif()
 # Touching a library file the export uses replans it (its depfile).

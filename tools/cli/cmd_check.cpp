@@ -1,6 +1,7 @@
 // shadebook check: the main job. Validates the library (tools/validate), then runs
 // every library function on real GL (Mesa llvmpipe and softpipe through EGL and OSMesa, a vendor
-// driver through EGL's device platform where there is one) and compares it with its CPU
+// driver through EGL's device platform where there is one), on Mesa's Vulkan (lavapipe) and on
+// Chrome's WebGL (ANGLE on SwiftShader, docs/backends.md) and compares it with its CPU
 // reference under error budgets derived from the GLSL spec (harness/README.md).
 #include <sys/ioctl.h>
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "shadebook/harness/engine.hpp"
 #include "shadebook/export/export.hpp"
 #include "shadebook/harness/report.hpp"
 #include "shadebook/harness/runner.hpp"
@@ -28,7 +30,8 @@ namespace shadebook::cli {
 namespace {
 
 struct Cli {
-  std::string backend = "all", driver = "all", format = "text", output, glsl, known_file;
+  std::vector<std::string> backends;  // empty: all
+  std::string driver = "all", format = "text", output, glsl, known_file;
   std::vector<std::string> stages;
   bool strict = false, no_validate = false, quiet = false, verbose = false;
   bool as_export = false;              // --export: every function as its shadebook export
@@ -115,7 +118,7 @@ int validate_first(const std::string& glsl_root) {
 
 int run_check(Cli& cli) {
   harness::RunOptions& o = cli.o;
-  const std::string &backend = cli.backend, &driver = cli.driver, &format = cli.format, &output = cli.output;
+  const std::string &driver = cli.driver, &format = cli.format, &output = cli.output;
   std::string &glsl = cli.glsl, &known_file = cli.known_file;
   const bool strict = cli.strict, validate = !cli.no_validate;
   const bool as_export = cli.as_export;
@@ -180,20 +183,36 @@ int run_check(Cli& cli) {
   for (const harness::Function* f : lib.functions()) selected += harness::matches(o.filters, *f);
   if (selected == 0) return usage_error("check", "no library function matches the --filter given");
 
+  // --backend: one, several (egl,webgl), or all; the configurations in the default order.
+  const std::vector<std::string>& backends = cli.backends;
+  const bool all_backends = backends.empty() || std::find(backends.begin(), backends.end(), "all") != backends.end();
+  auto wanted = [&](const std::string& b) {
+    return all_backends || std::find(backends.begin(), backends.end(), b) != backends.end();
+  };
   std::vector<harness::Config> configs;
-  for (const auto& c : harness::default_configs()) {
-    if (backend != "all" && c.backend != backend) continue;
+  std::vector<std::string> absent;
+  for (const auto& c : harness::default_configs(&absent)) {
+    if (!wanted(c.backend)) continue;
     if (driver != "all" && c.driver != driver) continue;
     configs.push_back(c);
   }
-  if (driver == "vendor" && configs.empty()) {
-    configs.push_back({"egl", "vendor"});  // asked for: its worker says why there is none
+  // Asked for by name but not on this machine: its worker says why it cannot run.
+  if (configs.empty() && driver == "vendor" && wanted("egl")) configs.push_back({"egl", "vendor"});
+  if (!all_backends)
+    for (const auto& b : backends) {
+      if (b == "egl" || b == "osmesa") continue;
+      if (std::any_of(configs.begin(), configs.end(), [&](const harness::Config& c) { return c.backend == b; })) continue;
+      for (const auto& d : harness::default_drivers(b))
+        if (driver == "all" || driver == d) configs.push_back({b, d});
+    }
+  // What the default run leaves out, and why (a machine without a browser, a GPU or lavapipe).
+  if (all_backends && driver == "all")
+    for (const auto& n : absent) info.notes.push_back(n);
+  if (configs.empty()) {
+    std::string asked;
+    for (const auto& b : backends) asked += (asked.empty() ? "" : ",") + b;
+    return usage_error("check", "no configuration matches --backend " + (asked.empty() ? "all" : asked) + " --driver " + driver);
   }
-  if (driver == "all") {
-    std::string name;
-    if (!harness::has_vendor_device(&name)) info.notes.push_back("no hardware EGL device: Mesa's drivers only");
-  }
-  if (configs.empty()) return usage_error("check", "no configuration matches --backend " + backend + " --driver " + driver);
 
   // --export: every selected function's export for every target it runs on, made here, before the
   // workers fork (they inherit it), with the hash the proof record keeps.
@@ -299,13 +318,20 @@ Runner define(Definition& d) {
   harness::RunOptions& o = cli->o;
   d.usage("shadebook check [options]");
   d.description(
-      "Runs every function of the library on real OpenGL and compares it with its CPU reference in\n"
-      "double precision, under a per-sample error budget derived from the GLSL spec's precision table.\n"
-      "Each configuration (backend x driver) runs in its own worker process.");
-  d.choice("--backend", cli->backend, {"egl", "osmesa", "all"}, "egl|osmesa|all (default all)", "backend", "B");
-  d.choice("--driver", cli->driver, {"llvmpipe", "softpipe", "vendor", "all"},
-           "llvmpipe|softpipe|vendor|all (default all: llvmpipe and softpipe, and vendor\n"
-           "where an EGL device with a hardware driver exists)",
+      "Runs every function of the library on real OpenGL, Vulkan (lavapipe) and WebGL (Chromium's ANGLE\n"
+      "on SwiftShader) and compares it with its CPU reference in double precision, under a per-sample\n"
+      "error budget derived from the GLSL spec's precision table. Each configuration (backend x driver)\n"
+      "runs in its own worker process.");
+  std::vector<std::string> backend_names = harness::engine_backends();  // the engines open_engine knows
+  backend_names.push_back("all");
+  d.list("--backend", cli->backends, backend_names, "B,...",
+         "egl, osmesa, vulkan, webgl or all (default all: every backend present on this\n"
+         "machine; one asked for by name that is not present is an error row saying why)",
+         "backend");
+  d.choice("--driver", cli->driver, {"llvmpipe", "softpipe", "vendor", "lavapipe", "swiftshader", "all"},
+           "llvmpipe|softpipe|vendor|lavapipe|swiftshader|all (default all: llvmpipe and\n"
+           "softpipe for egl and osmesa, and vendor where an EGL device with a hardware driver\n"
+           "exists; lavapipe for vulkan; swiftshader for webgl)",
            "driver", "D");
   d.targets("--targets,--target", o.targets, "T,...",
             "among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)");
@@ -329,6 +355,9 @@ Runner define(Definition& d) {
   d.jobs(o.jobs, 1, 64, "worker processes at once (default 2)", "the number of worker processes");
   d.number("--timeout", o.timeout_s, 1, 86400, "S",
            "kill a configuration's worker after S seconds: an error, not a hang (default 900)");
+  d.number("--kernel-timeout", o.kernel_timeout_s, 1, 86400, "S",
+           "one function's run on the Vulkan device or in the browser: past S seconds it is an\n"
+           "error row naming it, and the browser is killed and restarted (default 120)");
   d.text("--known", cli->known_file, "FILE",
          "failures listed in FILE (\"CONFIG TARGET[/STAGE] FUNCTION-KEY  # why\", globs) are\n"
          "shown as known and do not fail the check (default: the known driver\n"
@@ -337,23 +366,24 @@ Runner define(Definition& d) {
   d.flag("--strict", cli->strict, "known deviations fail the check too");
   d.flag("--no-validate", cli->no_validate, "skip the validator (glslang for every claimed target, and the lint)");
   d.flag("--export", cli->as_export,
-         "run every function as its `shadebook export` instead: alone, tree-shaken and renamed (sb_ to\n"
-         "--export-prefix), in a kernel that holds that text in place of the #include; the same\n"
-         "references, inputs and budgets");
+         "run every function as its `shadebook export` instead: alone, tree-shaken and\n"
+         "renamed (sb_ to --export-prefix), in a kernel that holds that text in place of\n"
+         "the #include; the same references, inputs and budgets");
   d.text("--export-prefix", cli->export_prefix, "P", "the prefix --export renames to (default xp_)");
   d.output(cli->proof_out,
-           "with --export: write the proof record (each function's export hash per target and its cells)\n"
-           "that `shadebook export` banners read (harness/export_proof.json)",
+           "with --export: write the proof record (each function's export hash per target\n"
+           "and its cells) that `shadebook export` banners read (harness/export_proof.json)",
            "--proof-out");
   d.flag("-v,--verbose", cli->verbose,
-         "the text report with the whole matrix (function x target x stage per\n"
-         "configuration; json, md and html always have it)");
+         "the text report with the whole matrix (every configuration side by side,\n"
+         "then function x target x stage per configuration; json, md and html always\n"
+         "have it)");
   d.flag("-q,--quiet", cli->quiet, "no progress on the terminal, no summary line on stderr");
   d.footer("exit status: 0 every cell passes, 1 any failure or error (or nothing could run), 2 usage errors");
   return [cli] { return run_check(*cli); };
 }
 
-Registration reg{"check", "run the library on real GL against its CPU references", define};
+Registration reg{"check", "run the library on real GL, Vulkan and WebGL against its CPU references", define};
 
 }  // namespace
 

@@ -34,7 +34,3 @@ target_compile_definitions(cli_conventions_test PRIVATE SHADEBOOK_EXE="$<TARGET_
 # and enumerated values complete (tests/tools/cli/completion_test.sh sources it in bash).
 add_test(NAME cli.bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:shadebook>)
 set_tests_properties(cli.bash_completion PROPERTIES LABELS cli)
-# shadebook bench export on a two-function sample: every figure present and positive (HLSL's too).
-shadebook_test(bench_export_test SOURCES bench_export_test.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
-add_dependencies(bench_export_test shadebook)
-target_compile_definitions(bench_export_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")

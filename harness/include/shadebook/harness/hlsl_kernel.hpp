@@ -21,6 +21,14 @@
 
 namespace shadebook::harness {
 
+// A function's HLSL cell: `source`, its `shadebook export --lang hlsl` text, in which it is called
+// `function`, written for shader model `model` (the cell's target is hlsl_target(model)).
+struct HlslSource {
+  std::string source;
+  std::string function;
+  std::string model;
+};
+
 // `source`: the function's HLSL export; `function`: its name there.
 KernelText generate_hlsl(const Function& fn, const StructTable& structs, const std::string& source,
                          const std::string& function, Stage stage, const Grid& grid, int pass);
