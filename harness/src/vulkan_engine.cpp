@@ -32,6 +32,7 @@
 #include "engines.hpp"
 #include "shadebook/harness/flatten.hpp"
 #include "shadebook/harness/gl.hpp"
+#include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/validate/validate.hpp"
 #include "staging.hpp"
 
@@ -180,6 +181,9 @@ class VulkanEngine : public Engine {
   VulkanEngine(const Config& c, const EngineOptions& o);
   ~VulkanEngine() override;
   std::unique_ptr<Session> open(pp::Target t, Stage s, std::string& why) override;
+  // HLSL: glslang's HLSL front end writes Vulkan SPIR-V as it is, so the fragment and compute
+  // kernels run here unchanged (no rewrite for GL_ARB_gl_spirv).
+  std::string hlsl_unsupported(Stage s) const override { return hlsl_stage_unsupported(s); }
 
   Vk vk;
   VkDevice device = VK_NULL_HANDLE;
@@ -434,6 +438,8 @@ class VulkanSession : public Session {
   void compile(const Function& fn, const StructTable& structs) override;
   std::vector<float> run(const Function& fn, const StructTable& structs, const std::vector<float>& inputs,
                          std::size_t count) override;
+  std::vector<float> run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src,
+                              const std::vector<float>& inputs, std::size_t count) override;
   const Timings& timings() const override { return timings_; }
   void reset_timings() override { timings_ = {}; }
 
@@ -447,6 +453,10 @@ class VulkanSession : public Session {
   Program& program(const Function& fn, const StructTable& structs, int pass);
   VkShaderModule module(const std::string& text, const pp::SourceMap& map, VkShaderStageFlagBits stage,
                         const std::string& what, Cleanup& c);
+  VkShaderModule module(const validate::Spirv& spv, const std::string& what, Cleanup& c);
+  // The layout a pipeline binds: an HLSL fragment kernel reads its inputs from a storage buffer
+  // (binding 0) where the GLSL one samples an image.
+  VkPipelineLayout layout_for_kernel() const { return hlsl_ && stage_ == Stage::frag ? hlsl_layout_ : layout_; }
   void submit(const std::string& what);
   std::vector<float> run_compute(const Function& fn, const StructTable& structs, const std::vector<float>& inputs,
                                  std::size_t count);
@@ -465,6 +475,9 @@ class VulkanSession : public Session {
   VkFence fence_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout hlsl_set_layout_ = VK_NULL_HANDLE;  // frag: binding 0 a storage buffer
+  VkPipelineLayout hlsl_layout_ = VK_NULL_HANDLE;
+  const HlslSource* hlsl_ = nullptr;  // during run_hlsl
   VkDescriptorPool descriptors_ = VK_NULL_HANDLE;
   VkSampler sampler_ = VK_NULL_HANDLE;
   std::vector<Image> targets_;       // four W x H colour attachments (frag, vert)
@@ -512,13 +525,31 @@ VulkanSession::VulkanSession(VulkanEngine& e, Stage s)
   plci.pSetLayouts = &set_layout_;
   check(vk_.vkCreatePipelineLayout(d, &plci, nullptr, &layout_), "vkCreatePipelineLayout");
   keep_.add([this, d] { vk_.vkDestroyPipelineLayout(d, layout_, nullptr); });
-  VkDescriptorPoolSize ps{bindings[0].descriptorType, 2};
+  // The fragment stage's pool holds a storage buffer too, for the HLSL kernels' inputs.
+  const VkDescriptorPoolSize ps[2] = {{bindings[0].descriptorType, 2}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}};
   VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpci.maxSets = 1;
-  dpci.poolSizeCount = 1;
-  dpci.pPoolSizes = &ps;
+  dpci.poolSizeCount = s == Stage::frag ? 2 : 1;
+  dpci.pPoolSizes = ps;
   check(vk_.vkCreateDescriptorPool(d, &dpci, nullptr, &descriptors_), "vkCreateDescriptorPool");
   keep_.add([this, d] { vk_.vkDestroyDescriptorPool(d, descriptors_, nullptr); });
+  if (s == Stage::frag) {
+    VkDescriptorSetLayoutBinding b{};
+    b.binding = 0;
+    b.descriptorCount = 1;
+    b.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    b.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
+    VkDescriptorSetLayoutCreateInfo hci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    hci.bindingCount = 1;
+    hci.pBindings = &b;
+    check(vk_.vkCreateDescriptorSetLayout(d, &hci, nullptr, &hlsl_set_layout_), "vkCreateDescriptorSetLayout (HLSL)");
+    keep_.add([this, d] { vk_.vkDestroyDescriptorSetLayout(d, hlsl_set_layout_, nullptr); });
+    VkPipelineLayoutCreateInfo hpl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    hpl.setLayoutCount = 1;
+    hpl.pSetLayouts = &hlsl_set_layout_;
+    check(vk_.vkCreatePipelineLayout(d, &hpl, nullptr, &hlsl_layout_), "vkCreatePipelineLayout (HLSL)");
+    keep_.add([this, d] { vk_.vkDestroyPipelineLayout(d, hlsl_layout_, nullptr); });
+  }
   if (!compute) {
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
@@ -556,6 +587,10 @@ VkShaderModule VulkanSession::module(const std::string& text, const pp::SourceMa
     for (const auto& d : spv.diagnostics) log += pp::format(d);
     throw CompileError(what + " does not compile to SPIR-V (glslang, Vulkan client):\n" + log);
   }
+  return module(spv, what, c);
+}
+
+VkShaderModule VulkanSession::module(const validate::Spirv& spv, const std::string& what, Cleanup& c) {
   VkShaderModuleCreateInfo mci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   mci.codeSize = spv.words.size() * sizeof(std::uint32_t);
   mci.pCode = spv.words.data();
@@ -566,24 +601,45 @@ VkShaderModule VulkanSession::module(const std::string& text, const pp::SourceMa
 }
 
 VulkanSession::Program& VulkanSession::program(const Function& fn, const StructTable& structs, int pass) {
-  const std::string key = fn.file + "|" + fn.sig.key() + "|" + std::to_string(pass);
+  std::string key = fn.file + "|" + fn.sig.key() + "|" + std::to_string(pass);
+  // HLSL: the text is the program's identity (shader models whose texts are the same share it).
+  if (hlsl_) key += "|hlsl " + hlsl_->function + "|" + hlsl_->source;
   if (auto it = programs_.find(key); it != programs_.end()) return *it->second;
   const auto t0 = Clock::now();
   auto p = std::make_unique<Program>();
-  p->text = generate(fn, structs, pp::Target::vk450, stage_, grid_, pass, Dialect::gl,
-                     find_kernel_source(e_.options.sources, fn, pp::Target::vk450));
-  const FlatKernel flat = flattener_.flatten(fn, p->text, pp::Target::vk450, stage_, pass);
+  FlatKernel flat;
+  if (hlsl_) {
+    p->text = generate_hlsl(fn, structs, hlsl_->source, hlsl_->function, stage_, grid_, pass);
+  } else {
+    p->text = generate(fn, structs, pp::Target::vk450, stage_, grid_, pass, Dialect::gl,
+                       find_kernel_source(e_.options.sources, fn, pp::Target::vk450));
+    flat = flattener_.flatten(fn, p->text, pp::Target::vk450, stage_, pass);
+  }
   const auto t1 = Clock::now();
   timings_.generate += std::chrono::duration<double>(t1 - t0).count();
-  const std::string what = std::string(stage_name(stage_)) + " kernel of " + fn.sig.display() + " for vk450";
+  const std::string what = std::string(stage_name(stage_)) +
+                           (hlsl_ ? " HLSL kernel of " + fn.sig.display() + " (shader model " + hlsl_->model + ")"
+                                  : " kernel of " + fn.sig.display() + " for vk450");
   VkDevice d = e_.device;
   Cleanup modules(e_.lost);  // shader modules: only until the pipeline is made
   const VkShaderStageFlagBits kernel_stage = vk_stage(stage_);
-  VkShaderModule kernel = module(flat.text, flat.map, kernel_stage, what, modules);
+  VkShaderModule kernel = VK_NULL_HANDLE;
+  if (hlsl_) {
+    // glslang's HLSL front end, for Vulkan (its own client for HLSL), the SPIR-V validator after it.
+    validate::Spirv spv = validate::spirv_from_hlsl(p->text.wrapper, validator_stage(kernel_stage), "<" + what + ">");
+    if (!spv.ok()) {
+      std::string log;
+      for (const auto& dg : spv.diagnostics) log += pp::format(dg);
+      throw CompileError(what + " does not compile to SPIR-V (glslang's HLSL front end):\n" + log);
+    }
+    kernel = module(spv, what, modules);
+  } else {
+    kernel = module(flat.text, flat.map, kernel_stage, what, modules);
+  }
   if (stage_ == Stage::comp) {
     VkComputePipelineCreateInfo cci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     cci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, kernel, "main", nullptr};
-    cci.layout = layout_;
+    cci.layout = layout_for_kernel();
     check(vk_.vkCreateComputePipelines(d, VK_NULL_HANDLE, 1, &cci, nullptr, &p->pipeline), "vkCreateComputePipelines (" + what + ")");
   } else {
     // The harness's other shader: the vertex shader of the fragment stage, the fragment shader
@@ -674,7 +730,7 @@ VulkanSession::Program& VulkanSession::program(const Function& fn, const StructT
     gci.pMultisampleState = &ms;
     gci.pColorBlendState = &cbs;
     gci.pDynamicState = &ds;
-    gci.layout = layout_;
+    gci.layout = layout_for_kernel();
     gci.renderPass = p->pass;
     check(vk_.vkCreateGraphicsPipelines(d, VK_NULL_HANDLE, 1, &gci, nullptr, &p->pipeline),
           "vkCreateGraphicsPipelines (" + what + ")");
@@ -718,6 +774,17 @@ std::vector<float> VulkanSession::run(const Function& fn, const StructTable& str
   auto out = stage_ == Stage::comp ? run_compute(fn, structs, inputs, count) : run_graphics(fn, structs, inputs, count);
   e_.check_validation("running the " + std::string(stage_name(stage_)) + " kernel of " + fn.sig.display());
   return out;
+}
+
+std::vector<float> VulkanSession::run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src,
+                                           const std::vector<float>& inputs, std::size_t count) {
+  if (std::string why = hlsl_stage_unsupported(stage_); !why.empty()) throw EngineError(why);
+  struct Reset {
+    const HlslSource*& p;
+    ~Reset() { p = nullptr; }
+  } reset{hlsl_};
+  hlsl_ = &src;
+  return run(fn, structs, inputs, count);
 }
 
 std::vector<float> VulkanSession::run_compute(const Function& fn, const StructTable& structs,
@@ -796,8 +863,13 @@ std::vector<float> VulkanSession::run_graphics(const Function& fn, const StructT
   const auto W = static_cast<std::uint32_t>(grid_.width), H = static_cast<std::uint32_t>(grid_.height);
   const auto rows_in = static_cast<std::uint32_t>(H * z.in_chunks);
   Cleanup c(e_.lost);
-  Image input = e_.make_image(W, rows_in, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, c);
-  Buffer texels = e_.make_buffer(VkDeviceSize{W} * rows_in * 16, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, c);
+  // GLSL: the inputs in a sampled image, from a staging buffer; HLSL (fragment): in a storage
+  // buffer the kernel reads (sample s's chunks at elements s * in_chunks ..).
+  const bool buffer_in = hlsl_ != nullptr;
+  Image input{};
+  if (!buffer_in) input = e_.make_image(W, rows_in, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, c);
+  Buffer texels = e_.make_buffer(VkDeviceSize{W} * rows_in * 16,
+                                 buffer_in ? VK_BUFFER_USAGE_STORAGE_BUFFER_BIT : VK_BUFFER_USAGE_TRANSFER_SRC_BIT, c);
   Buffer results = e_.make_buffer(VkDeviceSize{W} * H * 16 * std::max<std::size_t>(1, z.out_chunks),
                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, c);
   check(vk_.vkResetDescriptorPool(e_.device, descriptors_, 0), "vkResetDescriptorPool");
@@ -805,15 +877,17 @@ std::vector<float> VulkanSession::run_graphics(const Function& fn, const StructT
   VkDescriptorSetAllocateInfo dai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   dai.descriptorPool = descriptors_;
   dai.descriptorSetCount = 1;
-  dai.pSetLayouts = &set_layout_;
+  dai.pSetLayouts = buffer_in ? &hlsl_set_layout_ : &set_layout_;
   check(vk_.vkAllocateDescriptorSets(e_.device, &dai, &set), "vkAllocateDescriptorSets");
   VkDescriptorImageInfo ii{sampler_, input.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorBufferInfo bi{texels.buffer, 0, VK_WHOLE_SIZE};
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   w.dstSet = set;
   w.dstBinding = 0;
   w.descriptorCount = 1;
-  w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  w.pImageInfo = &ii;
+  w.descriptorType = buffer_in ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  if (buffer_in) w.pBufferInfo = &bi;
+  else w.pImageInfo = &ii;
   vk_.vkUpdateDescriptorSets(e_.device, 1, &w, 0, nullptr);
   const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
   auto image_barrier = [&](VkImage im, VkImageLayout from, VkImageLayout to, VkAccessFlags src, VkAccessFlags dst,
@@ -836,21 +910,24 @@ std::vector<float> VulkanSession::run_graphics(const Function& fn, const StructT
     const std::size_t n = std::min(z.per_draw, count - base);
     // Only the rows this batch fills: a short last batch costs what it holds.
     const auto rows = static_cast<std::uint32_t>(staging::rows_for(n, grid_));
-    staging::pack(inputs, base, n, z.in_floats, z.per_draw, packed, false);
+    if (buffer_in) staging::pack(inputs, base, n, z.in_floats, z.in_chunks * 4, packed, true);
+    else staging::pack(inputs, base, n, z.in_floats, z.per_draw, packed, false);
     std::memcpy(texels.mapped, packed.data(), packed.size() * sizeof(float));
     lap(timings_.upload);
     VkCommandBufferBeginInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     cbi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     check(vk_.vkBeginCommandBuffer(cmd_, &cbi), "vkBeginCommandBuffer");
-    // The inputs: staging buffer to the image (its previous contents discarded), then sampled.
-    image_barrier(input.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT,
-                  shaders, VK_PIPELINE_STAGE_TRANSFER_BIT);
-    VkBufferImageCopy up{};
-    up.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    up.imageExtent = {W, rows_in, 1};
-    vk_.vkCmdCopyBufferToImage(cmd_, texels.buffer, input.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &up);
-    image_barrier(input.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                  VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, shaders);
+    if (!buffer_in) {
+      // The inputs: staging buffer to the image (its previous contents discarded), then sampled.
+      image_barrier(input.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+                    VK_ACCESS_TRANSFER_WRITE_BIT, shaders, VK_PIPELINE_STAGE_TRANSFER_BIT);
+      VkBufferImageCopy up{};
+      up.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      up.imageExtent = {W, rows_in, 1};
+      vk_.vkCmdCopyBufferToImage(cmd_, texels.buffer, input.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &up);
+      image_barrier(input.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                    VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, shaders);
+    }
     for (int pass = 0; pass < npass; ++pass) {
       Program& p = program(fn, structs, pass);
       for (int i = 0; i < p.text.chunks; ++i)  // the previous pass's copies are done with them
@@ -863,7 +940,7 @@ std::vector<float> VulkanSession::run_graphics(const Function& fn, const StructT
       rbi.renderArea = {{0, 0}, {W, H}};
       vk_.vkCmdBeginRenderPass(cmd_, &rbi, VK_SUBPASS_CONTENTS_INLINE);
       vk_.vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
-      vk_.vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
+      vk_.vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_for_kernel(), 0, 1, &set, 0, nullptr);
       const VkDeviceSize zero = 0;
       vk_.vkCmdBindVertexBuffers(cmd_, 0, 1, &vertices_.buffer, &zero);
       // Points: the whole grid (each point is placed on its pixel); the triangle: these rows.

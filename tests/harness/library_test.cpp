@@ -23,8 +23,8 @@ const Library& library() {
 }
 
 // HLSL cells (every function's shadebook export --lang hlsl) where an engine runs HLSL kernels:
-// egl/llvmpipe through GL_ARB_gl_spirv.
-const std::vector<std::string> kHlslOn{"egl/llvmpipe"};
+// egl/llvmpipe through GL_ARB_gl_spirv, vulkan/lavapipe as glslang writes the SPIR-V.
+const std::vector<std::string> kHlslOn{"egl/llvmpipe", "vulkan/lavapipe"};
 
 const RunOptions& options_for(const Cell& c) {
   static std::map<std::string, RunOptions> per_config;
