@@ -17,7 +17,8 @@
 #     ROOTS sb_blinnPhong "sb_safeNormalize(vec3,vec3)" shadebook/lighting/phong.glsl
 #     FROM shaders/lit.frag          # instead of ROOTS: what that shader uses
 #     PREFIX eng_                    # sb_ -> eng_, SB_ -> ENG_ (PREFIX "" drops it; default: keep sb_)
-#     LANG glsl                      # the language (default glsl)
+#     LANG glsl                      # the language (default glsl; hlsl: docs/hlsl.md)
+#     SHADER_MODEL 6.0               # LANG hlsl: the shader model (default 5.0)
 #     GLSL_TARGET es300              # #version and precision for that GLSL (default: a block without #version)
 #     GUARD ENG_LIGHTING_GLSL        # wrap it in an include guard
 #     EMIT cpp SYMBOL eng::lighting  # a C++ header holding the text instead
@@ -144,7 +145,7 @@ function(shadebook_add_shaders)
 endfunction()
 
 function(shadebook_export)
-  cmake_parse_arguments(SB "" "TARGET;FROM;PREFIX;LANG;GLSL_TARGET;GUARD;EMIT;SYMBOL;OUTPUT"
+  cmake_parse_arguments(SB "" "TARGET;FROM;PREFIX;LANG;SHADER_MODEL;GLSL_TARGET;GUARD;EMIT;SYMBOL;OUTPUT"
     "ROOTS;INCLUDE_DIRS" ${ARGN})
   if(NOT SB_TARGET)
     message(FATAL_ERROR "shadebook_export: TARGET name is required")
@@ -172,11 +173,13 @@ function(shadebook_export)
   if(DEFINED SB_PREFIX OR "PREFIX" IN_LIST SB_KEYWORDS_MISSING_VALUES)
     list(APPEND args "--prefix=${SB_PREFIX}")
   endif()
-  foreach(opt LANG GLSL_TARGET GUARD EMIT SYMBOL)
+  foreach(opt LANG SHADER_MODEL GLSL_TARGET GUARD EMIT SYMBOL)
     if(SB_${opt})
       string(TOLOWER "${opt}" flag)
       if(opt STREQUAL "GLSL_TARGET")
         set(flag target)
+      elseif(opt STREQUAL "SHADER_MODEL")
+        set(flag shader-model)
       endif()
       list(APPEND args "--${flag}=${SB_${opt}}")
     endif()

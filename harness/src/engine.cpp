@@ -34,6 +34,16 @@ std::vector<std::string> default_drivers(const std::string& backend) {
   return {};
 }
 
+std::vector<float> Session::run_hlsl(const Function& fn, const StructTable&, const HlslSource&, const std::vector<float>&,
+                                     std::size_t) {
+  throw EngineError("this session runs no HLSL kernels (" + fn.sig.display() + ")");
+}
+
+std::string Engine::hlsl_unsupported(Stage) const {
+  if (config_.backend == "webgl") return "WebGL compiles GLSL ES only: a browser takes no HLSL or SPIR-V";
+  return "the " + config_.backend + " engine runs no HLSL kernels";
+}
+
 std::unique_ptr<Engine> open_engine(const Config& c, const EngineOptions& o) {
   if (c.backend == "egl" || c.backend == "osmesa") return open_gl_engine(c, o);
   if (c.backend == "vulkan") return open_vulkan_engine(c, o);

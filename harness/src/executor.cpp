@@ -12,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/validate/validate.hpp"
 #include "staging.hpp"
 
@@ -310,6 +311,8 @@ Executor::Program& Executor::program(const Batch& b, const StructTable& structs,
   for (const Member& m : b.members) key += m.fn->file + "|" + m.fn->sig.key() + "|";
   key += std::string(pp::target_name(target)) + "|" + std::string(stage_name(stage)) + "|" + std::to_string(pass) + "/" +
          std::to_string(b.outputs_per_pass) + (includes_ == Includes::driver ? "|driver" : "") + (sources_ ? "|export" : "");
+  // HLSL: the text is the program's identity (shader models whose texts are the same share it).
+  if (hlsl_) key += "|hlsl " + hlsl_->function + "|" + hlsl_->source;
   auto it = programs_.find(key);
   if (it != programs_.end()) return *it->second;
 
@@ -319,6 +322,45 @@ Executor::Program& Executor::program(const Batch& b, const StructTable& structs,
   const Gl& gl = ctx_.gl();
   auto p = std::make_unique<Program>();
   p->gl = &gl;
+  if (hlsl_) {
+    if (!one) throw GlError("a batch of HLSL kernels");  // run_hlsl runs one function
+    // HLSL: glslang's HLSL front end for the kernel, its GLSL front end for the harness's vertex
+    // shader, both SPIR-V for OpenGL; nothing to preprocess (the export is self-contained).
+    p->text = generate_hlsl(fn, structs, hlsl_->source, hlsl_->function, stage, grid_, pass);
+    const std::string what = std::string(stage_name(stage)) + " HLSL kernel of " + fn.sig.display() + " (shader model " +
+                             hlsl_->model + ")";
+    watch.lap(timings_.generate);
+    const GLenum type = stage == Stage::comp ? GL_COMPUTE_SHADER : GL_FRAGMENT_SHADER;
+    std::vector<GLuint> shaders;
+    try {
+      validate::Spirv spv = validate::spirv_for_opengl_from_hlsl(p->text.wrapper, stage == Stage::comp ? validate::Stage::comp
+                                                                                                       : validate::Stage::frag,
+                                                                "<" + what + ">");
+      if (!spv.ok()) {
+        std::string log;
+        for (const auto& d : spv.diagnostics) log += pp::format(d);
+        throw CompileError(what + " does not compile to SPIR-V (glslang's HLSL front end):\n" + log);
+      }
+      shaders.push_back(spirv_shader(gl, type, spv.words, what));
+      if (!p->text.other.empty()) shaders.push_back(shader(p->text, GL_VERTEX_SHADER, p->text.other, nullptr, "the harness's shader for " + what));
+    } catch (...) {
+      for (GLuint sh : shaders) gl.DeleteShader(sh);
+      throw;
+    }
+    p->id = gl.CreateProgram();
+    for (GLuint sh : shaders) gl.AttachShader(p->id, sh);
+    gl.LinkProgram(p->id);
+    for (GLuint sh : shaders) gl.DeleteShader(sh);
+    check_gl(gl, ("linking " + what).c_str());
+    GLint linked = 0;
+    gl.GetProgramiv(p->id, GL_LINK_STATUS, &linked);
+    if (!linked) throw CompileError(what + " does not link:\n" + program_log(gl, p->id));
+    watch.lap(timings_.compile);
+    ++timings_.programs;
+    auto& ref = *p;
+    programs_[key] = std::move(p);
+    return ref;
+  }
   // An export holds one function (run_all does not batch them).
   const KernelSource* src = one ? find_kernel_source(sources_, fn, target) : nullptr;
   if (!one && sources_) throw GlError("a batch of exported functions");
@@ -495,6 +537,18 @@ std::vector<Executor::Outcome> Executor::run_all(const std::vector<Job>& jobs, c
   return out;
 }
 
+std::vector<float> Executor::run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src, Stage stage,
+                                      const std::vector<float>& inputs, std::size_t count) {
+  if (std::string why = hlsl_stage_unsupported(stage); !why.empty()) throw GlError(why);
+  if (std::string why = context_unsupported(ctx_.info(), pp::Target::vk450, stage); !why.empty()) throw GlError(why);
+  struct Reset {
+    const HlslSource*& p;
+    ~Reset() { p = nullptr; }
+  } reset{hlsl_};
+  hlsl_ = &src;
+  return std::move(run(single(fn, structs, pp::Target::vk450, stage), structs, pp::Target::vk450, stage, {Samples{&inputs, count}})[0]);
+}
+
 // The compute stage: inputs and results in storage buffers, one invocation per sample.
 Executor::Outputs Executor::run_compute(const Batch& b, const StructTable& structs, pp::Target target,
                                        const std::vector<Samples>& inputs) {
@@ -637,10 +691,11 @@ Executor::Outputs Executor::run_targets(const Batch& b, const StructTable& struc
     if (units < 1) throw GlError("the context has no vertex texture units (GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS is 0)");
   }
 
-  GLuint fbo = 0, pvao = 0, pvbo = 0;
+  GLuint fbo = 0, pvao = 0, pvbo = 0, ssbo = 0;
   std::vector<GLuint> targets(static_cast<std::size_t>(attachments));
   gl.GenFramebuffers(1, &fbo);
   gl.GenTextures(attachments, targets.data());
+  if (hlsl_) gl.GenBuffers(1, &ssbo);  // HLSL kernels read their inputs from a structured buffer
   if (points) {
     gl.GenVertexArrays(1, &pvao);
     gl.GenBuffers(1, &pvbo);
@@ -649,6 +704,10 @@ Executor::Outputs Executor::run_targets(const Batch& b, const StructTable& struc
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl.DeleteFramebuffers(1, &fbo);
     gl.DeleteTextures(attachments, targets.data());
+    if (ssbo) {
+      gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+      gl.DeleteBuffers(1, &ssbo);
+    }
     if (points) {
       gl.DeleteBuffers(1, &pvbo);
       gl.DeleteVertexArrays(1, &pvao);
@@ -694,7 +753,18 @@ Executor::Outputs Executor::run_targets(const Batch& b, const StructTable& struc
       // Only the rows this draw fills: a short last draw costs what it holds, not a full one.
       const auto rows = static_cast<GLsizei>(staging::rows_for(n, grid_));
       Stopwatch watch;
-      upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, texels);
+      if (ssbo) {
+        // Sample s's chunks at elements s * in_chunks ..: the layout of the compute stage.
+        texels.resize(z.per_draw * z.in_chunks * 4);
+        pack(z, inputs, base, texels, true);
+        gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, ssbo);
+        gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(texels.size() * sizeof(float)), texels.data(),
+                      GL_STREAM_DRAW);
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ssbo);
+        check_gl(gl, "uploading the inputs");
+      } else {
+        upload_texture(gl, inputs_, input_rows_, grid_, z, inputs, base, texels);
+      }
       watch.lap(timings_.upload);
       for (int pass = 0; pass < npass; ++pass) {
         Program& p = program(b, structs, target, stage, pass);

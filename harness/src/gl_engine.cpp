@@ -3,6 +3,7 @@
 
 #include "engines.hpp"
 #include "shadebook/harness/executor.hpp"
+#include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/harness/runner.hpp"
 
 namespace shadebook::harness {
@@ -25,6 +26,10 @@ class GlSession : public Session {
   // Several functions per kernel, as many as this context allows (Executor::run_all).
   std::vector<Outcome> run_all(const std::vector<Job>& jobs, const StructTable& structs, const Starting& starting) override {
     return ex_.run_all(jobs, structs, target_, stage_, starting);
+  }
+  std::vector<float> run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src,
+                              const std::vector<float>& inputs, std::size_t count) override {
+    return ex_.run_hlsl(fn, structs, src, stage_, inputs, count);
   }
   const Timings& timings() const override { return ex_.timings(); }
   void reset_timings() override { ex_.reset_timings(); }
@@ -50,6 +55,8 @@ class GlEngine : public Engine {
     if (!why.empty()) return nullptr;
     return std::make_unique<GlSession>(std::move(ctx), options_, t, s);
   }
+  // HLSL through GL_ARB_gl_spirv in vk450's GL 4.5 context (the executor's run_hlsl).
+  std::string hlsl_unsupported(Stage s) const override { return hlsl_stage_unsupported(s); }
 
  private:
   EngineOptions options_;

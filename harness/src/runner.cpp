@@ -16,10 +16,14 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "shadebook/export/export.hpp"
 #include "shadebook/harness/engine.hpp"
+#include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/io/atomic_file.hpp"
 
 namespace shadebook::harness {
@@ -94,6 +98,83 @@ std::vector<pp::Target> targets_of(const Function& fn, const RunOptions& o) {
 
 }  // namespace
 
+std::string hlsl_target(const std::string& model) { return "hlsl" + model; }
+std::string hlsl_model_of(const std::string& target) { return target.rfind("hlsl", 0) == 0 ? target.substr(4) : ""; }
+
+namespace {
+
+bool wants(const RunOptions& o, const char* lang) {
+  return std::find(o.langs.begin(), o.langs.end(), lang) != o.langs.end();
+}
+
+// The export's view of the library, once per folder (prepare runs on several threads).
+const exporter::Library* export_library(const std::string& root, std::string& error) {
+  static std::mutex m;
+  static std::map<std::string, std::unique_ptr<exporter::Library>> libs;
+  static std::map<std::string, std::string> errors;
+  std::lock_guard<std::mutex> lock(m);
+  auto it = libs.find(root);
+  if (it == libs.end()) {
+    std::string e;
+    it = libs.emplace(root, exporter::Library::open(root, &e)).first;
+    errors[root] = e;
+  }
+  error = errors[root];
+  return it->second.get();
+}
+
+void prepare_hlsl(const Function& fn, const RunOptions& o, Prepared& p) {
+  // prepare_all runs on several threads, and an exporter::Library reads its files when first asked
+  // (File::unit(), the functions' signatures): one export at a time.
+  static std::mutex one_at_a_time;
+  std::lock_guard<std::mutex> lock(one_at_a_time);
+  std::string err;
+  const exporter::Library* elib = export_library(o.glsl_root, err);
+  const exporter::LibraryFunction* ef = nullptr;
+  if (elib)
+    for (const auto& x : elib->functions())
+      if (x.file->name == fn.file && x.signature == fn.sig.key()) ef = &x;
+  // One selection (the function and what it reaches), rendered once per shader model.
+  exporter::Export sel;
+  if (elib && ef) {
+    exporter::Options so;
+    so.roots = {ef->signature};
+    so.language = "hlsl";
+    so.banner = false;
+    so.proof = "-";
+    sel = exporter::select(*elib, so);
+  }
+  for (const auto& model : o.shader_models) {
+    Prepared::Hlsl& h = p.hlsl[model];
+    if (!elib) {
+      h.error = "shadebook export cannot read the library: " + err;
+      continue;
+    }
+    if (!ef) {
+      h.error = "shadebook export does not find " + fn.sig.key() + " in " + fn.file;
+      continue;
+    }
+    std::vector<pp::Diagnostic> problems = sel.diagnostics;
+    if (sel.ok) {
+      exporter::Options ro;
+      ro.language = "hlsl";
+      ro.shader_model = model;
+      ro.banner = false;
+      h.text = exporter::backend("hlsl")->render(sel.selection, ro, problems);
+    }
+    if (!sel.ok || !problems.empty()) {
+      h.text.clear();
+      h.error = "shadebook export --lang hlsl --shader-model " + model + " fails:\n";
+      for (const auto& d : problems) h.error += pp::format(d);
+      continue;
+    }
+    auto r = sel.selection.renames.find(fn.sig.name);
+    h.function = r == sel.selection.renames.end() ? fn.sig.name : r->second;
+  }
+}
+
+}  // namespace
+
 Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o) {
   const Registry& reg = o.registry ? *o.registry : Registry::library();
   Prepared p;
@@ -107,6 +188,7 @@ Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o) {
     p.inputs = make_inputs(fn, p.layout, o.samples, o.seed);
     Reference rf = e->make_float ? e->make_float(fn.sig) : Reference{};
     p.expected = expect(fn, p.layout, p.inputs, e->make(fn.sig), e->make_float ? &rf : nullptr);
+    if (wants(o, "hlsl")) prepare_hlsl(fn, o, p);
   } catch (const std::exception& ex) {
     p.error = ex.what();
   }
@@ -174,13 +256,17 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
   // Every function run (function x target x stage) this configuration makes, for the progress.
   Progress progress{c.name(), "", 0, 0};
   for (pp::Target t : pp::all_targets)
-    if (o.targets.empty() || std::find(o.targets.begin(), o.targets.end(), t) != o.targets.end())
+    if (wants(o, "glsl") && (o.targets.empty() || std::find(o.targets.begin(), o.targets.end(), t) != o.targets.end()))
       for (const Function* f : fns) {
         auto ts = targets_of(*f, o);
         if (std::find(ts.begin(), ts.end(), t) != ts.end()) progress.total += o.stages.size();
       }
+  if (wants(o, "hlsl"))  // every function in each stage HLSL has, once per shader model
+    for (Stage s : o.stages)
+      if (hlsl_stage_unsupported(s).empty()) progress.total += fns.size() * o.shader_models.size();
 
   for (pp::Target t : pp::all_targets) {
+    if (!wants(o, "glsl")) break;
     if (!o.targets.empty() && std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) continue;
     for (Stage s : o.stages) {
       std::vector<const Function*> here;
@@ -271,6 +357,73 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
       if (session) add(tm.executor, session->timings());
     }
   }
+  // HLSL: each function's HLSL export per shader model, in the session the engine opens for vk450
+  // (egl and osmesa: GL 4.5 core with GL_ARB_gl_spirv), fragment and compute stages. One session
+  // per stage for every shader model: a text the models share is compiled once.
+  for (Stage s : wants(o, "hlsl") ? o.stages : std::vector<Stage>{}) {
+    if (!hlsl_stage_unsupported(s).empty()) continue;
+    const pp::Target t = pp::Target::vk450;
+    std::string why = unsupported_reason(c, t, s);
+    if (why.empty() && engine) why = engine->hlsl_unsupported(s);
+    std::unique_ptr<Session> session;
+    std::string session_error = engine_error;
+    t0 = Clock::now();
+    if (why.empty() && engine) {
+      try {
+        session = engine->open(t, s, why);
+      } catch (const std::exception& e) {
+        session_error = e.what();
+      }
+    }
+    tm.context += since(t0);
+    for (const std::string& model : o.shader_models) {
+      for (const Function* f : fns) {
+        Result r = blank(*f, c, t, s, o);
+        r.lang = "hlsl";
+        r.target = hlsl_target(model);
+        if (session) {
+          r.renderer = session->info().renderer;
+          r.platform = session->info().platform;
+          r.gl_version = session->info().version;
+        }
+        if (!why.empty()) {
+          r.status = Status::unsupported;
+          r.message = why;
+        } else if (!session) {
+          r.status = Status::error;
+          r.message = session_error;
+        } else {
+          if (o.progress) {
+            progress.what = f->sig.name + " " + r.target + " " + r.stage;
+            o.progress(progress);
+          }
+          const Prepared& p = prepared(*f);
+          auto h = p.hlsl.find(model);
+          if (!p.error.empty()) {
+            r.status = Status::error;
+            r.message = p.error;
+          } else if (h == p.hlsl.end() || !h->second.error.empty()) {
+            r.status = Status::error;
+            r.message = h == p.hlsl.end() ? "no HLSL export prepared" : h->second.error;
+          } else {
+            try {
+              const HlslSource src{h->second.text, h->second.function, model};
+              auto gpu = session->run_hlsl(*f, lib.structs, src, p.inputs.values, p.inputs.count);
+              t0 = Clock::now();
+              compare(p.layout, p.inputs, p.expected, gpu, r);
+              tm.compare += since(t0);
+            } catch (const std::exception& e) {
+              r.status = Status::error;
+              r.message = e.what();
+            }
+          }
+        }
+        results.push_back(std::move(r));
+        ++progress.done;
+      }
+    }
+    if (session) add(tm.executor, session->timings());
+  }
   tm.wall = since(started);
   if (timings) *timings = tm;
   return results;
@@ -334,6 +487,7 @@ json to_json(const Result& r) {
          {"gl_version", r.gl_version},
          {"target", r.target},
          {"stage", r.stage},
+         {"lang", r.lang},
          {"seed", r.seed},
          {"status", std::string(status_name(r.status))},
          {"pass", r.pass()},
@@ -368,6 +522,7 @@ Result result_from_json(const json& j) {
   r.gl_version = j.value("gl_version", "");
   r.target = j.value("target", "");
   r.stage = j.value("stage", "");
+  r.lang = j.value("lang", "glsl");
   r.seed = j.value("seed", std::uint64_t{0});
   std::string st = j.value("status", "error");
   r.status = st == "pass" ? Status::pass : st == "fail" ? Status::fail : st == "unsupported" ? Status::unsupported : Status::error;

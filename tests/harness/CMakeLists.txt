@@ -42,4 +42,6 @@ shadebook_test(fixed_function_gl_test SOURCES fixed_function_gl_test.cpp LIBS sh
 shadebook_test(render_test SOURCES render_test.cpp LIBS shadebook::render LABELS gl)
 add_dependencies(render_test shadebook)
 target_compile_definitions(render_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+# HLSL exports on the GPU path: the matrix convention their comments give, in parameters that stay the caller's.
+shadebook_test(harness_hlsl_gl_test SOURCES hlsl_gl_test.cpp LIBS shadebook::harness shadebook::export LABELS gl)
 shadebook_test(harness_driver_include_test SOURCES driver_include_test.cpp LIBS shadebook::harness LABELS gl)

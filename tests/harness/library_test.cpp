@@ -3,6 +3,7 @@
 // process (all its cells together, in a worker), so ctest runs this binary as one test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "cells.hpp"
@@ -21,12 +22,18 @@ const Library& library() {
   return lib;
 }
 
+// HLSL cells (every function's shadebook export --lang hlsl) where an engine runs HLSL kernels:
+// egl/llvmpipe through GL_ARB_gl_spirv, vulkan/lavapipe as glslang writes the SPIR-V.
+const std::vector<std::string> kHlslOn{"egl/llvmpipe", "vulkan/lavapipe"};
+
 const RunOptions& options_for(const Cell& c) {
-  static std::map<std::string, RunOptions> per_backend;
-  auto [it, fresh] = per_backend.try_emplace(c.backend);
+  static std::map<std::string, RunOptions> per_config;
+  const std::string config = c.backend + "/" + c.driver;
+  auto [it, fresh] = per_config.try_emplace(config);
   if (fresh) {
     it->second.glsl_root = kRoot;
     it->second.samples = testing::suite_samples(c.backend);
+    if (std::find(kHlslOn.begin(), kHlslOn.end(), config) != kHlslOn.end()) it->second.langs = {"glsl", "hlsl"};
   }
   return it->second;
 }
@@ -54,7 +61,7 @@ TEST_P(Conformance, MatchesItsReferenceWithinBudget) {
   EXPECT_TRUE(r->pass()) << describe(*r);
 }
 
-INSTANTIATE_TEST_SUITE_P(Stages, Conformance, ::testing::ValuesIn(testing::cells_of(library())),
+INSTANTIATE_TEST_SUITE_P(Stages, Conformance, ::testing::ValuesIn(testing::cells_of(library(), kHlslOn)),
                          [](const auto& i) { return testing::cell_name(i.param); });
 
 TEST(LibraryCoverage, EveryPublicFunctionHasAReferenceAndAContract) {

@@ -10,6 +10,9 @@
 // time (user + system: the load on a shared machine inflates wall time more), and each series' first
 // run (the one that may find the program and the files outside the page cache). Targets (issue 12):
 // one function's export under 2x the include of its file; --from on the whole library under 3x.
+// HLSL (issue 13): `export --lang hlsl SIGNATURE` of every function beside its GLSL export, and the
+// whole library (every public function and struct, 'sb_*') in both; target: one function's HLSL
+// export under 3x its GLSL export.
 #include <algorithm>
 #include <memory>
 #include <cstdio>
@@ -106,16 +109,26 @@ int bench_export(const BenchExport& opt) {
   const std::string load_start = bench::load_average();
 
   // Per function, interleaved: export (index), include of its file, export (cold).
-  Side fn_export, fn_include, fn_cold;
-  std::vector<double> ratios;
+  Side fn_export, fn_include, fn_cold, fn_hlsl, fn_hlsl_cold;
+  std::vector<double> ratios, hlsl_ratios;
   for (const auto* f : picks) {
     bench::Timed e = timed({exe, "export", f->signature}, scratch, false);
     bench::Timed i = timed({exe, "include", f->file->path}, scratch, false);
     bench::Timed c = timed({exe, "export", f->signature}, scratch, true);
+    bench::Timed h = timed({exe, "export", "--lang", "hlsl", f->signature}, scratch, false);
     fn_export.add(e);
     fn_include.add(i);
     fn_cold.add(c);
+    fn_hlsl.add(h);
+    fn_hlsl_cold.add(timed({exe, "export", "--lang", "hlsl", f->signature}, scratch, true));
     if (i.cpu_s > 0) ratios.push_back(e.wall_s / i.wall_s);
+    if (e.wall_s > 0) hlsl_ratios.push_back(h.wall_s / e.wall_s);
+  }
+  // The whole library in each language: every public function and struct.
+  Side lib_glsl, lib_hlsl;
+  for (unsigned k = 0; k < repeat; ++k) {
+    lib_glsl.add(timed({exe, "export", "sb_*"}, scratch, false));
+    lib_hlsl.add(timed({exe, "export", "--lang", "hlsl", "sb_*"}, scratch, false));
   }
   // --from on the whole library; and glslang's floor: a shader that is only main(), compiled in
   // one process (shadebook validate), which pays glslang's built-in tables for the target as
@@ -135,6 +148,10 @@ int bench_export(const BenchExport& opt) {
   const double from_ratio = from_export.wall_ms() / from_include.wall_ms();
   const double from_ratio_cpu = from_export.cpu_ms() / std::max(1e-3, from_include.cpu_ms());
   const bool fn_met = fn_ratio < 2, from_met = from_ratio < 3;
+  const double hlsl_ratio = fn_hlsl.wall_ms() / fn_export.wall_ms();
+  const double hlsl_ratio_cpu = fn_hlsl.cpu_ms() / std::max(1e-3, fn_export.cpu_ms());
+  const double lib_ratio = lib_hlsl.wall_ms() / std::max(1e-3, lib_glsl.wall_ms());
+  const bool hlsl_met = hlsl_ratio < 3;
   std::string out;
   if (json) {
     auto side = [](const Side& s) {
@@ -152,12 +169,20 @@ int bench_export(const BenchExport& opt) {
           ", \"glslang_floor\": " + side(floor) + ", \"floor_vs_include_cpu\": " +
           bench::fixed(floor.cpu_ms() / std::max(1e-3, from_include.cpu_ms()), 3) +
           ", \"ratio_wall\": " + bench::fixed(from_ratio, 3) + ", \"ratio_cpu\": " + bench::fixed(from_ratio_cpu, 3) +
-          "},\n  \"targets\": {\"function_under_2x_include\": " + (fn_met ? "true" : "false") +
-          ", \"from_under_3x_include\": " + (from_met ? "true" : "false") + "}\n}\n";
+          "},\n  \"hlsl\": {\"per_function\": {\"hlsl\": " + side(fn_hlsl) + ", \"glsl\": " + side(fn_export) +
+          ", \"ratio_wall\": " + bench::fixed(hlsl_ratio, 3) + ", \"ratio_cpu\": " + bench::fixed(hlsl_ratio_cpu, 3) +
+          ", \"median_per_function_ratio\": " + bench::fixed(bench::median(hlsl_ratios), 3) +
+          ", \"hlsl_cold\": " + side(fn_hlsl_cold) + ", \"glsl_cold\": " + side(fn_cold) +
+          ", \"ratio_cold_wall\": " + bench::fixed(fn_hlsl_cold.wall_ms() / std::max(1e-3, fn_cold.wall_ms()), 3) +
+          "}, \"whole_library\": {\"hlsl\": " + side(lib_hlsl) + ", \"glsl\": " + side(lib_glsl) +
+          ", \"ratio_wall\": " + bench::fixed(lib_ratio, 3) + "}}" +
+          ",\n  \"targets\": {\"function_under_2x_include\": " + (fn_met ? "true" : "false") +
+          ", \"from_under_3x_include\": " + (from_met ? "true" : "false") +
+          ", \"hlsl_function_under_3x_glsl\": " + (hlsl_met ? "true" : "false") + "}\n}\n";
   } else {
     auto row = [](const std::string& what, const Side& s) {
       std::string r = "  " + what;
-      r.resize(52, ' ');
+      r.resize(std::max<std::size_t>(r.size() + 1, 52), ' ');
       return r + bench::fixed(s.wall_ms(), 2) + " ms wall, " + bench::fixed(s.cpu_ms(), 2) + " ms CPU; first run " +
              bench::fixed(s.first_wall_ms(), 2) + " ms wall" +
              (s.failures ? "  (" + std::to_string(s.failures) + " failed)" : "") + "\n";
@@ -177,10 +202,25 @@ int bench_export(const BenchExport& opt) {
     out += row("floor: glslang on a shader that is only main()", floor);
     out += "  ratio " + bench::fixed(from_ratio, 2) + "x wall (" + bench::fixed(from_ratio_cpu, 2) +
            "x CPU)  target < 3x: " + (from_met ? "met" : "NOT met") + "; glslang's floor alone is " +
-           bench::fixed(floor.cpu_ms() / std::max(1e-3, from_include.cpu_ms()), 2) + "x the include (CPU)\n";
+           bench::fixed(floor.cpu_ms() / std::max(1e-3, from_include.cpu_ms()), 2) + "x the include (CPU)\n\n";
+    out += "HLSL (medians):\n";
+    out += row("shadebook export --lang hlsl SIGNATURE", fn_hlsl);
+    out += row("shadebook export SIGNATURE (GLSL)", fn_export);
+    out += "  ratio " + bench::fixed(hlsl_ratio, 2) + "x wall (" + bench::fixed(hlsl_ratio_cpu, 2) +
+           "x CPU; median of the per-function ratios " + bench::fixed(bench::median(hlsl_ratios), 2) +
+           "x)  target < 3x: " + (hlsl_met ? "met" : "NOT met") + "\n";
+    out += row("shadebook export --lang hlsl SIGNATURE, no index (cold)", fn_hlsl_cold);
+    out += row("shadebook export SIGNATURE, no index (cold)", fn_cold);
+    out += "  ratio " + bench::fixed(fn_hlsl_cold.wall_ms() / std::max(1e-3, fn_cold.wall_ms()), 2) + "x wall (cold)\n";
+    out += row("shadebook export --lang hlsl 'sb_*' (the library)", lib_hlsl);
+    out += row("shadebook export 'sb_*' (GLSL)", lib_glsl);
+    out += "  ratio " + bench::fixed(lib_ratio, 2) + "x wall\n";
   }
   std::fputs(out.c_str(), stdout);
-  return fn_export.failures || fn_include.failures || from_export.failures || from_include.failures ? 1 : 0;
+  return fn_export.failures || fn_include.failures || from_export.failures || from_include.failures || fn_hlsl.failures || fn_hlsl_cold.failures ||
+                 lib_hlsl.failures
+             ? 1
+             : 0;
 }
 
 }  // namespace
@@ -193,11 +233,13 @@ Runner define_bench_export(Definition& d) {
       "spaced) against `shadebook include` of its file, and `export --from` on a shader including the\n"
       "whole library against `include` of that shader (R runs, default 3), each in its own process,\n"
       "with the build's index of glslang's answers and without it (cold), and glslang's floor (a shader\n"
-      "that is only main()); medians of wall and CPU time, and each series' first run (the one that\n"
-      "may find the program and the library outside the page cache).");
+      "that is only main()); `export --lang hlsl SIGNATURE` of each beside its GLSL export (with the\n"
+      "index and without), and the whole library ('sb_*', R runs) in both languages; medians of wall\n"
+      "and CPU time, and each series' first run (the one that may find the program and the library\n"
+      "outside the page cache).");
   d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
   d.number("--sample", o->sample, 1, 100000, "N", "time only N of the public functions, evenly spaced");
-  d.number("--repeat", o->repeat, 1, 1000, "R", "runs of --from on the whole library (default 3)");
+  d.number("--repeat", o->repeat, 1, 1000, "R", "runs of --from and of 'sb_*' on the whole library (default 3)");
   return [o] { return bench_export(*o); };
 }
 

@@ -37,6 +37,7 @@ struct Cli {
   bool strict = false, no_validate = false, quiet = false, verbose = false;
   bool as_export = false;              // --export: every function as its shadebook export
   std::string export_prefix = "xp_", proof_out;
+  std::string lang = "glsl", shader_model = "all";  // the languages of the cells; HLSL's shader models
   harness::RunOptions o;
 };
 
@@ -126,6 +127,8 @@ int run_check(Cli& cli) {
   if (!proof_out.empty() && !as_export) return usage_error("check", "--proof-out is for --export");
   // Progress only for a person watching: stderr a terminal, and not --quiet.
   ProgressLine progress(!cli.quiet && ::isatty(2) != 0);
+  o.langs = cli.lang == "all" ? std::vector<std::string>{"glsl", "hlsl"} : std::vector<std::string>{cli.lang};
+  o.shader_models = cli.shader_model == "all" ? std::vector<std::string>{"5.0", "6.0"} : std::vector<std::string>{cli.shader_model};
   if (!cli.stages.empty()) {
     o.stages.clear();
     for (const auto& s : cli.stages) o.stages.push_back(*harness::parse_stage(s));
@@ -290,22 +293,7 @@ int run_check(Cli& cli) {
   info.timings = &stats;
   info.validate_seconds = validate_seconds;
 
-  return write_check_report(results, info, format, output, cli.verbose, cli.quiet);
-}
-
-}  // namespace
-
-int write_check_report(const std::vector<harness::Result>& results, const harness::RunInfo& info, const std::string& format,
-                       const std::string& output, bool verbose, bool quiet, const char* command) {
-  std::string text = format == "json" ? harness::report_json(results, info)
-                     : format == "md" ? harness::report_markdown(results, info)
-                     : format == "html" ? harness::report_html(results, info)
-                                        : harness::report_text(results, info, verbose);
-  std::string err = io::write_output(output.empty() ? "-" : output, text, "shadebook " + std::string(command));
-  if (!err.empty()) {
-    std::fprintf(stderr, "shadebook %s: error: %s\n", command, err.c_str());
-    return 1;
-  }
+  const int rc = write_check_report(results, info, format, output, cli.verbose, cli.quiet);
   if (!proof_out.empty()) {
     // The proof record: per function, the hash of its export per target and every cell it ran in.
     exporter::ProofRecord rec;
@@ -338,6 +326,22 @@ int write_check_report(const std::vector<harness::Result>& results, const harnes
       std::fprintf(stderr, "shadebook check: error: %s\n", w.c_str());
       return 1;
     }
+  }
+  return rc;
+}
+
+}  // namespace
+
+int write_check_report(const std::vector<harness::Result>& results, const harness::RunInfo& info, const std::string& format,
+                       const std::string& output, bool verbose, bool quiet, const char* command) {
+  std::string text = format == "json" ? harness::report_json(results, info)
+                     : format == "md" ? harness::report_markdown(results, info)
+                     : format == "html" ? harness::report_html(results, info)
+                                        : harness::report_text(results, info, verbose);
+  std::string err = io::write_output(output.empty() ? "-" : output, text, "shadebook " + std::string(command));
+  if (!err.empty()) {
+    std::fprintf(stderr, "shadebook %s: error: %s\n", command, err.c_str());
+    return 1;
   }
   harness::Summary s = harness::summarize(results);
   if (!quiet && (!output.empty() || format != "text")) {
@@ -373,6 +377,13 @@ Runner define(Definition& d) {
             "among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)");
   d.list("--stages,--stage", cli->stages, {"frag", "vert", "comp"}, "S,...",
          "frag, vert, comp (default: all three, where target and context have them)", "stage");
+  d.choice("--lang", cli->lang, {"glsl", "hlsl", "all"},
+           "glsl|hlsl|all (default glsl): hlsl runs every function's `shadebook export --lang\n"
+           "hlsl` in an HLSL kernel (glslang's HLSL front end, GL_ARB_gl_spirv), fragment and\n"
+           "compute stages, as its own columns (hlsl5.0, hlsl6.0; docs/hlsl.md)",
+           "language", "L");
+  d.choice("--shader-model", cli->shader_model, {"5.0", "6.0", "all"}, "5.0|6.0|all (default all): the shader models of the HLSL cells",
+           "shader model", "M");
   d.number("--samples", o.samples, 0, 100000000, "N",
            "random samples per function and configuration, on top of the special values\n"
            "and edges (default 16384)");

@@ -11,6 +11,7 @@
 
 #include "cli_support.hpp"
 #include "shadebook/export/export.hpp"
+#include "shadebook/export/hlsl.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
@@ -21,7 +22,8 @@ namespace {
 constexpr const char* kDescription = R"(Writes one self-contained GLSL text with exactly the library functions the roots reach (every call
 resolved to its overload by glslang), the structs, macros and globals they use, each function's
 doc comment and its file's header lines, under a banner that says where it came from and what
-`shadebook check --export` measured for exactly this text.
+`shadebook check --export` measured for exactly this text. --lang hlsl writes the same selection as
+HLSL, translated from the GLSL (docs/hlsl.md).
 
 ROOT: a function (sb_blinnPhong; every overload), a glob ('sb_quat*'), a signature
 ('sb_safeNormalize(vec3,vec3)'), a struct or macro (sb_Light, SB_PI), or a library file
@@ -71,6 +73,9 @@ int run(Cli& cli) {
   o.banner = !cli.no_banner;
   o.version_line = !cli.no_version;
   if (cli.no_version && !o.target) return usage_error("export", "--no-version is for --target (without one there is no #version anyway)");
+  if (!o.shader_model.empty() && o.language != "hlsl") return usage_error("export", "--shader-model is for --lang hlsl");
+  if (o.language == "hlsl" && o.target)
+    return usage_error("export", "--target names a GLSL version; HLSL takes --shader-model 5.0|6.0");
   for (const auto& d : cli.defines) {
     auto eq = d.find('=');
     o.defines.emplace_back(d.substr(0, eq), eq == std::string::npos ? "1" : d.substr(eq + 1));
@@ -168,7 +173,9 @@ Runner define(Definition& d) {
          "that writes them, as three.js does for glslVersion GLSL3)");
   cli->prefix_given = d.text("--prefix", cli->prefix, "P", "rename sb_ to P and SB_ to P's upper case ('' drops it)");
   d.text("--guard", o.guard, "NAME", "wrap the code in #ifndef NAME / #define NAME / #endif");
-  d.choice("--lang", o.language, exporter::languages(), "the language (default glsl)", "language", "L");
+  d.choice("--lang", o.language, exporter::languages(), "the language (default glsl; hlsl: docs/hlsl.md)", "language", "L");
+  d.choice("--shader-model", o.shader_model, exporter::hlsl::shader_models(), "hlsl: the shader model, 5.0 (default) or 6.0",
+           "shader model", "M");
   d.choice("--emit", cli->emit, {"glsl", "cpp"}, "glsl (default) or cpp: a C++ header holding the text", "--emit kind",
            "glsl|cpp");
   d.text("--symbol", cli->symbol, "NS::NAME", "the C++ name for --emit cpp (may contain '::')");

@@ -166,6 +166,21 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
   EXPECT_THAT(c.value("cache", ""), HasSubstr("warm"));
   for (const char* k : {"wall_s", "cpu_s", "harness_s", "driver_s"}) EXPECT_TRUE(positive(cold, k, "cold check"));
 
+  // check --lang glsl against --lang all (HLSL too): each language's cold first run and warm median.
+  ASSERT_TRUE(c.contains("languages"));
+  const json& l = c["languages"];
+  for (const char* mode : {"cold", "warm"}) {
+    for (const char* lang : {"glsl", "all"}) {
+      const std::string where = std::string("check --lang ") + lang + ", " + mode;
+      EXPECT_TRUE(positive(l[mode][lang], "wall_s", where));
+      EXPECT_TRUE(positive(l[mode][lang], "cpu_s", where));
+      EXPECT_EQ(l[mode][lang].value(mode == std::string("cold") ? "status" : "failures", -1), 0) << where;
+    }
+    EXPECT_TRUE(positive(l[mode], "ratio_wall", mode));
+    EXPECT_TRUE(positive(l[mode], "ratio_cpu", mode));
+  }
+  EXPECT_GT(l["cells"].value("all", 0), l["cells"].value("glsl", 0)) << l.dump();  // the HLSL cells
+
   // The targets, each with its figure and whether it is met.
   std::set<std::string> names;
   for (const auto& t : j["targets"]) {
@@ -201,6 +216,9 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
     EXPECT_TRUE(positive(t["defaults"][d], "sample_s", d));
   }
   std::remove(costs.c_str());
+
+  for (const char* mode : {"cold", "warm"})
+    EXPECT_TRUE(names.count(std::string("check --lang all against --lang glsl, ") + mode + " (wall)")) << mode;
 }
 
 TEST(BenchCheck, IsInTheTableAndRejectsUnknownOptions) {

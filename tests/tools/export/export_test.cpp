@@ -477,11 +477,26 @@ TEST_F(ExportCli, BenchReportsEveryFigureSideBySide) {
   }
   EXPECT_TRUE(j["targets"]["function_under_2x_include"].is_boolean());
   EXPECT_TRUE(j["targets"]["from_under_3x_include"].is_boolean());
+  // HLSL (issue 13): each function's HLSL export beside its GLSL export, with the index and without,
+  // and the whole library in both languages.
+  for (const auto& [group, sides] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"per_function", {"hlsl", "glsl", "hlsl_cold", "glsl_cold"}}, {"whole_library", {"hlsl", "glsl"}}}) {
+    for (const auto& side : sides) {
+      const auto& x = j["hlsl"][group][side];
+      EXPECT_GT(x["median_wall_ms"].get<double>(), 0) << "hlsl " << group << " " << side;
+      EXPECT_GT(x["median_cpu_ms"].get<double>(), 0) << "hlsl " << group << " " << side;
+      EXPECT_EQ(x["failures"], 0) << "hlsl " << group << " " << side;
+    }
+    EXPECT_GT(j["hlsl"][group]["ratio_wall"].get<double>(), 0) << "hlsl " << group;
+  }
+  EXPECT_GT(j["hlsl"]["per_function"]["ratio_cold_wall"].get<double>(), 0);
+  EXPECT_TRUE(j["targets"]["hlsl_function_under_3x_glsl"].is_boolean());
   auto text = sbtest::shadebook("bench export --sample 1 --repeat 1", s.dir.string());
   ASSERT_EQ(text.rc, 0) << text.err;
   EXPECT_THAT(text.out, HasSubstr("load average"));
   EXPECT_THAT(text.out, HasSubstr("floor: glslang on a shader that is only main()"));
   EXPECT_THAT(text.out, HasSubstr("first run"));
+  EXPECT_THAT(text.out, HasSubstr("shadebook export --lang hlsl SIGNATURE"));
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "shadebook/harness/generator.hpp"
+#include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/harness/kernel.hpp"
 
 namespace shadebook::harness {
@@ -75,6 +76,11 @@ class Session {
   // out_floats floats, bit for bit what the kernel wrote.
   virtual std::vector<float> run(const Function& fn, const StructTable& structs, const std::vector<float>& inputs,
                                  std::size_t count) = 0;
+  // HLSL (check --lang hlsl): fn run as `src`, its HLSL export, in the HLSL kernel wrapper
+  // (hlsl_kernel.hpp) of this session's stage, over the same inputs as run(). Opened for vk450
+  // where Engine::hlsl_unsupported says the stage runs HLSL; other sessions throw.
+  virtual std::vector<float> run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src,
+                                      const std::vector<float>& inputs, std::size_t count);
   virtual const Timings& timings() const = 0;
   virtual void reset_timings() = 0;
 
@@ -120,6 +126,9 @@ class Engine {
   // context). Null, with `why` set, when what was made cannot run them (a context without compute
   // shaders or GL_ARB_gl_spirv): not applicable, not an error. Throws when it cannot be made.
   virtual std::unique_ptr<Session> open(pp::Target t, Stage s, std::string& why) = 0;
+  // Why this engine runs no HLSL kernels in stage `s` ("" when it does: open(vk450, s) is their
+  // session). By default none: an engine says what it runs.
+  virtual std::string hlsl_unsupported(Stage s) const;
 
  protected:
   Config config_;

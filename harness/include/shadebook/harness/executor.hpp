@@ -40,6 +40,14 @@ class Executor {
   std::vector<float> run(const Function& fn, const StructTable& structs, pp::Target target, Stage stage,
                          const std::vector<float>& inputs, std::size_t count);
 
+  // HLSL (shadebook check --lang hlsl): fn's kernel is the HLSL wrapper (hlsl_kernel.hpp) around
+  // `source`, fn's HLSL export, in which it is called `function`; it runs in the GL 4.5 context of
+  // vk450 (GL_ARB_gl_spirv), fragment or compute stage. `model` names the shader model the export
+  // was written for (part of the program's identity). Throws CompileError or GlError.
+  using HlslSource = harness::HlslSource;
+  std::vector<float> run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src, Stage stage,
+                              const std::vector<float>& inputs, std::size_t count);
+
   // Compiles and links every pass of fn's kernel now (run() does so on first use).
   void compile(const Function& fn, const StructTable& structs, pp::Target target, Stage stage);
 
@@ -97,6 +105,7 @@ class Executor {
   std::map<std::string, std::unique_ptr<Program>> programs_;
   Flattener flattener_;
   Includes includes_ = Includes::flatten;
+  const HlslSource* hlsl_ = nullptr;  // during run_hlsl
   const KernelSources* sources_ = nullptr;
   bool named_strings_ = false;  // the library is registered with glNamedStringARB
   void register_named_strings();
