@@ -4,22 +4,30 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace sbtest {
 
-// A fresh folder under the build tree, removed at the end of the test.
+// A fresh folder under the build tree, test-scratch/NAME.XXXXXX, removed at the end of the test.
+// Its name is its own (mkdtemp): tests that ctest runs side by side never share a folder, even
+// when two suites' tests give the same NAME (CheckShards and ValidateShards did, and the user's
+// CI pass, which ran them at once, failed).
 struct Scratch {
   std::filesystem::path dir;
   explicit Scratch(const std::string& name) {
-    dir = std::filesystem::path(SHADEBOOK_BINARY_DIR) / "test-scratch" / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path root = std::filesystem::path(SHADEBOOK_BINARY_DIR) / "test-scratch";
+    std::filesystem::create_directories(root);
+    std::string t = (root / (name + ".XXXXXX")).string();
+    if (::mkdtemp(t.data()) == nullptr) throw std::runtime_error("mkdtemp " + t + ": " + std::strerror(errno));
+    dir = t;
   }
   ~Scratch() {
     std::error_code ec;
