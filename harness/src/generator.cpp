@@ -58,11 +58,15 @@ std::string build(const Type& t, int& k, const StructTable& structs, int chunk0,
   return "";
 }
 
-// The float expressions that flatten a value `e` of type t.
-void flatten(const Type& t, const std::string& e, const StructTable& structs, std::vector<std::string>& out) {
+bool core_glsl(pp::Target t) { return pp::target_version(t) >= 300; }
+
+}  // namespace
+
+void flatten_value(const Type& t, const std::string& e, const StructTable& structs, std::vector<std::string>& out,
+                   std::string_view float_suffix) {
   auto conv = [&](Scalar s, const std::string& x) {
     if (s == Scalar::int_) return "float(" + x + ")";
-    if (s == Scalar::bool_) return "(" + x + " ? 1.0 : 0.0)";
+    if (s == Scalar::bool_) return "(" + x + " ? 1.0" + std::string(float_suffix) + " : 0.0" + std::string(float_suffix) + ")";
     return x;
   };
   switch (t.kind) {
@@ -79,15 +83,11 @@ void flatten(const Type& t, const std::string& e, const StructTable& structs, st
     case Type::Kind::structure: {
       auto it = structs.find(t.name);
       if (it == structs.end()) throw std::runtime_error("unknown struct " + t.name);
-      for (const auto& f : it->second.fields) flatten(f.type, e + "." + f.name, structs, out);
+      for (const auto& f : it->second.fields) flatten_value(f.type, e + "." + f.name, structs, out, float_suffix);
       return;
     }
   }
 }
-
-bool core_glsl(pp::Target t) { return pp::target_version(t) >= 300; }
-
-}  // namespace
 
 std::string_view stage_name(Stage s) {
   switch (s) {
@@ -200,10 +200,10 @@ std::string call_block(const Member& member, int m, const StructTable& structs, 
   } else {
     const std::string ret = "sb_harness_ret" + tag;
     b += "    " + type_name(fn.sig.ret, src) + " " + ret + " = " + call + ";\n";
-    flatten(fn.sig.ret, ret, structs, outs);
+    flatten_value(fn.sig.ret, ret, structs, outs);
   }
   for (std::size_t i = 0; i < fn.sig.params.size(); ++i)
-    if (fn.sig.params[i].dir != Dir::in) flatten(fn.sig.params[i].type, args[i], structs, outs);
+    if (fn.sig.params[i].dir != Dir::in) flatten_value(fn.sig.params[i].type, args[i], structs, outs);
   while (outs.size() % 4 != 0) outs.push_back("0.0");
   for (int c = 0; c < l.out_chunks(); ++c) {
     auto at = [&](int i) { return outs[static_cast<std::size_t>(4 * c + i)]; };

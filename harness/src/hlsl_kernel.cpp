@@ -39,32 +39,6 @@ void build(const Type& t, const std::string& var, int& k, const StructTable& str
   }
 }
 
-void flatten(const Type& t, const std::string& e, const StructTable& structs, std::vector<std::string>& out) {
-  auto conv = [&](Scalar s, const std::string& x) {
-    if (s == Scalar::int_) return "float(" + x + ")";
-    if (s == Scalar::bool_) return "(" + x + " ? 1.0f : 0.0f)";
-    return x;
-  };
-  switch (t.kind) {
-    case Type::Kind::scalar:
-      if (t.name != "void") out.push_back(conv(t.scalar, e));
-      return;
-    case Type::Kind::vec:
-      for (int i = 0; i < t.n; ++i) out.push_back(conv(t.scalar, e + "." + kSwz[i]));
-      return;
-    case Type::Kind::mat:
-      for (int c = 0; c < t.n; ++c)
-        for (int r = 0; r < t.n; ++r) out.push_back(e + "[" + std::to_string(c) + "][" + std::to_string(r) + "]");
-      return;
-    case Type::Kind::structure: {
-      auto it = structs.find(t.name);
-      if (it == structs.end()) throw std::runtime_error("unknown struct " + t.name);
-      for (const auto& f : it->second.fields) flatten(f.type, e + "." + f.name, structs, out);
-      return;
-    }
-  }
-}
-
 // `a` and `b` (of type t) differ anywhere: a bool expression.
 void differs(const Type& t, const std::string& a, const std::string& b, const StructTable& structs,
              std::vector<std::string>& out) {
@@ -115,10 +89,10 @@ std::string call_block(const Function& fn, const std::string& function, const St
     b += "    " + call + ";\n";
   } else {
     b += "    " + hlsl_type(fn.sig.ret) + " sb_harness_ret = " + call + ";\n";
-    flatten(fn.sig.ret, "sb_harness_ret", structs, outs);
+    flatten_value(fn.sig.ret, "sb_harness_ret", structs, outs, "f");
   }
   for (std::size_t i = 0; i < fn.sig.params.size(); ++i)
-    if (fn.sig.params[i].dir != Dir::in) flatten(fn.sig.params[i].type, args[i], structs, outs);
+    if (fn.sig.params[i].dir != Dir::in) flatten_value(fn.sig.params[i].type, args[i], structs, outs, "f");
   while (outs.size() % 4 != 0) outs.push_back("0.0f");
   // A NaN the compiler cannot fold: asfloat of a quiet NaN's bits.
   std::string changed;

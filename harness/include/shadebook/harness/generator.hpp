@@ -50,6 +50,12 @@ struct Layout {
 // Throws std::runtime_error for a type the harness cannot flatten (an unknown struct).
 Layout layout_of(const Signature& sig, const StructTable& structs);
 
+// The float expressions, one per float of layout_of's order, that flatten a value `e` of type t
+// (ints converted, bools 1 or 0), appended to `out`: GLSL's, or HLSL's with float_suffix "f".
+// Throws like layout_of.
+void flatten_value(const Type& t, const std::string& e, const StructTable& structs, std::vector<std::string>& out,
+                   std::string_view float_suffix = "");
+
 enum class Dialect { gl, webgl };
 std::string_view dialect_name(Dialect d);  // "gl", "webgl"
 
