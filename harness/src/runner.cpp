@@ -572,6 +572,7 @@ struct Worker {
   bool timed_out = false;
   std::vector<Result> results;
   bool got_results = false;
+  bool holds_core = true;  // counts against RunOptions::jobs (see run_isolated)
   ConfigTimings timings;
 };
 
@@ -634,8 +635,14 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   if (o.progress) o.progress({"reference", "inputs and double-precision references", 0, 0});
   const PreparedSet pre = prepare_all(lib, o);
   const double prepared = since(started);
-  std::size_t next = 0, running = 0;
+  std::size_t next = 0, running = 0, busy = 0;  // workers running; those of them that hold a core
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, o.jobs));
+  // A browser's worker spends most of its time waiting on the page (each function's inputs and
+  // results cross the DevTools pipe, and SwiftShader draws in the browser's own processes: 8 s of
+  // the worker's CPU in a 50 to 70 s run of the default check), so with more than one job it runs
+  // beside the others instead of holding one of their cores; -j1 keeps every worker one after
+  // the other (docs/backends.md#speed).
+  for (auto& w : workers) w.holds_core = !(jobs > 1 && w.config.backend == "webgl");
   // The longest workers start first, so that the others run beside them rather than after: a
   // browser's WebGL, then Vulkan, then GL in the given order. Results stay in config order.
   std::vector<std::size_t> launch(workers.size());
@@ -647,7 +654,7 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   std::stable_sort(launch.begin(), launch.end(), [&](std::size_t a, std::size_t b) { return weight(a) < weight(b); });
   std::fflush(nullptr);
   while (next < workers.size() || running > 0) {
-    while (next < workers.size() && running < jobs) {
+    while (next < workers.size() && (busy < jobs || !workers[launch[next]].holds_core)) {
       Worker& w = workers[launch[next++]];
       int fds[2];
       if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
@@ -662,6 +669,7 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
       w.fd = fds[0];
       w.started = std::chrono::steady_clock::now();
       ++running;
+      if (w.holds_core) ++busy;
     }
     std::vector<pollfd> pfds;
     std::vector<Worker*> which;
@@ -698,6 +706,7 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
       int status = 0;
       ::waitpid(w.pid, &status, 0);
       --running;
+      if (w.holds_core) --busy;
       if (!w.got_results) {
         Result e;
         e.backend = w.config.backend;

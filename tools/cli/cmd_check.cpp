@@ -392,7 +392,8 @@ Runner define(Definition& d) {
   d.choice("--format", cli->format, {"text", "json", "md", "html"}, "text|json|md|html (default text)", "format", "F");
   d.output(cli->output, "write the report to FILE, atomically (default: standard output)");
   d.text("--glsl", cli->glsl, "DIR", "the library to check (default: the installed or source tree's glsl/)", Complete::dir);
-  d.jobs(o.jobs, 1, 64, "worker processes at once (default 2)", "the number of worker processes");
+  d.jobs(o.jobs, 1, 64, "worker processes at once (default 2; with more than one, the webgl worker,\n"
+         "which mostly waits on its browser, runs beside them)", "the number of worker processes");
   d.number("--timeout", o.timeout_s, 1, 86400, "S",
            "kill a configuration's worker after S seconds: an error, not a hang (default 900)");
   d.number("--kernel-timeout", o.kernel_timeout_s, 1, 86400, "S",
