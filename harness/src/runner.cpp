@@ -89,6 +89,42 @@ Result blank(const Function& fn, const Config& c, pp::Target t, Stage s, const R
   return r;
 }
 
+// The engine's session for target t and stage s. Null with `why` set: what the engine made cannot
+// run this stage (no compute, no GL_ARB_gl_spirv), which is unsupported; null with `error` set
+// (the engine's own error when there is no engine): it failed, an error row.
+std::unique_ptr<Session> open_session(Engine* engine, pp::Target t, Stage s, std::string& why, std::string& error) {
+  std::unique_ptr<Session> session;
+  if (why.empty() && engine) {
+    try {
+      session = engine->open(t, s, why);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  return session;
+}
+
+// A cell before it runs: the session's renderer, platform and version, and its verdict where it
+// cannot run (unsupported with `why`, an error without a session). True: the cell runs.
+bool ready(Result& r, const Session* session, const std::string& why, const std::string& session_error) {
+  if (session) {
+    r.renderer = session->info().renderer;
+    r.platform = session->info().platform;
+    r.gl_version = session->info().version;
+  }
+  if (!why.empty()) {
+    r.status = Status::unsupported;
+    r.message = why;
+    return false;
+  }
+  if (!session) {
+    r.status = Status::error;
+    r.message = session_error;
+    return false;
+  }
+  return true;
+}
+
 std::vector<pp::Target> targets_of(const Function& fn, const RunOptions& o) {
   std::vector<pp::Target> out;
   for (auto t : fn.contract.targets)
@@ -276,18 +312,9 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
       }
       if (here.empty()) continue;
       std::string why = unsupported_reason(c, t, s);
-      std::unique_ptr<Session> session;
       std::string session_error = engine_error;
       t0 = Clock::now();
-      if (why.empty() && engine) {
-        try {
-          // Null with `why`: what the engine made cannot run this stage (no compute, no
-          // GL_ARB_gl_spirv), which is unsupported, not an error.
-          session = engine->open(t, s, why);
-        } catch (const std::exception& e) {
-          session_error = e.what();
-        }
-      }
+      std::unique_ptr<Session> session = open_session(engine.get(), t, s, why, session_error);
       tm.context += since(t0);
       // The cells in order; those that can run go to the session together, which runs them in as
       // few kernels as its engine can (Session::run_all; the GL engine batches several functions
@@ -298,18 +325,7 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
       for (const Function* f : here) {
         Result r = blank(*f, c, t, s, o);
         const Prepared* p = nullptr;
-        if (session) {
-          r.renderer = session->info().renderer;
-          r.platform = session->info().platform;
-          r.gl_version = session->info().version;
-        }
-        if (!why.empty()) {
-          r.status = Status::unsupported;
-          r.message = why;
-        } else if (!session) {
-          r.status = Status::error;
-          r.message = session_error;
-        } else {
+        if (ready(r, session.get(), why, session_error)) {
           p = &prepared(*f);
           if (!p->error.empty()) {
             r.status = Status::error;
@@ -365,34 +381,16 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
     const pp::Target t = pp::Target::vk450;
     std::string why = unsupported_reason(c, t, s);
     if (why.empty() && engine) why = engine->hlsl_unsupported(s);
-    std::unique_ptr<Session> session;
     std::string session_error = engine_error;
     t0 = Clock::now();
-    if (why.empty() && engine) {
-      try {
-        session = engine->open(t, s, why);
-      } catch (const std::exception& e) {
-        session_error = e.what();
-      }
-    }
+    std::unique_ptr<Session> session = open_session(engine.get(), t, s, why, session_error);
     tm.context += since(t0);
     for (const std::string& model : o.shader_models) {
       for (const Function* f : fns) {
         Result r = blank(*f, c, t, s, o);
         r.lang = "hlsl";
         r.target = hlsl_target(model);
-        if (session) {
-          r.renderer = session->info().renderer;
-          r.platform = session->info().platform;
-          r.gl_version = session->info().version;
-        }
-        if (!why.empty()) {
-          r.status = Status::unsupported;
-          r.message = why;
-        } else if (!session) {
-          r.status = Status::error;
-          r.message = session_error;
-        } else {
+        if (ready(r, session.get(), why, session_error)) {
           if (o.progress) {
             progress.what = f->sig.name + " " + r.target + " " + r.stage;
             o.progress(progress);

@@ -70,6 +70,17 @@ using Clock = std::chrono::steady_clock;
 using harness::Stage;
 using pp::Target;
 
+// Per-kernel times in milliseconds (compile and link, or the first draw after it), summed up.
+json kernel_times(const json& ms) {
+  std::vector<double> v;
+  double sum = 0;
+  for (const auto& x : ms) v.push_back(x.get<double>()), sum += x.get<double>();
+  return json{{"kernels", v.size()},
+              {"median_ms", bench::median(v)},
+              {"max_ms", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())},
+              {"total_s", sum / 1e3}};
+}
+
 // Targets of issue 6, on this project's 2-core machine.
 constexpr double kPassthroughTarget = 10e6;   // samples per second through the pass-through kernel, llvmpipe frag
 constexpr double kOverheadTarget = 0.25;      // the harness's share of a check's wall time
@@ -564,17 +575,8 @@ json measure_driver(const harness::Config& c, const std::string& root, const Set
   if (!osmesa) {
     // Compile and link (Executor::compile), and the first draw after it: llvmpipe makes the
     // shader's machine code when it is first drawn with, so that is part of a kernel's cost too.
-    auto summary = [](const json& ms) {
-      std::vector<double> v;
-      double sum = 0;
-      for (const auto& x : ms) v.push_back(x.get<double>()), sum += x.get<double>();
-      return json{{"kernels", v.size()},
-                  {"median_ms", bench::median(v)},
-                  {"max_ms", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())},
-                  {"total_s", sum / 1e3}};
-    };
-    out["compile"] = summary(compile_ms);
-    out["first_draw"] = summary(first_draw_ms);
+    out["compile"] = kernel_times(compile_ms);
+    out["first_draw"] = kernel_times(first_draw_ms);
     out["functions"] = functions;
     out["lighting"] = lighting;
     out["blinn_phong_vs_phong"] = blinn;
@@ -692,17 +694,8 @@ json measure_engine(const harness::Config& c, const std::string& root, const Set
   } catch (const std::exception& e) {
     errors.push_back(std::string("library functions: ") + e.what());
   }
-  auto summary = [](const json& ms) {
-    std::vector<double> v;
-    double sum = 0;
-    for (const auto& x : ms) v.push_back(x.get<double>()), sum += x.get<double>();
-    return json{{"kernels", v.size()},
-                {"median_ms", bench::median(v)},
-                {"max_ms", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())},
-                {"total_s", sum / 1e3}};
-  };
-  out["compile"] = summary(compile_ms);
-  out["first_draw"] = summary(first_draw_ms);
+  out["compile"] = kernel_times(compile_ms);
+  out["first_draw"] = kernel_times(first_draw_ms);
   out["compile_target"] = pp::target_name(ft);
   out["errors"] = errors;
   return out;

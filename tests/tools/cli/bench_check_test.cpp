@@ -11,26 +11,17 @@
 #include <set>
 #include <string>
 
+#include "../validate/support.hpp"
+
 using nlohmann::json;
 using ::testing::HasSubstr;
 
 namespace {
 
-struct Output {
-  int rc = -1;
-  std::string out;
-};
-
-Output shadebook(const std::string& args) {
-  Output r;
-  std::FILE* p = ::popen(("'" SHADEBOOK_EXE "' " + args + " 2>/dev/null").c_str(), "r");
-  if (!p) return r;
-  char buf[65536];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+// The program run in a scratch folder of this test binary's own (sbtest::shadebook).
+sbtest::Run shadebook(const std::string& args) {
+  static const sbtest::Scratch scratch{"bench_check"};
+  return sbtest::shadebook(args, scratch.dir.string());
 }
 
 // A number > 0 at j[key] (and a message naming where it is missing).
@@ -51,7 +42,7 @@ TEST(BenchCheck, QuickReportHasEveryFigure) {
   const std::string costs = SHADEBOOK_BINARY_DIR "/test-scratch/bench-check-costs.json";
   std::filesystem::create_directories(SHADEBOOK_BINARY_DIR "/test-scratch");
   std::remove(costs.c_str());
-  const Output r = shadebook("bench check --quick --format json --costs-out '" + costs + "'");
+  const sbtest::Run r = shadebook("bench check --quick --format json --costs-out '" + costs + "'");
   ASSERT_EQ(r.rc, 0) << r.out;
   const json j = json::parse(r.out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << r.out;

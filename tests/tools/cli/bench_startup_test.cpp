@@ -9,26 +9,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../validate/support.hpp"
+
 using nlohmann::json;
 using ::testing::HasSubstr;
 
 namespace {
 
-struct Output {
-  int rc = -1;
-  std::string out;
-};
-
-Output shadebook(const std::string& args) {
-  Output r;
-  std::FILE* p = ::popen(("'" SHADEBOOK_EXE "' " + args + " 2>/dev/null").c_str(), "r");
-  if (!p) return r;
-  char buf[65536];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+// The program run in a scratch folder of this test binary's own (sbtest::shadebook).
+sbtest::Run shadebook(const std::string& args) {
+  static const sbtest::Scratch scratch{"bench_startup"};
+  return sbtest::shadebook(args, scratch.dir.string());
 }
 
 // The start-up object of a bench report: the two floors first, then `commands` rows, each measured.
@@ -50,7 +41,7 @@ void expect_startup(const json& up, std::size_t commands) {
 }
 
 TEST(BenchStartup, IncludeReportsStartupBesideBothFloors) {
-  const Output r = shadebook("bench include --files 12 --sample 2 --repeat 1 --startup-rounds 3 --format json");
+  const sbtest::Run r = shadebook("bench include --files 12 --sample 2 --repeat 1 --startup-rounds 3 --format json");
   ASSERT_EQ(r.rc, 0) << r.out;
   const json j = json::parse(r.out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << r.out;
