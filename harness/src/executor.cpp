@@ -105,56 +105,21 @@ std::size_t most_samples(const std::vector<Executor::Samples>& in) {
   return n;
 }
 
-// Texel (or element) layout of the inputs of the draw from sample `base`: chunk c of sample s.
-// sample_major: sample s's chunks at s * in_chunks (storage buffers); else chunk-major texels,
-// chunk c of sample s at texel c * per_draw + s. A member's chunks are its own span of the
-// batch's. Every float of `out` is written: the inputs, and zeros in the unused lanes, chunks and
-// samples.
-void pack(const Sizes& z, const std::vector<Executor::Samples>& in, std::size_t base, std::vector<float>& out,
-          bool sample_major) {
-  if (sample_major) {
-    const std::size_t stride = z.in_chunks * 4, n = draw_size(in, base, z.per_draw);
-    std::fill(out.begin() + static_cast<std::ptrdiff_t>(n * stride), out.end(), 0.f);
-    for (std::size_t s = 0; s < n; ++s) {
-      float* dst = out.data() + s * stride;
-      std::size_t end = 0;  // floats of this sample written so far
-      for (std::size_t m = 0; m < z.parts.size(); ++m) {
-        const auto& p = z.parts[m];
-        float* span = dst + p.in_chunk * 4;
-        std::fill(dst + end, span, 0.f);
-        if (s < in_draw(in, m, base, z.per_draw)) {
-          std::memcpy(span, in[m].values->data() + (base + s) * p.in_floats, p.in_floats * sizeof(float));
-          std::fill(span + p.in_floats, span + p.in_chunks * 4, 0.f);
-        } else {
-          std::fill(span, span + p.in_chunks * 4, 0.f);
-        }
-        end = (p.in_chunk + p.in_chunks) * 4;
-      }
-      std::fill(dst + end, dst + stride, 0.f);
-    }
-    return;
-  }
-  const std::size_t chunks = out.size() / (z.per_draw * 4);
-  std::vector<char> written(chunks, 0);
+// The inputs of the draw from sample `base`: each member's samples in its own span of the batch's
+// chunks, in staging.hpp's layouts (the input texture's texels, a `g.width` wide grid; with
+// sample_major a storage buffer's elements). Every float of `out` is written: the inputs, and
+// zeros in the unused lanes, chunks and samples.
+void pack(const Sizes& z, const Grid& g, const std::vector<Executor::Samples>& in, std::size_t base,
+          std::vector<float>& out, bool sample_major) {
+  std::fill(out.begin(), out.end(), 0.f);
   for (std::size_t m = 0; m < z.parts.size(); ++m) {
     const auto& p = z.parts[m];
     const std::size_t n = in_draw(in, m, base, z.per_draw);
-    const float* src = in[m].values ? in[m].values->data() + base * p.in_floats : nullptr;
-    for (std::size_t c = 0; c < p.in_chunks; ++c) {
-      float* texel = out.data() + (p.in_chunk + c) * z.per_draw * 4;
-      const std::size_t first = 4 * c, lanes = first < p.in_floats ? std::min<std::size_t>(4, p.in_floats - first) : 0;
-      for (std::size_t s = 0; s < n; ++s, texel += 4) {
-        const float* from = src + s * p.in_floats + first;
-        for (std::size_t k = 0; k < 4; ++k) texel[k] = k < lanes ? from[k] : 0.f;
-      }
-      std::fill(texel, out.data() + (p.in_chunk + c + 1) * z.per_draw * 4, 0.f);
-      written[p.in_chunk + c] = 1;
-    }
+    if (n == 0) continue;
+    const float* src = in[m].values->data() + base * p.in_floats;
+    if (sample_major) staging::place_elements(src, n, p.in_floats, p.in_chunk, z.in_chunks, out.data());
+    else staging::place_texels(src, n, p.in_floats, p.in_chunk, z.in_chunks, static_cast<std::size_t>(g.width), out.data());
   }
-  for (std::size_t c = 0; c < chunks; ++c)
-    if (!written[c])
-      std::fill(out.begin() + static_cast<std::ptrdiff_t>(c * z.per_draw * 4),
-                out.begin() + static_cast<std::ptrdiff_t>((c + 1) * z.per_draw * 4), 0.f);
 }
 
 // Results of the draw from `base`, sample-major as buffers hold them (each sample's out_chunks
@@ -190,13 +155,13 @@ class Release {
 };
 
 // The draw from sample `base` into the RGBA32F input texture `tex`: chunk c of sample s at texel
-// (s % width, s / width + c * height). `rows` is the texture's height now; it is reallocated only
-// when a batch needs another (glTexSubImage2D otherwise): the kernels before GLSL 1.30 address
-// it in normalised coordinates, so its height must be exactly the batch's.
+// (s % width, (s / width) * in_chunks + c). `rows` is the texture's height now; it is reallocated
+// only when a batch needs another (glTexSubImage2D otherwise): the kernels before GLSL 1.30
+// address it in normalised coordinates, so its height must be exactly the batch's.
 void upload_texture(const Gl& gl, GLuint tex, GLsizei& rows, const Grid& g, const Sizes& z,
                     const std::vector<Executor::Samples>& inputs, std::size_t base, std::vector<float>& texels) {
   texels.resize(z.per_draw * z.in_chunks * 4);
-  pack(z, inputs, base, texels, false);
+  pack(z, g, inputs, base, texels, false);
   gl.BindTexture(GL_TEXTURE_2D, tex);
   const GLsizei need = g.height * static_cast<GLsizei>(z.in_chunks);
   if (need != rows) {
@@ -577,7 +542,7 @@ Executor::Outputs Executor::run_compute(const Batch& b, const StructTable& struc
     for (std::size_t base = 0; base < count; base += batch) {
       const std::size_t n = draw_size(inputs, base, batch);
       Stopwatch watch;
-      pack(z, inputs, base, elements, true);
+      pack(z, grid_, inputs, base, elements, true);
       gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, bufs[0]);
       gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(elements.size() * sizeof(float)), elements.data(),
                     GL_STREAM_DRAW);
@@ -756,7 +721,7 @@ Executor::Outputs Executor::run_targets(const Batch& b, const StructTable& struc
       if (ssbo) {
         // Sample s's chunks at elements s * in_chunks ..: the layout of the compute stage.
         texels.resize(z.per_draw * z.in_chunks * 4);
-        pack(z, inputs, base, texels, true);
+        pack(z, grid_, inputs, base, texels, true);
         gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, ssbo);
         gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(texels.size() * sizeof(float)), texels.data(),
                       GL_STREAM_DRAW);

@@ -339,7 +339,7 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
   const std::string sampler = spv ? "layout(binding = 0) uniform sampler2D sb_harness_in;\n"
                               : es ? "uniform highp sampler2D sb_harness_in;\n"
                                    : "uniform sampler2D sb_harness_in;\n";
-  const std::string H = std::to_string(grid.height), W = std::to_string(grid.width);
+  const std::string W = std::to_string(grid.width), N = std::to_string(std::max(1, batch.in_chunks));
   // GLSL ES 1.00 writes more than gl_FragData[0] through GL_EXT_draw_buffers: in the harness's
   // own fragment shader of a vertex-stage batch only. (In the fragment stage, gl_FragData is the
   // kernel's output, mediump in ES 1.00: llvmpipe's fp16 results of ES 1.00 functions, a known
@@ -424,7 +424,7 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
     w += "uniform int sb_harness_base;\n";
     w += "vec4 sb_harness_fetch(int c) {\n";
     w += "    int i = gl_VertexID + sb_harness_base;\n";
-    w += "    return texelFetch(sb_harness_in, ivec2(i % " + W + ", i / " + W + " + c * " + H + "), 0);\n}\n";
+    w += "    return texelFetch(sb_harness_in, ivec2(i % " + W + ", (i / " + W + ") * " + N + " + c), 0);\n}\n";
     for (int i = 0; i < k.chunks; ++i) {
       w += "out vec4 sb_harness_out" + std::to_string(i) + ";\n";
       k.captured.push_back("sb_harness_out" + std::to_string(i));
@@ -439,14 +439,18 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
   }
 
   const int rows = grid.height * std::max(1, batch.in_chunks);
-  // A NEAREST fetch at a texel's centre is exact; texelFetch from GLSL 1.30 / ES 3.00 on.
+  // Chunk c of the sample at pixel (x, y) is texel (x, y * N + c) (staging.hpp): a sample's chunks
+  // on adjacent rows, so the fetches of a quad share a tile of softpipe's direct-mapped texture
+  // cache (16 tiles of 32 x 32 texels; chunks 128 rows apart, as they were, mapped 4 tiles apart
+  // and evicted each other whenever a kernel read more than four). A NEAREST fetch at a texel's
+  // centre is exact; texelFetch from GLSL 1.30 / ES 3.00 on.
   auto fetch = [&](const std::string& texel, bool vertex) {
     if (core)
-      return "vec4 sb_harness_fetch(int c) {\n    return texelFetch(sb_harness_in, ivec2(" + texel + ") + ivec2(0, c * " + H +
-             "), 0);\n}\n";
-    return "vec4 sb_harness_fetch(float c) {\n    vec2 p = vec2(" + texel + ".x, " + texel + ".y + c * " +
-           flt(grid.height) + ");\n    return " + (vertex ? "texture2DLod" : "texture2D") + "(sb_harness_in, p / vec2(" +
-           flt(grid.width) + ", " + flt(rows) + ")" + (vertex ? ", 0.0" : "") + ");\n}\n";
+      return "vec4 sb_harness_fetch(int c) {\n    ivec2 p = ivec2(" + texel + ");\n    return texelFetch(sb_harness_in, ivec2(p.x, p.y * " +
+             N + " + c), 0);\n}\n";
+    return "vec4 sb_harness_fetch(float c) {\n    vec2 p = vec2(" + texel + ".x, (" + texel + ".y - 0.5) * " +
+           flt(std::max(1, batch.in_chunks)) + " + c + 0.5);\n    return " + (vertex ? "texture2DLod" : "texture2D") +
+           "(sb_harness_in, p / vec2(" + flt(grid.width) + ", " + flt(rows) + ")" + (vertex ? ", 0.0" : "") + ");\n}\n";
   };
   const std::string fetch_chunk = core ? "sb_harness_fetch(#)" : "sb_harness_fetch(float(#))";
 

@@ -5,28 +5,30 @@
 
 namespace shadebook::harness::staging {
 
-void pack(const std::vector<float>& inputs, std::size_t base, std::size_t n, std::size_t in_floats, std::size_t stride,
-          std::vector<float>& out, bool sample_major) {
-  const float* src = inputs.data() + base * in_floats;
-  float* dst = out.data();
-  if (sample_major) {
-    for (std::size_t s = 0; s < n; ++s, dst += stride) {
-      std::memcpy(dst, src + s * in_floats, in_floats * sizeof(float));
-      std::fill(dst + in_floats, dst + stride, 0.f);
-    }
-    std::fill(dst, out.data() + out.size(), 0.f);
-    return;
-  }
-  const std::size_t chunks = out.size() / (stride * 4);
-  for (std::size_t c = 0; c < chunks; ++c) {
-    float* texel = out.data() + c * stride * 4;
-    const std::size_t first = 4 * c, lanes = first < in_floats ? std::min<std::size_t>(4, in_floats - first) : 0;
-    for (std::size_t s = 0; s < n; ++s, texel += 4) {
-      const float* from = src + s * in_floats + first;
-      for (std::size_t k = 0; k < 4; ++k) texel[k] = k < lanes ? from[k] : 0.f;
-    }
-    std::fill(texel, out.data() + (c + 1) * stride * 4, 0.f);
-  }
+void place_texels(const float* src, std::size_t n, std::size_t in_floats, std::size_t first, std::size_t chunks,
+                  std::size_t width, float* out) {
+  for (std::size_t s = 0; s < n; ++s, src += in_floats)
+    for (std::size_t c = 0, f = 0; f < in_floats; ++c, f += 4)
+      std::memcpy(out + texel_of(s, first + c, chunks, width) * 4, src + f,
+                  std::min<std::size_t>(4, in_floats - f) * sizeof(float));
+}
+
+void place_elements(const float* src, std::size_t n, std::size_t in_floats, std::size_t first, std::size_t chunks,
+                    float* out) {
+  for (std::size_t s = 0; s < n; ++s, src += in_floats)
+    std::memcpy(out + (s * chunks + first) * 4, src, in_floats * sizeof(float));
+}
+
+void pack_texture(const std::vector<float>& inputs, std::size_t base, std::size_t n, std::size_t in_floats,
+                  std::size_t chunks, const Grid& g, std::vector<float>& out) {
+  std::fill(out.begin(), out.end(), 0.f);
+  place_texels(inputs.data() + base * in_floats, n, in_floats, 0, chunks, static_cast<std::size_t>(g.width), out.data());
+}
+
+void pack_elements(const std::vector<float>& inputs, std::size_t base, std::size_t n, std::size_t in_floats,
+                   std::size_t chunks, std::vector<float>& out) {
+  std::fill(out.begin(), out.end(), 0.f);
+  place_elements(inputs.data() + base * in_floats, n, in_floats, 0, chunks, out.data());
 }
 
 void unpack_chunk(const float* texels, std::size_t chunk, std::size_t base, std::size_t n, std::size_t out_floats,

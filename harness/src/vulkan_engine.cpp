@@ -826,7 +826,7 @@ std::vector<float> VulkanSession::run_compute(const Function& fn, const StructTa
   lap(timings_.upload);
   for (std::size_t base = 0; base < count; base += batch) {
     const std::size_t n = std::min(batch, count - base);
-    staging::pack(inputs, base, n, z.in_floats, z.in_chunks * 4, elements, true);
+    staging::pack_elements(inputs, base, n, z.in_floats, z.in_chunks, elements);
     std::memcpy(in.mapped, elements.data(), elements.size() * sizeof(float));
     lap(timings_.upload);
     VkCommandBufferBeginInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -910,8 +910,8 @@ std::vector<float> VulkanSession::run_graphics(const Function& fn, const StructT
     const std::size_t n = std::min(z.per_draw, count - base);
     // Only the rows this batch fills: a short last batch costs what it holds.
     const auto rows = static_cast<std::uint32_t>(staging::rows_for(n, grid_));
-    if (buffer_in) staging::pack(inputs, base, n, z.in_floats, z.in_chunks * 4, packed, true);
-    else staging::pack(inputs, base, n, z.in_floats, z.per_draw, packed, false);
+    if (buffer_in) staging::pack_elements(inputs, base, n, z.in_floats, z.in_chunks, packed);
+    else staging::pack_texture(inputs, base, n, z.in_floats, z.in_chunks, grid_, packed);
     std::memcpy(texels.mapped, packed.data(), packed.size() * sizeof(float));
     lap(timings_.upload);
     VkCommandBufferBeginInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};

@@ -233,16 +233,14 @@ std::vector<float> WebglSession::run(const Function& fn, const StructTable& stru
     into += std::chrono::duration<double>(now - t0).count();
     t0 = now;
   };
-  // Every batch's texels, only the rows each fills: chunk c's first `rows` rows, chunk after chunk.
+  // Every batch's texels, only the rows each fills: the texture's first rows * in_chunks rows.
   std::vector<float> packed(z.per_draw * z.in_chunks * 4), send;
   json batches = json::array(), pass_list = json::array(), programs = json::array();
   const std::size_t W = static_cast<std::size_t>(grid_.width);
   for (std::size_t base = 0; base < count; base += z.per_draw) {
     const std::size_t n = std::min(z.per_draw, count - base), rows = staging::rows_for(n, grid_);
-    staging::pack(inputs, base, n, z.in_floats, z.per_draw, packed, false);
-    for (std::size_t c = 0; c < z.in_chunks; ++c)
-      send.insert(send.end(), packed.begin() + static_cast<std::ptrdiff_t>(c * z.per_draw * 4),
-                  packed.begin() + static_cast<std::ptrdiff_t>(c * z.per_draw * 4 + rows * W * 4));
+    staging::pack_texture(inputs, base, n, z.in_floats, z.in_chunks, grid_, packed);
+    send.insert(send.end(), packed.begin(), packed.begin() + static_cast<std::ptrdiff_t>(rows * z.in_chunks * W * 4));
     batches.push_back({{"n", n}, {"rows", rows}});
   }
   for (int pass = 0; pass < npass; ++pass) {

@@ -195,23 +195,18 @@
     const tmp = new Float32Array(Math.max(W * H, 1) * 4 * Math.max(spec.out_chunks, 1));
     let base = 0, from = 0;
     for (const b of spec.batches) {
-      // The inputs: chunk c's first b.rows rows at rows [c * H, c * H + b.rows) of the texture.
-      // A short batch uploads only those; what lies above them is never fetched for a sample
-      // whose result is kept.
+      // The inputs: the texture's first b.rows * in_chunks rows (a sample's chunks on adjacent
+      // rows: staging.hpp). A short batch uploads only those; what lies above them is never
+      // fetched for a sample whose result is kept.
       gl.activeTexture(gl.TEXTURE0);
       gl.bindTexture(gl.TEXTURE_2D, h.input);
       if (h.rows !== inRows) {
         floatTexture(gl, W, inRows, null);
         h.rows = inRows;
       }
-      const n = b.rows * W * 4;
-      if (b.rows === H) {
-        gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, W, inRows, gl.RGBA, gl.FLOAT, texels.subarray(from, from + n * spec.in_chunks));
-        from += n * spec.in_chunks;
-      } else {
-        for (let c = 0; c < spec.in_chunks; ++c, from += n)
-          gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, c * H, W, b.rows, gl.RGBA, gl.FLOAT, texels.subarray(from, from + n));
-      }
+      const n = b.rows * spec.in_chunks * W * 4;
+      gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, W, b.rows * spec.in_chunks, gl.RGBA, gl.FLOAT, texels.subarray(from, from + n));
+      from += n;
       check('uploading the inputs');
       lap('upload');
       if (spec.capture === 'feedback') {

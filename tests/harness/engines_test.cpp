@@ -38,15 +38,20 @@ struct PassLibrary {
         << "/* shadebook/test/pass.glsl: a vec4 unchanged, for the engines' transfer test.\n"
            " * targets:  es100 es300 vk450\n"
            " * domain:   sb_testPass: x any\n"
-           " * ops:      sb_testPass: add 0 */\n"
-           "vec4 sb_testPass(vec4 x) { return x; }\n";
+           " * domain:   sb_testPass3: a any; b any; c any\n"
+           " * ops:      sb_testPass: add 0\n"
+           " * ops:      sb_testPass3: add 0 */\n"
+           "vec4 sb_testPass(vec4 x) { return x; }\n"
+           "void sb_testPass3(vec4 a, vec4 b, vec4 c, out vec4 x, out vec4 y, out vec4 z) { x = a; y = b; z = c; }\n";
     lib = scan_library(root.string());
   }
   ~PassLibrary() {
     std::error_code ec;
     fs::remove_all(root, ec);
   }
-  const Function& fn() const { return *lib.functions().at(0); }
+  // sb_testPass (one input chunk) or sb_testPass3 (three: each sample's chunks on adjacent rows
+  // of the input texture, staging.hpp).
+  const Function& fn(std::size_t i = 0) const { return *lib.functions().at(i); }
 };
 
 // Two draws' worth (16384 + 7 samples) of values that must survive every hop bit for bit:
@@ -85,9 +90,9 @@ struct Way {
 
 TEST(Engines, EveryValueCrossesEveryEngineAndStageBitForBit) {
   PassLibrary p;
-  ASSERT_EQ(p.lib.functions().size(), 1u);
+  ASSERT_EQ(p.lib.functions().size(), 2u);
   const std::size_t n = 16384 + 7;
-  const std::vector<float> in = awkward_values(n);
+  const std::vector<float> in = awkward_values(n), in3 = awkward_values(3 * n);
   const Way ways[] = {{{"vulkan", "lavapipe"}, pp::Target::vk450, Stage::comp}, {{"vulkan", "lavapipe"}, pp::Target::vk450, Stage::frag},
                       {{"vulkan", "lavapipe"}, pp::Target::vk450, Stage::vert}, {{"webgl", "swiftshader"}, pp::Target::es100, Stage::frag},
                       {{"webgl", "swiftshader"}, pp::Target::es100, Stage::vert}, {{"webgl", "swiftshader"}, pp::Target::es300, Stage::frag},
@@ -100,7 +105,8 @@ TEST(Engines, EveryValueCrossesEveryEngineAndStageBitForBit) {
     std::string why;
     auto session = engine->open(w.target, w.stage, why);
     ASSERT_TRUE(session) << why;
-    EXPECT_EQ(first_difference(in, session->run(p.fn(), p.lib.structs, in, n)), "");
+    EXPECT_EQ(first_difference(in, session->run(p.fn(0), p.lib.structs, in, n)), "");
+    EXPECT_EQ(first_difference(in3, session->run(p.fn(1), p.lib.structs, in3, n)), "") << "three chunks a sample";
     EXPECT_GT(session->timings().samples, 0u);
     EXPECT_GT(session->timings().programs, 0);
   }

@@ -1,7 +1,9 @@
 // shadebook/harness/generator.hpp: the test shader for one function, target, stage and pass.
 //
 // Inputs come from one RGBA32F texture, never literals (compilers fold them): a function's inputs
-// flatten to floats, four to a chunk; chunk c of the sample at (x, y) is texel (x, y + c*height).
+// flatten to floats, four to a chunk; chunk c of the sample at (x, y) is texel (x, y*N + c) of a
+// kernel reading N chunks a sample (a sample's chunks on adjacent rows: a driver's texture tiles
+// hold them together).
 // Outputs flatten the same way to RGBA32F render targets, up to `max_outputs` chunks per pass
 // (several passes when the target has fewer draw buffers than the function has output chunks).
 //
@@ -136,7 +138,7 @@ struct KernelLimits {
   int es100_draw_buffers = 1;    // GLSL ES 1.00: gl_FragData[0] only, unless GL_EXT_draw_buffers
   int feedback_chunks = 16;      // GL_MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS / 4
   int vertex_outputs = 15;       // vec4 outputs of a vertex shader besides gl_Position
-  int texture_rows = 4096;       // GL_MAX_TEXTURE_SIZE: the input texture is grid height x in_chunks
+  int texture_rows = 4096;       // GL_MAX_TEXTURE_SIZE: the input texture is grid height x in_chunks rows
   int members = 16;              // functions per kernel: bounds its size, and what a failing one costs
 };
 
