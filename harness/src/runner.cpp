@@ -579,6 +579,11 @@ using io::write_all;
 [[noreturn]] void worker_main(int fd, const Config& c, const Library& lib, RunOptions o, const PreparedSet* pre) {
   if (c.driver == "vendor") ::unsetenv("GALLIUM_DRIVER");
   else ::setenv("GALLIUM_DRIVER", c.driver.c_str(), 1);
+  // With several workers at once the workers fill the cores, and llvmpipe's (and lavapipe's) own
+  // rasterizer and compute threads, one per core in every worker, would only take turns with
+  // them: each draws in its own thread instead (the same machine code, the same results, value
+  // for value; 10% less time on egl/llvmpipe: docs/backends.md#speed). A value the user set stays.
+  if (o.jobs > 1) ::setenv("LP_NUM_THREADS", "0", 0);
   o.progress = [fd](const Progress& p) {
     write_all(fd, json{{"progress", p.what}, {"done", p.done}, {"total", p.total}}.dump() + "\n");
   };

@@ -1236,10 +1236,11 @@ Runner define_bench_check(Definition& d) {
       "pass-through samples per second in every stage; then runs the full default\n"
       "`shadebook check --format json` (every backend) twice, cold (Mesa's shader cache in an empty folder,\n"
       "every browser a fresh profile) then warm (the cache the cold run left), and splits its wall time\n"
-      "between the harness and the drivers. Targets: >= 10 M samples/s pass-through on llvmpipe, harness\n"
-      "overhead < 25% of a check, Mesa's GL share of the cold check < 90 s (issue 6), the cold check with\n"
-      "every backend < 180 s (issue 14), the full check cold < 45 s and warm < 20 s (issue 15). About\n"
-      "six minutes.");
+      "between the harness and the drivers; then the check with --lang glsl and --lang all, cold once and\n"
+      "warm three times each. Targets: >= 10 M samples/s pass-through on llvmpipe, harness overhead < 25%\n"
+      "of a check, Mesa's GL share of the cold check < 90 s (issue 6), the cold check with every backend\n"
+      "< 180 s (issue 14), the full check cold < 45 s and warm < 20 s (issue 15), --lang all < 1.5x\n"
+      "--lang glsl (issue 13). About 25 minutes on two cores (--quick: seconds).");
   d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");
   d.flag("--quick", o->quick, "reduced sample counts and a one-file check instead of the full one (seconds; for tests)");
   d.output(o->output, "write the report to FILE (default: standard output)");
