@@ -21,8 +21,16 @@ target_link_libraries(shadebook PRIVATE CLI11::CLI11 shadebook::validate shadebo
 include(CheckPIESupported)
 check_pie_supported(OUTPUT_VARIABLE pie_output LANGUAGES CXX)
 set_target_properties(shadebook PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+# ... and with the C++ runtime linked in (-static-libstdc++ -static-libgcc): dynamically, its
+# classes' type_info and vtables are about 1,300 symbol relocations that the loader looks up by
+# name at every start (bench include: 1.45x the floor's start-up with them). Not in sanitized
+# builds, whose runtime expects the shared one. The test cli.cxx_runtime_linked_in guards it.
+if(NOT SHADEBOOK_SANITIZE)
+  target_link_options(shadebook PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 # The floor the benchmarks measure that start-up against (bench_support.cpp finds it beside the
-# program): a minimal C++ program with the same compiler and link options. Not installed.
+# program): a minimal C++ program with the same compiler, linked as a default C++ program is (the
+# shared C++ runtime), as issue 15 defines it. Not installed.
 add_executable(shadebook-startup-floor startup_floor.cpp)
 set_target_properties(shadebook-startup-floor PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 add_dependencies(shadebook shadebook-startup-floor)

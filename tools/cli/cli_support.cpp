@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <utility>
 
 namespace shadebook::cli {
 
@@ -289,8 +290,32 @@ Program::Program() : root_(std::make_unique<CLI::App>("", "shadebook")) {
   root.app = root_.get();
   root.usage = "shadebook <command> [options]";
   root.footer = "'shadebook <command> --help' describes each one.";
-  Definition top(*this, *root_, "");
-  for (const Command& c : commands()) top.subcommand(std::string(c.name), std::string(c.summary), c.define);
+  // Every command is declared (its name, its summary, its CLI11 App) but its options are defined
+  // when it is first needed: a run of one command (a build system's `include` once per file)
+  // builds its own definitions, not those of every command (define).
+  for (const Command& c : commands()) {
+    const std::string name(c.name);
+    CLI::App* sub = root_->add_subcommand(name, std::string(c.summary));
+    configure(*sub);
+    Node& n = node(name);
+    n.app = sub;
+    n.summary = c.summary;
+    n.pending = c.define;
+    node("").subcommands.push_back(name);
+  }
+}
+
+void Program::define(const std::string& name) {
+  auto it = nodes_.find(name);
+  if (it == nodes_.end() || !it->second.pending) return;
+  const Definition::Define make = std::exchange(it->second.pending, nullptr);
+  Definition d(*this, *it->second.app, name);
+  Runner runner = make(d);
+  node(name).runner = std::move(runner);
+}
+
+void Program::define_all() {
+  for (const std::string& name : std::vector<std::string>(node("").subcommands)) define(name);
 }
 
 Program::Node& Program::node(const std::string& path) {
@@ -304,7 +329,8 @@ const Program::Node* Program::find(const std::string& path) const {
   return it == nodes_.end() ? nullptr : &it->second;
 }
 
-std::string Program::help(const std::string& path) const {
+std::string Program::help(const std::string& path) {
+  define(path.substr(0, path.find(' ')));
   const Node* n = find(path);
   return n ? help(*n) : "";
 }
@@ -364,6 +390,7 @@ int Program::run(std::vector<std::string> args) {
     return 2;
   }
   if (args[0] == "help") {  // "shadebook help [COMMAND...]"
+    if (args.size() > 1) define(args[1]);
     std::string path;
     for (std::size_t i = 1; i < args.size(); ++i) path += (path.empty() ? "" : " ") + args[i];
     const Node* n = find(path);
@@ -371,6 +398,7 @@ int Program::run(std::vector<std::string> args) {
     std::fputs(help(*n).c_str(), stdout);
     return 0;
   }
+  define(args[0]);
   // The command the words name, and its compiler-style names ("-MD") as CLI11 knows them.
   std::string path;
   std::size_t first = 0;
@@ -491,7 +519,8 @@ std::string quote(const std::string& s) {
 
 }  // namespace
 
-std::string Program::bash_completion() const {
+std::string Program::bash_completion() {
+  define_all();
   std::string words, values, operands;
   for (const auto& [path, n] : nodes_) {
     std::vector<std::string> w = n.subcommands;

@@ -175,9 +175,9 @@ class Program {
   // Parses `args` (after the program name), runs the command; returns the exit status.
   int run(std::vector<std::string> args);
   // The bash completion script for every command, option and enumerated value.
-  std::string bash_completion() const;
+  std::string bash_completion();
   // The help of a command path ("" for the program, "bench check").
-  std::string help(const std::string& path) const;
+  std::string help(const std::string& path);
 
   struct Node {
     CLI::App* app = nullptr;
@@ -189,12 +189,16 @@ class Program {
     Complete operand_complete = Complete::none;
     std::map<std::string, std::string> aliases;  // "-MD" -> "--MD"
     std::vector<std::string>* arguments = nullptr;  // Definition::arguments
+    Definition::Define pending = nullptr;  // a command whose options are not defined yet (define)
   };
 
  private:
   friend class Definition;
   Node& node(const std::string& path);
   const Node* find(const std::string& path) const;
+  // Defines the options of the top-level command `name` (every command: define_all) if not yet.
+  void define(const std::string& name);
+  void define_all();
   std::string help(const Node& n) const;
   int usage_failure(const Node& n, const std::string& message) const;
   std::unique_ptr<CLI::App> root_;

@@ -24,6 +24,12 @@ if(CMAKE_CXX_LINK_NO_PIE_SUPPORTED)
     COMMAND sh -c "readelf -h '$<TARGET_FILE:shadebook>' | grep -Eq 'Type: +EXEC' && ! readelf -r '$<TARGET_FILE:shadebook>' | grep -q R_X86_64_RELATIVE")
   set_tests_properties(cli.position_dependent PROPERTIES LABELS cli)
 endif()
+# ... with the C++ runtime linked in: no libstdc++ for the loader to bind at every start.
+if(NOT SHADEBOOK_SANITIZE)
+  add_test(NAME cli.cxx_runtime_linked_in
+    COMMAND sh -c "ldd '$<TARGET_FILE:shadebook>' && ! ldd '$<TARGET_FILE:shadebook>' | grep -E 'libstdc[+][+]|libgcc_s'")
+  set_tests_properties(cli.cxx_runtime_linked_in PROPERTIES LABELS cli)
+endif()
 
 # shadebook bench check --quick: every figure of its JSON report present and positive, for every
 # driver (makes GL contexts, so label gl); never a timed assertion.
