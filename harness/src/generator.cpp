@@ -339,7 +339,8 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
   const std::string sampler = spv ? "layout(binding = 0) uniform sampler2D sb_harness_in;\n"
                               : es ? "uniform highp sampler2D sb_harness_in;\n"
                                    : "uniform sampler2D sb_harness_in;\n";
-  const std::string W = std::to_string(grid.width), N = std::to_string(std::max(1, batch.in_chunks));
+  const int chunks = std::max(1, batch.in_chunks);  // input chunks a sample: the texture's rows per grid row
+  const std::string W = std::to_string(grid.width), N = std::to_string(chunks);
   // GLSL ES 1.00 writes more than gl_FragData[0] through GL_EXT_draw_buffers: in the harness's
   // own fragment shader of a vertex-stage batch only. (In the fragment stage, gl_FragData is the
   // kernel's output, mediump in ES 1.00: llvmpipe's fp16 results of ES 1.00 functions, a known
@@ -398,7 +399,7 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
     if (target == pp::Target::es300) k.version = "#version 310 es";  // ES 3.00 has no compute stage
     k.first_chunk = 0;
     k.chunks = batch.out_chunks;
-    const std::string IN = std::to_string(std::max(1, batch.in_chunks)) + "u", OUT = std::to_string(batch.out_chunks) + "u";
+    const std::string IN = std::to_string(chunks) + "u", OUT = std::to_string(batch.out_chunks) + "u";
     w += "layout(local_size_x = " + std::to_string(kComputeGroup) + ") in;\n";
     w += "layout(std430, binding = 0) readonly buffer sb_harness_in_block { vec4 sb_harness_in[]; };\n";
     w += "layout(std430, binding = 1) writeonly buffer sb_harness_out_block { vec4 sb_harness_out[]; };\n";
@@ -438,7 +439,7 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
     return k;
   }
 
-  const int rows = grid.height * std::max(1, batch.in_chunks);
+  const int rows = grid.height * chunks;
   // Chunk c of the sample at pixel (x, y) is texel (x, y * N + c) (staging.hpp): a sample's chunks
   // on adjacent rows, so the fetches of a quad share a tile of softpipe's direct-mapped texture
   // cache (16 tiles of 32 x 32 texels; chunks 128 rows apart, as they were, mapped 4 tiles apart
@@ -449,7 +450,7 @@ KernelText generate(const Batch& batch, const StructTable& structs, pp::Target t
       return "vec4 sb_harness_fetch(int c) {\n    ivec2 p = ivec2(" + texel + ");\n    return texelFetch(sb_harness_in, ivec2(p.x, p.y * " +
              N + " + c), 0);\n}\n";
     return "vec4 sb_harness_fetch(float c) {\n    vec2 p = vec2(" + texel + ".x, (" + texel + ".y - 0.5) * " +
-           flt(std::max(1, batch.in_chunks)) + " + c + 0.5);\n    return " + (vertex ? "texture2DLod" : "texture2D") +
+           flt(chunks) + " + c + 0.5);\n    return " + (vertex ? "texture2DLod" : "texture2D") +
            "(sb_harness_in, p / vec2(" + flt(grid.width) + ", " + flt(rows) + ")" + (vertex ? ", 0.0" : "") + ");\n}\n";
   };
   const std::string fetch_chunk = core ? "sb_harness_fetch(#)" : "sb_harness_fetch(float(#))";

@@ -270,16 +270,10 @@ CLI::Option* Definition::positionals(const std::string& name, std::vector<std::s
 void Definition::arguments(std::vector<std::string>& into) { program_.node(path_).arguments = &into; }
 
 void Definition::subcommand(const std::string& name, const std::string& summary, Define define) {
-  CLI::App* sub = app_.add_subcommand(name, summary);
-  configure(*sub);
-  const std::string path = path_.empty() ? name : path_ + " " + name;
-  Program::Node& n = program_.node(path);
-  n.app = sub;
-  n.path = path;
-  n.summary = summary;
-  program_.node(path_).subcommands.push_back(name);
-  Definition d(program_, *sub, path);
-  program_.node(path).runner = define(d);
+  Program::Node& n = program_.declare(app_, path_, name, summary);
+  Definition d(program_, *n.app, n.path);
+  Runner runner = define(d);
+  program_.node(d.path_).runner = std::move(runner);
 }
 
 // --- Program -----------------------------------------------------------------------------------
@@ -293,16 +287,18 @@ Program::Program() : root_(std::make_unique<CLI::App>("", "shadebook")) {
   // Every command is declared (its name, its summary, its CLI11 App) but its options are defined
   // when it is first needed: a run of one command (a build system's `include` once per file)
   // builds its own definitions, not those of every command (define).
-  for (const Command& c : commands()) {
-    const std::string name(c.name);
-    CLI::App* sub = root_->add_subcommand(name, std::string(c.summary));
-    configure(*sub);
-    Node& n = node(name);
-    n.app = sub;
-    n.summary = c.summary;
-    n.pending = c.define;
-    node("").subcommands.push_back(name);
-  }
+  for (const Command& c : commands()) declare(*root_, "", std::string(c.name), std::string(c.summary)).pending = c.define;
+}
+
+Program::Node& Program::declare(CLI::App& parent, const std::string& parent_path, const std::string& name,
+                                const std::string& summary) {
+  CLI::App* sub = parent.add_subcommand(name, summary);
+  configure(*sub);
+  Node& n = node(parent_path.empty() ? name : parent_path + " " + name);
+  n.app = sub;
+  n.summary = summary;
+  node(parent_path).subcommands.push_back(name);
+  return n;
 }
 
 void Program::define(const std::string& name) {

@@ -195,6 +195,8 @@ class Program {
  private:
   friend class Definition;
   Node& node(const std::string& path);
+  // Declares command `name` under `parent` (its CLI11 App, its node, its summary), options not yet.
+  Node& declare(CLI::App& parent, const std::string& parent_path, const std::string& name, const std::string& summary);
   const Node* find(const std::string& path) const;
   // Defines the options of the top-level command `name` (every command: define_all) if not yet.
   void define(const std::string& name);
