@@ -48,14 +48,15 @@ if(SHADEBOOK_INSTALL)
   install(FILES ${completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME shadebook)
 endif()
 
-# glslang's answers about the library (every file's call graph per target, the built-in functions),
+# glslang's answers about the library (every file's call graph per target, the built-in functions,
+# each public function's export hash per target, for the banner's proof),
 # recorded at build time so that `shadebook export` of library functions asks glslang only for what
 # the record lacks (an entry counts only for the exact text it was made from: tools/export).
 file(GLOB_RECURSE shadebook_library_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/glsl/*.glsl)
 set(export_index ${CMAKE_CURRENT_BINARY_DIR}/export_index.txt)
 add_custom_command(OUTPUT ${export_index}
   COMMAND shadebook export --glsl ${PROJECT_SOURCE_DIR}/glsl --write-index ${export_index}
-  DEPENDS shadebook ${shadebook_library_files}
+  DEPENDS shadebook ${shadebook_library_files} ${PROJECT_SOURCE_DIR}/glsl/README.md
   COMMENT "shadebook export --write-index (glslang's call graphs of the library)")
 add_custom_target(shadebook_export_index ALL DEPENDS ${export_index})
 if(SHADEBOOK_INSTALL)

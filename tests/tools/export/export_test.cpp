@@ -241,6 +241,72 @@ TEST(Export, TheIndexGivesWhatGlslangGives) {
   else ::unsetenv("SHADEBOOK_EXPORT_INDEX");
 }
 
+// The index's closure hashes are of the library it was made from: a copy with the same text uses
+// them (its digest is the same), a copy where one doc comment, one file's name or glsl/README.md's
+// corrections differ has another digest, and its closure hashes are glslang's answers for its own
+// text (the edited function's export hash changes, as it must for the banner to call the old
+// record stale).
+TEST(Export, TheIndexClosuresHoldOnlyForTheLibraryTheyWereMadeFrom) {
+  const char* before = std::getenv("SHADEBOOK_EXPORT_INDEX");
+  const std::string saved = before ? before : "";
+  ::setenv("SHADEBOOK_EXPORT_INDEX", SHADEBOOK_EXPORT_INDEX_FILE, 1);
+  const fs::path tmp = fs::temp_directory_path() / ("sb_export_digest_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  auto copy = [&](const std::string& name) {
+    fs::copy(kGlsl, tmp / name, fs::copy_options::recursive);
+    return (tmp / name).string();
+  };
+  auto open = [](const std::string& root) {
+    std::string err;
+    auto l = ex::Library::open(root, &err);
+    EXPECT_TRUE(l) << err;
+    return l;
+  };
+  auto fn_of = [](const ex::Library& lib, const std::string& sig) -> const ex::LibraryFunction& {
+    for (const auto& f : lib.functions())
+      if (f.signature == sig) return f;
+    ADD_FAILURE() << sig;
+    return lib.functions().front();
+  };
+  auto replace = [](const fs::path& file, const std::string& from, const std::string& to) {
+    std::string text = sbtest::slurp(file);
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(file, std::ios::binary) << text;
+  };
+  const std::string sig = "sb_safeNormalize(vec3,vec3)";
+  const std::string shipped = ex::closure_hash(library(), fn_of(library(), sig), pp::Target::gl330);
+  ASSERT_FALSE(shipped.empty());
+
+  auto same = open(copy("same"));
+  EXPECT_EQ(same->digest(), library().digest());
+  EXPECT_EQ(ex::closure_hash(*same, fn_of(*same, sig), pp::Target::gl330), shipped);
+
+  const std::string edited = copy("edited");
+  replace(edited + "/shadebook/common/safe.glsl", "\nvec3 sb_safeNormalize(vec3 v, vec3 fallback) {",
+          "\n// A doc comment the index never saw.\nvec3 sb_safeNormalize(vec3 v, vec3 fallback) {");
+  auto e = open(edited);
+  EXPECT_NE(e->digest(), library().digest());
+  const std::string through_index = ex::closure_hash(*e, fn_of(*e, sig), pp::Target::gl330);
+  EXPECT_NE(through_index, shipped) << "the index's hash of the old text";
+  ::setenv("SHADEBOOK_EXPORT_INDEX", "none", 1);
+  EXPECT_EQ(ex::closure_hash(*e, fn_of(*e, sig), pp::Target::gl330), through_index);
+  ::setenv("SHADEBOOK_EXPORT_INDEX", SHADEBOOK_EXPORT_INDEX_FILE, 1);
+
+  const std::string readme = copy("readme");
+  std::ofstream(readme + "/README.md", std::ios::app) << "\n";
+  EXPECT_NE(open(readme)->digest(), library().digest());
+  const std::string renamed = copy("renamed");
+  fs::rename(renamed + "/shadebook/interpolation/lerp.glsl", renamed + "/shadebook/interpolation/lerp2.glsl");
+  EXPECT_NE(open(renamed)->digest(), library().digest());
+
+  fs::remove_all(tmp);
+  if (before) ::setenv("SHADEBOOK_EXPORT_INDEX", saved.c_str(), 1);
+  else ::unsetenv("SHADEBOOK_EXPORT_INDEX");
+}
+
 // --- the proof over the whole library -----------------------------------------------------------
 
 // Every public function of the registry (the harness's scan of the library, not a list) exported

@@ -1,5 +1,6 @@
 // tests/tools/io/io_test.cpp: shadebook::io, which include, validate, check and the benchmarks
-// share: depfiles, JSON and HTML/XML text, folders, atomic outputs and whole writes to a pipe.
+// share: depfiles, JSON and HTML/XML text, folders, atomic outputs, whole reads of files and whole
+// writes to a pipe.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -85,6 +86,31 @@ TEST(Files, MakeDirsAndAtomicWriteSayWhatIsInTheWay) {
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(tmp)) ++files;
   EXPECT_EQ(files, 3);  // a, file, out.txt
+  fs::remove_all(tmp);
+}
+
+// read_file gives every byte of a file of any size (one read where fstat's size is right; to the
+// end where it is not, as in /proc), replaces what the string held, and says why it cannot read.
+TEST(Files, ReadFileReadsWholeFilesAndSaysWhyNot) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_io_read_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  for (std::size_t size : {std::size_t{0}, std::size_t{1}, std::size_t{65535}, std::size_t{65536}, std::size_t{200001}}) {
+    std::string bytes(size, '\0');
+    for (std::size_t i = 0; i < size; ++i) bytes[i] = static_cast<char>((i * 131 + 7) & 0xff);
+    std::ofstream(tmp / "f", std::ios::binary) << bytes;
+    std::string got = "what it held";
+    EXPECT_EQ(read_file((tmp / "f").string(), got), "") << size;
+    EXPECT_EQ(got, bytes) << size;
+  }
+  std::string status;
+  EXPECT_EQ(read_file("/proc/self/status", status), "");  // fstat says 0 bytes
+  EXPECT_NE(status.find("Pid:"), std::string::npos);
+  std::string none = "what it held";
+  EXPECT_EQ(read_file((tmp / "missing").string(), none), "No such file or directory");
+  EXPECT_EQ(none, "");
+  EXPECT_EQ(read_file(tmp.string(), none), "Is a directory");
+  EXPECT_EQ(none, "");
   fs::remove_all(tmp);
 }
 

@@ -95,7 +95,13 @@ class Oracle {
   // Flattens text that #includes library files (several roots' files): the export's order.
   Flat flatten_text(const std::string& text);
 
-  // Serialises what the index records for the library (every file, every target it claims).
+  // The hash of `fn`'s export alone for `t` (closure_hash) as the index records it, when the index
+  // was made from exactly this library (its digest) by this build: "" where the function has no
+  // export for `t`; nullopt when the index cannot say.
+  std::optional<std::string> recorded_closure(const LibraryFunction& fn, pp::Target t);
+
+  // Serialises what the index records for the library (every file, every target it claims, and
+  // every public function's closure hash per target), from glslang's answers, never the index's.
   std::string index_text();
 
  private:
@@ -109,6 +115,10 @@ class Oracle {
   std::map<std::size_t, UnitGraph> read_;  // the graphs read from the index, by offset
   std::string index_path_;
   bool index_loaded_ = false;
+  // Where the index's C lines begin when they are of this library (the newline before them); 0
+  // when they are not, -1 not yet known.
+  long closures_ = -1;
+  std::map<std::string, std::map<std::string, std::string>, std::less<>> closure_lines_;  // key -> target -> hash
   const std::string& index();
   bool from_index(const std::string& key, UnitGraph& g);
   pp::Preprocessor& preprocessor(std::optional<pp::Target> t, const Defines& defines);

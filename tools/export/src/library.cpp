@@ -1,15 +1,17 @@
 // The library as export reads it: every file parsed once, every function with its claims, and the
 // corrections to the notes from glsl/README.md.
-#include <fcntl.h>
-#include <unistd.h>
+#include <dirent.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <cctype>
 #include <filesystem>
+#include <functional>
 
 #include "internal.hpp"
+#include "shadebook/io/atomic_file.hpp"
 
 namespace shadebook::exporter {
 
@@ -86,6 +88,42 @@ const std::vector<LibraryFunction>& LibraryFile::functions() const {
   return functions_;
 }
 
+namespace {
+
+// The .glsl files under `dir` (regular files, or links to them; linked folders are not followed,
+// as std::filesystem's walk does not follow them), with whether each is a link. readdir's entry
+// types answer without a stat of each file.
+bool walk(const std::string& dir, std::vector<std::pair<std::string, bool>>& out, std::string& error) {
+  DIR* d = ::opendir(dir.c_str());
+  if (d == nullptr) {
+    error = "cannot read the library folder '" + dir + "': " + std::strerror(errno);
+    return false;
+  }
+  std::vector<std::string> folders;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string_view n = e->d_name;
+    if (n == "." || n == "..") continue;
+    std::string p = dir + "/" + std::string(n);
+    unsigned char type = e->d_type;
+    bool link = type == DT_LNK;
+    if (type == DT_UNKNOWN || link) {
+      struct stat st {};
+      if (type == DT_UNKNOWN && ::lstat(p.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) link = true;
+      if (::stat(p.c_str(), &st) != 0) continue;  // a dangling link
+      type = S_ISDIR(st.st_mode) ? DT_DIR : S_ISREG(st.st_mode) ? DT_REG : DT_UNKNOWN;
+      if (link && type == DT_DIR) continue;
+    }
+    if (type == DT_DIR) folders.push_back(std::move(p));
+    else if (type == DT_REG && n.size() > 5 && n.substr(n.size() - 5) == ".glsl") out.emplace_back(std::move(p), link);
+  }
+  ::closedir(d);
+  for (const auto& f : folders)
+    if (!walk(f, out, error)) return false;
+  return true;
+}
+
+}  // namespace
+
 std::unique_ptr<Library> Library::open(const std::string& glsl_root, std::string* error) {
   std::error_code ec;
   const fs::path root = fs::canonical(glsl_root, ec);
@@ -95,26 +133,22 @@ std::unique_ptr<Library> Library::open(const std::string& glsl_root, std::string
   }
   auto lib = std::unique_ptr<Library>(new Library());
   lib->root_ = root.string();
-  std::vector<std::string> paths;
-  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    const std::string& p = it->path().native();
-    if (p.size() > 5 && p.compare(p.size() - 5, 5, ".glsl") == 0 && it->is_regular_file()) paths.push_back(p);
+  std::vector<std::pair<std::string, bool>> paths;  // path, whether a link
+  std::string why;
+  if (!walk(lib->root_, paths, why)) {
+    if (error) *error = why;
+    return nullptr;
   }
   std::sort(paths.begin(), paths.end());
-  for (const auto& p : paths) {
+  for (const auto& [p, link] : paths) {
     auto f = std::make_unique<LibraryFile>();
     f->path = p;
-    f->name = f->path.substr(lib->root_.size() + 1);  // under the root: the iterator's paths start with it
-    f->canonical = f->path;
-    if (fs::is_symlink(p, ec)) f->canonical = fs::canonical(p, ec).string();
-    const int fd = ::open(f->path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-      if (error) *error = "cannot read '" + f->path + "': " + std::strerror(errno);
+    f->name = f->path.substr(lib->root_.size() + 1);  // under the root: the walk's paths start with it
+    f->canonical = link ? fs::canonical(p, ec).string() : f->path;
+    if (std::string e = io::read_file(f->path, f->text); !e.empty()) {
+      if (error) *error = "cannot read '" + f->path + "': " + e;
       return nullptr;
     }
-    char buf[65536];
-    for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) f->text.append(buf, static_cast<std::size_t>(n));
-    ::close(fd);
     if (f->text.compare(0, 3, "\xEF\xBB\xBF") == 0) f->text.erase(0, 3);
     lib->by_name_[f->name] = f.get();
     lib->by_name_[f->canonical] = f.get();
@@ -159,17 +193,40 @@ const LibraryFunction* Library::function(const LibraryFile* file, std::size_t de
   return nullptr;
 }
 
+const std::string& Library::readme() const {
+  if (!readme_read_) {
+    readme_read_ = true;
+    io::read_file(root_ + "/README.md", readme_);  // none: no corrections
+  }
+  return readme_;
+}
+
+const std::string& Library::digest() const {
+  if (digest_.empty()) {
+    // Each part's length goes in too, so that no two libraries' parts run together the same way.
+    const std::hash<std::string_view> h;
+    std::uint64_t d = 0x9e3779b97f4a7c15ull;
+    auto mix = [&](std::string_view part) {
+      d = (d ^ h(part)) * 0x100000001b3ull;
+      d = (d ^ part.size()) * 0x100000001b3ull;
+    };
+    for (const auto& f : files_) {
+      mix(f->name);
+      mix(f->text);
+    }
+    mix(readme());
+    static const char* hex = "0123456789abcdef";
+    digest_.assign(16, '0');
+    for (int i = 15; i >= 0; --i, d >>= 4) digest_[static_cast<std::size_t>(i)] = hex[d & 0xf];
+  }
+  return digest_;
+}
+
 std::vector<std::string> Library::corrections(const std::string& function) const {
   if (!corrections_read_) {
     corrections_read_ = true;
     // The corrections to the notes: the items "N. **§x.y, what.** ..." of glsl/README.md's section.
-    std::string readme;
-    const int fd = ::open((root_ + "/README.md").c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd >= 0) {
-      char buf[65536];
-      for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) readme.append(buf, static_cast<std::size_t>(n));
-      ::close(fd);
-    }
+    const std::string& readme = this->readme();
     std::size_t at = readme.find("\n## Corrections to the notes");
     std::size_t end = at == std::string::npos ? at : readme.find("\n## ", at + 1);
     const std::string section = at == std::string::npos ? "" : readme.substr(at, end == std::string::npos ? end : end - at);

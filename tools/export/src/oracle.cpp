@@ -8,9 +8,11 @@
 //   F <file> <line> <mangled> <callee>...     a function of that unit (root-relative file, 1-based line)
 //   G <callee>...                             calls outside every function
 //   B <target> <name>...                      glslang's built-in functions for a target
-// An entry is used only for the unit whose text hashes to its key, so a stale index is never
-// wrong, only unused.
-#include <fcntl.h>
+//   L <library digest> <version> <commit>     the library and the program the C lines are of
+//   C <file>|<signature> <target>=<hash>...   a public function's closure hash per target it
+//                                             claims ("-": no export for it), as closure_hash says
+// An entry is used only for the unit whose text hashes to its key, and the C lines only for the
+// library and program whose L line they follow, so a stale index is never wrong, only unused.
 #include <glslang/build_info.h>
 #include <unistd.h>
 
@@ -18,8 +20,6 @@
 #include <filesystem>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "internal.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -33,7 +33,11 @@ std::string glslang_version() {
          std::to_string(GLSLANG_VERSION_PATCH);
 }
 
-std::string header_line() { return "shadebook-export-index 2 " + glslang_version(); }
+std::string header_line() { return "shadebook-export-index 3 " + glslang_version(); }
+
+std::string library_line(const Library& lib) {
+  return "L\t" + lib.digest() + "\t" + std::string(version()) + "\t" + std::string(commit());
+}
 
 std::string exe_dir() {
   char buf[4096];
@@ -87,12 +91,8 @@ const std::string& Oracle::index() {
     candidates = {dir + "/export_index.txt", dir + "/../share/shadebook/export_index.txt"};
   }
   for (const auto& c : candidates) {
-    const int fd = ::open(c.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) continue;
     std::string text;
-    char buf[65536];
-    for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
-    ::close(fd);
+    if (!io::read_file(c, text).empty()) continue;
     if (text.compare(0, header_line().size() + 1, header_line() + "\n") != 0) continue;  // another glslang
     index_ = std::move(text);
     index_path_ = c;
@@ -285,7 +285,46 @@ const std::vector<std::string>& Oracle::builtins(pp::Target t) {
   return builtins_.emplace(t, std::move(names)).first->second;
 }
 
+std::optional<std::string> Oracle::recorded_closure(const LibraryFunction& fn, pp::Target t) {
+  const std::string& ix = index();
+  if (closures_ < 0) {
+    const std::string line = "\n" + library_line(lib_) + "\n";
+    const std::size_t at = ix.find(line);
+    closures_ = at == std::string::npos ? 0 : static_cast<long>(at + line.size() - 1);  // the C lines' newline before
+  }
+  if (closures_ <= 0) return std::nullopt;
+  // This function's C line (one memmem of the lines after L), split once.
+  const std::string key = fn.file->name + "|" + fn.signature;
+  auto it = closure_lines_.find(key);
+  if (it == closure_lines_.end()) {
+    auto& targets = closure_lines_[key];
+    const std::string needle = "\nC\t" + key + "\t";
+    const auto from = static_cast<std::size_t>(closures_);
+    const void* p = ::memmem(ix.data() + from, ix.size() - from, needle.data(), needle.size());
+    if (p != nullptr) {
+      const std::size_t b = static_cast<std::size_t>(static_cast<const char*>(p) - ix.data()) + 1;
+      const std::size_t e = std::min(ix.find('\n', b), ix.size());
+      auto f = fields(std::string_view(ix).substr(b, e - b));
+      for (std::size_t k = 2; k < f.size(); ++k) {
+        const std::size_t eq = f[k].find('=');
+        if (eq == std::string_view::npos) continue;
+        const std::string_view hash = f[k].substr(eq + 1);
+        targets[std::string(f[k].substr(0, eq))] = hash == "-" ? "" : std::string(hash);
+      }
+    }
+    it = closure_lines_.find(key);
+  }
+  auto h = it->second.find(std::string(pp::target_name(t)));
+  if (h == it->second.end()) return std::nullopt;
+  return h->second;
+}
+
 std::string Oracle::index_text() {
+  // glslang's answers, not a previous index's: the program that wrote that one may have differed.
+  index_loaded_ = true;
+  index_.clear();
+  index_path_.clear();
+  closures_ = 0;
   // Each file's call graph per target it claims; the targets whose graphs are the same share a line.
   std::string out = header_line() + "\n";
   for (const auto& f : lib_.files()) {
@@ -299,6 +338,7 @@ std::string Oracle::index_text() {
       const Flat full = flatten_for(*f, t, {});
       if (!full.ok) continue;
       UnitGraph g = graph_of(full, t, validate::Stage::lib, f->name);
+      graphs_.emplace(key_of(plain, t), g);  // for the closures below
       if (!g.compiled) continue;
       std::string body;
       for (const auto& fn : g.functions) {
@@ -320,7 +360,19 @@ std::string Oracle::index_text() {
   }
   for (pp::Target t : pp::all_targets) {
     out += "B\t" + std::string(pp::target_name(t));
-    for (const auto& n : validate::builtin_functions(t)) out += "\t" + n;
+    for (const auto& n : builtins(t)) out += "\t" + n;
+    out += "\n";
+  }
+  // Every public function's export alone per target it claims: what the banner's proof compares
+  // with the proof record, so that an export need not select each function again to know it.
+  out += library_line(lib_) + "\n";
+  for (const auto& fn : lib_.functions()) {
+    if (!fn.is_public) continue;
+    out += "C\t" + fn.file->name + "|" + fn.signature;
+    for (pp::Target t : fn.targets.empty() ? std::vector<pp::Target>(std::begin(pp::all_targets), std::end(pp::all_targets)) : fn.targets) {
+      const std::string h = closure_hash(lib_, fn, t, *this);
+      out += "\t" + std::string(pp::target_name(t)) + "=" + (h.empty() ? "-" : h);
+    }
     out += "\n";
   }
   return out;

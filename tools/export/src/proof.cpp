@@ -4,12 +4,11 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "internal.hpp"
+#include "shadebook/io/atomic_file.hpp"
 
 namespace shadebook::exporter {
 
@@ -39,6 +38,7 @@ Export export_function(const Library& lib, const LibraryFunction& fn, pp::Target
 }
 
 std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target, Oracle& oracle) {
+  if (auto recorded = oracle.recorded_closure(fn, target)) return *recorded;
   Options o;
   o.roots = {fn.signature};
   o.target = target;
@@ -147,34 +147,43 @@ std::optional<ProofRecord> proof_from_json(const std::string& text, std::string*
 }
 
 // What a banner needs of the record: its header and the functions `keys` names. The record
-// proof_to_json writes has one function a line, so those lines are found by their key and parsed
-// alone (a few of a hundred); a record in any other layout, or one where a key is not found that
-// way, is read whole.
+// proof_to_json writes has one function a line, each ending with its key, so those lines are found
+// in one pass over the lines and parsed alone (a few of a hundred); a record in any other layout,
+// or one where a key is not found that way, is read whole.
 std::optional<ProofRecord> proof_for(const std::string& text, const std::vector<std::string>& keys, std::string* error) {
   const std::string marker = "\n \"functions\": [";
   const std::size_t at = text.find(marker);
-  std::optional<ProofRecord> r;
-  if (at != std::string::npos) {
-    json head = json::parse(text.substr(0, at) + "\"functions\": []}", nullptr, false);
-    if (!head.is_discarded() && head.is_object()) {
-      r.emplace();
-      std::map<std::string, std::string> versions;
-      read_header(head, *r, versions);
-      for (const auto& key : keys) {
-        const std::size_t k = text.find("\"key\":" + json(key).dump(), at);
-        if (k == std::string::npos) return proof_from_json(text, error);
-        const std::size_t begin = text.rfind('\n', k) + 1, end = text.find('\n', k);
-        std::string line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-        while (!line.empty() && (line.back() == ',' || line.back() == ' ')) line.pop_back();
-        ProofFunction pf;
-        json f = json::parse(line, nullptr, false);
-        if (f.is_discarded() || !read_function(f, versions, pf) || pf.key != key) return proof_from_json(text, error);
-        r->functions.push_back(std::move(pf));
+  if (at == std::string::npos) return proof_from_json(text, error);
+  json head = json::parse(text.substr(0, at) + "\"functions\": []}", nullptr, false);
+  if (head.is_discarded() || !head.is_object()) return proof_from_json(text, error);
+  ProofRecord r;
+  std::map<std::string, std::string> versions;
+  read_header(head, r, versions);
+  // Each key's line: the one that ends `"key":"<key>"}` (then a comma, but for the last).
+  std::vector<std::string> endings;
+  for (const auto& key : keys) endings.push_back("\"key\":" + json(key).dump() + "}");
+  std::vector<std::string_view> lines(keys.size());
+  std::size_t found = 0;
+  for (std::size_t b = at + marker.size(); b < text.size() && found < keys.size();) {
+    std::size_t e = text.find('\n', b);
+    if (e == std::string::npos) e = text.size();
+    std::string_view line(text.data() + b, e - b);
+    b = e + 1;
+    while (!line.empty() && (line.back() == ',' || line.back() == ' ')) line.remove_suffix(1);
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      if (lines[k].empty() && line.size() >= endings[k].size() &&
+          line.compare(line.size() - endings[k].size(), endings[k].size(), endings[k]) == 0) {
+        lines[k] = line;
+        ++found;
       }
-      return r;
-    }
   }
-  return proof_from_json(text, error);
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    ProofFunction pf;
+    json f = lines[k].empty() ? json() : json::parse(lines[k], nullptr, false);
+    if (f.is_discarded() || !read_function(f, versions, pf) || pf.key != keys[k]) return proof_from_json(text, error);
+    r.functions.push_back(std::move(pf));
+  }
+  return r;
 }
 
 std::string shipped_proof(const std::string& glsl_root) {
@@ -277,14 +286,11 @@ void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& ora
   std::optional<ProofRecord> record;
   std::string path = o.proof.empty() ? shipped_proof(lib.root()) : o.proof == "-" ? "" : o.proof;
   if (!path.empty()) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string err;
+    std::string text, err;
     std::vector<std::string> keys;
     for (const LibraryFunction* fn : s.functions)
       if (fn->is_public) keys.push_back(fn->file->name + "|" + fn->signature);
-    if (in) record = proof_for(ss.str(), keys, &err);
+    if (io::read_file(path, text).empty()) record = proof_for(text, keys, &err);
     if (record) {
       s.proof_record_file = path;
       // The shipped record by its place beside the library; one the user gave as given.

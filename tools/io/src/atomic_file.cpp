@@ -11,6 +11,36 @@
 
 namespace shadebook::io {
 
+std::string read_file(const std::string& path, std::string& data) {
+  data.clear();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::strerror(errno);
+  // A regular file: one read asking a byte more than fstat's size, which ends when it gets the
+  // size (a file that grew since goes on to its end). Anything else: to the read that gives 0.
+  struct stat st {};
+  const bool regular = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+  const std::size_t size = regular ? static_cast<std::size_t>(st.st_size) : 0;
+  std::size_t want = regular ? size + 1 : 65536;
+  std::size_t have = 0;
+  while (true) {
+    data.resize(have + want);
+    const ssize_t n = ::read(fd, data.data() + have, want);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      data.clear();
+      return std::strerror(e);
+    }
+    have += static_cast<std::size_t>(n);
+    if (n == 0 || (regular && have == size && static_cast<std::size_t>(n) < want)) break;
+    want = 65536;
+  }
+  data.resize(have);
+  ::close(fd);
+  return {};
+}
+
 std::string parent_folder(const std::string& path) {
   auto slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";

@@ -94,14 +94,21 @@ class Library {
   // The corrections to the notes (glsl/README.md) that name a function: "§3.2, (3.2.6), the
   // reflection vector (correction 10 in glsl/README.md)".
   std::vector<std::string> corrections(const std::string& function) const;
+  // A digest of everything an export of the library is made from: every file's name and text and
+  // glsl/README.md (its corrections). Only for this build's own records (libstdc++'s std::hash,
+  // which is fast; export_index.txt is made by the same program that reads it), never persisted
+  // beyond them.
+  const std::string& digest() const;
 
  private:
+  const std::string& readme() const;  // glsl/README.md ("" when there is none), read once
   std::string root_;
   std::vector<std::unique_ptr<LibraryFile>> files_;
   std::map<std::string, const LibraryFile*, std::less<>> by_name_;  // root-relative and canonical names
   mutable std::vector<LibraryFunction> functions_;
   mutable bool all_ = false;
-  mutable bool corrections_read_ = false;
+  mutable bool corrections_read_ = false, readme_read_ = false;
+  mutable std::string readme_, digest_;
   mutable std::map<std::string, std::vector<std::string>> corrections_;
   mutable std::map<std::string, std::vector<const LibraryFunction*>, std::less<>> named_;  // functions_named's answers
 };

@@ -1,4 +1,5 @@
-// shadebook/io/atomic_file.hpp: write an output so that a failed run never leaves it half-written.
+// shadebook/io/atomic_file.hpp: write an output so that a failed run never leaves it half-written;
+// read a file whole.
 #pragma once
 
 #include <string>
@@ -27,5 +28,10 @@ std::string parent_folder(const std::string& path);
 // Writes all of `data` to the file descriptor (a pipe between processes), through short writes
 // and EINTR; false when the descriptor fails (a reader that went away).
 bool write_all(int fd, std::string_view data);
+
+// Reads the whole file `path` into `data` (replacing what it held), in as few system calls as its
+// size allows (the tools read many small files, and a system call costs microseconds in a VM).
+// Returns "" or the system's reason ("No such file or directory"); `data` is then empty.
+std::string read_file(const std::string& path, std::string& data);
 
 }  // namespace shadebook::io
