@@ -211,9 +211,10 @@ TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
 }
 
 // The build's index of glslang's answers gives glslang's own answers: every public function's
-// export per target hashes the same through the index with an Oracle of its own, through the
-// index with one Oracle for them all (as --verify-proof and check --export read it: units read
-// before must not stand in for the next), and from glslang asked directly.
+// export per target hashes the same as the index records it (its C lines), selected now through
+// the index (its N and F lines), through the index with one Oracle for them all (as
+// --verify-proof and check --export read it: units read before must not stand in for the next),
+// and from glslang asked directly.
 TEST(Export, TheIndexGivesWhatGlslangGives) {
   const char* before = std::getenv("SHADEBOOK_EXPORT_INDEX");
   const std::string saved = before ? before : "";
@@ -227,8 +228,18 @@ TEST(Export, TheIndexGivesWhatGlslangGives) {
     pf.key = fn.file->name + "|" + fn.signature;
     const std::vector<pp::Target> all(std::begin(pp::all_targets), std::end(pp::all_targets));
     for (pp::Target t : fn.targets.empty() ? all : fn.targets) {
-      pf.hashes[std::string(pp::target_name(t))] = ex::closure_hash(library(), fn, t);
-      EXPECT_FALSE(pf.hashes[std::string(pp::target_name(t))].empty()) << pf.key << " " << pp::target_name(t);
+      const std::string recorded = ex::closure_hash(library(), fn, t);  // the index's C line
+      pf.hashes[std::string(pp::target_name(t))] = recorded;
+      EXPECT_FALSE(recorded.empty()) << pf.key << " " << pp::target_name(t);
+      // The selection made now through the index (its N lines find the function's file, its
+      // graphs the calls) gives the text the index's hash is of.
+      ex::Options o;
+      o.roots = {fn.signature};
+      o.target = t;
+      o.proof = "-";
+      ex::Export e = ex::select(library(), o);
+      EXPECT_TRUE(e.ok) << pf.key << " " << pp::target_name(t);
+      EXPECT_EQ(ex::text_hash(e.selection.closure_text()), recorded) << pf.key << " " << pp::target_name(t);
       ++pairs;
     }
     r.functions.push_back(pf);

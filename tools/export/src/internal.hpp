@@ -99,6 +99,9 @@ class Oracle {
   // was made from exactly this library (its digest) by this build: "" where the function has no
   // export for `t`; nullopt when the index cannot say.
   std::optional<std::string> recorded_closure(const LibraryFunction& fn, pp::Target t);
+  // Library::functions_named, from the index's record of which files define each name when it
+  // was made from exactly this library (then only those files are parsed).
+  std::vector<const LibraryFunction*> functions_named(std::string_view name);
 
   // Serialises what the index records for the library (every file, every target it claims, and
   // every public function's closure hash per target), from glslang's answers, never the index's.
@@ -115,10 +118,12 @@ class Oracle {
   std::map<std::size_t, UnitGraph> read_;  // the graphs read from the index, by offset
   std::string index_path_;
   bool index_loaded_ = false;
-  // Where the index's C lines begin when they are of this library (the newline before them); 0
-  // when they are not, -1 not yet known.
-  long closures_ = -1;
-  std::map<std::string, std::map<std::string, std::string>, std::less<>> closure_lines_;  // key -> target -> hash
+  // Where the index's lines of this library (C, N) begin: the newline before them; 0 when the
+  // index has none of this library, -1 not yet known.
+  long library_section_ = -1;
+  bool library_known();
+  // The fields of the line "<tag>\t<name>\t..." of that section (none: empty).
+  std::vector<std::string_view> library_fields(char tag, std::string_view name);
   const std::string& index();
   bool from_index(const std::string& key, UnitGraph& g);
   pp::Preprocessor& preprocessor(std::optional<pp::Target> t, const Defines& defines);
@@ -141,8 +146,9 @@ std::string hlsl_translate(const Selection& s, const std::string& shader_model, 
 Export select_only(const Library& lib, const Options& o, Oracle& oracle);
 // The banner's proof of every exported public function, from the record Options::proof names.
 void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& oracle);
-// The proof record's header and the functions `keys` names (all of it where that is not quicker).
-std::optional<ProofRecord> proof_for(const std::string& text, const std::vector<std::string>& keys, std::string* error);
+// The header of the proof record at `path` and the functions `keys` names (all of it where that
+// is not quicker); nullopt with `error` when it cannot be read or is not a record.
+std::optional<ProofRecord> proof_for(const std::string& path, const std::vector<std::string>& keys, std::string* error);
 // closure_hash with an oracle already at hand.
 std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target, Oracle& oracle);
 

@@ -8,11 +8,12 @@
 //   F <file> <line> <mangled> <callee>...     a function of that unit (root-relative file, 1-based line)
 //   G <callee>...                             calls outside every function
 //   B <target> <name>...                      glslang's built-in functions for a target
-//   L <library digest> <version> <commit>     the library and the program the C lines are of
-//   C <file>|<signature> <target>=<hash>...   a public function's closure hash per target it
-//                                             claims ("-": no export for it), as closure_hash says
-// An entry is used only for the unit whose text hashes to its key, and the C lines only for the
-// library and program whose L line they follow, so a stale index is never wrong, only unused.
+//   L <library digest> <version> <commit>     the library and the program the C and N lines are of
+//   C <file>|<signature> <hash>=<target>,...  a public function's closure hash for the targets it
+//                                             claims ("-": no export for them), as closure_hash says
+//   N <name> <file>...                        the files that define a function of that name
+// An entry is used only for the unit whose text hashes to its key, and the C and N lines only for
+// the library and program whose L line they follow, so a stale index is never wrong, only unused.
 #include <glslang/build_info.h>
 #include <unistd.h>
 
@@ -285,38 +286,54 @@ const std::vector<std::string>& Oracle::builtins(pp::Target t) {
   return builtins_.emplace(t, std::move(names)).first->second;
 }
 
-std::optional<std::string> Oracle::recorded_closure(const LibraryFunction& fn, pp::Target t) {
-  const std::string& ix = index();
-  if (closures_ < 0) {
+bool Oracle::library_known() {
+  if (library_section_ < 0) {
+    const std::string& ix = index();
     const std::string line = "\n" + library_line(lib_) + "\n";
     const std::size_t at = ix.find(line);
-    closures_ = at == std::string::npos ? 0 : static_cast<long>(at + line.size() - 1);  // the C lines' newline before
+    library_section_ = at == std::string::npos ? 0 : static_cast<long>(at + line.size() - 1);
   }
-  if (closures_ <= 0) return std::nullopt;
-  // This function's C line (one memmem of the lines after L), split once.
-  const std::string key = fn.file->name + "|" + fn.signature;
-  auto it = closure_lines_.find(key);
-  if (it == closure_lines_.end()) {
-    auto& targets = closure_lines_[key];
-    const std::string needle = "\nC\t" + key + "\t";
-    const auto from = static_cast<std::size_t>(closures_);
-    const void* p = ::memmem(ix.data() + from, ix.size() - from, needle.data(), needle.size());
-    if (p != nullptr) {
-      const std::size_t b = static_cast<std::size_t>(static_cast<const char*>(p) - ix.data()) + 1;
-      const std::size_t e = std::min(ix.find('\n', b), ix.size());
-      auto f = fields(std::string_view(ix).substr(b, e - b));
-      for (std::size_t k = 2; k < f.size(); ++k) {
-        const std::size_t eq = f[k].find('=');
-        if (eq == std::string_view::npos) continue;
-        const std::string_view hash = f[k].substr(eq + 1);
-        targets[std::string(f[k].substr(0, eq))] = hash == "-" ? "" : std::string(hash);
-      }
+  return library_section_ > 0;
+}
+
+std::vector<std::string_view> Oracle::library_fields(char tag, std::string_view name) {
+  if (!library_known()) return {};
+  const std::string& ix = index();
+  const std::string needle = "\n" + std::string(1, tag) + "\t" + std::string(name) + "\t";
+  const auto from = static_cast<std::size_t>(library_section_);
+  const void* p = ::memmem(ix.data() + from, ix.size() - from, needle.data(), needle.size());
+  if (p == nullptr) return {};
+  const std::size_t b = static_cast<std::size_t>(static_cast<const char*>(p) - ix.data()) + 1;
+  const std::size_t e = std::min(ix.find('\n', b), ix.size());
+  return fields(std::string_view(ix).substr(b, e - b));
+}
+
+std::optional<std::string> Oracle::recorded_closure(const LibraryFunction& fn, pp::Target t) {
+  if (!library_known()) return std::nullopt;
+  // "C <key> <hash>=<target>,<target>... ...": the targets with one text share a field.
+  const std::string_view tn = pp::target_name(t);
+  for (const auto& f : library_fields('C', fn.file->name + "|" + fn.signature)) {
+    const std::size_t eq = f.find('=');
+    if (eq == std::string_view::npos) continue;
+    for (std::string_view ts = f.substr(eq + 1); !ts.empty();) {
+      const std::size_t comma = std::min(ts.find(','), ts.size());
+      if (ts.substr(0, comma) == tn) return f.substr(0, eq) == "-" ? std::string() : std::string(f.substr(0, eq));
+      ts.remove_prefix(std::min(comma + 1, ts.size()));
     }
-    it = closure_lines_.find(key);
   }
-  auto h = it->second.find(std::string(pp::target_name(t)));
-  if (h == it->second.end()) return std::nullopt;
-  return h->second;
+  return std::nullopt;
+}
+
+std::vector<const LibraryFunction*> Oracle::functions_named(std::string_view name) {
+  if (!library_known()) return lib_.functions_named(name);
+  // "N <name> <file>...": the files that define a function of that name; none such, no line.
+  std::vector<const LibraryFunction*> out;
+  const auto f = library_fields('N', name);
+  for (std::size_t k = 2; k < f.size(); ++k)
+    if (const LibraryFile* file = lib_.file(f[k]))
+      for (const auto& fn : file->functions())
+        if (fn.name == name) out.push_back(&fn);
+  return out;
 }
 
 std::string Oracle::index_text() {
@@ -324,7 +341,7 @@ std::string Oracle::index_text() {
   index_loaded_ = true;
   index_.clear();
   index_path_.clear();
-  closures_ = 0;
+  library_section_ = 0;
   // Each file's call graph per target it claims; the targets whose graphs are the same share a line.
   std::string out = header_line() + "\n";
   for (const auto& f : lib_.files()) {
@@ -366,13 +383,26 @@ std::string Oracle::index_text() {
   // Every public function's export alone per target it claims: what the banner's proof compares
   // with the proof record, so that an export need not select each function again to know it.
   out += library_line(lib_) + "\n";
+  std::map<std::string, std::vector<std::string>> defined;  // function name -> the files defining one
   for (const auto& fn : lib_.functions()) {
+    auto& files = defined[fn.name];
+    if (std::find(files.begin(), files.end(), fn.file->name) == files.end()) files.push_back(fn.file->name);
     if (!fn.is_public) continue;
-    out += "C\t" + fn.file->name + "|" + fn.signature;
+    std::vector<std::pair<std::string, std::string>> by_hash;  // hash ("-": none), its targets
     for (pp::Target t : fn.targets.empty() ? std::vector<pp::Target>(std::begin(pp::all_targets), std::end(pp::all_targets)) : fn.targets) {
-      const std::string h = closure_hash(lib_, fn, t, *this);
-      out += "\t" + std::string(pp::target_name(t)) + "=" + (h.empty() ? "-" : h);
+      std::string h = closure_hash(lib_, fn, t, *this);
+      if (h.empty()) h = "-";
+      auto same = std::find_if(by_hash.begin(), by_hash.end(), [&](const auto& b) { return b.first == h; });
+      if (same == by_hash.end()) by_hash.push_back({h, std::string(pp::target_name(t))});
+      else same->second += "," + std::string(pp::target_name(t));
     }
+    out += "C\t" + fn.file->name + "|" + fn.signature;
+    for (const auto& [h, ts] : by_hash) out += "\t" + h + "=" + ts;
+    out += "\n";
+  }
+  for (const auto& [name, files] : defined) {
+    out += "N\t" + name;
+    for (const auto& f : files) out += "\t" + f;
     out += "\n";
   }
   return out;

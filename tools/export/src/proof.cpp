@@ -1,7 +1,11 @@
 // The proof record: what `shadebook check --export` measured for exactly which text, and the
 // banner's proof lines read from it. A function's proof holds only where the record's hash of its
 // export (alone, before renaming, per target) is the hash of its export now.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -146,41 +150,75 @@ std::optional<ProofRecord> proof_from_json(const std::string& text, std::string*
   return r;
 }
 
-// What a banner needs of the record: its header and the functions `keys` names. The record
-// proof_to_json writes has one function a line, each ending with its key, so those lines are found
-// in one pass over the lines and parsed alone (a few of a hundred); a record in any other layout,
-// or one where a key is not found that way, is read whole.
-std::optional<ProofRecord> proof_for(const std::string& text, const std::vector<std::string>& keys, std::string* error) {
-  const std::string marker = "\n \"functions\": [";
-  const std::size_t at = text.find(marker);
-  if (at == std::string::npos) return proof_from_json(text, error);
-  json head = json::parse(text.substr(0, at) + "\"functions\": []}", nullptr, false);
-  if (head.is_discarded() || !head.is_object()) return proof_from_json(text, error);
-  ProofRecord r;
-  std::map<std::string, std::string> versions;
-  read_header(head, r, versions);
-  // Each key's line: the one that ends `"key":"<key>"}` (then a comma, but for the last).
-  std::vector<std::string> endings;
+// What a banner needs of the record at `path`: its header and the functions `keys` names. The
+// record proof_to_json writes has one function a line, each ending with its key, so the file is
+// read in pieces, the header and those lines kept and parsed (a few of a hundred lines, and no copy
+// of the whole: the record is a quarter of a megabyte, and pages cost more than reading here); a
+// record in any other layout, or one where a key is not found that way, is read and parsed whole.
+// nullopt, with `error` set, when it cannot be read or is not a record.
+std::optional<ProofRecord> proof_for(const std::string& path, const std::vector<std::string>& keys, std::string* error) {
+  auto whole = [&]() -> std::optional<ProofRecord> {
+    std::string text;
+    if (std::string e = io::read_file(path, text); !e.empty()) {
+      if (error) *error = e;
+      return std::nullopt;
+    }
+    return proof_from_json(text, error);
+  };
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return whole();
+  // Each key's line is the one that ends `"key":"<key>"}` (then a comma, but for the last).
+  std::vector<std::string> endings, lines(keys.size());
   for (const auto& key : keys) endings.push_back("\"key\":" + json(key).dump() + "}");
-  std::vector<std::string_view> lines(keys.size());
+  std::string head, carry, buf(65536, '\0');
+  bool in_functions = false;
   std::size_t found = 0;
-  for (std::size_t b = at + marker.size(); b < text.size() && found < keys.size();) {
-    std::size_t e = text.find('\n', b);
-    if (e == std::string::npos) e = text.size();
-    std::string_view line(text.data() + b, e - b);
-    b = e + 1;
-    while (!line.empty() && (line.back() == ',' || line.back() == ' ')) line.remove_suffix(1);
+  auto line = [&](std::string_view l) {
+    if (!in_functions) {
+      if (l == " \"functions\": [") in_functions = true;
+      else head.append(l).append("\n");
+      return;
+    }
+    while (!l.empty() && (l.back() == ',' || l.back() == ' ' || l.back() == '\r')) l.remove_suffix(1);
     for (std::size_t k = 0; k < keys.size(); ++k)
-      if (lines[k].empty() && line.size() >= endings[k].size() &&
-          line.compare(line.size() - endings[k].size(), endings[k].size(), endings[k]) == 0) {
-        lines[k] = line;
+      if (lines[k].empty() && l.size() >= endings[k].size() &&
+          l.compare(l.size() - endings[k].size(), endings[k].size(), endings[k]) == 0) {
+        lines[k] = std::string(l);
         ++found;
       }
+  };
+  bool failed = false;
+  while (!(in_functions && found == keys.size())) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      failed = n < 0;
+      if (n == 0 && !carry.empty()) line(carry);
+      break;
+    }
+    std::string_view chunk(buf.data(), static_cast<std::size_t>(n));
+    for (std::size_t nl; (nl = chunk.find('\n')) != std::string_view::npos; chunk.remove_prefix(nl + 1)) {
+      if (carry.empty()) {
+        line(chunk.substr(0, nl));
+      } else {
+        carry.append(chunk.substr(0, nl));
+        line(carry);
+        carry.clear();
+      }
+    }
+    carry.append(chunk);
   }
+  ::close(fd);
+  if (failed || !in_functions || found < keys.size()) return whole();
+  json h = json::parse(head + "\"functions\": []}", nullptr, false);
+  if (h.is_discarded() || !h.is_object()) return whole();
+  ProofRecord r;
+  std::map<std::string, std::string> versions;
+  read_header(h, r, versions);
   for (std::size_t k = 0; k < keys.size(); ++k) {
     ProofFunction pf;
-    json f = lines[k].empty() ? json() : json::parse(lines[k], nullptr, false);
-    if (f.is_discarded() || !read_function(f, versions, pf) || pf.key != keys[k]) return proof_from_json(text, error);
+    json f = json::parse(lines[k], nullptr, false);
+    if (f.is_discarded() || !read_function(f, versions, pf) || pf.key != keys[k]) return whole();
     r.functions.push_back(std::move(pf));
   }
   return r;
@@ -286,11 +324,11 @@ void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& ora
   std::optional<ProofRecord> record;
   std::string path = o.proof.empty() ? shipped_proof(lib.root()) : o.proof == "-" ? "" : o.proof;
   if (!path.empty()) {
-    std::string text, err;
+    std::string err;
     std::vector<std::string> keys;
     for (const LibraryFunction* fn : s.functions)
       if (fn->is_public) keys.push_back(fn->file->name + "|" + fn->signature);
-    if (io::read_file(path, text).empty()) record = proof_for(text, keys, &err);
+    record = proof_for(path, keys, &err);
     if (record) {
       s.proof_record_file = path;
       // The shipped record by its place beside the library; one the user gave as given.

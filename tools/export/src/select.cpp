@@ -201,7 +201,7 @@ class Selector {
       if (r.find('(') != std::string::npos) {
         const std::string want = no_spaces(r);
         const std::string name = want.substr(0, want.find('('));
-        std::vector<const LibraryFunction*> named = lib_.functions_named(name);
+        std::vector<const LibraryFunction*> named = oracle_.functions_named(name);
         if (named.empty()) {
           ok = unknown(name);
           continue;
@@ -244,7 +244,7 @@ class Selector {
         if (roots_.size() == before) ok = fail("'" + r + "' matches no public function or struct of the library");
       } else {
         std::size_t before = roots_.size();
-        for (const LibraryFunction* fn : lib_.functions_named(r)) add_root({fn->file, fn->decl});
+        for (const LibraryFunction* fn : oracle_.functions_named(r)) add_root({fn->file, fn->decl});
         if (roots_.size() == before)
           for (const auto& f : lib_.files())
             for (std::size_t d = 0; f->text.find(r) != std::string::npos && d < f->unit().decls.size(); ++d) {
