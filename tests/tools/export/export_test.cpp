@@ -165,6 +165,88 @@ TEST(Export, TheBannerSaysWhereItCameFromAndWhatWasMeasured) {
   EXPECT_THAT(unwrapped(e.text), HasSubstr("sb_halfway(vec3,vec3): not measured (no proof record)"));
 }
 
+// What the banner reads of a record (proof_for: its header and a few functions' lines, read
+// without a JSON parser where they have proof_to_json's layout) is what the JSON parser reads of
+// the whole: for every function of the shipped record, for a record whose key and cells need
+// escapes or are not ASCII, for the same record laid out otherwise (pretty-printed), and for keys
+// it lacks (left out, not an error); a file that is not a record is one.
+TEST(Export, TheBannersReadingOfARecordIsTheJsonParsersReading) {
+  auto same = [](const ex::ProofRecord& a, const ex::ProofRecord& b, const std::string& what) {
+    EXPECT_EQ(a.shadebook, b.shadebook) << what;
+    EXPECT_EQ(a.command, b.command) << what;
+    EXPECT_EQ(a.seed, b.seed) << what;
+    EXPECT_EQ(a.samples, b.samples) << what;
+    EXPECT_EQ(a.prefix, b.prefix) << what;
+    ASSERT_EQ(a.functions.size(), b.functions.size()) << what;
+    for (std::size_t i = 0; i < a.functions.size(); ++i) {
+      const auto &fa = a.functions[i], &fb = b.functions[i];
+      EXPECT_EQ(fa.key, fb.key) << what;
+      EXPECT_EQ(fa.hashes, fb.hashes) << what << " " << fa.key;
+      ASSERT_EQ(fa.cells.size(), fb.cells.size()) << what << " " << fa.key;
+      for (std::size_t c = 0; c < fa.cells.size(); ++c) {
+        EXPECT_EQ(fa.cells[c].config, fb.cells[c].config);
+        EXPECT_EQ(fa.cells[c].target, fb.cells[c].target);
+        EXPECT_EQ(fa.cells[c].stage, fb.cells[c].stage);
+        EXPECT_EQ(fa.cells[c].status, fb.cells[c].status);
+        EXPECT_EQ(fa.cells[c].budget_ratio, fb.cells[c].budget_ratio);
+        EXPECT_EQ(fa.cells[c].gl_version, fb.cells[c].gl_version) << what << " " << fa.key << " cell " << c;
+      }
+    }
+  };
+  auto parsed = [](const std::string& path) {
+    std::string err;
+    auto r = ex::proof_from_json(sbtest::slurp(path), &err);
+    EXPECT_TRUE(r) << err;
+    return r ? *r : ex::ProofRecord{};
+  };
+  auto keys_of = [](const ex::ProofRecord& r) {
+    std::vector<std::string> k;
+    for (const auto& f : r.functions) k.push_back(f.key);
+    return k;
+  };
+  const std::string shipped = ex::shipped_proof(kGlsl);
+  ASSERT_FALSE(shipped.empty());
+  const ex::ProofRecord whole = parsed(shipped);
+  ASSERT_GE(whole.functions.size(), 100u);
+  std::string err;
+  auto all = ex::proof_for(shipped, keys_of(whole), &err);
+  ASSERT_TRUE(all) << err;
+  same(*all, whole, "the shipped record");
+  // Keys in another order, one it lacks.
+  auto some = ex::proof_for(shipped, {whole.functions[7].key, "nowhere.glsl|sb_none()", whole.functions[2].key}, &err);
+  ASSERT_TRUE(some) << err;
+  ex::ProofRecord expected = whole;
+  expected.functions = {whole.functions[7], whole.functions[2]};
+  same(*some, expected, "two keys and one the record lacks");
+
+  sbtest::Scratch s("proof_for");
+  ex::ProofRecord odd = whole;
+  odd.functions.resize(3);
+  odd.functions[1].key = "shadebook/\"odd\".glsl|sb_f(float)";
+  odd.functions[2].cells[0].config = "egl/llvmpipe\u00e9";
+  odd.functions[2].cells[0].gl_version = "";
+  const std::string odd_path = (s.dir / "odd.json").string();
+  std::ofstream(odd_path, std::ios::binary) << ex::proof_to_json(odd);
+  auto odd_read = ex::proof_for(odd_path, keys_of(odd), &err);
+  ASSERT_TRUE(odd_read) << err;
+  same(*odd_read, parsed(odd_path), "escapes and UTF-8");
+  EXPECT_EQ(odd_read->functions[1].key, "shadebook/\"odd\".glsl|sb_f(float)");
+
+  const std::string pretty = (s.dir / "pretty.json").string();
+  std::ofstream(pretty, std::ios::binary) << nlohmann::json::parse(ex::proof_to_json(odd)).dump(2);
+  auto pretty_read = ex::proof_for(pretty, keys_of(odd), &err);
+  ASSERT_TRUE(pretty_read) << err;
+  same(*pretty_read, parsed(odd_path), "pretty-printed");
+
+  const std::string not_one = (s.dir / "not.json").string();
+  std::ofstream(not_one) << "[1, 2]\n";
+  err.clear();
+  EXPECT_FALSE(ex::proof_for(not_one, {"a|b()"}, &err));
+  EXPECT_THAT(err, HasSubstr("not a proof record"));
+  EXPECT_FALSE(ex::proof_for((s.dir / "missing.json").string(), {"a|b()"}, &err));
+  EXPECT_EQ(err, "No such file or directory");
+}
+
 // A record proves exactly the text it hashed: a record for another text proves nothing.
 TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
   sbtest::Scratch s("export_proof");

@@ -146,9 +146,6 @@ std::string hlsl_translate(const Selection& s, const std::string& shader_model, 
 Export select_only(const Library& lib, const Options& o, Oracle& oracle);
 // The banner's proof of every exported public function, from the record Options::proof names.
 void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& oracle);
-// The header of the proof record at `path` and the functions `keys` names (all of it where that
-// is not quicker); nullopt with `error` when it cannot be read or is not a record.
-std::optional<ProofRecord> proof_for(const std::string& path, const std::vector<std::string>& keys, std::string* error);
 // closure_hash with an oracle already at hand.
 std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target, Oracle& oracle);
 

@@ -132,6 +132,60 @@ bool read_function(const json& f, const std::map<std::string, std::string>& vers
   return true;
 }
 
+// A function's line as proof_to_json writes it, read without a JSON parser:
+//   {"cells":["CELL",...],"hashes":{"TARGET":"HASH",...},"key":"KEY"}
+// nlohmann's DOM takes a sixth of a millisecond a line here, where one function's export costs a
+// few. Strings with an escape, a control character or a byte outside ASCII, another order or
+// other fields: false, and the caller reads the line as JSON.
+bool read_function_line(std::string_view l, const std::map<std::string, std::string>& versions, ProofFunction& pf) {
+  auto take = [&](std::string_view lit) {
+    if (l.substr(0, lit.size()) != lit) return false;
+    l.remove_prefix(lit.size());
+    return true;
+  };
+  auto str = [&](std::string_view& out) {
+    if (l.empty() || l[0] != '"') return false;
+    std::size_t e = 1;
+    for (; e < l.size() && l[e] != '"'; ++e) {
+      const auto c = static_cast<unsigned char>(l[e]);
+      if (c == '\\' || c < 0x20 || c >= 0x80) return false;
+    }
+    if (e == l.size()) return false;
+    out = l.substr(1, e - 1);
+    l.remove_prefix(e + 1);
+    return true;
+  };
+  ProofFunction f;
+  std::string where;
+  if (!take("{\"cells\":[")) return false;
+  if (!take("]")) {
+    do {
+      std::string_view c;
+      ProofCell pc;
+      if (!str(c)) return false;
+      if (!parse_cell(c, pc)) continue;
+      where.assign(pc.config).append(" ").append(pc.target);
+      if (auto v = versions.find(where); v != versions.end()) pc.gl_version = v->second;
+      f.cells.push_back(std::move(pc));
+    } while (take(","));
+    if (!take("]")) return false;
+  }
+  if (!take(",\"hashes\":{")) return false;
+  if (!take("}")) {
+    do {
+      std::string_view k, v;
+      if (!str(k) || !take(":") || !str(v)) return false;
+      f.hashes[std::string(k)] = std::string(v);
+    } while (take(","));
+    if (!take("}")) return false;
+  }
+  std::string_view key;
+  if (!take(",\"key\":") || !str(key) || !take("}") || !l.empty()) return false;
+  f.key = std::string(key);
+  pf = std::move(f);
+  return true;
+}
+
 }  // namespace
 
 std::optional<ProofRecord> proof_from_json(const std::string& text, std::string* error) {
@@ -150,12 +204,11 @@ std::optional<ProofRecord> proof_from_json(const std::string& text, std::string*
   return r;
 }
 
-// What a banner needs of the record at `path`: its header and the functions `keys` names. The
-// record proof_to_json writes has one function a line, each ending with its key, so the file is
-// read in pieces, the header and those lines kept and parsed (a few of a hundred lines, and no copy
-// of the whole: the record is a quarter of a megabyte, and pages cost more than reading here); a
-// record in any other layout, or one where a key is not found that way, is read and parsed whole.
-// nullopt, with `error` set, when it cannot be read or is not a record.
+// The record proof_to_json writes has one function a line, each ending with its key, so the file
+// is read in pieces, the header and the keys' lines kept and parsed (a few of a hundred lines, and
+// no copy of the whole: the record is a quarter of a megabyte, and pages cost more than reading
+// here); a record in any other layout, or one where a key is not found that way, is read and
+// parsed whole.
 std::optional<ProofRecord> proof_for(const std::string& path, const std::vector<std::string>& keys, std::string* error) {
   auto whole = [&]() -> std::optional<ProofRecord> {
     std::string text;
@@ -163,7 +216,18 @@ std::optional<ProofRecord> proof_for(const std::string& path, const std::vector<
       if (error) *error = e;
       return std::nullopt;
     }
-    return proof_from_json(text, error);
+    auto r = proof_from_json(text, error);
+    if (r) {
+      std::vector<ProofFunction> kept;
+      for (const auto& k : keys)
+        for (auto& f : r->functions)
+          if (f.key == k) {
+            kept.push_back(std::move(f));
+            break;
+          }
+      r->functions = std::move(kept);
+    }
+    return r;
   };
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return whole();
@@ -180,6 +244,7 @@ std::optional<ProofRecord> proof_for(const std::string& path, const std::vector<
       return;
     }
     while (!l.empty() && (l.back() == ',' || l.back() == ' ' || l.back() == '\r')) l.remove_suffix(1);
+    while (!l.empty() && l.front() == ' ') l.remove_prefix(1);
     for (std::size_t k = 0; k < keys.size(); ++k)
       if (lines[k].empty() && l.size() >= endings[k].size() &&
           l.compare(l.size() - endings[k].size(), endings[k].size(), endings[k]) == 0) {
@@ -217,8 +282,11 @@ std::optional<ProofRecord> proof_for(const std::string& path, const std::vector<
   read_header(h, r, versions);
   for (std::size_t k = 0; k < keys.size(); ++k) {
     ProofFunction pf;
-    json f = json::parse(lines[k], nullptr, false);
-    if (f.is_discarded() || !read_function(f, versions, pf) || pf.key != keys[k]) return whole();
+    if (!read_function_line(lines[k], versions, pf)) {
+      json f = json::parse(lines[k], nullptr, false);
+      if (f.is_discarded() || !read_function(f, versions, pf)) return whole();
+    }
+    if (pf.key != keys[k]) return whole();
     r.functions.push_back(std::move(pf));
   }
   return r;

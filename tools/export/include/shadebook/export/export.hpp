@@ -268,6 +268,11 @@ struct ProofRecord {
 };
 std::string proof_to_json(const ProofRecord& r);
 std::optional<ProofRecord> proof_from_json(const std::string& text, std::string* error);
+// What a banner reads of the record at `path`: its header and those of the functions `keys` names
+// that it holds (in the keys' order), as proof_from_json reads them, without parsing the rest
+// where the record has proof_to_json's layout. nullopt, with `error`, when it cannot be read or
+// is not a record.
+std::optional<ProofRecord> proof_for(const std::string& path, const std::vector<std::string>& keys, std::string* error);
 // The record shipped beside the library: <glsl>/../harness/export_proof.json (source tree) or
 // <glsl>/../export_proof.json (installed); "" when there is none.
 std::string shipped_proof(const std::string& glsl_root);
