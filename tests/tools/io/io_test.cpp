@@ -114,6 +114,31 @@ TEST(Files, ReadFileReadsWholeFilesAndSaysWhyNot) {
   fs::remove_all(tmp);
 }
 
+// MappedFile shows a file's bytes as they are (empty files too), lets go of what it held when it
+// opens another or is moved from, and says why it cannot map.
+TEST(Files, MappedFileShowsTheWholeFileAndSaysWhyNot) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_io_map_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  std::string bytes(100000, '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>((i * 31 + 3) & 0xff);
+  std::ofstream(tmp / "big", std::ios::binary) << bytes;
+  std::ofstream(tmp / "empty", std::ios::binary);
+  MappedFile m;
+  EXPECT_EQ(m.text(), "");
+  EXPECT_EQ(m.open((tmp / "big").string()), "");
+  EXPECT_EQ(m.text(), bytes);
+  MappedFile moved = std::move(m);
+  EXPECT_EQ(m.text(), "");
+  EXPECT_EQ(moved.text(), bytes);
+  EXPECT_EQ(moved.open((tmp / "empty").string()), "");
+  EXPECT_EQ(moved.text(), "");
+  EXPECT_EQ(moved.open((tmp / "missing").string()), "No such file or directory");
+  EXPECT_EQ(moved.text(), "");
+  EXPECT_EQ(moved.open(tmp.string()), "Is a directory");
+  fs::remove_all(tmp);
+}
+
 // What `body` writes on stderr (fd 2 sent to a file meanwhile).
 template <class F>
 std::string stderr_of(const fs::path& file, F&& body) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "shadebook/export/export.hpp"
+#include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
 #include "shadebook/validate/validate.hpp"
 #include "shadebook_build_info.hpp"
@@ -114,7 +115,7 @@ class Oracle {
   std::map<std::string, Flat> flats_;                                       // by file and defines
   std::map<std::string, UnitGraph> graphs_;                                 // by key
   std::map<pp::Target, std::vector<std::string>> builtins_;
-  std::string index_;                                    // the index file's text, loaded on first use
+  io::MappedFile index_;                                 // the index file, mapped on first use
   std::map<std::size_t, UnitGraph> read_;  // the graphs read from the index, by offset
   std::string index_path_;
   bool index_loaded_ = false;
@@ -124,7 +125,7 @@ class Oracle {
   bool library_known();
   // The fields of the line "<tag>\t<name>\t..." of that section (none: empty).
   std::vector<std::string_view> library_fields(char tag, std::string_view name);
-  const std::string& index();
+  std::string_view index();
   bool from_index(const std::string& key, UnitGraph& g);
   pp::Preprocessor& preprocessor(std::optional<pp::Target> t, const Defines& defines);
   static std::string key_of(const Flat& flat, pp::Target t);

@@ -80,26 +80,27 @@ pp::ReadResult LibraryHost::read(const std::string& canonical) {
 
 Oracle::Oracle(const Library& lib) : lib_(lib), host_(lib) {}
 
-const std::string& Oracle::index() {
-  if (index_loaded_) return index_;
+std::string_view Oracle::index() {
+  if (index_loaded_) return index_.text();
   index_loaded_ = true;
   std::vector<std::string> candidates;
   if (const char* env = std::getenv("SHADEBOOK_EXPORT_INDEX")) {
-    if (std::string(env) == "none") return index_;
+    if (std::string(env) == "none") return index_.text();
     candidates.push_back(env);
   } else {
     const std::string dir = exe_dir();
     candidates = {dir + "/export_index.txt", dir + "/../share/shadebook/export_index.txt"};
   }
+  // Mapped, not read: the build writes it by rename (io::atomic_write), and it is 90 KB.
   for (const auto& c : candidates) {
-    std::string text;
-    if (!io::read_file(c, text).empty()) continue;
-    if (text.compare(0, header_line().size() + 1, header_line() + "\n") != 0) continue;  // another glslang
-    index_ = std::move(text);
+    io::MappedFile m;
+    if (!m.open(c).empty()) continue;
+    if (m.text().compare(0, header_line().size() + 1, header_line() + "\n") != 0) continue;  // another glslang
+    index_ = std::move(m);
     index_path_ = c;
     break;
   }
-  return index_;
+  return index_.text();
 }
 
 std::string Oracle::key_of(const Flat& flat, pp::Target t) {
@@ -108,7 +109,7 @@ std::string Oracle::key_of(const Flat& flat, pp::Target t) {
 }
 
 bool Oracle::from_index(const std::string& key, UnitGraph& g) {
-  const std::string& ix = index();
+  const std::string_view ix = index();
   // The key on a "U" line: "\t<key>" followed by a tab or the line's end.
   std::size_t i = std::string::npos;
   const std::string needle = "\t" + key;
@@ -273,7 +274,7 @@ const std::vector<std::string>& Oracle::builtins(pp::Target t) {
   auto it = builtins_.find(t);
   if (it != builtins_.end()) return it->second;
   std::vector<std::string> names;
-  const std::string& ix = index();
+  const std::string_view ix = index();
   const std::string needle = "\nB\t" + std::string(pp::target_name(t)) + "\t";
   std::size_t at = ix.empty() ? std::string::npos : ix.find(needle);
   if (at != std::string::npos) {
@@ -288,17 +289,17 @@ const std::vector<std::string>& Oracle::builtins(pp::Target t) {
 
 bool Oracle::library_known() {
   if (library_section_ < 0) {
-    const std::string& ix = index();
+    const std::string_view ix = index();
     const std::string line = "\n" + library_line(lib_) + "\n";
-    const std::size_t at = ix.find(line);
-    library_section_ = at == std::string::npos ? 0 : static_cast<long>(at + line.size() - 1);
+    const void* p = ix.empty() ? nullptr : ::memmem(ix.data(), ix.size(), line.data(), line.size());
+    library_section_ = p == nullptr ? 0 : static_cast<long>(static_cast<const char*>(p) - ix.data()) + static_cast<long>(line.size()) - 1;
   }
   return library_section_ > 0;
 }
 
 std::vector<std::string_view> Oracle::library_fields(char tag, std::string_view name) {
   if (!library_known()) return {};
-  const std::string& ix = index();
+  const std::string_view ix = index();
   const std::string needle = "\n" + std::string(1, tag) + "\t" + std::string(name) + "\t";
   const auto from = static_cast<std::size_t>(library_section_);
   const void* p = ::memmem(ix.data() + from, ix.size() - from, needle.data(), needle.size());
@@ -339,7 +340,7 @@ std::vector<const LibraryFunction*> Oracle::functions_named(std::string_view nam
 std::string Oracle::index_text() {
   // glslang's answers, not a previous index's: the program that wrote that one may have differed.
   index_loaded_ = true;
-  index_.clear();
+  index_ = io::MappedFile();
   index_path_.clear();
   library_section_ = 0;
   // Each file's call graph per target it claims; the targets whose graphs are the same share a line.

@@ -10,16 +10,11 @@ namespace {
 
 // Character classes by table (std::isalnum goes through the locale: measurable on every byte).
 struct Classes {
-  bool start[256] = {};
-  bool ident[256] = {};
   bool digit[256] = {};
   bool space[256] = {};
   constexpr Classes() {
     for (int c = 0; c < 256; ++c) {
-      const bool alpha = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
       digit[c] = c >= '0' && c <= '9';
-      start[c] = alpha;
-      ident[c] = alpha || digit[c];
       space[c] = c == ' ' || c == '\t' || c == '\f' || c == '\v' || c == '\r';
     }
   }
@@ -222,9 +217,6 @@ std::string strip_comments(std::string_view s) {
 }
 
 }  // namespace
-
-bool ident_start(char c) { return kClasses.start[static_cast<unsigned char>(c)]; }
-bool ident_char(char c) { return kClasses.ident[static_cast<unsigned char>(c)]; }
 
 bool is_identifier(std::string_view s) {
   if (s.empty() || !ident_start(s[0])) return false;

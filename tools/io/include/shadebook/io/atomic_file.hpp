@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <cstddef>
 #include <string_view>
 
 namespace shadebook::io {
@@ -33,5 +34,27 @@ bool write_all(int fd, std::string_view data);
 // size allows (the tools read many small files, and a system call costs microseconds in a VM).
 // Returns "" or the system's reason ("No such file or directory"); `data` is then empty.
 std::string read_file(const std::string& path, std::string& data);
+
+// A whole file mapped read-only and populated at once: no copy and no page faults, for the
+// tools' own large files that are only ever replaced by rename (atomic_write), never rewritten in
+// place (a mapped file truncated under its reader faults it). Empty when not open.
+class MappedFile {
+ public:
+  MappedFile() = default;
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  MappedFile(MappedFile&& o) noexcept;
+  MappedFile& operator=(MappedFile&& o) noexcept;
+  ~MappedFile();
+  // Maps `path` (what was mapped before is let go); "" or the system's reason.
+  std::string open(const std::string& path);
+  std::string_view text() const { return {data_, size_}; }
+
+ private:
+  void release();
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  bool mapped_ = false;
+};
 
 }  // namespace shadebook::io

@@ -38,8 +38,9 @@ namespace shadebook::syntax {
 
 // --- character classes ------------------------------------------------------------------------
 
-bool ident_start(char c);  // [A-Za-z_]
-bool ident_char(char c);   // [A-Za-z0-9_]
+// [A-Za-z_] and [A-Za-z0-9_], inline: every scanner of the tools asks them of every byte.
+inline bool ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+inline bool ident_char(char c) { return ident_start(c) || (c >= '0' && c <= '9'); }
 bool is_identifier(std::string_view s);
 
 // --- lines ------------------------------------------------------------------------------------
