@@ -1,6 +1,7 @@
 // Pieces of the export core shared between its source files (not installed).
 #pragma once
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -113,10 +114,10 @@ class Oracle {
   LibraryHost host_;
   std::map<std::string, std::unique_ptr<pp::Preprocessor>> preprocessors_;  // by target ("" none) and defines
   std::map<std::string, Flat> flats_;                                       // by file and defines
-  std::map<std::string, UnitGraph> graphs_;                                 // by key
+  std::deque<UnitGraph> store_;                                             // every graph, once
+  std::map<std::string, const UnitGraph*> graphs_;                          // by key (targets share)
   std::map<pp::Target, std::vector<std::string>> builtins_;
   io::MappedFile index_;                                 // the index file, mapped on first use
-  std::map<std::size_t, UnitGraph> read_;  // the graphs read from the index, by offset
   std::string index_path_;
   bool index_loaded_ = false;
   // Where the index's lines of this library (C, N) begin: the newline before them; 0 when the
@@ -126,7 +127,9 @@ class Oracle {
   // The fields of the line "<tag>\t<name>\t..." of that section (none: empty).
   std::vector<std::string_view> library_fields(char tag, std::string_view name);
   std::string_view index();
-  bool from_index(const std::string& key, UnitGraph& g);
+  // The graph the index records for `key`, its U line's other keys given the same one; nullptr
+  // when the index has none (or a line it cannot read).
+  const UnitGraph* from_index(const std::string& key);
   pp::Preprocessor& preprocessor(std::optional<pp::Target> t, const Defines& defines);
   static std::string key_of(const Flat& flat, pp::Target t);
   // Maps glslang's functions to declarations through the unit's SourceMap.

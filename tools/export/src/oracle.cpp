@@ -108,10 +108,10 @@ std::string Oracle::key_of(const Flat& flat, pp::Target t) {
   return flat.hash + ":" + std::string(pp::target_name(t));
 }
 
-bool Oracle::from_index(const std::string& key, UnitGraph& g) {
+const UnitGraph* Oracle::from_index(const std::string& key) {
   const std::string_view ix = index();
   // The key on a "U" line: "\t<key>" followed by a tab or the line's end.
-  std::size_t i = std::string::npos;
+  std::size_t i = std::string::npos, u = 0;
   const std::string needle = "\t" + key;
   auto find = [&](std::size_t from) -> std::size_t {
     if (from >= ix.size()) return std::string::npos;
@@ -123,17 +123,13 @@ bool Oracle::from_index(const std::string& key, UnitGraph& g) {
     if (after < ix.size() && ix[after] != '\t' && ix[after] != '\n') continue;
     std::size_t line = ix.rfind('\n', at);
     if (line == std::string::npos || ix.compare(line + 1, 2, "U\t") != 0) continue;
+    u = line + 1;
     i = ix.find('\n', at);
     if (i != std::string::npos) ++i;
     break;
   }
-  if (i == std::string::npos) return false;
-  // Targets with the same graph share the index's lines: read them once.
-  if (auto done = read_.find(i); done != read_.end()) {
-    g = done->second;
-    return true;
-  }
-  const std::size_t start = i;  // where this unit's lines begin: what read_ is keyed by
+  if (i == std::string::npos) return nullptr;
+  UnitGraph g;
   g.compiled = true;
   while (i < ix.size()) {
     std::size_t nl = ix.find('\n', i);
@@ -146,10 +142,10 @@ bool Oracle::from_index(const std::string& key, UnitGraph& g) {
       for (std::size_t k = 1; k < f.size(); ++k) g.global_calls.emplace_back(f[k]);
       continue;
     }
-    if (f.size() < 4) return false;
+    if (f.size() < 4) return nullptr;
     UnitGraph::Fn fn;
     const LibraryFile* file = lib_.file(f[1]);
-    if (file == nullptr) return false;
+    if (file == nullptr) return nullptr;
     const int line_no = std::atoi(std::string(f[2]).c_str());
     bool found = false;
     const auto& decls = file->unit().decls;
@@ -160,14 +156,19 @@ bool Oracle::from_index(const std::string& key, UnitGraph& g) {
         break;
       }
     }
-    if (!found) return false;
+    if (!found) return nullptr;
     fn.mangled = std::string(f[3]);
     fn.name = fn.mangled.substr(0, fn.mangled.find('('));
     for (std::size_t k = 4; k < f.size(); ++k) fn.calls.emplace_back(f[k]);
     g.functions.push_back(std::move(fn));
   }
-  read_.emplace(start, g);
-  return true;
+  // The targets with the same graph share the index's lines, and now this one graph.
+  store_.push_back(std::move(g));
+  const UnitGraph* shared = &store_.back();
+  const std::size_t u_end = std::min(ix.find('\n', u), ix.size());
+  const auto keys = fields(ix.substr(u, u_end - u));
+  for (std::size_t k = 1; k < keys.size(); ++k) graphs_.emplace(std::string(keys[k]), shared);
+  return shared;
 }
 
 pp::Preprocessor& Oracle::preprocessor(std::optional<pp::Target> t, const Defines& defines) {
@@ -257,17 +258,19 @@ const UnitGraph& Oracle::file_graph(const LibraryFile& file, pp::Target t, const
   const Flat& plain = flat(file, defines);
   const std::string key = key_of(plain, t);
   auto it = graphs_.find(key);
-  if (it != graphs_.end()) return it->second;
+  if (it != graphs_.end()) return *it->second;
+  if (plain.ok)
+    if (const UnitGraph* g = from_index(key)) return *g;
   UnitGraph g;
   if (!plain.ok) {
     g.diagnostics = plain.diagnostics;
-  } else if (!from_index(key, g)) {
-    g = UnitGraph{};
+  } else {
     const Flat full = flatten_for(file, t, defines);
     if (!full.ok) g.diagnostics = full.diagnostics;
     else g = graph_of(full, t, validate::Stage::lib, file.name);
   }
-  return graphs_.emplace(key, std::move(g)).first->second;
+  store_.push_back(std::move(g));
+  return *graphs_.emplace(key, &store_.back()).first->second;
 }
 
 const std::vector<std::string>& Oracle::builtins(pp::Target t) {
@@ -356,7 +359,8 @@ std::string Oracle::index_text() {
       const Flat full = flatten_for(*f, t, {});
       if (!full.ok) continue;
       UnitGraph g = graph_of(full, t, validate::Stage::lib, f->name);
-      graphs_.emplace(key_of(plain, t), g);  // for the closures below
+      store_.push_back(g);  // for the closures below
+      graphs_.emplace(key_of(plain, t), &store_.back());
       if (!g.compiled) continue;
       std::string body;
       for (const auto& fn : g.functions) {

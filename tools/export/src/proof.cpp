@@ -158,6 +158,10 @@ bool read_function_line(std::string_view l, const std::map<std::string, std::str
   ProofFunction f;
   std::string where;
   if (!take("{\"cells\":[")) return false;
+  // As many cells as there are strings before "hashes" (growing the vector would copy them all).
+  std::size_t quotes = 0;
+  for (std::size_t k = 0, end = std::min(l.find("],\"hashes\""), l.size()); k < end; ++k) quotes += l[k] == '"';
+  f.cells.reserve(quotes / 2);
   if (!take("]")) {
     do {
       std::string_view c;

@@ -325,6 +325,7 @@ class Selector {
     for (const DeclRef& r : roots_)
       if (std::find(files.begin(), files.end(), r.file) == files.end()) files.push_back(r.file);
     std::vector<pp::Target> compiled_for;
+    std::set<const UnitGraph*> added;  // targets with the same graph share it: its edges once
     for (pp::Target t : targets_) {
       std::set<DeclRef> here;
       for (const LibraryFile* f : files) {
@@ -333,7 +334,7 @@ class Selector {
           for (const auto& d : g.diagnostics) out_.diagnostics.push_back(d);
           return fail(f->name + " does not compile for " + std::string(pp::target_name(t)) + " (shadebook validate says why)");
         }
-        add_graph(g);
+        if (added.insert(&g).second) add_graph(g);
         for (const auto& fn : g.functions)
           if (fn.decl.file) here.insert(fn.decl);
       }
