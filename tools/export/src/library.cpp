@@ -90,16 +90,23 @@ const std::vector<LibraryFunction>& LibraryFile::functions() const {
 
 namespace {
 
+struct Found {
+  std::string path;
+  bool link = false;
+  std::string text;
+};
+
 // The .glsl files under `dir` (regular files, or links to them; linked folders are not followed,
-// as std::filesystem's walk does not follow them), with whether each is a link. readdir's entry
-// types answer without a stat of each file.
-bool walk(const std::string& dir, std::vector<std::pair<std::string, bool>>& out, std::string& error) {
+// as std::filesystem's walk does not follow them), read as they are found: readdir's entry types
+// answer without a stat of each file, and each is opened from its folder (openat).
+bool walk(const std::string& dir, std::vector<Found>& out, std::string& error) {
   DIR* d = ::opendir(dir.c_str());
   if (d == nullptr) {
     error = "cannot read the library folder '" + dir + "': " + std::strerror(errno);
     return false;
   }
   std::vector<std::string> folders;
+  bool ok = true;
   while (const dirent* e = ::readdir(d)) {
     const std::string_view n = e->d_name;
     if (n == "." || n == "..") continue;
@@ -113,10 +120,20 @@ bool walk(const std::string& dir, std::vector<std::pair<std::string, bool>>& out
       type = S_ISDIR(st.st_mode) ? DT_DIR : S_ISREG(st.st_mode) ? DT_REG : DT_UNKNOWN;
       if (link && type == DT_DIR) continue;
     }
-    if (type == DT_DIR) folders.push_back(std::move(p));
-    else if (type == DT_REG && n.size() > 5 && n.substr(n.size() - 5) == ".glsl") out.emplace_back(std::move(p), link);
+    if (type == DT_DIR) {
+      folders.push_back(std::move(p));
+    } else if (type == DT_REG && n.size() > 5 && n.substr(n.size() - 5) == ".glsl") {
+      Found f{std::move(p), link, {}};
+      if (std::string why = io::read_file(std::string(n), f.text, ::dirfd(d)); !why.empty()) {
+        error = "cannot read '" + f.path + "': " + why;
+        ok = false;
+        break;
+      }
+      out.push_back(std::move(f));
+    }
   }
   ::closedir(d);
+  if (!ok) return false;
   for (const auto& f : folders)
     if (!walk(f, out, error)) return false;
   return true;
@@ -133,22 +150,19 @@ std::unique_ptr<Library> Library::open(const std::string& glsl_root, std::string
   }
   auto lib = std::unique_ptr<Library>(new Library());
   lib->root_ = root.string();
-  std::vector<std::pair<std::string, bool>> paths;  // path, whether a link
+  std::vector<Found> found;
   std::string why;
-  if (!walk(lib->root_, paths, why)) {
+  if (!walk(lib->root_, found, why)) {
     if (error) *error = why;
     return nullptr;
   }
-  std::sort(paths.begin(), paths.end());
-  for (const auto& [p, link] : paths) {
+  std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) { return a.path < b.path; });
+  for (auto& x : found) {
     auto f = std::make_unique<LibraryFile>();
-    f->path = p;
+    f->path = std::move(x.path);
     f->name = f->path.substr(lib->root_.size() + 1);  // under the root: the walk's paths start with it
-    f->canonical = link ? fs::canonical(p, ec).string() : f->path;
-    if (std::string e = io::read_file(f->path, f->text); !e.empty()) {
-      if (error) *error = "cannot read '" + f->path + "': " + e;
-      return nullptr;
-    }
+    f->canonical = x.link ? fs::canonical(f->path, ec).string() : f->path;
+    f->text = std::move(x.text);
     if (f->text.compare(0, 3, "\xEF\xBB\xBF") == 0) f->text.erase(0, 3);
     lib->by_name_[f->name] = f.get();
     lib->by_name_[f->canonical] = f.get();

@@ -331,14 +331,15 @@ std::vector<std::string> stale_proofs(const Library& lib, const ProofRecord& r) 
 
 namespace {
 
+// The sets below hold views of the cells' own strings: a banner summarises a few hundred cells.
 std::string mesa_of(const std::vector<const ProofCell*>& cells) {
-  std::set<std::string> versions;
+  std::set<std::string_view> versions;
   for (const auto* c : cells) {
     std::size_t m = c->gl_version.find("Mesa ");
-    if (m != std::string::npos) versions.insert(c->gl_version.substr(m));
+    if (m != std::string::npos) versions.insert(std::string_view(c->gl_version).substr(m));
   }
   std::string s;
-  for (const auto& v : versions) s += (s.empty() ? "" : ", ") + v;
+  for (const auto& v : versions) s.append(s.empty() ? "" : ", ").append(v);
   return s;
 }
 
@@ -353,7 +354,7 @@ std::string ratio(double r) {
 std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRecord& r) {
   std::size_t pass = 0, measured = 0;
   const ProofCell* worst = nullptr;
-  std::set<std::string> configs, stages, targets;
+  std::set<std::string_view> configs, stages, targets;
   std::vector<std::string> other;
   for (const auto* c : cells) {
     if (c->status == "unsupported") continue;
@@ -369,15 +370,15 @@ std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRec
                       (c->status == "error" ? "" : " (" + ratio(c->budget_ratio) + " of the budget)"));
     }
   }
-  auto join = [](const std::set<std::string>& s) {
+  auto join = [](const std::set<std::string_view>& s) {
     std::string o;
-    for (const auto& x : s) o += (o.empty() ? "" : " ") + x;
+    for (const auto& x : s) o.append(o.empty() ? "" : " ").append(x);
     return o;
   };
-  auto in_order = [](const std::set<std::string>& s, std::initializer_list<std::string_view> order) {
+  auto in_order = [](const std::set<std::string_view>& s, std::initializer_list<std::string_view> order) {
     std::string o;
     for (auto x : order)
-      if (s.count(std::string(x))) o += (o.empty() ? "" : " ") + std::string(x);
+      if (s.count(x)) o.append(o.empty() ? "" : " ").append(x);
     return o;
   };
   std::string s = "passed in " + std::to_string(pass) + " of " + std::to_string(measured) + " cells (" +

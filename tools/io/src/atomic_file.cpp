@@ -12,9 +12,11 @@
 
 namespace shadebook::io {
 
-std::string read_file(const std::string& path, std::string& data) {
+static_assert(AT_FDCWD == -100, "read_file's default dir_fd");
+
+std::string read_file(const std::string& path, std::string& data, int dir_fd) {
   data.clear();
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::openat(dir_fd, path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return std::strerror(errno);
   // A regular file: one read asking a byte more than fstat's size, which ends when it gets the
   // size (a file that grew since goes on to its end). Anything else: to the read that gives 0.

@@ -31,9 +31,11 @@ std::string parent_folder(const std::string& path);
 bool write_all(int fd, std::string_view data);
 
 // Reads the whole file `path` into `data` (replacing what it held), in as few system calls as its
-// size allows (the tools read many small files, and a system call costs microseconds in a VM).
-// Returns "" or the system's reason ("No such file or directory"); `data` is then empty.
-std::string read_file(const std::string& path, std::string& data);
+// size allows (the tools read many small files, and a system call costs microseconds in a VM);
+// a relative `path` is taken from the folder open as `dir_fd` when one is given (openat: no walk
+// of the folders above it). Returns "" or the system's reason ("No such file or directory");
+// `data` is then empty.
+std::string read_file(const std::string& path, std::string& data, int dir_fd = -100 /* AT_FDCWD */);
 
 // A whole file mapped read-only and populated at once: no copy and no page faults, for the
 // tools' own large files that are only ever replaced by rename (atomic_write), never rewritten in
