@@ -222,6 +222,7 @@ TEST(Export, TheBannersReadingOfARecordIsTheJsonParsersReading) {
   sbtest::Scratch s("proof_for");
   ex::ProofRecord odd = whole;
   odd.functions.resize(3);
+  odd.command = "shadebook check --export --proof-out \"a record.json\"";
   odd.functions[1].key = "shadebook/\"odd\".glsl|sb_f(float)";
   odd.functions[2].cells[0].config = "egl/llvmpipe\u00e9";
   odd.functions[2].cells[0].gl_version = "";
@@ -230,6 +231,7 @@ TEST(Export, TheBannersReadingOfARecordIsTheJsonParsersReading) {
   auto odd_read = ex::proof_for(odd_path, keys_of(odd), &err);
   ASSERT_TRUE(odd_read) << err;
   same(*odd_read, parsed(odd_path), "escapes and UTF-8");
+  EXPECT_EQ(odd_read->command, "shadebook check --export --proof-out \"a record.json\"");
   EXPECT_EQ(odd_read->functions[1].key, "shadebook/\"odd\".glsl|sb_f(float)");
 
   const std::string pretty = (s.dir / "pretty.json").string();

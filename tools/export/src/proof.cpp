@@ -132,18 +132,18 @@ bool read_function(const json& f, const std::map<std::string, std::string>& vers
   return true;
 }
 
-// A function's line as proof_to_json writes it, read without a JSON parser:
-//   {"cells":["CELL",...],"hashes":{"TARGET":"HASH",...},"key":"KEY"}
-// nlohmann's DOM takes a sixth of a millisecond a line here, where one function's export costs a
-// few. Strings with an escape, a control character or a byte outside ASCII, another order or
-// other fields: false, and the caller reads the line as JSON.
-bool read_function_line(std::string_view l, const std::map<std::string, std::string>& versions, ProofFunction& pf) {
-  auto take = [&](std::string_view lit) {
+// A cursor over JSON as proof_to_json writes it, for the banner's reading of a record without a
+// JSON parser (nlohmann's DOM takes a sixth of a millisecond a function's line here, where one
+// function's export costs a few): strings without an escape, a control character or a byte outside
+// ASCII, and unsigned integers. Anything else is false, and the caller reads the text as JSON.
+struct Plain {
+  std::string_view l;
+  bool take(std::string_view lit) {
     if (l.substr(0, lit.size()) != lit) return false;
     l.remove_prefix(lit.size());
     return true;
-  };
-  auto str = [&](std::string_view& out) {
+  }
+  bool str(std::string_view& out) {
     if (l.empty() || l[0] != '"') return false;
     std::size_t e = 1;
     for (; e < l.size() && l[e] != '"'; ++e) {
@@ -154,37 +154,109 @@ bool read_function_line(std::string_view l, const std::map<std::string, std::str
     out = l.substr(1, e - 1);
     l.remove_prefix(e + 1);
     return true;
-  };
+  }
+  bool number(std::uint64_t& out) {
+    std::size_t e = 0;
+    out = 0;
+    for (; e < l.size() && l[e] >= '0' && l[e] <= '9' && e < 19; ++e) out = out * 10 + static_cast<std::uint64_t>(l[e] - '0');
+    if (e == 0 || (e < l.size() && l[e] >= '0' && l[e] <= '9')) return false;
+    l.remove_prefix(e);
+    return true;
+  }
+};
+
+// The record's header lines as proof_to_json writes them, one field a line:
+//   {
+//    "shadebook": "...", "command": "...", "seed": N, "samples": N, "prefix": "...",
+//    "gl_versions": {"CONFIG TARGET":"VERSION",...},
+bool read_header_lines(std::string_view head, ProofRecord& r, std::map<std::string, std::string>& versions) {
+  ProofRecord got;
+  std::map<std::string, std::string> vs;
+  bool first = true;
+  for (std::size_t b = 0; b < head.size();) {
+    std::size_t e = std::min(head.find('\n', b), head.size());
+    std::string_view line = head.substr(b, e - b);
+    b = e + 1;
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.remove_suffix(1);
+    if (first) {
+      if (line != "{") return false;
+      first = false;
+      continue;
+    }
+    while (!line.empty() && line.front() == ' ') line.remove_prefix(1);
+    if (line.empty()) continue;
+    if (line.back() != ',') return false;
+    line.remove_suffix(1);
+    Plain p{line};
+    std::string_view key, text;
+    std::uint64_t n = 0;
+    if (!p.str(key) || !p.take(": ")) return false;
+    if (key == "shadebook" || key == "command" || key == "prefix") {
+      if (!p.str(text)) return false;
+      (key == "shadebook" ? got.shadebook : key == "command" ? got.command : got.prefix) = std::string(text);
+    } else if (key == "seed" || key == "samples") {
+      if (!p.number(n)) return false;
+      if (key == "seed") got.seed = n;
+      else got.samples = static_cast<std::size_t>(n);
+    } else if (key == "gl_versions") {
+      if (!p.take("{")) return false;
+      if (!p.take("}")) {
+        do {
+          std::string_view k, v;
+          if (!p.str(k) || !p.take(":") || !p.str(v)) return false;
+          vs[std::string(k)] = std::string(v);
+        } while (p.take(","));
+        if (!p.take("}")) return false;
+      }
+    } else {
+      return false;
+    }
+    if (!p.l.empty()) return false;
+  }
+  if (first) return false;
+  r.shadebook = std::move(got.shadebook);
+  r.command = std::move(got.command);
+  r.seed = got.seed;
+  r.samples = got.samples;
+  r.prefix = std::move(got.prefix);
+  versions = std::move(vs);
+  return true;
+}
+
+// A function's line as proof_to_json writes it:
+//   {"cells":["CELL",...],"hashes":{"TARGET":"HASH",...},"key":"KEY"}
+bool read_function_line(std::string_view l, const std::map<std::string, std::string>& versions, ProofFunction& pf) {
+  Plain p{l};
   ProofFunction f;
   std::string where;
-  if (!take("{\"cells\":[")) return false;
+  if (!p.take("{\"cells\":[")) return false;
   // As many cells as there are strings before "hashes" (growing the vector would copy them all).
   std::size_t quotes = 0;
-  for (std::size_t k = 0, end = std::min(l.find("],\"hashes\""), l.size()); k < end; ++k) quotes += l[k] == '"';
+  for (std::size_t k = 0, end = std::min(p.l.find("],\"hashes\""), p.l.size()); k < end; ++k) quotes += p.l[k] == '"';
   f.cells.reserve(quotes / 2);
-  if (!take("]")) {
+  if (!p.take("]")) {
     do {
       std::string_view c;
       ProofCell pc;
-      if (!str(c)) return false;
+      if (!p.str(c)) return false;
       if (!parse_cell(c, pc)) continue;
       where.assign(pc.config).append(" ").append(pc.target);
       if (auto v = versions.find(where); v != versions.end()) pc.gl_version = v->second;
       f.cells.push_back(std::move(pc));
-    } while (take(","));
-    if (!take("]")) return false;
+    } while (p.take(","));
+    if (!p.take("]")) return false;
   }
-  if (!take(",\"hashes\":{")) return false;
-  if (!take("}")) {
+  if (!p.take(",\"hashes\":{")) return false;
+  if (!p.take("}")) {
     do {
       std::string_view k, v;
-      if (!str(k) || !take(":") || !str(v)) return false;
+      if (!p.str(k) || !p.take(":") || !p.str(v)) return false;
       f.hashes[std::string(k)] = std::string(v);
-    } while (take(","));
-    if (!take("}")) return false;
+    } while (p.take(","));
+    if (!p.take("}")) return false;
   }
   std::string_view key;
-  if (!take(",\"key\":") || !str(key) || !take("}") || !l.empty()) return false;
+  if (!p.take(",\"key\":") || !p.str(key) || !p.take("}") || !p.l.empty()) return false;
   f.key = std::string(key);
   pf = std::move(f);
   return true;
@@ -279,11 +351,13 @@ std::optional<ProofRecord> proof_for(const std::string& path, const std::vector<
   }
   ::close(fd);
   if (failed || !in_functions || found < keys.size()) return whole();
-  json h = json::parse(head + "\"functions\": []}", nullptr, false);
-  if (h.is_discarded() || !h.is_object()) return whole();
   ProofRecord r;
   std::map<std::string, std::string> versions;
-  read_header(h, r, versions);
+  if (!read_header_lines(head, r, versions)) {
+    json h = json::parse(head + "\"functions\": []}", nullptr, false);
+    if (h.is_discarded() || !h.is_object()) return whole();
+    read_header(h, r, versions);
+  }
   for (std::size_t k = 0; k < keys.size(); ++k) {
     ProofFunction pf;
     if (!read_function_line(lines[k], versions, pf)) {
