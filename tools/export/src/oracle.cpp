@@ -91,7 +91,9 @@ std::string_view Oracle::index() {
     const std::string dir = exe_dir();
     candidates = {dir + "/export_index.txt", dir + "/../share/shadebook/export_index.txt"};
   }
-  // Mapped, not read: the build writes it by rename (io::atomic_write), and it is 90 KB.
+  // Mapped, not read (90 KB; a fresh page costs as much as a system call here): the build writes
+  // it by rename (io::atomic_write), so a mapped index is never cut short under its reader; an
+  // install copying over it while an export runs is the one way to fault that export.
   for (const auto& c : candidates) {
     io::MappedFile m;
     if (!m.open(c).empty()) continue;
