@@ -87,8 +87,9 @@ std::string proof_to_json(const ProofRecord& r) {
 
 namespace {
 
-// One cell, "CONFIG TARGET STAGE STATUS RATIO"; false when it is not one.
-bool parse_cell(std::string_view c, ProofCell& pc) {
+// One cell, "CONFIG TARGET STAGE STATUS RATIO", with its context's GL version from the record's
+// header (`versions`: "CONFIG TARGET" -> version); false when it is not one.
+bool parse_cell(std::string_view c, const std::map<std::string, std::string>& versions, ProofCell& pc) {
   std::string* fields[] = {&pc.config, &pc.target, &pc.stage, &pc.status};
   std::size_t i = 0;
   for (std::string* f : fields) {
@@ -100,7 +101,9 @@ bool parse_cell(std::string_view c, ProofCell& pc) {
   const std::string ratio(c.substr(i));
   char* end = nullptr;
   pc.budget_ratio = std::strtod(ratio.c_str(), &end);
-  return !ratio.empty() && end != nullptr && *end == '\0';
+  if (ratio.empty() || end == nullptr || *end != '\0') return false;
+  if (auto v = versions.find(pc.config + " " + pc.target); v != versions.end()) pc.gl_version = v->second;
+  return true;
 }
 
 // The record's fields but its functions.
@@ -124,10 +127,7 @@ bool read_function(const json& f, const std::map<std::string, std::string>& vers
   if (f.contains("cells") && f["cells"].is_array())
     for (const auto& c : f["cells"]) {
       ProofCell pc;
-      if (!c.is_string() || !parse_cell(c.get_ref<const std::string&>(), pc)) continue;
-      auto v = versions.find(pc.config + " " + pc.target);
-      if (v != versions.end()) pc.gl_version = v->second;
-      pf.cells.push_back(std::move(pc));
+      if (c.is_string() && parse_cell(c.get_ref<const std::string&>(), versions, pc)) pf.cells.push_back(std::move(pc));
     }
   return true;
 }
@@ -228,7 +228,6 @@ bool read_header_lines(std::string_view head, ProofRecord& r, std::map<std::stri
 bool read_function_line(std::string_view l, const std::map<std::string, std::string>& versions, ProofFunction& pf) {
   Plain p{l};
   ProofFunction f;
-  std::string where;
   if (!p.take("{\"cells\":[")) return false;
   // As many cells as there are strings before "hashes" (growing the vector would copy them all).
   std::size_t quotes = 0;
@@ -239,10 +238,7 @@ bool read_function_line(std::string_view l, const std::map<std::string, std::str
       std::string_view c;
       ProofCell pc;
       if (!p.str(c)) return false;
-      if (!parse_cell(c, pc)) continue;
-      where.assign(pc.config).append(" ").append(pc.target);
-      if (auto v = versions.find(where); v != versions.end()) pc.gl_version = v->second;
-      f.cells.push_back(std::move(pc));
+      if (parse_cell(c, versions, pc)) f.cells.push_back(std::move(pc));
     } while (p.take(","));
     if (!p.take("]")) return false;
   }
