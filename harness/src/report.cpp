@@ -1,7 +1,6 @@
 // harness/src/report.cpp: the four report formats over one matrix model.
 #include "shadebook/harness/report.hpp"
 
-#include <fnmatch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -209,40 +208,8 @@ std::vector<const Result*> known_list(const std::vector<Result>& results) {
 
 }  // namespace
 
-std::vector<KnownFailure> parse_known_failures(const std::string& text, std::vector<std::string>* errors) {
-  std::vector<KnownFailure> out;
-  std::istringstream in(text);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++n;
-    std::string why;
-    if (auto h = line.find('#'); h != std::string::npos) {
-      why = line.substr(h + 1);
-      line = line.substr(0, h);
-      while (!why.empty() && why.front() == ' ') why.erase(0, 1);
-    }
-    std::istringstream ws(line);
-    std::vector<std::string> f;
-    for (std::string w; ws >> w;) f.push_back(w);
-    if (f.empty()) continue;
-    if (f.size() != 3) {
-      if (errors) errors->push_back("line " + std::to_string(n) + ": expected CONFIG TARGET[/STAGE] FUNCTION-KEY  # why");
-      continue;
-    }
-    out.push_back({f[0], f[1], f[2], why.empty() ? "listed" : why});
-  }
-  return out;
-}
-
 std::string known_reason(const std::vector<KnownFailure>& list, const Result& r) {
-  const std::string config = r.backend + "/" + r.driver, cell = r.target + "/" + r.stage;
-  for (const auto& k : list)
-    // TARGET alone names every stage of the target; TARGET/STAGE one stage.
-    if (fnmatch(k.config.c_str(), config.c_str(), 0) == 0 &&
-        fnmatch(k.target.c_str(), (k.target.find('/') == std::string::npos ? r.target : cell).c_str(), 0) == 0 &&
-        fnmatch(k.key.c_str(), r.key.c_str(), 0) == 0)
-      return k.why;
-  return "";
+  return io::known_reason(list, r.backend + "/" + r.driver, r.target, r.stage, r.key);
 }
 
 void mark_known(const std::vector<KnownFailure>& list, std::vector<Result>& results) {

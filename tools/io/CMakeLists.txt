@@ -1,5 +1,5 @@
 # shadebook::io: output files written atomically (temporary beside, then rename).
-add_library(shadebook_io STATIC src/atomic_file.cpp src/text.cpp)
+add_library(shadebook_io STATIC src/atomic_file.cpp src/known_deviations.cpp src/text.cpp)
 add_library(shadebook::io ALIAS shadebook_io)
 shadebook_warnings(shadebook_io)
 target_include_directories(shadebook_io PUBLIC

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "shadebook/harness/oracle.hpp"
+#include "shadebook/io/known_deviations.hpp"
 
 namespace shadebook::harness {
 
@@ -42,10 +43,11 @@ struct Summary {
 
 // Known failures: lines "CONFIG TARGET[/STAGE] FUNCTION-KEY  # why", each field a glob (CONFIG is
 // backend/driver; TARGET alone matches every stage). Lines that do not parse are returned in `errors`.
-struct KnownFailure {
-  std::string config, target, key, why;
-};
-std::vector<KnownFailure> parse_known_failures(const std::string& text, std::vector<std::string>* errors = nullptr);
+// The list's one reader is shadebook::io's (export's banner reads it too).
+using KnownFailure = io::KnownDeviation;
+inline std::vector<KnownFailure> parse_known_failures(const std::string& text, std::vector<std::string>* errors = nullptr) {
+  return io::parse_known_deviations(text, errors);
+}
 // The reason `r` is allowed to fail, or "".
 std::string known_reason(const std::vector<KnownFailure>& list, const Result& r);
 // Marks every failing result the list names (Result::known).
