@@ -45,6 +45,8 @@ if(SHADEBOOK_INSTALL)
   # `shadebook check --export` measured for each function's export: the banners' proof.
   install(FILES harness/known_deviations.txt harness/check_costs.json harness/export_proof.json
           DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook)
+  # What `export --engine` knows of each engine (three.js's prefixes and names), beside glsl/.
+  install(DIRECTORY tools/export/engines/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook/engines)
   install(TARGETS shadebook_glsl EXPORT shadebookTargets)
   install(EXPORT shadebookTargets NAMESPACE shadebook:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shadebook)
   configure_package_config_file(cmake/shadebookConfig.cmake.in

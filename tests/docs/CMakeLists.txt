@@ -13,3 +13,13 @@ set_tests_properties(docs.portability_matrix PROPERTIES LABELS docs)
 shadebook_test(readme_export_test SOURCES readme_export_test.cpp LIBS shadebook::validate shadebook::syntax LABELS docs)
 add_dependencies(readme_export_test shadebook shadebook_export_index)
 target_compile_definitions(readme_export_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+
+# The three.js examples (README.md, docs/engines.md) run as written by the real three.js (the
+# pinned npm package tools/shadebook installs into build/npm) in headless Chromium, their pixels
+# compared with the CPU references; and the data export --engine three ships, checked against it.
+set(SHADEBOOK_THREE_DIR "${PROJECT_BINARY_DIR}/npm/node_modules/three" CACHE PATH
+    "the three.js package the tests run (tools/shadebook installs tools/npm's pinned one here)")
+shadebook_test(threejs_test SOURCES threejs_test.cpp LIBS shadebook::browser shadebook::export shadebook::reference LABELS docs)
+add_dependencies(threejs_test shadebook shadebook_export_index)
+target_compile_definitions(threejs_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>"
+  SHADEBOOK_THREE_DIR="${SHADEBOOK_THREE_DIR}")

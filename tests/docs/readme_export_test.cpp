@@ -1,7 +1,9 @@
-// tests/docs/readme_export_test.cpp: the export examples of README.md and docs/export.md run as written:
-// each `<!-- example:NAME -->` section's commands run with the built program, and what an engine
-// would compile from their output compiles (glslang, through shadebook validate's own setup); the
-// banner shown is the program's (its commit masked); the CMake call is the one tests/install builds.
+// tests/docs/readme_export_test.cpp: the export examples of docs/export.md run as written: each
+// `<!-- example:NAME -->` section's commands run with the built program, and what a plain GL or
+// GLSL ES shader would compile from their output compiles (glslang, through shadebook validate's
+// own setup); the banner shown is the program's (its commit masked); the CMake call is the one
+// tests/install builds. The three.js examples (README.md, docs/engines.md) are run by the real
+// three.js in tests/docs/threejs_test.cpp.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -78,33 +80,12 @@ class ReadmeExport : public ::testing::Test {
 };
 
 TEST_F(ReadmeExport, EveryExampleIsThere) {
-  for (const char* name : {"threejs", "godot", "gl330", "banner", "cmake"}) EXPECT_TRUE(ex.count(name)) << name;
+  for (const char* name : {"include-file", "gl330", "banner", "cmake"}) EXPECT_TRUE(ex.count(name)) << name;
 }
 
-TEST_F(ReadmeExport, ThreeJsShaderMaterialCompilesWithTheBlock) {
-  const auto& e = ex.at("threejs");
-  run_commands(e.at("sh"), s.dir.string());
-  const std::string block = sbtest::slurp(s.path("lighting.glsl"));
-  EXPECT_THAT(block, Not(HasSubstr("\n#version")));
-  EXPECT_THAT(block, Not(HasSubstr("\nprecision ")));
-  // What three.js compiles for glslVersion GLSL3: its own #version, precision and output, then
-  // the fragmentShader string: the block and the README's template.
-  const std::string js = e.at("js");
-  const std::string open = "fragmentShader: lighting + /* glsl */ `";
-  const std::size_t a = js.find(open), b = js.find("`,", a + open.size());
-  ASSERT_NE(a, std::string::npos);
-  ASSERT_NE(b, std::string::npos);
-  const std::string shader = "#version 300 es\n#define varying in\nlayout(location = 0) out highp vec4 pc_fragColor;\n"
-                             "#define gl_FragColor pc_fragColor\nprecision highp float;\nprecision highp int;\n" +
-                             block + js.substr(a + open.size(), b - a - open.size());
-  s.write("threejs.frag", shader);
-  auto r = sbtest::shadebook("validate --no-lint threejs.frag", s.dir.string());
-  EXPECT_EQ(r.rc, 0) << r.out << r.err << shader;
-}
-
-TEST_F(ReadmeExport, GodotPasteIsEs300FunctionsUnderTheProjectPrefix) {
-  run_commands(ex.at("godot").at("sh"), s.dir.string());
-  const std::string text = sbtest::slurp(s.path("mygame_curves.gdshaderinc"));
+TEST_F(ReadmeExport, AnEngineIncludeFileIsEs300FunctionsUnderTheProjectPrefix) {
+  run_commands(ex.at("include-file").at("sh"), s.dir.string());
+  const std::string text = sbtest::slurp(s.path("mygame_curves.glsl"));
   EXPECT_THAT(text, HasSubstr("float mygame_smoothstep("));
   EXPECT_THAT(text, HasSubstr("vec3 mygame_catmullRom("));
   for (const auto& t : shadebook::syntax::tokenize(text)) {
@@ -112,7 +93,7 @@ TEST_F(ReadmeExport, GodotPasteIsEs300FunctionsUnderTheProjectPrefix) {
       EXPECT_NE(t.text(text).substr(0, 3), "sb_") << t.text(text);
     }
   }
-  sv::Check c = sv::check_text(text, pp::Target::es300, "mygame_curves.gdshaderinc");
+  sv::Check c = sv::check_text(text, pp::Target::es300, "mygame_curves.glsl");
   EXPECT_TRUE(c.passed) << (c.diagnostics.empty() ? "" : pp::format(c.diagnostics[0]));
 }
 

@@ -1,7 +1,11 @@
 // shadebook export: engine-ready GLSL from the library: only what the roots reach, under the
 // engine's names, with a banner that says what was measured (tools/export does the work).
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -10,6 +14,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "shadebook/export/engine.hpp"
 #include "shadebook/export/export.hpp"
 #include "shadebook/export/hlsl.hpp"
 #include "shadebook/io/atomic_file.hpp"
@@ -35,14 +40,123 @@ my_Light and MY_PI; --prefix eng gives engblinnPhong, engLight and ENGPI; --pref
 exit status: 0 written, 1 errors in the roots, the shader or the library (nothing written),
 2 usage errors)";
 
-std::string quoted(const std::string& a) {
-  if (!a.empty() && a.find_first_of(" \t'\"*?[]()$\\;&|<>") == std::string::npos) return a;
+// An argument as a POSIX shell reads it back: bare when it can be, else in '...', and in $'...'
+// with escapes when it holds a control character (a newline would end the banner's comment).
+std::string shell_quoted(const std::string& a) {
+  bool control = false;
+  for (unsigned char c : a) control = control || c < 0x20 || c == 0x7f;
+  if (control) {
+    std::string q = "$'";
+    for (unsigned char c : a) {
+      if (c == '\n') q += "\\n";
+      else if (c == '\t') q += "\\t";
+      else if (c == '\'' || c == '\\') q += std::string("\\") + static_cast<char>(c);
+      else if (c < 0x20 || c == 0x7f) {
+        char b[8];
+        std::snprintf(b, sizeof b, "\\x%02x", c);
+        q += b;
+      } else q += static_cast<char>(c);
+    }
+    return q + "'";
+  }
+  if (!a.empty() && a.find_first_of(" \t'\"*?[]()$\\;&|<>`!#~{}") == std::string::npos) return a;
   std::string q = "'";
   for (char c : a) {
     if (c == '\'') q += "'\\''";
     else q += c;
   }
   return q + "'";
+}
+
+// The words of a command line written by shell_quoted() (bare, '...', $'...' with its escapes).
+std::vector<std::string> unquoted(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && line[i] == ' ') ++i;
+    if (i >= line.size()) break;
+    std::string w;
+    while (i < line.size() && line[i] != ' ') {
+      if (line[i] == '\'') {
+        std::size_t e = line.find('\'', i + 1);
+        if (e == std::string::npos) e = line.size();
+        w += line.substr(i + 1, e - i - 1);
+        i = e + 1;
+      } else if (line.compare(i, 2, "$'") == 0) {
+        i += 2;
+        while (i < line.size() && line[i] != '\'') {
+          if (line[i] == '\\' && i + 1 < line.size()) {
+            const char c = line[i + 1];
+            if (c == 'n') w += '\n', i += 2;
+            else if (c == 't') w += '\t', i += 2;
+            else if (c == 'x' && i + 3 < line.size()) w += static_cast<char>(std::stoi(line.substr(i + 2, 2), nullptr, 16)), i += 4;
+            else w += c, i += 2;
+          } else {
+            w += line[i++];
+          }
+        }
+        ++i;
+      } else if (line[i] == '\\' && i + 1 < line.size()) {
+        w += line[i + 1];
+        i += 2;
+      } else {
+        w += line[i++];
+      }
+    }
+    out.push_back(w);
+  }
+  return out;
+}
+
+// The options whose value is a path, and whether it names the output (left out of --explain's run).
+struct PathOption {
+  const char* name;
+  bool output;
+};
+constexpr PathOption kPathOptions[] = {{"-o", true},     {"--output", true}, {"-MF", true},     {"--from", false},
+                                       {"-I", false},    {"--glsl", false},  {"--proof", false}, {"--three", false}};
+
+// `path` as the banner shows it: relative to the output's folder (or to here, for standard output).
+std::string shown_path(const std::string& path, const std::string& output) {
+  namespace fs = std::filesystem;
+  if (path.empty() || path == "-") return path;
+  std::error_code ec;
+  const fs::path base = output.empty() || output == "-" ? fs::current_path(ec) : fs::absolute(output, ec).parent_path();
+  fs::path r = fs::weakly_canonical(fs::absolute(path, ec), ec).lexically_relative(fs::weakly_canonical(base, ec));
+  return ec || r.empty() ? path : r.string();
+}
+
+// The command line for the banner, as it would be run from the output's folder (or from here,
+// for standard output): every path argument relative to it, so that no absolute path of the
+// user's machine lands in a file they keep.
+std::string banner_command(const std::vector<std::string>& args, const std::string& output) {
+  auto rel = [&](const std::string& v) { return shown_path(v, output); };
+  std::string cmd = "shadebook export";
+  bool operands = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    std::string word = a;
+    if (!operands && a == "--") operands = true;
+    else if (!operands)
+      for (const auto& p : kPathOptions) {
+        const std::string n = p.name;
+        if (a == n && i + 1 < args.size()) {
+          cmd += " " + shell_quoted(a);
+          word = rel(args[++i]);
+          break;
+        }
+        if (a.compare(0, n.size() + 1, n + "=") == 0) {
+          word = n + "=" + rel(a.substr(n.size() + 1));
+          break;
+        }
+        if (n == "-I" && a.size() > 2 && a.compare(0, 2, "-I") == 0) {
+          word = "-I" + rel(a.substr(2));
+          break;
+        }
+      }
+    cmd += " " + shell_quoted(word);
+  }
+  return cmd;
 }
 
 int fail(const std::string& message) {
@@ -54,12 +168,79 @@ struct Cli {
   exporter::Options o;
   std::vector<std::string> roots, defines;
   std::optional<pp::Target> target;
-  std::string prefix, output, depfile_name, dep_target, symbol, glsl, write_index;
-  std::string emit = "glsl";
-  bool depfile = false, no_banner = false, no_version = false, verify_proof = false;
+  std::string prefix, output, depfile_name, dep_target, symbol, glsl, write_index, explain;
+  std::string emit = "glsl", banner = "short";
+  bool depfile = false, no_banner = false, no_version = false, verify_proof = false, no_item_guards = false;
   const CLI::Option* prefix_given = nullptr;
   std::vector<std::string> args;  // the words after "export", as given: the banner's command line
 };
+
+// --explain FILE: the export in FILE made again from its banner's command, run from FILE's
+// folder, with the full banner and a line per cell of every function's proof; only the banner is
+// printed. Nothing is written but a temporary file, removed.
+int explain(const Cli& cli) {
+  namespace fs = std::filesystem;
+  std::string text;
+  if (std::string e = io::read_file(cli.explain, text); !e.empty()) return fail(e);
+  std::string command;
+  bool in = false;
+  std::istringstream lines(text);
+  for (std::string l; std::getline(lines, l);) {
+    const std::string key = "//   command:   ", more = "//              ";
+    if (l.compare(0, key.size(), key) == 0) {
+      command = l.substr(key.size());
+      in = true;
+    } else if (in && l.compare(0, more.size(), more) == 0) {
+      command += " " + l.substr(more.size());
+    } else if (in) {
+      break;
+    }
+  }
+  const std::vector<std::string> words = unquoted(command);
+  if (words.size() < 2 || words[0] != "shadebook" || words[1] != "export")
+    return fail(cli.explain + ": no shadebook export banner with its command (export without --no-banner writes one)");
+  std::vector<std::string> args{"export"};
+  for (std::size_t i = 2; i < words.size(); ++i) {
+    bool drop = false;
+    for (const auto& p : kPathOptions) {
+      const std::string n = p.name;
+      if (!p.output) continue;
+      if (words[i] == n) drop = true, ++i;
+      else if (words[i].compare(0, n.size() + 1, n + "=") == 0) drop = true;
+    }
+    if (words[i] == "-MD" || words[i] == "--banner" || words[i] == "--no-banner") {
+      if (words[i] == "--banner") ++i;
+      drop = true;
+    }
+    if (words[i].compare(0, 9, "--banner=") == 0 || words[i] == "-MT") {
+      if (words[i] == "-MT") ++i;
+      drop = true;
+    }
+    if (!drop && i < words.size()) args.push_back(words[i]);
+  }
+  std::error_code ec;
+  const fs::path dir = fs::absolute(cli.explain, ec).parent_path();
+  const char* tmpdir = std::getenv("TMPDIR");
+  std::string tmp = std::string(tmpdir && *tmpdir ? tmpdir : "/tmp") + "/shadebook-explain.XXXXXX";
+  char* tmpl = tmp.data();
+  const int fd = ::mkstemp(tmpl);
+  if (fd < 0) return fail("cannot make a temporary file for --explain");
+  ::close(fd);
+  args.insert(args.end(), {"--banner", "cells", "-o", tmpl});
+  const fs::path here = fs::current_path(ec);
+  fs::current_path(dir, ec);
+  int rc = ec ? 1 : Program().run(args);
+  fs::current_path(here, ec);
+  std::string made;
+  if (rc == 0) io::read_file(tmpl, made);
+  ::unlink(tmpl);
+  if (rc != 0)
+    return fail(cli.explain + ": its banner's command no longer exports from this library (run from " + dir.string() + "): " +
+                command);
+  std::size_t end = made.find("\n\n");
+  std::fwrite(made.data(), 1, end == std::string::npos ? made.size() : end + 1, stdout);
+  return 0;
+}
 
 int run(Cli& cli) {
   exporter::Options& o = cli.o;
@@ -71,7 +252,12 @@ int run(Cli& cli) {
   o.target = cli.target;
   if (cli.prefix_given && cli.prefix_given->count() > 0) o.prefix = cli.prefix;
   o.banner = !cli.no_banner;
+  o.banner_style = cli.banner == "short"  ? exporter::Options::BannerStyle::brief
+                   : cli.banner == "full" ? exporter::Options::BannerStyle::full
+                                          : exporter::Options::BannerStyle::cells;
   o.version_line = !cli.no_version;
+  o.item_guards = !cli.no_item_guards;
+  if (!cli.explain.empty()) return explain(cli);
   if (cli.no_version && !o.target) return usage_error("export", "--no-version is for --target (without one there is no #version anyway)");
   if (!o.shader_model.empty() && o.language != "hlsl") return usage_error("export", "--shader-model is for --lang hlsl");
   if (o.language == "hlsl" && o.target)
@@ -87,11 +273,9 @@ int run(Cli& cli) {
   if (emit != "cpp" && !symbol.empty()) return usage_error("export", "--symbol is for --emit cpp");
   if (!symbol.empty() && !io::valid_cpp_symbol(symbol)) return usage_error("export", "--symbol '" + symbol + "' is not a C++ name");
   if (depfile && output.empty() && depfile_name.empty()) return usage_error("export", "-MD needs -o FILE or -MF FILE");
-  {
-    std::string cmd = "shadebook export";
-    for (const auto& a : cli.args) cmd += " " + quoted(a);
-    o.command = cmd;
-  }
+  o.command = banner_command(cli.args, output);
+  o.from_shown = shown_path(o.from, output);
+  if (!output.empty() && output != "-") o.explain = std::filesystem::path(output).filename().string();
 
   if (glsl.empty()) glsl = pp::library_glsl_dir();
   std::string err;
@@ -186,6 +370,23 @@ Runner define(Definition& d) {
   d.text("--proof", o.proof, "FILE", "the proof record (default: the one shipped beside the library; - for none)",
          Complete::file);
   d.flag("--no-banner", cli->no_banner, "leave the banner out (the text then says nothing of its proof)");
+  d.choice("--banner", cli->banner, {"short", "full", "cells"},
+           "short (default): a line per function with its worst ratio; full: every configuration,\n"
+           "seed and driver; cells: full and a line per cell",
+           "banner", "short|full|cells");
+  d.text("--explain", cli->explain, "FILE", "print the whole proof of the export in FILE (from its banner's command)",
+         Complete::file);
+  d.choice("--engine", o.engine, exporter::engines(), "the engine that compiles the text: three (three.js; docs/engines.md)",
+           "engine", "E");
+  d.choice("--material", o.material, exporter::engine_materials("three"),
+           "with --engine three: the material kind (default ShaderMaterial)", "material", "M");
+  d.text("--three", o.engine_package, "PATH",
+         "with --engine three: the three.js package (node_modules/three; default: the one\n"
+         "above --from's shader)",
+         Complete::dir);
+  d.flag("--no-item-guards", cli->no_item_guards,
+         "no #ifndef around each function, struct, macro and global (they let exports be\n"
+         "pasted together)");
   d.text("--glsl", cli->glsl, "DIR", "the library (default: the installed or source tree's glsl/)", Complete::dir);
   d.output(cli->write_index,
            "record glslang's call graph of every library file and its built-ins per target\n"

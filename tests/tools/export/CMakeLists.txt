@@ -6,7 +6,8 @@ shadebook_test(export_test SOURCES export_test.cpp
   LABELS export)
 add_dependencies(export_test shadebook shadebook_export_index)
 target_compile_definitions(export_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>"
-  SHADEBOOK_EXPORT_INDEX_FILE="$<TARGET_FILE_DIR:shadebook>/export_index.txt")
+  SHADEBOOK_EXPORT_INDEX_FILE="$<TARGET_FILE_DIR:shadebook>/export_index.txt"
+  SHADEBOOK_THREE_DIR="${PROJECT_BINARY_DIR}/npm/node_modules/three")
 
 
 # The shipped proof record (harness/export_proof.json) still proves every public function's current

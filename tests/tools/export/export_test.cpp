@@ -81,7 +81,8 @@ TEST(Export, KeepsExactlyTheOverloadsGlslangResolves) {
   EXPECT_THAT(e.text, Not(HasSubstr("#include")));
   EXPECT_THAT(e.text, Not(HasSubstr("#ifndef SB_COMMON_SAFE_GLSL")));  // guards go
   // Its doc comment and the header lines that concern it.
-  EXPECT_THAT(e.text, HasSubstr("// (3.2.9): H = (L + V) / |L + V|.\nvec3 sb_halfway(vec3 L, vec3 V) {"));
+  EXPECT_THAT(e.text, HasSubstr("// (3.2.9): H = (L + V) / |L + V|.\n#ifndef SHADEBOOK_sb_halfway_vec3_vec3\n"
+                                "#define SHADEBOOK_sb_halfway_vec3_vec3\nvec3 sb_halfway(vec3 L, vec3 V) {"));
   EXPECT_THAT(e.text, HasSubstr(" * use:      vec3 sb_halfway(vec3 L, vec3 V)\n"));
   EXPECT_THAT(e.text, HasSubstr(" * domain:   sb_halfway: L unit; V unit\n"));
   EXPECT_THAT(e.text, Not(HasSubstr("sb_blinnPhongNormalization")));
@@ -154,6 +155,7 @@ TEST(Export, TheBannerSaysWhereItCameFromAndWhatWasMeasured) {
   o.target = pp::Target::gl330;
   o.command = "shadebook export --target gl330 sb_halfway";
   o.proof = "-";
+  o.banner_style = ex::Options::BannerStyle::full;
   ex::Export e = ex::run(library(), o);
   ASSERT_TRUE(e.ok);
   EXPECT_THAT(e.text, HasSubstr("// Exported by shadebook " + std::string(ex::version()) + " (commit " + std::string(ex::commit())));
@@ -269,6 +271,7 @@ TEST(Export, TheProofHoldsOnlyForTheTextTheRecordHashed) {
   o.roots = {"sb_halfway"};
   o.target = pp::Target::gl330;
   o.proof = good;
+  o.banner_style = ex::Options::BannerStyle::full;
   ex::Export e = ex::run(library(), o);
   ASSERT_TRUE(e.ok);
   const std::string banner = unwrapped(e.text);
@@ -447,6 +450,53 @@ TEST(Export, EveryPublicFunctionAloneRenamedCompilesForEveryTargetItClaims) {
             << " function x target pairs\n";
 }
 
+// Two exports that share code (both reach sb_safeNormalize, sb_Light and SB_TINY) pasted into one
+// shader compile for every target, as do two under different prefixes; without the per-item
+// guards the same pair does not (the test can fail).
+TEST(Export, TwoOverlappingExportsComposeForEveryTarget) {
+  auto text = [](std::vector<std::string> roots, pp::Target t, const char* prefix, bool guards = true) {
+    ex::Options o;
+    o.roots = std::move(roots);
+    o.target = t;
+    o.version_line = false;
+    o.proof = "-";
+    o.item_guards = guards;
+    if (prefix) o.prefix = std::string(prefix);
+    ex::Export e = ex::run(library(), o);
+    EXPECT_TRUE(e.ok) << (e.diagnostics.empty() ? "" : e.diagnostics[0].message);
+    return e.text;
+  };
+  for (pp::Target t : pp::all_targets) {
+    const std::string a = text({"sb_halfway", "sb_phongShade"}, t, nullptr);
+    const std::string b = text({"sb_blinnPhong", "sb_blinnPhongShade", "sb_Light"}, t, nullptr);
+    const std::string head = std::string(pp::target_version_line(t)) + "\n" + (pp::target_is_es(t) ? "precision highp float;\n" : "");
+    sv::Check both = sv::check_text(head + a + b, t, "two exports");
+    EXPECT_TRUE(both.passed) << pp::target_name(t) << ": " << (both.diagnostics.empty() ? "" : pp::format(both.diagnostics[0]));
+    // One included by the other's user twice over, and in the other order.
+    sv::Check again = sv::check_text(head + b + a + b, t, "b a b");
+    EXPECT_TRUE(again.passed) << pp::target_name(t) << ": " << (again.diagnostics.empty() ? "" : pp::format(again.diagnostics[0]));
+    // Different prefixes: both sets of names defined, neither hides the other.
+    const std::string mine = text({"sb_blinnPhong"}, t, "my_"), theirs = text({"sb_blinnPhong"}, t, "eng_");
+    sv::Check two = sv::check_text(head + mine + theirs + "float sb_test_use(vec3 n) { return my_blinnPhong(n, n, n, 2.0) + "
+                                                          "eng_blinnPhong(n, n, n, 2.0); }\n",
+                                   t, "two prefixes");
+    EXPECT_TRUE(two.passed) << pp::target_name(t) << ": " << (two.diagnostics.empty() ? "" : pp::format(two.diagnostics[0]));
+    // The same pair without the guards is a redefinition: what the guards are for.
+    sv::Check bare = sv::check_text(head + text({"sb_halfway"}, t, nullptr, false) + text({"sb_blinnPhong"}, t, nullptr, false), t,
+                                    "unguarded");
+    EXPECT_FALSE(bare.passed) << pp::target_name(t);
+  }
+  // The guard names are documented and stable: a function's, a struct's, a macro's.
+  const std::string a = text({"sb_halfway", "sb_phongShade"}, pp::Target::gl330, "my_");
+  EXPECT_THAT(a, HasSubstr("#ifndef SHADEBOOK_my_safeNormalize_vec3_vec3\n#define SHADEBOOK_my_safeNormalize_vec3_vec3\n"));
+  EXPECT_THAT(a, HasSubstr("#ifndef SHADEBOOK_my_Light\n#define SHADEBOOK_my_Light\n"));
+  EXPECT_THAT(a, HasSubstr("#ifndef MY_TINY\n#define MY_TINY"));
+  EXPECT_THAT(a, HasSubstr("#ifndef SHADEBOOK_my_phongShade_my_Light_my_Material_vec4_vec3_vec3\n"));
+  EXPECT_EQ(ex::guard_name("my_f", nullptr), "SHADEBOOK_my_f");
+  const std::vector<std::string> none;
+  EXPECT_EQ(ex::guard_name("my_f", &none), "SHADEBOOK_my_f_void");
+}
+
 // --- options as users give them -----------------------------------------------------------------
 
 class ExportCli : public ::testing::Test {
@@ -564,6 +614,153 @@ TEST_F(ExportCli, BadInputIsAClearErrorAndNothingIsWritten) {
   } else {
     std::cout << "running as root: every file is readable, so the unreadable case is the folder one above\n";
   }
+}
+
+// --- engines, the banner a user keeps, names that would not compile ------------------------------
+
+// --engine three's bad input (docs/engines.md's table): each a clear error, nothing written.
+TEST_F(ExportCli, EngineBadInput) {
+  const std::string three = SHADEBOOK_THREE_DIR;
+  ASSERT_TRUE(fs::is_regular_file(three + "/package.json"))
+      << "three.js is not installed at " << three << ": tools/shadebook test installs tools/npm's pinned packages";
+  s.write("out.glsl", "before\n");
+  s.write("not_three/package.json", "{\"name\": \"react\", \"version\": \"19.0.0\"}");
+  fs::create_directories(s.dir / "empty");
+  struct Case {
+    std::string args;
+    int rc;
+    std::vector<std::string> says;
+  };
+  const std::vector<Case> cases = {
+      {"--engine unity sb_lambert", 2, {"unknown engine 'unity' (three)"}},
+      {"--engine three --material Phong sb_lambert", 2,
+       {"unknown material 'Phong' (ShaderMaterial, ShaderMaterial.GLSL3, RawShaderMaterial, RawShaderMaterial.GLSL3)"}},
+      {"--engine three --three not_three sb_lambert", 2, {"'not_three' is not a three.js package: its package.json does not name \"three\""}},
+      {"--engine three --three empty sb_lambert", 2, {"'empty' is not a three.js package", "package.json"}},
+      {"--engine three --target es300 sb_lambert", 2, {"--target is the engine's to decide"}},
+      {"--engine three --lang hlsl sb_lambert", 2, {"--engine three takes GLSL"}},
+      {"--material RawShaderMaterial sb_lambert", 2, {"--material is for --engine"}},
+      {"--engine three --prefix '' sb_blinnPhong SB_PI", 1,
+       {"renaming SB_PI to PI collides with three.js's own PI (ShaderChunk common)", "--prefix my_ gives MY_PI"}},
+  };
+  for (const auto& c : cases) {
+    auto r = run(c.args + " -o out.glsl");
+    EXPECT_EQ(r.rc, c.rc) << c.args << "\n" << r.err;
+    for (const auto& w : c.says) EXPECT_THAT(r.err, HasSubstr(w)) << c.args;
+    EXPECT_EQ(sbtest::slurp(s.path("out.glsl")), "before\n") << c.args;
+  }
+  // --from: a chunk three.js does not have, named at its line with the closest one; and a chunk
+  // with no three.js package to read it from.
+  s.write("lit.frag", "// lit.frag\n#include <comon>\n#include \"shadebook/lighting/lambert.glsl\"\nvoid main() {}\n");
+  auto none = run("--engine three --from lit.frag -o out.glsl");
+  EXPECT_EQ(none.rc, 1) << none.err;
+  EXPECT_THAT(none.err, HasSubstr("lit.frag:2: error: #include <comon> is resolved by three.js from its ShaderChunk, and no three.js "
+                                  "package was found to read it from: give --three PATH"));
+  auto missing = run("--engine three --three '" + three + "' --from lit.frag -o out.glsl");
+  EXPECT_EQ(missing.rc, 1) << missing.err;
+  EXPECT_THAT(missing.err, HasSubstr("lit.frag:2: error: three.js r187 has no ShaderChunk 'comon'"));
+  EXPECT_THAT(missing.err, HasSubstr("closest: common"));
+  EXPECT_EQ(sbtest::slurp(s.path("out.glsl")), "before\n");
+  // The same shader with the chunk spelled right exports, found through node_modules/ above it.
+  fs::create_directories(s.dir / "node_modules");
+  fs::create_symlink(three, s.dir / "node_modules/three");
+  s.write("lit.frag", "// lit.frag\n#include <common>\n#include \"shadebook/lighting/lambert.glsl\"\nvarying vec3 vN;\n"
+                      "void main() { gl_FragColor = vec4(saturate(sb_lambert(vN, vec3(0.0, 0.0, 1.0)))); }\n");
+  auto ok = run("--engine three --from lit.frag -o out.glsl");
+  EXPECT_EQ(ok.rc, 0) << ok.err;
+  EXPECT_THAT(sbtest::slurp(s.path("out.glsl")), HasSubstr("float sb_lambert(vec3 N, vec3 L) {"));
+}
+
+// The banner is the user's file: paths relative to where the output is, no doubled text, a known
+// driver deviation said as one with its reason, HLSL's types in an HLSL banner, short by default
+// with the whole proof a command away (--explain), and no argument able to end its comment.
+TEST_F(ExportCli, TheBannerAUserKeeps) {
+  s.write("shaders/lit.frag", "#version 330 core\n#include \"shadebook/lighting/lambert.glsl\"\nout vec4 c;\n"
+                              "void main() { c = vec4(sb_lambert(vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0))); }\n");
+  auto r = run("--from '" + s.path("shaders/lit.frag") + "' -o '" + s.path("out/part.glsl") + "'");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string part = sbtest::slurp(s.path("out/part.glsl"));
+  EXPECT_THAT(part, HasSubstr("//   command:   shadebook export --from ../shaders/lit.frag -o part.glsl\n"));
+  EXPECT_THAT(part, Not(HasSubstr(s.dir.string())));
+  // The full proof: every configuration once, Mesa's version without the Vulkan string's tail.
+  auto full = run("--banner full 'sb_smoothstep(float,float,float)'");
+  ASSERT_EQ(full.rc, 0) << full.err;
+  const std::string f = unwrapped(full.out);
+  EXPECT_THAT(f, Not(HasSubstr("))")));
+  EXPECT_THAT(f, HasSubstr("Mesa 22.3.6"));
+  EXPECT_THAT(f, HasSubstr("a known driver deviation on egl/llvmpipe es100 frag ("));
+  EXPECT_THAT(f, HasSubstr("times its budget: llvmpipe es100 fp16 return), not a fault of this code"));
+  // Short (the default): one line a function, the ratio, and the command for the rest.
+  auto brief = run("'sb_smoothstep(float,float,float)' -o smooth.glsl");
+  ASSERT_EQ(brief.rc, 0) << brief.err;
+  const std::string b = unwrapped(sbtest::slurp(s.path("smooth.glsl")));
+  EXPECT_THAT(b, HasSubstr("sb_smoothstep(float,float,float): worst "));
+  EXPECT_THAT(b, HasSubstr("1 known driver deviation (not this code's)"));
+  EXPECT_THAT(b, HasSubstr("every cell, driver and seed: shadebook export --explain smooth.glsl"));
+  const std::string raw_b = sbtest::slurp(s.path("smooth.glsl")), raw_f = full.out;
+  EXPECT_LT(std::count(raw_b.begin(), raw_b.begin() + static_cast<std::ptrdiff_t>(raw_b.find("\n\n")), '\n'),
+            std::count(raw_f.begin(), raw_f.begin() + static_cast<std::ptrdiff_t>(raw_f.find("\n\n")), '\n'));
+  // --explain prints the whole proof of the file, cell by cell, from its banner; it writes nothing.
+  auto e = run("--explain smooth.glsl");
+  ASSERT_EQ(e.rc, 0) << e.err;
+  EXPECT_THAT(e.out, HasSubstr("egl/softpipe gl330 frag: passed, "));
+  EXPECT_THAT(e.out, HasSubstr("egl/llvmpipe es100 frag: a known driver deviation"));
+  EXPECT_EQ(e.out.find("float sb_smoothstep("), std::string::npos);
+  s.write("plain.glsl", "float f() { return 1.0; }\n");
+  auto bad = run("--explain plain.glsl");
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_THAT(bad.err, HasSubstr("plain.glsl: no shadebook export banner with its command"));
+  // HLSL's banner in HLSL's types.
+  auto h = run("--lang hlsl sb_halfway");
+  ASSERT_EQ(h.rc, 0) << h.err;
+  EXPECT_THAT(unwrapped(h.out), HasSubstr("functions: sb_safeNormalize(float3,float3), sb_halfway(float3,float3)"));
+  // An argument with a line break is quoted so that it cannot end the comment; the text compiles.
+  auto nl = run("--target gl330 --proof \"$(printf 'no\\nsuch')\" sb_lambert -o nl.glsl");
+  ASSERT_EQ(nl.rc, 0) << nl.err;
+  const std::string t = sbtest::slurp(s.path("nl.glsl"));
+  EXPECT_THAT(t, HasSubstr("--proof $'no\\nsuch'"));
+  EXPECT_EQ(t.find("\nsuch"), std::string::npos);
+  sv::Check c = sv::check_text(t, pp::Target::gl330, "nl.glsl");
+  EXPECT_TRUE(c.passed) << (c.diagnostics.empty() ? "" : pp::format(c.diagnostics[0]));
+}
+
+// Names a user gives that would make an export that does not compile: each refused (exit 2), and
+// names that are fine are not.
+TEST_F(ExportCli, NamesThatWouldNotCompileAreRefused) {
+  struct Case {
+    std::string args, says;
+  };
+  const std::vector<Case> cases = {
+      {"--guard float sb_lambert", "--guard 'float' is a keyword or reserved word of"},
+      {"--guard defined sb_lambert", "--guard 'defined' is the preprocessor's operator"},
+      {"--guard N sb_lambert", "--guard 'N' is a name the exported code uses (shadebook/lighting/lambert.glsl:"},
+      {"--guard SB_TINY sb_halfway", "--guard 'SB_TINY' is a name the exported code uses"},
+      {"--guard sb_lambert sb_lambert", "--guard 'sb_lambert' is a name the exported code uses"},
+      {"--guard SHADEBOOK_sb_lambert_vec3_vec3 sb_lambert", "are the guards of each exported function"},
+      {"--emit cpp --symbol int sb_lambert", "--symbol 'int' is not a C++ name"},
+      {"--emit cpp --symbol ns::class::x sb_lambert", "--symbol 'ns::class::x' is not a C++ name"},
+      {"-D \"$(printf 'SB_X=1\\nfloat oops;')\" sb_lambert", "-D SB_X: the value holds a line break"},
+      {"--prefix " + std::string(1100, 'p') + " sb_lambert", "glslang takes at most 1024"},
+  };
+  for (const auto& c : cases) {
+    auto r = run(c.args);
+    EXPECT_EQ(r.rc, 2) << c.args << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr(c.says)) << c.args;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+  // "gl" is not "gl_": glblinnPhong is a name GLSL allows.
+  auto gl = run("--target gl330 --prefix gl sb_lambert");
+  ASSERT_EQ(gl.rc, 0) << gl.err;
+  EXPECT_THAT(gl.out, HasSubstr("float gllambert("));
+  EXPECT_TRUE(sv::check_text(gl.out, pp::Target::gl330, "gl.glsl").passed);
+  // HLSL is checked against HLSL's names, not GLSL's built-ins: lambert is no HLSL intrinsic,
+  // smoothstep is.
+  auto hl = run("--lang hlsl --prefix '' sb_lambert");
+  EXPECT_EQ(hl.rc, 0) << hl.err;
+  auto hs = run("--lang hlsl --prefix '' sb_smoothstep");
+  EXPECT_NE(hs.rc, 0);
+  EXPECT_THAT(hs.err, HasSubstr("HLSL"));
+  EXPECT_THAT(hs.err, Not(HasSubstr("GLSL 1.10")));
 }
 
 // --- --from: a real shader, its export, and the same SPIR-V -------------------------------------

@@ -2,9 +2,11 @@
 // under the banner, with the target's #version and precision written by the preprocessor as
 // `shadebook include --target` writes them.
 #include <algorithm>
+#include <cstdio>
 #include <mutex>
 
 #include "internal.hpp"
+#include "shadebook/export/engine.hpp"
 
 namespace shadebook::exporter {
 namespace {
@@ -76,6 +78,86 @@ std::string apply_renames(const std::string& text, const std::map<std::string, s
   return out;
 }
 
+std::string guard_name(const std::string& exported_name, const std::vector<std::string>* param_types) {
+  std::string g = "SHADEBOOK_" + exported_name;
+  if (param_types) {
+    for (const auto& t : *param_types) {
+      g += '_';
+      for (char c : t) g += syntax::ident_char(c) ? c : '_';
+    }
+    if (param_types->empty()) g += "_void";
+  }
+  return g;
+}
+
+// The pieces' text (Selection::closure_text's) with each function, struct, global and macro
+// under its own guard: `#ifndef G` / `#define G` / the declaration / `#endif`, its doc comment
+// above. A macro is its own guard; prototypes stay as they are (a second one is legal, and its
+// guard would hide the definition after it).
+static std::string guarded_text(const Selection& s) {
+  auto renamed = [&](const std::string& n) {
+    auto it = s.renames.find(n);
+    return it == s.renames.end() ? n : it->second;
+  };
+  std::string out;
+  for (const auto& p : s.pieces) {
+    const bool ends_blank = out.size() >= 2 && out.compare(out.size() - 2, 2, "\n\n") == 0;
+    if (p.blank_before && !out.empty() && !ends_blank) out += "\n";
+    if (p.kind != Piece::Kind::declaration || !p.file) {
+      out += p.text;
+      continue;
+    }
+    const syntax::Declaration& d = p.file->unit().decls[p.decl];
+    std::string open;
+    switch (d.kind) {
+      case syntax::DeclKind::function: {
+        std::vector<std::string> types;
+        for (const auto& prm : d.params) types.push_back(renamed(prm.type) + (prm.array.empty() ? "" : "_array"));
+        const std::string g = guard_name(renamed(d.name), &types);
+        open = "#ifndef " + g + "\n#define " + g + "\n";
+        break;
+      }
+      case syntax::DeclKind::structure:
+      case syntax::DeclKind::variable:
+      case syntax::DeclKind::block: {
+        const std::string& n = d.name.empty() ? (d.names.empty() ? std::string() : d.names.front()) : d.name;
+        if (n.empty()) break;
+        const std::string g = guard_name(renamed(n), nullptr);
+        open = "#ifndef " + g + "\n#define " + g + "\n";
+        break;
+      }
+      case syntax::DeclKind::macro: {
+        // Renamed with the text: `#ifndef SB_PI` becomes `#ifndef MY_PI`. An option default is
+        // guarded already: it sits inside an `#ifndef` of its own name.
+        if (d.keyword != "define" || d.name.empty()) break;
+        bool guarded = false;
+        for (std::uint32_t c : d.conditions) {
+          const syntax::Declaration& cd = p.file->unit().decls[c];
+          const syntax::Lines ls = syntax::lines(std::string_view(p.file->text).substr(cd.begin, cd.end - cd.begin));
+          for (const auto& ll : ls.logical) {
+            std::string rest = ll.rest;
+            while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t' || rest.back() == '\r')) rest.pop_back();
+            while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.erase(0, 1);
+            if (ll.directive && ll.keyword == "ifndef" && rest == d.name) guarded = true;
+          }
+        }
+        if (!guarded) open = "#ifndef " + d.name + "\n";
+        break;
+      }
+      default:
+        break;
+    }
+    if (open.empty()) {
+      out += p.text;
+      continue;
+    }
+    // The doc comment stays above the guard: [doc_begin, begin) of the file's text.
+    const std::size_t doc = d.begin > d.doc_begin ? d.begin - d.doc_begin : 0;
+    out += p.text.substr(0, doc) + open + p.text.substr(doc) + "#endif\n";
+  }
+  return out;
+}
+
 namespace {
 
 class GlslBackend : public Backend {
@@ -83,11 +165,12 @@ class GlslBackend : public Backend {
   std::string_view language() const override { return "glsl"; }
 
   std::string render(const Selection& s, const Options& o, std::vector<pp::Diagnostic>& errors) const override {
-    std::string code = apply_renames(s.closure_text(), s.renames);
+    std::string code = apply_renames(o.item_guards ? guarded_text(s) : s.closure_text(), s.renames);
     std::string body;
     if (o.banner)
       for (const auto& l : banner_lines(s, o)) body += l + "\n";
     if (o.banner) body += "\n";
+    if (s.engine) body += s.engine->block_start();
     for (const auto& [name, value] : o.defines) {
       auto it = s.renames.find(name);
       body += "#define " + (it == s.renames.end() ? name : it->second) + (value.empty() ? "" : " " + value) + "\n";
@@ -149,17 +232,47 @@ std::vector<std::string> languages() {
   return out;
 }
 
-std::vector<std::string> banner_lines(const Selection& s, const Options& o) {
+std::vector<std::string> banner_lines(const Selection& s, const Options& o, std::string (*type_name)(std::string_view)) {
   std::string text;
   const std::string key = "//   ";
+  // What a banner line says is never code: a line break or other control character in what the
+  // user gave (a path, a root) is written as an escape, so that nothing can end the comment.
+  auto safe = [](const std::string& v) {
+    std::string out;
+    for (unsigned char c : v) {
+      if (c == '\n') out += "\\n";
+      else if (c == '\r') out += "\\r";
+      else if (c < 0x20 || c == 0x7f) {
+        char b[8];
+        std::snprintf(b, sizeof b, "\\x%02x", c);
+        out += b;
+      } else out += static_cast<char>(c);
+    }
+    return out;
+  };
   auto field = [&](const std::string& name, const std::string& value) {
     std::string first = key + name + ":";
     first.resize(key.size() + 11, ' ');
-    text += wrap(first, "//" + std::string(first.size() - 2, ' '), value);
+    text += wrap(first, "//" + std::string(first.size() - 2, ' '), safe(value));
   };
   auto renamed = [&](const std::string& n) {
     auto it = s.renames.find(n);
     return it == s.renames.end() ? n : it->second;
+  };
+  // "sb_f(vec3,float)" under its new name, its types in the back end's language.
+  auto signature = [&](const std::string& sig) {
+    const std::size_t open = sig.find('(');
+    std::string out = renamed(sig.substr(0, open)) + "(";
+    std::size_t i = open + 1;
+    bool first = true;
+    while (i < sig.size() && sig[i] != ')') {
+      std::size_t e = sig.find_first_of(",)", i);
+      std::string t = renamed(sig.substr(i, e - i));
+      out += (first ? "" : ",") + (type_name ? type_name(t) : t);
+      first = false;
+      i = sig[e] == ',' ? e + 1 : e;
+    }
+    return out + ")";
   };
   text += "// Exported by shadebook " + std::string(version()) + " (commit " + std::string(commit()) +
           ") from its GLSL library; regenerate it rather than edit it.\n";
@@ -168,11 +281,7 @@ std::vector<std::string> banner_lines(const Selection& s, const Options& o) {
   for (const auto& r : s.roots) roots += (roots.empty() ? "" : ", ") + r;
   field("roots", roots);
   std::string fns;
-  for (const LibraryFunction* f : s.functions) {
-    std::string sig = f->signature;
-    sig.replace(0, f->name.size(), renamed(f->name));
-    fns += (fns.empty() ? "" : ", ") + sig;
-  }
+  for (const LibraryFunction* f : s.functions) fns += (fns.empty() ? "" : ", ") + signature(f->signature);
   field("functions", fns.empty() ? "none (structs and macros only)" : fns);
   if (o.prefix && *o.prefix != "sb_") {
     std::string up = *o.prefix;
@@ -183,7 +292,9 @@ std::vector<std::string> banner_lines(const Selection& s, const Options& o) {
   }
   std::string targets;
   for (pp::Target t : s.targets) targets += (targets.empty() ? "" : ", ") + std::string(pp::target_name(t));
-  if (o.target && o.version_line) {
+  if (s.engine) {
+    field("engine", s.engine->description() + "; no name of the engine's own is defined here");
+  } else if (o.target && o.version_line) {
     field("target", std::string(pp::target_name(*o.target)) + ": " + version_name(*o.target) + ", with its #version" +
                         (pp::target_is_es(*o.target) ? " and a default precision" : "") + " (a complete translation unit but main)");
   } else if (o.target) {
@@ -194,17 +305,30 @@ std::vector<std::string> banner_lines(const Selection& s, const Options& o) {
     field("target", "none: a block without #version, to paste into a shader for " + targets +
                         "; in GLSL ES after the shader's default precision statement");
   }
+  if (o.item_guards)
+    field("guards", "each function, struct and global under its own #ifndef SHADEBOOK_<name>_<parameter types> (a "
+                    "macro under its own name), so that exports can be pasted together");
   field("licence", std::string(SHADEBOOK_LICENSE_LINE) + " (shadebook's LICENSE); keep this notice with the code");
+  const bool full = o.banner_style != Options::BannerStyle::brief;
   bool first = true;
   for (const auto& p : s.proofs) {
-    std::string v = renamed(p.function.substr(0, p.function.find('('))) + p.function.substr(p.function.find('(')) + ": " +
-                    (p.measured ? "its export alone, before renaming, " + p.summary : "not measured (" + p.why_not + ")");
+    std::string v = signature(p.function) + ": " +
+                    (!p.measured ? "not measured (" + p.why_not + ")"
+                     : full     ? "its export alone, before renaming, " + p.summary
+                                : p.brief);
     if (first) field("proof", v);
-    else text += wrap("//" + std::string(key.size() + 9, ' '), "//" + std::string(key.size() + 9, ' '), v);
+    else text += wrap("//" + std::string(key.size() + 9, ' '), "//" + std::string(key.size() + 9, ' '), safe(v));
     first = false;
+    if (o.banner_style == Options::BannerStyle::cells)
+      for (const auto& c : p.cells) text += wrap("//" + std::string(key.size() + 11, ' '), "//" + std::string(key.size() + 13, ' '), c);
   }
   if (s.proofs.empty()) field("proof", "not measured (nothing exported has a proof of its own)");
-  if (!s.proof_record.empty()) field("record", s.proof_record + " (shadebook check --export --proof-out)");
+  if (!s.proof_record.empty()) {
+    if (full) field("record", s.proof_record + " (shadebook check --export --proof-out)");
+    else
+      field("record", s.proof_record + "; every cell, driver and seed: shadebook export --explain " +
+                          (o.explain.empty() ? std::string("FILE") : o.explain));
+  }
   std::vector<std::string> lines;
   std::size_t i = 0;
   while (i < text.size()) {

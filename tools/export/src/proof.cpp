@@ -13,6 +13,7 @@
 
 #include "internal.hpp"
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/known_deviations.hpp"
 
 namespace shadebook::exporter {
 
@@ -402,11 +403,15 @@ std::vector<std::string> stale_proofs(const Library& lib, const ProofRecord& r) 
 namespace {
 
 // The sets below hold views of the cells' own strings: a banner summarises a few hundred cells.
+// "Mesa 22.3.6" of every cell's version string ("Vulkan 1.3.230 (llvmpipe, Mesa 22.3.6 (LLVM
+// 15.0.6))" too: the version word alone, not what follows it).
 std::string mesa_of(const std::vector<const ProofCell*>& cells) {
   std::set<std::string_view> versions;
   for (const auto* c : cells) {
     std::size_t m = c->gl_version.find("Mesa ");
-    if (m != std::string::npos) versions.insert(std::string_view(c->gl_version).substr(m));
+    if (m == std::string::npos) continue;
+    std::size_t e = c->gl_version.find_first_of(" ,;()", m + 5);
+    versions.insert(std::string_view(c->gl_version).substr(m, e == std::string::npos ? std::string::npos : e - m));
   }
   std::string s;
   for (const auto& v : versions) s.append(s.empty() ? "" : ", ").append(v);
@@ -419,15 +424,28 @@ std::string ratio(double r) {
   return b;
 }
 
+// How many times its budget a cell's error is, for a known deviation ("27170 times its budget").
+std::string times(double r) {
+  char b[32];
+  std::snprintf(b, sizeof b, r >= 100 ? "%.0f" : "%.1f", r);
+  return b;
+}
+
 // "passed in 54 of 54 cells (gl110 ... x frag vert comp on egl/llvmpipe ...), worst 0.42 of its
-// error budget (egl/softpipe es100 frag)".
-std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRecord& r) {
-  std::size_t pass = 0, measured = 0;
+// error budget (egl/softpipe es100 frag)"; a known driver deviation says so, with its reason from
+// the known deviations list; the brief form for the short banner, and a line per cell.
+void summarise(const std::vector<const ProofCell*>& cells, const ProofRecord& r, const std::string& key,
+               const std::vector<io::KnownDeviation>& known, Proof& p) {
+  std::size_t pass = 0, measured = 0, deviations = 0, problems = 0;
   const ProofCell* worst = nullptr;
   std::set<std::string_view> configs, stages, targets;
   std::vector<std::string> other;
   for (const auto* c : cells) {
-    if (c->status == "unsupported") continue;
+    const std::string cell = c->config + " " + c->target + " " + c->stage;
+    if (c->status == "unsupported") {
+      p.cells.push_back(cell + ": unsupported there");
+      continue;
+    }
     ++measured;
     configs.insert(c->config);
     stages.insert(c->stage);
@@ -435,9 +453,19 @@ std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRec
     if (c->status == "pass") {
       ++pass;
       if (!worst || c->budget_ratio > worst->budget_ratio) worst = c;
+      p.cells.push_back(cell + ": passed, " + ratio(c->budget_ratio) + " of its error budget");
+    } else if (c->status == "known") {
+      ++deviations;
+      std::string why = io::known_reason(known, c->config, c->target, c->stage, key);
+      std::string v = "a known driver deviation on " + cell + " (" + times(c->budget_ratio) + " times its budget: " +
+                      (why.empty() ? "listed in shadebook's known_deviations.txt" : why) + "), not a fault of this code";
+      other.push_back(v);
+      p.cells.push_back(cell + ": " + v);
     } else {
-      other.push_back(c->status + " on " + c->config + " " + c->target + " " + c->stage +
-                      (c->status == "error" ? "" : " (" + ratio(c->budget_ratio) + " of the budget)"));
+      ++problems;
+      std::string v = c->status + " on " + cell + (c->status == "error" ? "" : " (" + ratio(c->budget_ratio) + " of the budget)");
+      other.push_back(v);
+      p.cells.push_back(cell + ": " + c->status + (c->status == "error" ? "" : ", " + ratio(c->budget_ratio) + " of its error budget"));
     }
   }
   auto join = [](const std::set<std::string_view>& s) {
@@ -458,7 +486,12 @@ std::string summarise(const std::vector<const ProofCell*>& cells, const ProofRec
   for (const auto& o : other) s += "; " + o;
   s += "; seed " + std::to_string(r.seed) + ", " + std::to_string(r.samples) + " random samples";
   if (std::string m = mesa_of(cells); !m.empty()) s += ", " + m;
-  return s;
+  p.summary = s;
+  std::string b = worst ? "worst " + ratio(worst->budget_ratio) + " of its error budget, " : std::string();
+  b += "passed in " + std::to_string(pass) + " of " + std::to_string(measured) + " cells";
+  if (deviations) b += "; " + std::to_string(deviations) + " known driver deviation" + (deviations == 1 ? "" : "s") + " (not this code's)";
+  if (problems) b += "; " + std::to_string(problems) + " failed or in error";
+  p.brief = b;
 }
 
 }  // namespace
@@ -481,6 +514,13 @@ void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& ora
                            : path;
     }
   }
+  // The known driver deviations shipped beside the library: why a known cell is known.
+  std::vector<io::KnownDeviation> known;
+  if (record)
+    if (const std::string kf = io::shipped_known_deviations(lib.root()); !kf.empty()) {
+      std::string text;
+      if (io::read_file(kf, text).empty()) known = io::parse_known_deviations(text);
+    }
   for (const LibraryFunction* fn : s.functions) {
     if (!fn->is_public) continue;
     Proof p;
@@ -509,11 +549,12 @@ void read_proofs(const Library& lib, const Options& o, Selection& s, Oracle& ora
       }
       if (!cells.empty()) {
         p.measured = true;
-        p.summary = summarise(cells, *record);
+        summarise(cells, *record, fn->signature, known, p);
         if (!stale.empty()) {
           std::string st;
           for (const auto& x : stale) st += (st.empty() ? "" : " ") + x;
           p.summary += "; not measured for " + st + " (the record proves another text)";
+          p.brief += "; not measured for " + st;
         }
       } else {
         p.why_not = "the record proves another text (regenerate it: shadebook check --export --proof-out)";

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "internal.hpp"
+#include "shadebook/export/engine.hpp"
 
 namespace shadebook::exporter {
 namespace {
@@ -63,6 +64,45 @@ bool exportable(const syntax::Declaration& d) {
   return !d.guard && (d.kind == DeclKind::function || d.kind == DeclKind::macro || d.kind == DeclKind::structure ||
                       d.kind == DeclKind::variable || d.kind == DeclKind::block);
 }
+
+// The file system, and an engine's chunks under a folder of their own (chunk_root()), so that
+// `#include <common>` finds three.js's ShaderChunk common as three.js resolves it.
+class EngineHost : public pp::FileSystemHost {
+ public:
+  explicit EngineHost(const Engine* engine) : engine_(engine) {}
+  std::string chunk_root() const { return "/<" + std::string(engine_ ? engine_->name() : "engine") + " chunks>"; }
+  pp::Resolved resolve(const std::string& path) override {
+    if (engine_) {
+      const std::string root = chunk_root();
+      if (path == root) return {pp::EntryKind::directory, root, ""};
+      if (path.compare(0, root.size() + 1, root + "/") == 0) {
+        if (engine_->chunk(path.substr(root.size() + 1))) return {pp::EntryKind::file, path, ""};
+        return {pp::EntryKind::missing, path, ""};
+      }
+    }
+    return pp::FileSystemHost::resolve(path);
+  }
+  pp::ReadResult read(const std::string& canonical) override {
+    const std::string root = chunk_root();
+    if (engine_ && canonical.compare(0, root.size() + 1, root + "/") == 0) {
+      if (auto c = engine_->chunk(canonical.substr(root.size() + 1))) return {true, *c, ""};
+      return {false, "", "no such chunk"};
+    }
+    return pp::FileSystemHost::read(canonical);
+  }
+  std::string display(const std::string& canonical) override {
+    const std::string root = chunk_root();
+    if (engine_ && canonical.compare(0, root.size() + 1, root + "/") == 0)
+      return engine_->chunk_display(canonical.substr(root.size() + 1));
+    return pp::FileSystemHost::display(canonical);
+  }
+
+ private:
+  const Engine* engine_;
+};
+
+// glslang's longest identifier (MaxTokenLength in its scanner).
+constexpr std::size_t kMaxIdentifier = 1024;
 
 class Selector {
  public:
@@ -127,7 +167,7 @@ class Selector {
         return usage("--prefix '" + p + "' is not the start of an identifier (letters, digits and '_', not first a digit)");
       std::string low = p;
       for (auto& c : low) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (low.compare(0, 3, "gl_") == 0 || low == "gl")
+      if (low.compare(0, 3, "gl_") == 0)
         return usage("--prefix '" + p + "' starts with gl_ (or GL_), which GLSL reserves for itself");
       if (p.find("__") != std::string::npos || (!p.empty() && p.back() == '_' && p.size() >= 2 && p[p.size() - 2] == '_'))
         return usage("--prefix '" + p + "' contains '__', which GLSL reserves");
@@ -136,9 +176,19 @@ class Selector {
       if (!syntax::is_identifier(o_.guard)) return usage("--guard '" + o_.guard + "' is not an identifier");
       if (o_.guard.find("__") != std::string::npos || o_.guard.compare(0, 3, "GL_") == 0)
         return usage("--guard '" + o_.guard + "': names with GL_ or __ are reserved in GLSL");
+      if (o_.guard == "defined") return usage("--guard 'defined' is the preprocessor's operator, not a macro name");
+      if (o_.item_guards && o_.guard.compare(0, 10, "SHADEBOOK_") == 0)
+        return usage("--guard '" + o_.guard + "': names SHADEBOOK_... are the guards of each exported function, struct and global");
+      for (pp::Target t : pp::all_targets)
+        if (syntax::reserved_in(o_.guard, pp::target_version(t), pp::target_is_es(t)))
+          return usage("--guard '" + o_.guard + "' is a keyword or reserved word of " + version_name(t) +
+                       " (a macro of that name would replace it in the code)");
+      if (o_.guard.size() > kMaxIdentifier) return usage("--guard is longer than glslang's " + std::to_string(kMaxIdentifier) + " characters");
     }
     for (const auto& [name, value] : o_.defines) {
       if (!syntax::is_identifier(name)) return usage("-D " + name + ": not a macro name");
+      if (value.find_first_of("\n\r") != std::string::npos)
+        return usage("-D " + name + ": the value holds a line break, which would end the #define and put the rest in the code");
       defines_.push_back({name, value});
     }
     return true;
@@ -376,18 +426,55 @@ class Selector {
   }
 
   // -- --from: the user's shader
+  // Every `#include <NAME>` of the shader is one of the engine's chunks.
+  bool engine_includes(const Engine& engine) {
+    std::string text;
+    if (io::read_file(o_.from, text).empty()) {
+      const syntax::Lines ls = syntax::lines(text);
+      for (const auto& ll : ls.logical) {
+        if (!ll.directive || ll.keyword != "include") continue;
+        std::size_t a = ll.rest.find_first_not_of(" \t");
+        if (a == std::string::npos || ll.rest[a] != '<') continue;
+        const std::size_t b = ll.rest.find('>', a);
+        const std::string name = ll.rest.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
+        if (!engine.chunk(name))
+          return fail(engine.chunk_error(name), {}, o_.from, ll.first + 1);
+      }
+    }
+    return true;
+  }
   bool from_shader() {
-    out_.selection.roots.push_back("--from " + o_.from);
-    pp::FileSystemHost host;
+    out_.selection.roots.push_back("--from " + (o_.from_shown.empty() ? o_.from : o_.from_shown));
+    const Engine* engine = out_.selection.engine.get();
+    std::string ext = o_.stage;
+    if (ext.empty()) {
+      std::size_t dot = o_.from.find_last_of('.');
+      ext = dot == std::string::npos ? "" : o_.from.substr(dot + 1);
+    }
+    validate::Stage stage = validate::Stage::frag;
+    if (auto st = validate::parse_stage(ext); st && *st != validate::Stage::automatic) stage = *st;
+    EngineHost host(engine);
     pp::Options po;
-    po.include_dirs = o_.include_dirs;
+    if (engine) po.include_dirs.push_back(host.chunk_root());
+    po.include_dirs.insert(po.include_dirs.end(), o_.include_dirs.begin(), o_.include_dirs.end());
     po.include_dirs.push_back(lib_.root());
     po.target = o_.target;
     po.lines = pp::LineMode::none;
     po.source_table = false;
     po.defines = defines_;
     pp::Preprocessor pre(host, po);
-    pp::Result r = pre.run(o_.from);
+    pp::Result r;
+    if (engine) {
+      // As the engine compiles it: its prefix, then the shader, whose #include <chunk> lines are
+      // the engine's chunks (an angle include that is not one is an error, as in the engine).
+      if (!engine_includes(*engine)) return false;
+      const std::string sv = stage == validate::Stage::vert ? "vert" : "frag";
+      const std::filesystem::path from(o_.from);
+      r = pre.run_text(engine->prefix(sv) + "#include \"" + from.filename().string() + "\"\n", engine->prefix_name(sv),
+                       from.has_parent_path() ? from.parent_path().string() : ".");
+    } else {
+      r = pre.run(o_.from);
+    }
     for (const auto& d : host.diagnostics) out_.diagnostics.push_back(d);
     if (!r.ok) return fail("cannot export from '" + o_.from + "': it does not preprocess (above)");
     for (const auto& d : r.dependencies) deps_.push_back(d);
@@ -410,13 +497,17 @@ class Selector {
              : v >= 400 ? pp::Target::gl450 : v >= 330 ? pp::Target::gl330 : v >= 120 ? pp::Target::gl120 : pp::Target::gl110;
     }
     targets_ = {t};
-    validate::Stage stage = validate::Stage::frag;
-    std::string ext = o_.stage;
-    if (ext.empty()) {
-      std::size_t dot = o_.from.find_last_of('.');
-      ext = dot == std::string::npos ? "" : o_.from.substr(dot + 1);
+    if (engine) {
+      // Names the engine defines that glslang knows as built-ins of this GLSL though the spec has
+      // none: glslang 12 declares an `average` for GLSL ES, which three.js's <common> defines
+      // (and ANGLE, which three.js runs on, accepts). Only the call graph is asked of glslang:
+      // it reads the text with those names spelled apart.
+      const auto& builtins = oracle_.builtins(t);
+      std::map<std::string, std::string> apart;
+      for (const auto& [n, where] : engine->names())
+        if (std::binary_search(builtins.begin(), builtins.end(), n)) apart[n] = "sb_engine_" + n;
+      if (!apart.empty()) order_unit_.text = apply_renames(order_unit_.text, apart);
     }
-    if (auto s = validate::parse_stage(ext); s && *s != validate::Stage::automatic) stage = *s;
     UnitGraph g = oracle_.graph_of(order_unit_, t, stage, o_.from);
     for (const auto& d : g.diagnostics)
       if (d.severity == pp::Severity::error) out_.diagnostics.push_back(d);
@@ -792,7 +883,78 @@ class Selector {
     return n;
   }
 
+  // A name the export defines that its engine defines too (three.js's PI, transformDirection, ...).
+  bool engine_names() {
+    const Engine* engine = out_.selection.engine.get();
+    if (!engine) return true;
+    bool ok = true;
+    std::set<std::string> seen;
+    for (const DeclRef& d : ordered_) {
+      const auto& decl = d.get();
+      std::vector<std::string> names = decl.names;
+      if (!decl.name.empty()) names.push_back(decl.name);
+      for (const auto& n : names) {
+        auto r = out_.selection.renames.find(n);
+        const std::string now = r == out_.selection.renames.end() ? n : r->second;
+        auto it = engine->names().find(now);
+        if (it == engine->names().end() || !seen.insert(now).second) continue;
+        ok = fail((now == n ? n : "renaming " + n + " to " + now) + " collides with three.js's own " + now + " (" + it->second +
+                      ")",
+                  {n + " is at " + d.file->name + ":" + std::to_string(decl.line),
+                   "choose a --prefix that three.js does not use: --prefix my_ gives " + renamed_with("my_", n)});
+      }
+    }
+    return ok;
+  }
+
+  static std::string renamed_with(const std::string& p, const std::string& n) {
+    if (n.compare(0, 3, "sb_") == 0) return p + n.substr(3);
+    if (n.compare(0, 3, "SB_") == 0) {
+      std::string up = p;
+      for (auto& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      return up + n.substr(3);
+    }
+    return n;
+  }
+
   bool rename() {
+    const bool ok = rename_names();
+    const bool eng = engine_names();
+    return guard_and_lengths() && eng && ok;
+  }
+
+  // --guard must not be a name the exported code uses (a parameter, a function, a library macro):
+  // `#define GUARD` would replace it there. And no name may be longer than glslang takes.
+  bool guard_and_lengths() {
+    bool ok = true;
+    const auto& renames = out_.selection.renames;
+    for (const DeclRef& d : ordered_) {
+      const LibraryFile& f = *d.file;
+      const auto& decl = d.get();
+      for (std::uint32_t k = decl.first_token; k < decl.end_token && k < f.unit().tokens.size(); ++k) {
+        const auto& t = f.unit().tokens[k];
+        if (t.kind != syntax::TokenKind::identifier) continue;
+        std::string id(t.text(f.text));
+        if (auto r = renames.find(id); r != renames.end()) id = r->second;
+        if (!o_.guard.empty() && id == o_.guard) {
+          out_.usage_error = true;
+          return fail("--guard '" + o_.guard + "' is a name the exported code uses (" + f.name + ":" + std::to_string(t.line + 1) +
+                          "): its #define would replace it there; choose another",
+                      {}, f.name, static_cast<int>(t.line) + 1);
+        }
+      }
+    }
+    for (const auto& [old_name, now] : renames)
+      if (now.size() > kMaxIdentifier) {
+        out_.usage_error = true;
+        ok = fail("renaming " + old_name + " gives a name of " + std::to_string(now.size()) + " characters; glslang takes at most " +
+                  std::to_string(kMaxIdentifier) + " (a shorter --prefix)");
+        break;
+      }
+    return ok;
+  }
+
+  bool rename_names() {
     if (!o_.prefix || *o_.prefix == "sb_") return true;
     auto& renames = out_.selection.renames;
     std::map<std::string, std::string> by_new;  // new -> old
@@ -813,8 +975,10 @@ class Selector {
                     {n + " is at " + where[n], it->second + " is at " + where[it->second]});
       }
     }
-    // Keywords, reserved words and built-in functions of the target's GLSL.
+    // Keywords, reserved words and built-in functions of the target's GLSL (another language's
+    // back end checks its own: HLSL's keywords and intrinsics).
     for (const auto& [old_name, now] : renames) {
+      if (o_.language != "glsl") break;
       for (pp::Target t : targets_) {
         if (syntax::reserved_in(now, pp::target_version(t), pp::target_is_es(t)) || now == "VULKAN") {
           ok = fail("renaming " + old_name + " to " + now + " collides with '" + now + "', a keyword or reserved word of " +
@@ -848,9 +1012,10 @@ class Selector {
         by_new.erase(it);  // once per name
       }
     }
-    // A name the --from shader declares.
+    // A name the --from shader declares (its engine's are engine_names()'s).
+    const Engine* engine = out_.selection.engine.get();
     for (const auto& [old_name, now] : renames)
-      if (user_names_.count(now))
+      if (user_names_.count(now) && !(engine && engine->names().count(now)))
         ok = fail("renaming " + old_name + " to " + now + " collides with '" + now + "' declared at " + user_where_[now],
                   {old_name + " is at " + where[old_name]});
     return ok;
@@ -869,9 +1034,41 @@ std::string Selection::closure_text() const {
   return out;
 }
 
+bool apply_engine(const Library& lib, const Options& o, Options& eff, Export& e) {
+  auto usage = [&](std::string msg) {
+    e.usage_error = true;
+    e.diagnostics.push_back({pp::Severity::error, "", 0, 0, std::move(msg), {}, {}});
+    return false;
+  };
+  eff = o;
+  if (o.engine.empty()) {
+    if (!o.material.empty()) return usage("--material is for --engine");
+    if (!o.engine_package.empty()) return usage("--three is for --engine three");
+    return true;
+  }
+  if (o.language != "glsl") return usage("--engine " + o.engine + " takes GLSL (the engine compiles GLSL itself), not --lang " + o.language);
+  if (o.target)
+    return usage("--target is the engine's to decide with --engine " + o.engine + " (three.js compiles a ShaderMaterial as GLSL ES 3.00; "
+                 "choose the material with --material)");
+  EngineOptions eo;
+  eo.name = o.engine;
+  eo.material = o.material;
+  eo.package = o.engine_package.empty() && !o.from.empty() && o.engine == "three" ? find_three_package(o.from) : o.engine_package;
+  eo.data_dir = engine_data_dir(lib.root());
+  std::string err;
+  std::unique_ptr<Engine> engine = open_engine(eo, &err);
+  if (!engine) return usage(err);
+  eff.target = engine->target();
+  eff.version_line = false;
+  e.selection.engine = std::move(engine);
+  return true;
+}
+
 Export select_only(const Library& lib, const Options& o, Oracle& oracle) {
   Export e;
-  Selector s(lib, o, e, oracle);
+  Options eff;
+  if (!apply_engine(lib, o, eff, e)) return e;
+  Selector s(lib, eff, e, oracle);
   e.ok = s.run();
   return e;
 }

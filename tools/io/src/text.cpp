@@ -181,10 +181,26 @@ std::string cpp_header(std::string_view text, const std::string& symbol, const s
 }
 
 bool valid_cpp_symbol(std::string_view s) {
+  // C++20's keywords and alternative tokens: none can name a variable or a namespace.
+  static constexpr std::string_view keywords[] = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch", "char",
+      "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr", "constinit",
+      "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete", "do", "double",
+      "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if",
+      "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or",
+      "or_eq", "private", "protected", "public", "register", "reinterpret_cast", "requires", "return", "short", "signed",
+      "sizeof", "static", "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw",
+      "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
+      "wchar_t", "while", "xor", "xor_eq"};
   auto identifier = [](std::string_view p) {
     if (p.empty() || !(std::isalpha(static_cast<unsigned char>(p[0])) || p[0] == '_')) return false;
     for (char c : p)
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+    for (auto k : keywords)
+      if (p == k) return false;
+    // Reserved for the implementation: a double underscore anywhere, or _ and a capital first.
+    if (p.find("__") != std::string_view::npos || (p.size() > 1 && p[0] == '_' && std::isupper(static_cast<unsigned char>(p[1]))))
+      return false;
     return true;
   };
   std::size_t i = 0;

@@ -41,6 +41,8 @@
 
 namespace shadebook::exporter {
 
+class Engine;  // shadebook/export/engine.hpp
+
 // --- the library --------------------------------------------------------------------------------
 
 struct LibraryFunction;
@@ -123,6 +125,7 @@ struct Options {
   // A user's shader: its export is what it uses (every call as glslang resolves it, and every
   // library struct, macro or global it names). Its #includes resolve as `include` resolves them.
   std::string from;
+  std::string from_shown;  // how the banner names `from` ("" as given): relative to the output's folder
   std::string stage;  // its stage: vert frag comp geom tesc tese ("" from its extension; frag if none)
   std::vector<std::string> include_dirs;  // for `from`, before the library's folder
   std::vector<std::pair<std::string, std::string>> defines;  // -D: written first, and used to compile
@@ -135,13 +138,29 @@ struct Options {
   // comments that name exported things ("my_" gives my_blinnPhong, my_Light, MY_PI; "" drops it).
   std::optional<std::string> prefix;
   std::string guard;             // wrap the code in #ifndef GUARD / #define GUARD / #endif
+  // Each function, struct, macro and global under its own #ifndef (guard_name), so that two
+  // exports that share code can go into one shader, or one include the other.
+  bool item_guards = true;
+  // The engine that compiles the text itself (shadebook/export/engine.hpp): "" none, or "three".
+  // It decides the GLSL (no --target), what the text starts with (no #version, precision only
+  // where the material needs it); a name it defines is an error; --from reads the shader as it
+  // compiles it (its prefix before, its chunks for #include <...>).
+  std::string engine;
+  std::string material;          // the engine's material ("" its default: three's ShaderMaterial)
+  std::string engine_package;    // three: the package (--three PATH); "" the one above --from, or none
   std::string language = "glsl";  // the Backend that renders it
   std::string shader_model;       // HLSL: "5.0" (the default when empty) or "6.0" (shadebook/export/hlsl.hpp)
   // The proof record (shadebook check --export --proof-out); "" for the one shipped beside the
   // library, "-" for none (every proof "not measured").
   std::string proof;
   bool banner = true;
+  // short: a line per function with its worst ratio and where the full proof is (--explain);
+  // full: every configuration, seed, sample count and driver version in the banner itself.
+  // cells: full, and under each function a line per cell of its proof (shadebook export --explain).
+  enum class BannerStyle { brief, full, cells };
+  BannerStyle banner_style = BannerStyle::brief;
   std::string command;           // the command line, for the banner ("shadebook export ...")
+  std::string explain;           // the output's name, for the banner's pointer to --explain ("" none)
 };
 
 // --- selection (language-neutral) ---------------------------------------------------------------
@@ -165,6 +184,8 @@ struct Proof {
   std::string function;           // "sb_halfway(vec3,vec3)"
   bool measured = false;
   std::string summary;            // "passed in 54 of 54 cells (...); worst 0.42 of its error budget"
+  std::vector<std::string> cells; // every cell: "egl/llvmpipe es300 frag: pass, 0.42 of its budget"
+  std::string brief;              // "0.42 of its budget at worst, 54 of 54 cells; 1 known driver deviation"
   std::string why_not;            // when not measured: "the record proves another text"
 };
 
@@ -177,6 +198,7 @@ struct Selection {
   std::vector<pp::Target> targets;                  // the target, or every target the roots claim
   std::vector<std::string> dependencies;            // canonical path of every file read
   std::vector<Proof> proofs;                        // one per exported public function
+  std::shared_ptr<const Engine> engine;             // Options::engine, opened
   std::string proof_record;                         // the record as the banner names it, "" when none
   std::string proof_record_file;                    // its path
   std::string closure_text() const;                 // the pieces' text, before renaming
@@ -230,8 +252,17 @@ void add_backend(std::unique_ptr<Backend> b);         // a language of its own (
 std::vector<std::string> languages();                 // those there are, sorted
 
 // The banner's lines (each "// ..."), for back ends: version and commit, the command, the roots,
-// every exported function (renamed), the target, the licence, the proof.
-std::vector<std::string> banner_lines(const Selection& s, const Options& o);
+// every exported function (renamed), the target, the licence, the proof. `type_name` spells a
+// GLSL type in the back end's language (HLSL's float3 for vec3); none: as GLSL spells it.
+std::vector<std::string> banner_lines(const Selection& s, const Options& o,
+                                      std::string (*type_name)(std::string_view glsl_type) = nullptr);
+
+// The guard macro of one exported declaration (Options::item_guards), stable across versions:
+// "SHADEBOOK_" + its name as exported + for a function its parameter types, each "_" + type with
+// every other character than letters, digits and '_' written '_':
+// SHADEBOOK_my_safeNormalize_vec3_vec3, SHADEBOOK_my_Light; a macro is its own guard (MY_PI).
+std::string guard_name(const std::string& exported_name, const std::vector<std::string>* param_types);
+
 
 // --- the index of glslang's answers -------------------------------------------------------------
 

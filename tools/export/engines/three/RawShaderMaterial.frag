@@ -1,0 +1,2 @@
+#define SHADER_TYPE RawShaderMaterial
+#define SHADER_NAME 
