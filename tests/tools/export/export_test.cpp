@@ -81,8 +81,8 @@ TEST(Export, KeepsExactlyTheOverloadsGlslangResolves) {
   EXPECT_THAT(e.text, Not(HasSubstr("#include")));
   EXPECT_THAT(e.text, Not(HasSubstr("#ifndef SB_COMMON_SAFE_GLSL")));  // guards go
   // Its doc comment and the header lines that concern it.
-  EXPECT_THAT(e.text, HasSubstr("// (3.2.9): H = (L + V) / |L + V|.\n#ifndef SHADEBOOK_sb_halfway_vec3_vec3\n"
-                                "#define SHADEBOOK_sb_halfway_vec3_vec3\nvec3 sb_halfway(vec3 L, vec3 V) {"));
+  EXPECT_THAT(e.text, HasSubstr("#ifndef SHADEBOOK_sb_halfway_vec3_vec3\n#define SHADEBOOK_sb_halfway_vec3_vec3\n"
+                                "// (3.2.9): H = (L + V) / |L + V|.\nvec3 sb_halfway(vec3 L, vec3 V) {"));
   EXPECT_THAT(e.text, HasSubstr(" * use:      vec3 sb_halfway(vec3 L, vec3 V)\n"));
   EXPECT_THAT(e.text, HasSubstr(" * domain:   sb_halfway: L unit; V unit\n"));
   EXPECT_THAT(e.text, Not(HasSubstr("sb_blinnPhongNormalization")));
@@ -486,11 +486,27 @@ TEST(Export, TwoOverlappingExportsComposeForEveryTarget) {
                                     "unguarded");
     EXPECT_FALSE(bare.passed) << pp::target_name(t);
   }
+  // HLSL's exports compose the same way (glslang's HLSL front end, every function kept).
+  auto hlsl = [](std::vector<std::string> roots) {
+    ex::Options o;
+    o.roots = std::move(roots);
+    o.language = "hlsl";
+    o.proof = "-";
+    ex::Export e = ex::run(library(), o);
+    EXPECT_TRUE(e.ok) << (e.diagnostics.empty() ? "" : e.diagnostics[0].message);
+    return e.text;
+  };
+  const std::string ha = hlsl({"sb_halfway", "sb_phongShade"}), hb = hlsl({"sb_blinnPhong", "sb_blinnPhongShade"});
+  EXPECT_THAT(ha, HasSubstr("#ifndef SHADEBOOK_sb_safeNormalize_vec3_vec3\n#define SHADEBOOK_sb_safeNormalize_vec3_vec3\n"));
+  sv::Spirv hs = sv::spirv_from_hlsl(ha + hb + "float4 main() : SV_Target { return float4(0, 0, 0, 0); }\n", sv::Stage::frag,
+                                     "two HLSL exports", true);
+  EXPECT_TRUE(hs.diagnostics.empty()) << (hs.diagnostics.empty() ? "" : pp::format(hs.diagnostics[0]));
+  EXPECT_FALSE(hs.words.empty());
   // The guard names are documented and stable: a function's, a struct's, a macro's.
   const std::string a = text({"sb_halfway", "sb_phongShade"}, pp::Target::gl330, "my_");
   EXPECT_THAT(a, HasSubstr("#ifndef SHADEBOOK_my_safeNormalize_vec3_vec3\n#define SHADEBOOK_my_safeNormalize_vec3_vec3\n"));
   EXPECT_THAT(a, HasSubstr("#ifndef SHADEBOOK_my_Light\n#define SHADEBOOK_my_Light\n"));
-  EXPECT_THAT(a, HasSubstr("#ifndef MY_TINY\n#define MY_TINY"));
+  EXPECT_THAT(a, HasSubstr("#ifndef MY_TINY\n// Floor for squared lengths"));
   EXPECT_THAT(a, HasSubstr("#ifndef SHADEBOOK_my_phongShade_my_Light_my_Material_vec4_vec3_vec3\n"));
   EXPECT_EQ(ex::guard_name("my_f", nullptr), "SHADEBOOK_my_f");
   const std::vector<std::string> none;

@@ -90,70 +90,66 @@ std::string guard_name(const std::string& exported_name, const std::vector<std::
   return g;
 }
 
-// The pieces' text (Selection::closure_text's) with each function, struct, global and macro
-// under its own guard: `#ifndef G` / `#define G` / the declaration / `#endif`, its doc comment
-// above. A macro is its own guard; prototypes stay as they are (a second one is legal, and its
-// guard would hide the definition after it).
-static std::string guarded_text(const Selection& s) {
+// The guard that opens around one piece (Options::item_guards): "#ifndef G\n#define G\n" for a
+// function, struct, global or block, "#ifndef NAME\n" for a macro that no `#ifndef` of its own
+// name encloses already (an option default), "" for anything else (prototypes stay as they are: a
+// second one is legal, and its guard would hide the definition after it). Names as exported.
+std::string item_guard(const Selection& s, const Piece& p) {
+  if (p.kind != Piece::Kind::declaration || !p.file) return "";
   auto renamed = [&](const std::string& n) {
     auto it = s.renames.find(n);
     return it == s.renames.end() ? n : it->second;
   };
+  const syntax::Declaration& d = p.file->unit().decls[p.decl];
+  switch (d.kind) {
+    case syntax::DeclKind::function: {
+      std::vector<std::string> types;
+      for (const auto& prm : d.params) types.push_back(renamed(prm.type) + (prm.array.empty() ? "" : "_array"));
+      const std::string g = guard_name(renamed(d.name), &types);
+      return "#ifndef " + g + "\n#define " + g + "\n";
+    }
+    case syntax::DeclKind::structure:
+    case syntax::DeclKind::variable:
+    case syntax::DeclKind::block: {
+      const std::string& n = d.name.empty() ? (d.names.empty() ? std::string() : d.names.front()) : d.name;
+      if (n.empty()) return "";
+      const std::string g = guard_name(renamed(n), nullptr);
+      return "#ifndef " + g + "\n#define " + g + "\n";
+    }
+    case syntax::DeclKind::macro: {
+      // The text is renamed after: `#ifndef SB_PI` becomes `#ifndef MY_PI` with it.
+      if (d.keyword != "define" || d.name.empty()) return "";
+      for (std::uint32_t c : d.conditions) {
+        const syntax::Declaration& cd = p.file->unit().decls[c];
+        const syntax::Lines ls = syntax::lines(std::string_view(p.file->text).substr(cd.begin, cd.end - cd.begin));
+        for (const auto& ll : ls.logical) {
+          std::string rest = ll.rest;
+          while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t' || rest.back() == '\r')) rest.pop_back();
+          while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.erase(0, 1);
+          if (ll.directive && ll.keyword == "ifndef" && rest == d.name) return "";
+        }
+      }
+      return "#ifndef " + d.name + "\n";
+    }
+    default:
+      return "";
+  }
+}
+
+// `text` (one piece, in any language, its doc comment first) under the guard `open`: the doc
+// comment stays right above the declaration it documents.
+std::string guard_item(const std::string& text, const std::string& open) {
+  if (open.empty()) return text;
+  return open + text + (text.empty() || text.back() == '\n' ? "" : "\n") + "#endif\n";
+}
+
+// The pieces' text (Selection::closure_text's) with each piece under its own guard.
+static std::string guarded_text(const Selection& s) {
   std::string out;
   for (const auto& p : s.pieces) {
     const bool ends_blank = out.size() >= 2 && out.compare(out.size() - 2, 2, "\n\n") == 0;
     if (p.blank_before && !out.empty() && !ends_blank) out += "\n";
-    if (p.kind != Piece::Kind::declaration || !p.file) {
-      out += p.text;
-      continue;
-    }
-    const syntax::Declaration& d = p.file->unit().decls[p.decl];
-    std::string open;
-    switch (d.kind) {
-      case syntax::DeclKind::function: {
-        std::vector<std::string> types;
-        for (const auto& prm : d.params) types.push_back(renamed(prm.type) + (prm.array.empty() ? "" : "_array"));
-        const std::string g = guard_name(renamed(d.name), &types);
-        open = "#ifndef " + g + "\n#define " + g + "\n";
-        break;
-      }
-      case syntax::DeclKind::structure:
-      case syntax::DeclKind::variable:
-      case syntax::DeclKind::block: {
-        const std::string& n = d.name.empty() ? (d.names.empty() ? std::string() : d.names.front()) : d.name;
-        if (n.empty()) break;
-        const std::string g = guard_name(renamed(n), nullptr);
-        open = "#ifndef " + g + "\n#define " + g + "\n";
-        break;
-      }
-      case syntax::DeclKind::macro: {
-        // Renamed with the text: `#ifndef SB_PI` becomes `#ifndef MY_PI`. An option default is
-        // guarded already: it sits inside an `#ifndef` of its own name.
-        if (d.keyword != "define" || d.name.empty()) break;
-        bool guarded = false;
-        for (std::uint32_t c : d.conditions) {
-          const syntax::Declaration& cd = p.file->unit().decls[c];
-          const syntax::Lines ls = syntax::lines(std::string_view(p.file->text).substr(cd.begin, cd.end - cd.begin));
-          for (const auto& ll : ls.logical) {
-            std::string rest = ll.rest;
-            while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t' || rest.back() == '\r')) rest.pop_back();
-            while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.erase(0, 1);
-            if (ll.directive && ll.keyword == "ifndef" && rest == d.name) guarded = true;
-          }
-        }
-        if (!guarded) open = "#ifndef " + d.name + "\n";
-        break;
-      }
-      default:
-        break;
-    }
-    if (open.empty()) {
-      out += p.text;
-      continue;
-    }
-    // The doc comment stays above the guard: [doc_begin, begin) of the file's text.
-    const std::size_t doc = d.begin > d.doc_begin ? d.begin - d.doc_begin : 0;
-    out += p.text.substr(0, doc) + open + p.text.substr(doc) + "#endif\n";
+    out += guard_item(p.text, item_guard(s, p));
   }
   return out;
 }

@@ -103,7 +103,7 @@ class HlslBackend : public Backend {
       if (!s.renames.count(f->name) && hlsl::reserved(f->name))
         errors.push_back({pp::Severity::error, f->file->name, f->declaration().line, 0,
                           "the function name '" + f->name + "' is a keyword, reserved word or intrinsic of HLSL", {}, {}});
-    const std::string code = hlsl_translate(s, model, errors);
+    const std::string code = hlsl_translate(s, model, errors, o.item_guards);
     if (!errors.empty()) return "";
     std::string body;
     if (o.banner) {
@@ -162,7 +162,7 @@ class HlslBackend : public Backend {
         skipping = true;
         continue;
       }
-      if (l.rfind("//   record:", 0) == 0 || l.rfind("//   guards:", 0) == 0) {
+      if (l.rfind("//   record:", 0) == 0) {
         skipping = true;
         continue;
       }

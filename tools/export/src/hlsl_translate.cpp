@@ -370,7 +370,7 @@ class Translator {
   Translator(const Selection& s, std::string shader_model, std::vector<pp::Diagnostic>& errors)
       : s_(s), sm_(std::move(shader_model)), errors_(errors) {}
 
-  std::string run();
+  std::string run(bool item_guards);
   Globals g;
   bool needs_sm6 = false;  // the text relies on shader model 6.0 (HLSL 2021's short-circuit)
   const std::string& shader_model() const { return sm_; }
@@ -1897,12 +1897,13 @@ std::string Translator::piece_hlsl(const Piece& p) {
   return declaration(p, u, *d);
 }
 
-std::string Translator::run() {
+std::string Translator::run(bool item_guards) {
   collect();
   std::string out;
   for (const auto& p : s_.pieces) {
     std::string t = piece_hlsl(p);
     if (t.empty() && p.kind != Piece::Kind::header) continue;
+    if (item_guards) t = guard_item(t, item_guard(s_, p));
     const bool ends_blank = out.size() >= 2 && out.compare(out.size() - 2, 2, "\n\n") == 0;
     if (p.blank_before && !out.empty() && !ends_blank) out += "\n";
     out += t;
@@ -1914,9 +1915,10 @@ std::string Translator::run() {
 
 }  // namespace
 
-std::string hlsl_translate(const Selection& s, const std::string& shader_model, std::vector<pp::Diagnostic>& errors) {
+std::string hlsl_translate(const Selection& s, const std::string& shader_model, std::vector<pp::Diagnostic>& errors,
+                           bool item_guards) {
   Translator t(s, shader_model, errors);
-  return t.run();
+  return t.run(item_guards);
 }
 
 }  // namespace shadebook::exporter

@@ -144,7 +144,12 @@ std::string apply_renames(const std::string& text, const std::map<std::string, s
 // HLSL (hlsl_backend.cpp, hlsl_translate.cpp): the back end, and the selection's pieces as HLSL
 // before renaming (problems, each naming the function and the construct, into `errors`).
 std::unique_ptr<Backend> make_hlsl_backend();
-std::string hlsl_translate(const Selection& s, const std::string& shader_model, std::vector<pp::Diagnostic>& errors);
+std::string hlsl_translate(const Selection& s, const std::string& shader_model, std::vector<pp::Diagnostic>& errors,
+                           bool item_guards = true);
+// Options::item_guards, for every back end: the guard that opens around a piece ("" none), and a
+// piece's text in its language under it (its doc comment inside, right above the declaration).
+std::string item_guard(const Selection& s, const Piece& p);
+std::string guard_item(const std::string& text, const std::string& open);
 
 // The selection without the banner's proofs (those are computed from selections of their own).
 Export select_only(const Library& lib, const Options& o, Oracle& oracle);
