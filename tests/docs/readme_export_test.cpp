@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "../tools/validate/support.hpp"
+#include "examples.hpp"
 #include "shadebook/syntax/syntax.hpp"
 #include "shadebook/validate/validate.hpp"
 
@@ -24,48 +25,12 @@ using ::testing::Not;
 
 namespace {
 
-// The fenced blocks of each example section: language -> text (the last of each language).
+// The fenced blocks of each example section of docs/export.md.
 std::map<std::string, std::map<std::string, std::string>> examples() {
-  // The README's example, then docs/export.md's worked examples.
-  const std::string readme = sbtest::slurp(SHADEBOOK_SOURCE_DIR "/README.md") + "\n## \n" +
-                             sbtest::slurp(SHADEBOOK_SOURCE_DIR "/docs/export.md");
-  std::map<std::string, std::map<std::string, std::string>> out;
-  std::istringstream in(readme);
-  std::string line, current, lang, block;
-  bool fenced = false;
-  while (std::getline(in, line)) {
-    if (!fenced && line.rfind("<!-- example:", 0) == 0) {
-      current = line.substr(13, line.find(' ', 13) - 13);
-      continue;
-    }
-    if (!fenced && line.rfind("## ", 0) == 0) current.clear();
-    if (current.empty()) continue;
-    if (line.rfind("```", 0) == 0) {
-      if (!fenced) {
-        fenced = true;
-        lang = line.substr(3);
-        block.clear();
-      } else {
-        fenced = false;
-        out[current][lang] = block;
-      }
-      continue;
-    }
-    if (fenced) block += line + "\n";
-  }
-  return out;
+  return sbtest::examples(sbtest::slurp(SHADEBOOK_SOURCE_DIR "/docs/export.md"));
 }
 
 // Runs each line of a sh block in `dir`, "tools/shadebook" being the program built here.
-void run_commands(const std::string& sh, const std::string& dir) {
-  std::istringstream lines(sh);
-  for (std::string cmd; std::getline(lines, cmd);) {
-    if (cmd.empty()) continue;
-    if (cmd.rfind("tools/shadebook ", 0) == 0) cmd = "'" SHADEBOOK_EXE "'" + cmd.substr(15);
-    const int st = std::system(("cd '" + dir + "' && " + cmd + " 2>'" + dir + "/err'").c_str());
-    ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << cmd << "\n" << sbtest::slurp(dir + "/err");
-  }
-}
 
 std::string mask_commit(std::string s) {
   // A build from a git checkout names its commit; one from a copy without .git (CI's private copy) says "unknown".
@@ -84,7 +49,7 @@ TEST_F(ReadmeExport, EveryExampleIsThere) {
 }
 
 TEST_F(ReadmeExport, AnEngineIncludeFileIsEs300FunctionsUnderTheProjectPrefix) {
-  run_commands(ex.at("include-file").at("sh"), s.dir.string());
+  sbtest::run_commands(ex.at("include-file").at("sh"), s.dir.string());
   const std::string text = sbtest::slurp(s.path("mygame_curves.glsl"));
   EXPECT_THAT(text, HasSubstr("float mygame_smoothstep("));
   EXPECT_THAT(text, HasSubstr("vec3 mygame_catmullRom("));
@@ -100,7 +65,7 @@ TEST_F(ReadmeExport, AnEngineIncludeFileIsEs300FunctionsUnderTheProjectPrefix) {
 TEST_F(ReadmeExport, PlainGl330ShaderCompiles) {
   const auto& e = ex.at("gl330");
   s.write("lit_main.frag", e.at("glsl"));
-  run_commands(e.at("sh"), s.dir.string());
+  sbtest::run_commands(e.at("sh"), s.dir.string());
   const std::string lit = sbtest::slurp(s.path("lit.frag"));
   EXPECT_EQ(lit.rfind("#version 330 core\n", 0), 0u);
   auto r = sbtest::shadebook("validate --no-lint lit.frag", s.dir.string());

@@ -33,6 +33,7 @@
 #include <glm/glm.hpp>
 
 #include "../tools/validate/support.hpp"
+#include "examples.hpp"
 #include "shadebook/browser/browser.hpp"
 #include "shadebook/export/engine.hpp"
 #include "shadebook/lighting/blinn_phong.hpp"
@@ -58,33 +59,9 @@ std::string three_or_fail() {
 
 // The fenced blocks of each `<!-- example:three-NAME -->` section of README.md and docs/engines.md.
 std::map<std::string, std::map<std::string, std::string>> examples() {
-  const std::string text = sbtest::slurp(SHADEBOOK_SOURCE_DIR "/README.md") + "\n## \n" +
-                           sbtest::slurp(SHADEBOOK_SOURCE_DIR "/docs/engines.md");
-  std::map<std::string, std::map<std::string, std::string>> out;
-  std::istringstream in(text);
-  std::string line, current, lang, block;
-  bool fenced = false;
-  while (std::getline(in, line)) {
-    if (!fenced && line.rfind("<!-- example:three", 0) == 0) {
-      current = line.substr(13, line.find(' ', 13) - 13);
-      continue;
-    }
-    if (!fenced && line.rfind("## ", 0) == 0) current.clear();
-    if (current.empty()) continue;
-    if (line.rfind("```", 0) == 0) {
-      if (!fenced) {
-        fenced = true;
-        lang = line.substr(3);
-        block.clear();
-      } else {
-        fenced = false;
-        out[current][lang] = block;
-      }
-      continue;
-    }
-    if (fenced) block += line + "\n";
-  }
-  return out;
+  return sbtest::examples(sbtest::slurp(SHADEBOOK_SOURCE_DIR "/README.md") + "\n## \n" +
+                              sbtest::slurp(SHADEBOOK_SOURCE_DIR "/docs/engines.md"),
+                          "three");
 }
 
 // A JS string literal holding `s`.
@@ -204,15 +181,6 @@ std::string module_of(const std::string& js, const fs::path& dir) {
   return out;
 }
 
-void run_commands(const std::string& sh, const std::string& dir) {
-  std::istringstream lines(sh);
-  for (std::string cmd; std::getline(lines, cmd);) {
-    if (cmd.empty() || cmd[0] == '#') continue;
-    if (cmd.rfind("tools/shadebook ", 0) == 0) cmd = "'" SHADEBOOK_EXE "'" + cmd.substr(15);
-    const int st = std::system(("cd '" + dir + "' && " + cmd + " 2>'" + dir + "/err'").c_str());
-    ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << cmd << "\n" << sbtest::slurp(dir + "/err");
-  }
-}
 
 struct Rendered {
   nlohmann::json r;
@@ -319,7 +287,7 @@ class ThreeJs : public ::testing::Test {
     fs::create_directories(s.dir / "node_modules");
     fs::create_symlink(kThree, s.dir / "node_modules/three");
     ASSERT_TRUE(e.count("sh")) << name;
-    run_commands(e.at("sh"), s.dir.string());
+    sbtest::run_commands(e.at("sh"), s.dir.string());
     if (HasFatalFailure()) return;
     ASSERT_TRUE(e.count("js")) << name;
     Rendered got = render(module_of(e.at("js"), s.dir), s.dir);
@@ -340,7 +308,7 @@ TEST_F(ThreeJs, FromAThreeStyleShaderWithCommonChunk) { run_example("three-from"
 // gl_FragColor under GLSL3) fails with three.js's own message, and a wrong shading fails the
 // pixel comparison.
 TEST_F(ThreeJs, ABrokenOrWrongShaderFailsTheComparison) {
-  run_commands("tools/shadebook export --engine three sb_blinnPhong sb_lambert -o lighting.glsl\n", s.dir.string());
+  sbtest::run_commands("tools/shadebook export --engine three sb_blinnPhong sb_lambert -o lighting.glsl\n", s.dir.string());
   ASSERT_FALSE(HasFatalFailure());
   const std::string vs =
       "const vertexShader = `out vec3 vNormal; out vec3 vView; void main() { vec4 p = modelViewMatrix * vec4(position, 1.0); "

@@ -1,6 +1,8 @@
 // Engines that compile an export themselves: three.js (shadebook/export/engine.hpp).
 #include "shadebook/export/engine.hpp"
 
+#include "internal.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <set>
@@ -76,6 +78,7 @@ std::string revision_of(const std::string& version) {
 class Three : public Engine {
  public:
   std::string_view name() const override { return "three"; }
+  std::string label() const override { return "three.js"; }
   std::string description() const override {
     const bool raw = material_.rfind("Raw", 0) == 0;
     return "three.js " + release_ + " " + material_ + " (" +
@@ -114,7 +117,7 @@ class Three : public Engine {
       std::string n = e.path().filename().string();
       if (n.size() < 8 || n.compare(n.size() - 8, 8, ".glsl.js") != 0) continue;
       n.resize(n.size() - 8);
-      const std::size_t dist = distance(n, name);
+      const std::size_t dist = edit_distance(n, name);
       if (dist < best) best = dist, closest = n;
     }
     return "three.js " + revision_ + " has no ShaderChunk '" + std::string(name) + "' (" + package_ + "/" + kChunkFolder + ")" +
@@ -130,21 +133,6 @@ class Three : public Engine {
   std::string vert_, frag_;
   std::map<std::string, std::string> names_;
 
- private:
-  static std::size_t distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t prev = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t cur = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        prev = cur;
-      }
-    }
-    return row[b.size()];
-  }
 };
 
 // The package's version when `dir` is a three.js package, else "" with the reason.

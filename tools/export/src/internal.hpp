@@ -21,6 +21,7 @@ namespace shadebook::exporter {
 bool public_name(std::string_view n);                         // sb_lowerCamel
 std::vector<pp::Target> parse_targets(std::string_view value);  // the targets named in a header value
 std::string display_of(const syntax::Declaration& d);         // "vec3 sb_f(vec3 a, out float b)"
+std::size_t edit_distance(std::string_view a, std::string_view b);  // Levenshtein, letters without case
 
 using Defines = std::vector<std::pair<std::string, std::string>>;
 

@@ -11,18 +11,8 @@
 #include "shadebook/export/engine.hpp"
 
 namespace shadebook::exporter {
-namespace {
 
-namespace fs = std::filesystem;
-using syntax::DeclKind;
-
-std::string no_spaces(std::string_view s) {
-  std::string out;
-  for (char c : s)
-    if (c != ' ' && c != '\t') out += c;
-  return out;
-}
-
+// Levenshtein distance, letters compared without case: the "closest:" of every message.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -38,6 +28,19 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   }
   return row[b.size()];
 }
+
+namespace {
+
+namespace fs = std::filesystem;
+using syntax::DeclKind;
+
+std::string no_spaces(std::string_view s) {
+  std::string out;
+  for (char c : s)
+    if (c != ' ' && c != '\t') out += c;
+  return out;
+}
+
 
 std::string target_list(const std::vector<pp::Target>& ts) {
   std::string s;
@@ -872,16 +875,7 @@ class Selector {
   }
 
   // -- renaming and its collisions
-  std::string renamed(const std::string& n) const {
-    const std::string& p = *o_.prefix;
-    if (n.compare(0, 3, "sb_") == 0) return p + n.substr(3);
-    if (n.compare(0, 3, "SB_") == 0) {
-      std::string up = p;
-      for (auto& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-      return up + n.substr(3);
-    }
-    return n;
-  }
+  std::string renamed(const std::string& n) const { return renamed_with(*o_.prefix, n); }
 
   // A name the export defines that its engine defines too (three.js's PI, transformDirection, ...).
   bool engine_names() {
@@ -898,15 +892,16 @@ class Selector {
         const std::string now = r == out_.selection.renames.end() ? n : r->second;
         auto it = engine->names().find(now);
         if (it == engine->names().end() || !seen.insert(now).second) continue;
-        ok = fail((now == n ? n : "renaming " + n + " to " + now) + " collides with three.js's own " + now + " (" + it->second +
-                      ")",
+        ok = fail((now == n ? n : "renaming " + n + " to " + now) + " collides with " + engine->label() + "'s own " + now + " (" +
+                      it->second + ")",
                   {n + " is at " + d.file->name + ":" + std::to_string(decl.line),
-                   "choose a --prefix that three.js does not use: --prefix my_ gives " + renamed_with("my_", n)});
+                   "choose a --prefix that " + engine->label() + " does not use: --prefix my_ gives " + renamed_with("my_", n)});
       }
     }
     return ok;
   }
 
+  // `n` under the prefix `p`: sb_ becomes p, SB_ p's upper case.
   static std::string renamed_with(const std::string& p, const std::string& n) {
     if (n.compare(0, 3, "sb_") == 0) return p + n.substr(3);
     if (n.compare(0, 3, "SB_") == 0) {
@@ -925,25 +920,34 @@ class Selector {
 
   // --guard must not be a name the exported code uses (a parameter, a function, a library macro):
   // `#define GUARD` would replace it there. And no name may be longer than glslang takes.
+  // Calls f(file, declaration, token, identifier) for every identifier token of the kept code, in
+  // order, until f returns false.
+  template <class F>
+  void each_identifier(F f) const {
+    for (const DeclRef& d : ordered_) {
+      const LibraryFile& file = *d.file;
+      const auto& decl = d.get();
+      for (std::uint32_t k = decl.first_token; k < decl.end_token && k < file.unit().tokens.size(); ++k) {
+        const auto& t = file.unit().tokens[k];
+        if (t.kind == syntax::TokenKind::identifier && !f(file, decl, t, std::string(t.text(file.text)))) return;
+      }
+    }
+  }
+
   bool guard_and_lengths() {
     bool ok = true;
     const auto& renames = out_.selection.renames;
-    for (const DeclRef& d : ordered_) {
-      const LibraryFile& f = *d.file;
-      const auto& decl = d.get();
-      for (std::uint32_t k = decl.first_token; k < decl.end_token && k < f.unit().tokens.size(); ++k) {
-        const auto& t = f.unit().tokens[k];
-        if (t.kind != syntax::TokenKind::identifier) continue;
-        std::string id(t.text(f.text));
+    if (!o_.guard.empty())
+      each_identifier([&](const LibraryFile& f, const syntax::Declaration&, const syntax::Token& t, std::string id) {
         if (auto r = renames.find(id); r != renames.end()) id = r->second;
-        if (!o_.guard.empty() && id == o_.guard) {
-          out_.usage_error = true;
-          return fail("--guard '" + o_.guard + "' is a name the exported code uses (" + f.name + ":" + std::to_string(t.line + 1) +
-                          "): its #define would replace it there; choose another",
-                      {}, f.name, static_cast<int>(t.line) + 1);
-        }
-      }
-    }
+        if (id != o_.guard) return true;
+        out_.usage_error = true;
+        ok = fail("--guard '" + o_.guard + "' is a name the exported code uses (" + f.name + ":" + std::to_string(t.line + 1) +
+                      "): its #define would replace it there; choose another",
+                  {}, f.name, static_cast<int>(t.line) + 1);
+        return false;
+      });
+    if (!ok) return false;
     for (const auto& [old_name, now] : renames)
       if (now.size() > kMaxIdentifier) {
         out_.usage_error = true;
@@ -996,22 +1000,16 @@ class Selector {
       }
     }
     // A name the exported code uses that stays as it is (a parameter, a local, a field).
-    for (const DeclRef& d : ordered_) {
-      const LibraryFile& f = *d.file;
-      const auto& decl = d.get();
-      for (std::uint32_t k = decl.first_token; k < decl.end_token && k < f.unit().tokens.size(); ++k) {
-        const auto& t = f.unit().tokens[k];
-        if (t.kind != syntax::TokenKind::identifier) continue;
-        const std::string id(t.text(f.text));
-        if (renames.count(id)) continue;
-        auto it = by_new.find(id);
-        if (it == by_new.end()) continue;
-        ok = fail("renaming " + it->second + " to " + id + " collides with '" + id + "' in " +
-                      (decl.name.empty() ? "the declaration" : decl.name) + " (" + f.name + ":" + std::to_string(t.line + 1) + ")",
-                  {it->second + " is at " + where[it->second]}, f.name, static_cast<int>(t.line) + 1);
-        by_new.erase(it);  // once per name
-      }
-    }
+    each_identifier([&](const LibraryFile& f, const syntax::Declaration& decl, const syntax::Token& t, const std::string& id) {
+      if (renames.count(id)) return true;
+      auto it = by_new.find(id);
+      if (it == by_new.end()) return true;
+      ok = fail("renaming " + it->second + " to " + id + " collides with '" + id + "' in " +
+                    (decl.name.empty() ? "the declaration" : decl.name) + " (" + f.name + ":" + std::to_string(t.line + 1) + ")",
+                {it->second + " is at " + where[it->second]}, f.name, static_cast<int>(t.line) + 1);
+      by_new.erase(it);  // once per name
+      return true;
+    });
     // A name the --from shader declares (its engine's are engine_names()'s).
     const Engine* engine = out_.selection.engine.get();
     for (const auto& [old_name, now] : renames)

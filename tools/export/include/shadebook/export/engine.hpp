@@ -35,6 +35,7 @@ class Engine {
  public:
   virtual ~Engine() = default;
   virtual std::string_view name() const = 0;  // "three"
+  virtual std::string label() const = 0;      // "three.js": how messages name it
   // "three.js r187 ShaderMaterial (GLSL ES 3.00; three.js writes #version, precision and its prefix)"
   virtual std::string description() const = 0;
   virtual std::string material() const = 0;   // "ShaderMaterial"
