@@ -201,6 +201,11 @@ int explain(const Cli& cli) {
     return fail(cli.explain + ": no shadebook export banner with its command (export without --no-banner writes one)");
   std::vector<std::string> args{"export"};
   for (std::size_t i = 2; i < words.size(); ++i) {
+    // The banner is the file's, and a file may come from anyone: its command selects, it never
+    // writes or runs anything else (what writes is dropped above, these are refused).
+    for (const char* never : {"--explain", "--write-index", "--verify-proof"})
+      if (words[i] == never || words[i].rfind(std::string(never) + "=", 0) == 0)
+        return fail(cli.explain + ": its banner's command holds " + never + ", which --explain does not run");
     bool drop = false;
     for (const auto& p : kPathOptions) {
       const std::string n = p.name;

@@ -722,6 +722,15 @@ TEST_F(ExportCli, TheBannerAUserKeeps) {
   EXPECT_THAT(e.out, HasSubstr("egl/softpipe gl330 frag: passed, "));
   EXPECT_THAT(e.out, HasSubstr("egl/llvmpipe es100 frag: a known driver deviation"));
   EXPECT_EQ(e.out.find("float sb_smoothstep("), std::string::npos);
+  // A banner whose command would write or run more than an export is refused, not run.
+  s.write("evil.glsl", "// Exported by shadebook\n//   command:   shadebook export --write-index /tmp/x sb_lambert\n");
+  auto evil = run("--explain evil.glsl");
+  EXPECT_EQ(evil.rc, 1);
+  EXPECT_THAT(evil.err, HasSubstr("holds --write-index, which --explain does not run"));
+  s.write("loop.glsl", "// Exported by shadebook\n//   command:   shadebook export --explain loop.glsl\n");
+  auto loop = run("--explain loop.glsl");
+  EXPECT_EQ(loop.rc, 1);
+  EXPECT_THAT(loop.err, HasSubstr("holds --explain"));
   s.write("plain.glsl", "float f() { return 1.0; }\n");
   auto bad = run("--explain plain.glsl");
   EXPECT_EQ(bad.rc, 1);
