@@ -181,7 +181,7 @@ struct Cli {
 int explain(const Cli& cli) {
   namespace fs = std::filesystem;
   std::string text;
-  if (std::string e = io::read_file(cli.explain, text); !e.empty()) return fail(e);
+  if (std::string e = io::read_file(cli.explain, text); !e.empty()) return fail(cli.explain + ": " + e);
   std::string command;
   bool in = false;
   std::istringstream lines(text);
