@@ -1,7 +1,7 @@
 # tests of tools/export: in-process (shadebook::export) and through the program, including the
 # whole-library proof (every public function exported alone, renamed, compiled for every target).
 find_package(nlohmann_json CONFIG REQUIRED)
-shadebook_test(export_test SOURCES export_test.cpp
+shadebook_test(export_test SOURCES export_test.cpp golden_test.cpp
   LIBS shadebook::export shadebook::harness shadebook::validate shadebook::syntax nlohmann_json::nlohmann_json
   LABELS export)
 add_dependencies(export_test shadebook shadebook_export_index)

@@ -1,0 +1,15 @@
+/* shadebook/lighting/lambert.glsl: Lambert's cosine law, the diffuse factor of the Phong equation.
+ * use:      float sb_lambert(float3 N, float3 L)
+ * requires: HLSL, shader model 5.0 and later (shadebook export's translation of the GLSL)
+ * ref:      the notes §3.2 (3.2.3); OpenGL 2.1 spec §2.14.1
+ * domain:   sb_lambert: N unit; L unit
+ * edges:    sb_lambert: L = N; L = -N
+ * offdomain: sb_lambert: non-unit N or L scale the result by |N| |L|; zero vectors give 0
+ */
+#ifndef SHADEBOOK_sb_lambert_vec3_vec3
+#define SHADEBOOK_sb_lambert_vec3_vec3
+// max(<N, L>, 0): N the unit normal, L the unit vector from the surface to the light.
+float sb_lambert(float3 N, float3 L) {
+    return max(dot(N, L), 0.0f);
+}
+#endif
