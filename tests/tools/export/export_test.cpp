@@ -685,6 +685,17 @@ TEST_F(ExportCli, EngineBadInput) {
   auto ok = run("--engine three --from lit.frag -o out.glsl");
   EXPECT_EQ(ok.rc, 0) << ok.err;
   EXPECT_THAT(sbtest::slurp(s.path("out.glsl")), HasSubstr("float sb_lambert(vec3 N, vec3 L) {"));
+  // A RawShaderMaterial's fragment shader without its own precision: three.js writes none, so it
+  // does not compile there, nor here.
+  s.write("raw.frag", "// raw.frag\n#include \"shadebook/lighting/lambert.glsl\"\nvarying vec3 vN;\n"
+                      "void main() { gl_FragColor = vec4(sb_lambert(vN, vec3(0.0, 0.0, 1.0))); }\n");
+  auto raw = run("--engine three --material RawShaderMaterial --from raw.frag -o out.glsl");
+  EXPECT_EQ(raw.rc, 1) << raw.err;
+  EXPECT_THAT(raw.err, HasSubstr("precision"));
+  s.write("raw.frag", "// raw.frag\nprecision highp float;\n#include \"shadebook/lighting/lambert.glsl\"\nvarying vec3 vN;\n"
+                      "void main() { gl_FragColor = vec4(sb_lambert(vN, vec3(0.0, 0.0, 1.0))); }\n");
+  auto raw_ok = run("--engine three --material RawShaderMaterial --from raw.frag -o out.glsl");
+  EXPECT_EQ(raw_ok.rc, 0) << raw_ok.err;
 }
 
 // The banner is the user's file: paths relative to where the output is, no doubled text, a known

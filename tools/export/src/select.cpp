@@ -462,6 +462,7 @@ class Selector {
     po.include_dirs.insert(po.include_dirs.end(), o_.include_dirs.begin(), o_.include_dirs.end());
     po.include_dirs.push_back(lib_.root());
     po.target = o_.target;
+    po.default_precision = !engine;  // the engine's prefix has it, or (RawShaderMaterial) the shader must
     po.lines = pp::LineMode::none;
     po.source_table = false;
     po.defines = defines_;

@@ -296,7 +296,7 @@ class Run {
         }
         version_number_ = target_version(t);
         version_es_ = target_is_es(t);
-        precision_pending_ = target_is_es(t);
+        precision_pending_ = target_is_es(t) && p_.options.default_precision;
       }
     }
     if (errors_ == 0) {

@@ -137,6 +137,7 @@ struct Options {
   std::vector<std::string> include_dirs;  // roots, in search order (the library's glsl/ too)
   std::vector<std::pair<std::string, std::string>> defines;  // NAME, VALUE ("1" when none given)
   std::optional<Target> target;          // sets #version, or checks the file's, and adds what it needs
+  bool default_precision = true;          // with an ES target: the default precision before the first code
   LineMode lines = LineMode::numeric;
   bool source_table = true;               // the comment block naming every source number
   std::size_t max_output = 64u << 20;     // bytes; a fan-out bomb stops here
