@@ -15,7 +15,10 @@
 // libvulkan is opened at run time (like OSMesa), so the shadebook program does not load the
 // Vulkan loader unless a vulkan configuration runs. Every VkResult is checked and named. With
 // SHADEBOOK_VULKAN_VALIDATION=1, VK_LAYER_KHRONOS_validation is enabled and any message it sends
-// fails the run that caused it (the tests run so).
+// fails the run that caused it (the tests run so). SHADEBOOK_VULKAN_TEST_MISUSE=1 is a test hook:
+// every kernel run also makes one invalid call (a buffer with no usage), which the layer reports
+// and lavapipe ignores, so a test can prove that what the layer says fails the run
+// (tests/harness/engines_test.cpp, Vulkan.AMessageOfTheValidationLayerFailsTheRun).
 #include <dlfcn.h>
 
 #define VK_NO_PROTOTYPES
@@ -194,6 +197,10 @@ class VulkanEngine : public Engine {
   SessionInfo info;
   bool lost = false;  // a submission never finished: nothing more is asked of the device
   std::vector<std::string> validation;  // what the validation layer said since the last check
+  bool misuse = false;                  // SHADEBOOK_VULKAN_TEST_MISUSE: the test hook above
+
+  // The test hook's invalid call: VUID-VkBufferCreateInfo-usage-requiredbitmask.
+  void misuse_the_api();
 
   Buffer make_buffer(VkDeviceSize size, VkBufferUsageFlags usage, Cleanup& c);
   Image make_image(std::uint32_t w, std::uint32_t h, VkImageUsageFlags usage, Cleanup& c);
@@ -234,8 +241,12 @@ VulkanEngine::VulkanEngine(const Config& c, const EngineOptions& o) : options(o)
   vk.vkEnumerateInstanceLayerProperties =
       reinterpret_cast<PFN_vkEnumerateInstanceLayerProperties>(global("vkEnumerateInstanceLayerProperties"));
 
-  const char* v = std::getenv("SHADEBOOK_VULKAN_VALIDATION");
-  const bool validate_api = v && *v && std::string(v) != "0";
+  auto env_on = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v && std::string(v) != "0";
+  };
+  const bool validate_api = env_on("SHADEBOOK_VULKAN_VALIDATION");
+  misuse = env_on("SHADEBOOK_VULKAN_TEST_MISUSE");
   std::vector<const char*> layers, extensions;
   if (validate_api) {
     std::uint32_t n = 0;
@@ -373,6 +384,15 @@ std::uint32_t VulkanEngine::memory_type(std::uint32_t bits, VkMemoryPropertyFlag
   for (std::uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
     if ((bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & want) == want) return i;
   throw EngineError("vulkan: " + info.renderer + " has no memory type with the properties needed (" + std::to_string(want) + ")");
+}
+
+void VulkanEngine::misuse_the_api() {
+  VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  bci.size = 64;
+  bci.usage = 0;  // invalid: usage must not be 0
+  bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer b = VK_NULL_HANDLE;
+  if (vk.vkCreateBuffer(device, &bci, nullptr, &b) == VK_SUCCESS) vk.vkDestroyBuffer(device, b, nullptr);
 }
 
 Buffer VulkanEngine::make_buffer(VkDeviceSize size, VkBufferUsageFlags usage, Cleanup& c) {
@@ -772,6 +792,7 @@ std::vector<float> VulkanSession::run(const Function& fn, const StructTable& str
   if (e_.lost) throw EngineError("vulkan: the device was abandoned after a submission that never finished");
   timings_.samples += count;
   auto out = stage_ == Stage::comp ? run_compute(fn, structs, inputs, count) : run_graphics(fn, structs, inputs, count);
+  if (e_.misuse) e_.misuse_the_api();
   e_.check_validation("running the " + std::string(stage_name(stage_)) + " kernel of " + fn.sig.display());
   return out;
 }

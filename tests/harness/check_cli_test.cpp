@@ -28,9 +28,10 @@ struct CliRun {
   std::string out;
 };
 
-CliRun run(const std::string& args) {
+// `env` is shell text put before the program: "NAME=value ..." for this run alone.
+CliRun run(const std::string& args, const std::string& env = "") {
   CliRun r;
-  std::string cmd = std::string(SHADEBOOK_EXE) + " check " + args + " 2>&1";
+  std::string cmd = env + " " + std::string(SHADEBOOK_EXE) + " check " + args + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   char buf[4096];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
@@ -67,6 +68,20 @@ TEST(CheckCli, StagesAndTheSpirvPathAreSelectable) {
   EXPECT_EQ(not_applicable, (std::set<std::string>{"comp gl120"}));
   EXPECT_EQ(run("--stages frag,geom").status, 2);
   fs::remove(out);
+}
+
+// What the Vulkan validation layer says fails the check, with the layer's message in the report:
+// the layer made to speak by the engine's test hook (one invalid call per kernel run,
+// harness/src/vulkan_engine.cpp). The same run without the hook passes.
+TEST(CheckCli, AValidationLayerMessageFailsTheCheckAndIsInItsReport) {
+  const std::string args = "--no-validate --backend vulkan --stages frag --samples 256 --filter 'sb_lerp(float,float,float)'";
+  const std::string layer = "SHADEBOOK_VULKAN_VALIDATION=1";
+  CliRun clean = run(args, layer);
+  EXPECT_EQ(clean.status, 0) << clean.out;
+  CliRun r = run(args + " --verbose", layer + " SHADEBOOK_VULKAN_TEST_MISUSE=1");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("the validation layer reported"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("VUID-VkBufferCreateInfo-usage-requiredbitmask"), std::string::npos) << r.out;
 }
 
 TEST(CheckCli, UsageErrorsExitTwo) {

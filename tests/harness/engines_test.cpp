@@ -146,6 +146,38 @@ TEST(Vulkan, TheTestsRunUnderTheValidationLayer) {
   EXPECT_EQ(first_difference(in, session->run(p.fn(), p.lib.structs, in, 64)), "");  // and it said nothing
 }
 
+// "Any message the validation layer sends fails the run": the layer made to speak by a real
+// invalid call (the engine's test hook SHADEBOOK_VULKAN_TEST_MISUSE: a buffer with no usage bits,
+// which lavapipe accepts), and the run fails with the layer's own message. Without the layer the
+// same call passes: what fails the run is the layer, not the driver. Each engine is made in a
+// child process, which gets the environment set for it alone.
+TEST(Vulkan, AMessageOfTheValidationLayerFailsTheRun) {
+  PassLibrary p;
+  auto kernel_run = [&p](const char* validation) {
+    return testing::in_child("llvmpipe", [&p, validation] {
+      ::setenv("SHADEBOOK_VULKAN_VALIDATION", validation, 1);
+      ::setenv("SHADEBOOK_VULKAN_TEST_MISUSE", "1", 1);
+      EngineOptions eo;
+      eo.glsl_root = p.root.string();
+      auto engine = open_engine({"vulkan", "lavapipe"}, eo);
+      std::string why;
+      auto session = engine->open(pp::Target::vk450, Stage::frag, why);
+      if (!session) return "no session: " + why;
+      const std::vector<float> in = awkward_values(64);
+      return "ran: " + first_difference(in, session->run(p.fn(), p.lib.structs, in, 64));
+    });
+  };
+  auto layered = kernel_run("1");
+  EXPECT_FALSE(layered.ok) << layered.output;
+  EXPECT_NE(layered.output.find("vulkan: the validation layer reported, running the frag kernel of vec4 sb_testPass(vec4 x):"),
+            std::string::npos)
+      << layered.output;
+  EXPECT_NE(layered.output.find("Validation Error: [ VUID-VkBufferCreateInfo-usage-requiredbitmask ]"), std::string::npos) << layered.output;
+  auto bare = kernel_run("0");
+  EXPECT_TRUE(bare.ok) << bare.output;
+  EXPECT_EQ(bare.output, "ran: ") << "without the layer the invalid call goes unnoticed and the values are right";
+}
+
 TEST(Vulkan, AMachineWithoutItsDriverGetsTheVkResultNamed) {
   auto r = testing::in_child("llvmpipe", [] {
     ::setenv("VK_ICD_FILENAMES", "/nonexistent/shadebook_no_icd.json", 1);
