@@ -288,6 +288,54 @@ TEST_F(CheckShards, ThreeShardsMergedAreTheUnshardedRun) {
   EXPECT_EQ(merged.out.find("shadebook report merge joins"), std::string::npos);
 }
 
+// The README's CI recipe runs the shards with `|| true`: the merge is what turns the job red. A
+// copy of the library with one mistake planted in sb_lambert (its N . L sign, as
+// tests/harness/planted_test.cpp plants mistakes), checked in three shards: the shard that has
+// sb_lambert fails, the others pass, and the merge exits 1 in every format check writes, naming
+// the function. (JUnit and SARIF are validate's formats, not check's: merging check shards into
+// them is a usage error, exit 2, in MergingCheckAndValidateShardsIsAnError; validate's failing
+// merge in text, json, junit and sarif is ValidateShards.ThreeShardsMergedAreTheUnshardedRun.)
+TEST_F(CheckShards, AFailingFunctionFailsTheMergeInEveryFormat) {
+  namespace fs = std::filesystem;
+  fs::copy(SHADEBOOK_SOURCE_DIR "/glsl", s.path("glsl"), fs::copy_options::recursive);
+  fs::create_directories(s.path("harness"));  // beside glsl/, where check finds the known deviations
+  fs::copy(SHADEBOOK_SOURCE_DIR "/harness/known_deviations.txt", s.path("harness/known_deviations.txt"));
+  const std::string lambert = s.path("glsl/shadebook/lighting/lambert.glsl");
+  std::string text = sbtest::slurp(lambert);
+  const std::string from = "return max(dot(N, L), 0.0);";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << "the text to plant the mistake in is gone from lambert.glsl";
+  text.replace(at, from.size(), "return max(dot(N, -L), 0.0);");
+  s.write("glsl/shadebook/lighting/lambert.glsl", text);
+  const std::string planted = kSmallCheck + " --glsl glsl";
+  int failing_shards = 0;
+  for (int k = 1; k <= 3; ++k) {
+    auto r = run(planted + " --shard " + std::to_string(k) + "/3 --format json -o c" + std::to_string(k) + ".json");
+    ASSERT_LE(r.rc, 1) << r.err;
+    failing_shards += r.rc;
+  }
+  EXPECT_EQ(failing_shards, 1) << "sb_lambert is in one shard, and only its shard fails";
+  for (const char* format : {"text", "json", "md", "html"}) {
+    auto m = run(std::string("report merge --format ") + format + " c3.json c1.json c2.json");
+    EXPECT_EQ(m.rc, 1) << format << ": the merged check failed, so the merge must exit 1\n" << m.err;
+    EXPECT_THAT(m.out, HasSubstr("sb_lambert")) << format;
+    // Written to a file (-o), as the recipe's HTML step does: the same exit status.
+    auto o = run(std::string("report merge --format ") + format + " -o merged." + format + " c1.json c2.json c3.json");
+    EXPECT_EQ(o.rc, 1) << format << " -o: " << o.err;
+    EXPECT_THAT(sbtest::slurp(s.path(std::string("merged.") + format)), HasSubstr("sb_lambert")) << format;
+  }
+  // The merged JSON says which cells failed: sb_lambert's, and only those.
+  const json m = json::parse(run("report merge --format json c1.json c2.json c3.json").out);
+  std::size_t failed = 0;
+  for (const auto& r : m["results"]) {
+    if (r["status"] != "pass" && r["status"] != "unsupported") {
+      ++failed;
+      EXPECT_EQ(r["name"], "sb_lambert") << r.dump();
+    }
+  }
+  EXPECT_GT(failed, 0u);
+}
+
 TEST_F(CheckShards, BadShardOptionsAndCostTables) {
   for (const char* spec : {"0/2", "3/2", "2", "x/2"}) {
     auto r = run(kSmallCheck + " --shard " + spec);
