@@ -246,7 +246,8 @@ int bench_validate(const BenchValidate& o) {
       out += "  shadebook validate (all targets, one process)      " + fmt(f.shadebook_s) + " s" +
              (f.shadebook_status ? " (exit " + std::to_string(f.shadebook_status) + ")" : "") + "\n";
       out += "  shadebook validate --full-closures (no reuse)      " + fmt(f.shadebook_full_s) + " s, CPU " +
-             fmt(f.shadebook_full_cpu) + " s\n";
+             fmt(f.shadebook_full_cpu) + " s; reuse of included bodies " + fmt(f.shadebook_full_s / f.shadebook_s, 1) +
+             "x faster\n";
       out += "  glslangValidator once per file and target          " + fmt(f.per_invocation_s) + " s" +
              (f.sampled < f.units ? "  (sampled " + std::to_string(f.sampled) + " of " + std::to_string(f.units) + ", scaled)" : "") +
              "\n";

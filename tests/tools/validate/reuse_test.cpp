@@ -1,11 +1,12 @@
 // Reuse of included bodies (Options::reuse_included_bodies) against the plain path (full
 // closures): per file and target the same verdict and the same diagnostics (file, line, message),
 // over the library, a synthetic tree and seeded broken variants. The reduced units must really be
-// reduced (the fast path has to be faster), so each case also checks that bodies were reused.
+// reduced, so each case also checks that bodies were reused (a count, not a clock: how much faster
+// that makes validate is a figure of `shadebook bench validate`, its --full-closures line, never
+// an assertion of a test).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <map>
 #include <set>
 
@@ -49,7 +50,7 @@ std::string show(const Verdict& v) {
 
 struct Compared {
   int checks = 0, failed = 0, reused = 0;
-  double fast_s = 0, plain_s = 0;
+  int reused_plain = 0;  // the plain path reuses nothing: full closures
 };
 
 // Runs both paths and expects equal verdicts; returns how many checks and failures it saw.
@@ -58,17 +59,15 @@ Compared compare(const std::vector<std::string>& files, sv::Options o) {
   o.lint = false;
   Compared c;
   o.reuse_included_bodies = true;
-  auto t0 = std::chrono::steady_clock::now();
   auto fast_report = sv::run(files, o);
   for (const auto& f : fast_report.files)
     for (const auto& ch : f.checks) c.reused += ch.reused_bodies;
   auto fast = verdicts(fast_report);
-  auto t1 = std::chrono::steady_clock::now();
   o.reuse_included_bodies = false;
-  auto plain = verdicts(sv::run(files, o));
-  auto t2 = std::chrono::steady_clock::now();
-  c.fast_s = std::chrono::duration<double>(t1 - t0).count();
-  c.plain_s = std::chrono::duration<double>(t2 - t1).count();
+  auto plain_report = sv::run(files, o);
+  for (const auto& f : plain_report.files)
+    for (const auto& ch : f.checks) c.reused_plain += ch.reused_bodies;
+  auto plain = verdicts(plain_report);
   EXPECT_EQ(fast.size(), plain.size());
   for (const auto& [key, v] : plain) {
     ++c.checks;
@@ -115,14 +114,14 @@ sv::Options tree_options(const sbtest::Scratch& s) {
   return o;
 }
 
-TEST(Reuse, SyntheticTreeSameVerdictsAndFaster) {
+TEST(Reuse, SyntheticTreeSameVerdictsAndReducedUnits) {
   sbtest::Scratch s("reuse-synth");
   auto t = sv::synthetic_tree(160, 6, 3);
   ASSERT_EQ(sv::write_tree(t, s.dir.string()), "");
   auto c = compare(tree_files(s, t), tree_options(s));
   EXPECT_EQ(c.failed, 0);
   EXPECT_GT(c.reused, 1000);
-  EXPECT_LT(c.fast_s * 1.5, c.plain_s) << "reuse should be much faster: " << c.fast_s << " s vs " << c.plain_s << " s";
+  EXPECT_EQ(c.reused_plain, 0) << "--full-closures must compile every included body";
 }
 
 // Replace the first occurrence of `from` in the file `rel` of the tree.
