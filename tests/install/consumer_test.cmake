@@ -44,6 +44,20 @@ run("run the consumer" "${WORK}/build/consumer")
 if(NOT out MATCHES "lit [0-9]+ bytes, sky [0-9]+ bytes, has_main 1" OR NOT out MATCHES "sky library [0-9]+ bytes, has TWO_PI 1")
   message(FATAL_ERROR "consumer_test: unexpected consumer output: ${out}")
 endif()
+# Its flatten (which the consumer itself checks: it succeeded, holds constants.glsl's text) used
+# the installed library, not the source tree the package was built from.
+file(REAL_PATH "${WORK}/prefix" prefix)
+string(REGEX MATCH "library ([^;]*); read ([^\n]*)" m "${out}")
+if(NOT m)
+  message(FATAL_ERROR "consumer_test: the consumer does not say which library folder it flattened from: ${out}")
+endif()
+foreach(p IN ITEMS "${CMAKE_MATCH_1}" "${CMAKE_MATCH_2}")
+  file(REAL_PATH "${p}" real)
+  string(FIND "${real}" "${prefix}/share/shadebook/glsl/" at)
+  if(NOT real STREQUAL "${prefix}/share/shadebook/glsl" AND NOT at EQUAL 0)
+    message(FATAL_ERROR "consumer_test: the consumer flattened from ${real}, outside the install prefix ${prefix}: ${out}")
+  endif()
+endforeach()
 
 # shadebook_export: the renamed copy is there, for GL 3.30, with only what sb_blinnPhong reaches.
 file(READ "${WORK}/build/export/eng_lighting.glsl" lighting)

@@ -25,3 +25,6 @@ add_executable(consumer main.cpp)
 add_dependencies(consumer consumer_lighting consumer_sky consumer_lighting_hlsl)
 target_include_directories(consumer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/export)
 target_link_libraries(consumer PRIVATE consumer_shaders shadebook::preprocess shadebook::glsl)
+# The installed library's folder, as the package gives it, and a shader that includes from it.
+target_compile_definitions(consumer PRIVATE CONSUMER_GLSL_DIR="${shadebook_GLSL_DIR}"
+  CONSUMER_ROOT_SHADER="${CMAKE_CURRENT_SOURCE_DIR}/flatten.frag")
