@@ -321,7 +321,12 @@ TEST(SourceMap, EveryOutputLineMapsBackInEveryLineMode) {
   }
 }
 
-TEST(SourceMap, MapsMesaGlslangAndNvidiaMessagesWithTheIncludeChain) {
+// The formats map_log reads, on hand-written lines: the parsing and the include chain. Mesa's
+// real info logs, from llvmpipe and softpipe in every --lines mode, are mapped in
+// tests/harness/driver_include_test.cpp (DriverLogs); glslang's real log in validate's tests.
+// The NVIDIA line is UNTESTED against a driver: it is written from NVIDIA's documented
+// "0(12) : error C0000: ..." form, and no NVIDIA driver runs here.
+TEST(SourceMap, MapsGlslangMesaAndUntestedNvidiaFormatsWithTheIncludeChain) {
   Chain t;
   auto r = t.run("/src/main.frag");
   ASSERT_TRUE(r.ok) << t.errors();
@@ -332,12 +337,15 @@ TEST(SourceMap, MapsMesaGlslangAndNvidiaMessagesWithTheIncludeChain) {
       "note: included from /src/b.glsl:3\n"
       "note: included from /src/a.glsl:2\n"
       "note: included from /src/main.frag:2\n";
+  // The Mesa form with a source number (a compiler that prints the S of "#line N S"; Mesa itself
+  // prints 0, see docs/include.md).
   EXPECT_EQ(r.map.map_log("4:3(16): error: `undefined_thing' undeclared\n"), expected);
   auto g = r.map.map_log_line("ERROR: 4:3: 'undefined_thing' : undeclared identifier");
   ASSERT_TRUE(g.has_value());
   EXPECT_EQ(g->file, "/src/c.glsl");
   EXPECT_EQ(g->line, 3);
   EXPECT_EQ(g->chain.size(), 3u);
+  // Untested against a driver (above).
   auto n = r.map.map_log_line("4(3) : error C1008: undefined variable \"undefined_thing\"");
   ASSERT_TRUE(n.has_value());
   EXPECT_EQ(n->file, "/src/c.glsl");
