@@ -14,6 +14,9 @@ find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 shadebook_test(glslang_differential_test SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/preprocess/glslang_differential_test.cpp
   LIBS shadebook::preprocess glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
   SPIRV-Tools-opt SPIRV-Tools-static)
+# Its other side is glslangValidator itself, with its own includer (Debian package glslang-tools).
+find_program(SHADEBOOK_GLSLANG_VALIDATOR glslangValidator REQUIRED)
+target_compile_definitions(glslang_differential_test PRIVATE GLSLANG_VALIDATOR="${SHADEBOOK_GLSLANG_VALIDATOR}")
 # The corpus's backslash.frag (include names written with '\\', as glslang's own Test/include.vert)
 # compiles with glslangValidator's own includer too: the differential's includer does as glslang does.
 add_test(NAME preprocess.glslang_own_includer_takes_backslashes
