@@ -250,6 +250,13 @@ TEST(Reserved, KeywordsReservedWordsAndPrefixes) {
   EXPECT_TRUE(reserved_in("a__b", 110, false));
   EXPECT_FALSE(reserved_in("Light", 450, false));
   EXPECT_FALSE(reserved_in("samplerish", 450, false));
+  // The image family without an i / u prefix (the prefix was once stripped from "image2D" too).
+  EXPECT_TRUE(reserved_in("image2DArray", 450, false));
+  EXPECT_TRUE(reserved_in("iimage2DArray", 450, false));
+  // uint is a word of GLSL 1.30 and ESSL 3.00, not of 1.10 (every word against glslang:
+  // reserved_glslang_test.cpp).
+  EXPECT_FALSE(reserved_in("uint", 110, false));
+  EXPECT_TRUE(reserved_in("uint", 130, false));
 }
 
 // Every library file reads as balanced declarations, every public function in the header's use:

@@ -2,6 +2,7 @@
 // GLSL reserves.
 #include <unordered_map>
 
+#include "shadebook/syntax/reserved_table.hpp"
 #include "shadebook/syntax/syntax.hpp"
 
 namespace shadebook::syntax {
@@ -142,25 +143,26 @@ const std::unordered_map<std::string_view, Reserved>& words() {
       // reserved since GLSL 1.10 / ESSL 1.00
       {"asm", {110, 100}}, {"class", {110, 100}}, {"union", {110, 100}}, {"enum", {110, 100}},
       {"typedef", {110, 100}}, {"template", {110, 100}}, {"this", {110, 100}}, {"packed", {110, 100}},
-      {"goto", {110, 100}}, {"switch", {110, 100}}, {"default", {110, 100}}, {"inline", {110, 100}},
+      {"goto", {110, 100}}, {"switch", {110, 100}}, {"default", {110, 100}}, {"case", {110, 100}}, {"inline", {110, 100}},
       {"noinline", {110, 100}}, {"volatile", {110, 100}}, {"public", {110, 100}}, {"static", {110, 100}},
       {"extern", {110, 100}}, {"external", {110, 100}}, {"interface", {110, 100}}, {"long", {110, 100}},
       {"short", {110, 100}}, {"double", {110, 100}}, {"half", {110, 100}}, {"fixed", {110, 100}},
       {"unsigned", {110, 100}}, {"input", {110, 100}}, {"output", {110, 100}}, {"sizeof", {110, 100}},
-      {"cast", {110, 100}}, {"namespace", {110, 100}}, {"using", {110, 100}}, {"attribute", {110, 300}},
-      {"varying", {110, 300}}, {"superp", {130, 100}}, {"flat", {130, 100}},
+      {"cast", {110, 100}}, {"namespace", {110, 100}}, {"using", {110, 100}}, {"attribute", {110, 100}},
+      {"varying", {110, 100}}, {"superp", {130, 100}}, {"flat", {130, 100}},
       // 1.20
       {"centroid", {120, 300}}, {"invariant", {120, 100}}, {"precision", {120, 100}}, {"lowp", {120, 100}},
       {"mediump", {120, 100}}, {"highp", {120, 100}},
       // 1.30
-      {"case", {130, 300}}, {"uint", {130, 300}}, {"smooth", {130, 300}}, {"noperspective", {130, 300}},
-      {"layout", {130, 300}}, {"common", {130, 300}}, {"partition", {130, 300}}, {"active", {130, 300}},
-      {"filter", {130, 300}}, {"row_major", {130, 300}},
+      {"uint", {130, 300}}, {"smooth", {130, 300}}, {"noperspective", {130, 300}},
+      {"layout", {130, 300}}, {"row_major", {130, 300}},
+      // reserved by glslang from 1.10 / ES 1.00 (the specs list them from 1.30)
+      {"common", {110, 100}}, {"partition", {110, 100}}, {"active", {110, 100}}, {"filter", {110, 100}},
       // 1.40 / 1.50
-      {"sample", {400, 300}}, {"patch", {400, 300}}, {"subroutine", {400, 300}}, {"precise", {400, 320}},
+      {"sample", {400, 300}}, {"patch", {400, 300}}, {"subroutine", {400, 300}}, {"precise", {400, 310}},
       // 4.20 / 4.30
       {"coherent", {420, 300}}, {"restrict", {420, 300}}, {"readonly", {420, 300}}, {"writeonly", {420, 300}},
-      {"atomic_uint", {420, 300}}, {"resource", {420, 300}}, {"buffer", {430, 310}}, {"shared", {430, 310}},
+      {"atomic_uint", {420, 300}}, {"resource", {420, 300}}, {"buffer", {430, 310}}, {"shared", {140, 300}},
       // types reserved long before they became real
       {"image1D", {130, 300}}, {"image2D", {130, 300}}, {"image3D", {130, 300}}, {"imageCube", {130, 300}},
       {"imageBuffer", {130, 300}}, {"samplerBuffer", {130, 300}}, {"sampler2DRect", {110, 100}},
@@ -179,8 +181,7 @@ bool keyword(std::string_view n) {
       {"attribute", 0}, {"const", 0},   {"uniform", 0},  {"varying", 0}, {"break", 0},    {"continue", 0},
       {"do", 0},        {"for", 0},     {"while", 0},    {"if", 0},      {"else", 0},     {"in", 0},
       {"out", 0},       {"inout", 0},   {"float", 0},    {"int", 0},     {"void", 0},     {"bool", 0},
-      {"true", 0},      {"false", 0},   {"discard", 0},  {"return", 0},  {"struct", 0},   {"uint", 0},
-      {"double", 0},    {"atomic_uint", 0}};
+      {"true", 0},      {"false", 0},   {"discard", 0},  {"return", 0},  {"struct", 0},   {"double", 0}};
   if (core.count(n)) return true;
   // vecN ivecN uvecN bvecN dvecN, matN matNxM dmatN dmatNxM
   auto vec = [&](std::string_view v) {
@@ -194,13 +195,15 @@ bool keyword(std::string_view n) {
   };
   if (vec(n) || mat(n)) return true;
   // The opaque types: [iu]sampler..., [iu]image..., [iu]texture..., subpassInput...
-  std::string_view o = n;
-  if (!o.empty() && (o[0] == 'i' || o[0] == 'u')) o.remove_prefix(1);
-  for (std::string_view family : {"sampler", "image", "texture", "subpassInput"})
-    if (o.size() > family.size() && o.substr(0, family.size()) == family &&
-        (digit_in(o[family.size()], '0', '9') || digit_in(o[family.size()], 'A', 'Z')))
-      return true;
-  return false;
+  // (The i / u prefix is stripped only as a prefix: "image2D" is of the image family itself.)
+  auto opaque = [&](std::string_view o) {
+    for (std::string_view family : {"sampler", "image", "texture", "subpassInput"})
+      if (o.size() > family.size() && o.substr(0, family.size()) == family &&
+          (digit_in(o[family.size()], '0', '9') || digit_in(o[family.size()], 'A', 'Z')))
+        return true;
+    return false;
+  };
+  return opaque(n) || (n.size() > 1 && (n[0] == 'i' || n[0] == 'u') && opaque(n.substr(1)));
 }
 
 }  // namespace
@@ -211,15 +214,21 @@ std::optional<Reserved> reserved_word(std::string_view name) {
   return it->second;
 }
 
+std::vector<std::string_view> reserved_words() {
+  std::vector<std::string_view> out;
+  for (const auto& [w, r] : words()) out.push_back(w);
+  return out;
+}
+
 bool reserved_in(std::string_view name, int version, bool es) {
   if (name.find("__") != std::string_view::npos) return true;
   if (name.substr(0, 3) == "gl_" || name.substr(0, 3) == "GL_") return true;
-  if (keyword(name)) return true;
+  // The table first: it knows when a word of a keyword family (samplerBuffer, uint) starts.
   if (auto r = reserved_word(name)) {
     const int first = es ? r->es : r->gl;
     return first != 0 && version >= first;
   }
-  return false;
+  return keyword(name);
 }
 
 }  // namespace shadebook::syntax
