@@ -12,10 +12,10 @@ target_include_directories(include_cli_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(include_cli_test shadebook)
 
 # The program starts small: GL (libEGL and its libGLdispatch; OSMesa, which pulls in Mesa and
-# LLVM) is opened only by the commands that use it, so `shadebook include` in a build pays
-# nothing for it.
+# LLVM) and the Vulkan loader (libvulkan, README: "shadebook starts without it") are opened only
+# by the commands that use them, so `shadebook include` in a build pays nothing for them.
 add_test(NAME cli.no_gl_driver_linked
-  COMMAND sh -c "! ldd '$<TARGET_FILE:shadebook>' | grep -E 'libEGL|libGLdispatch|libGL[.X]|libOpenGL|libOSMesa|libLLVM|libgallium'")
+  COMMAND sh -c "! ldd '$<TARGET_FILE:shadebook>' | grep -E 'libEGL|libGLdispatch|libGL[.X]|libOpenGL|libOSMesa|libLLVM|libgallium|libvulkan'")
 set_tests_properties(cli.no_gl_driver_linked PROPERTIES LABELS cli)
 # ... and is a position-dependent executable (tools/cli/CMakeLists.txt), which has no relative
 # relocations to apply at every start, where the toolchain links one.
