@@ -49,11 +49,27 @@ Matrix build(const std::vector<Result>& results) {
   return m;
 }
 
-// "gl330" when every column is one stage, "gl330 vert" when the matrix has several.
+// The columns that prove nothing of their own, and why. hlsl6.0's cells run the same HLSL text
+// through the same glslang compile as hlsl5.0's (glslang's HLSL front end takes no shader model,
+// and the library's text is the same for both), so they repeat hlsl5.0's results; no compiler
+// that reads shader model 6.0 as DXC does runs here. Every report marks the column so.
+const char* kUnverifiedHlsl60 =
+    "hlsl6.0 is unverified: its cells run the same HLSL text through the same glslang compile as hlsl5.0's "
+    "(glslang ignores the shader model; no DXC here), so they repeat hlsl5.0's results and prove nothing of "
+    "shader model 6.0";
+
+bool has_hlsl60(const std::vector<Result>& results) {
+  return std::any_of(results.begin(), results.end(), [](const Result& r) { return r.target == "hlsl6.0"; });
+}
+
+// "gl330" when every column is one stage, "gl330 vert" when the matrix has several; an unverified
+// column says so in its title.
 std::string column_title(const Matrix& m, const std::string& c) {
   std::set<std::string> stages;
   for (const auto& x : m.columns) stages.insert(x.substr(x.find(' ') + 1));
-  return stages.size() > 1 ? c : c.substr(0, c.find(' '));
+  std::string t = stages.size() > 1 ? c : c.substr(0, c.find(' '));
+  if (c.rfind("hlsl6.0", 0) == 0) t += " (unverified)";
+  return t;
 }
 
 // A cell's error-to-budget ratio as text: "0.12", "3.4e+03"; "NaN/Inf" where the GPU gave a value
@@ -272,6 +288,7 @@ std::string report_text(const std::vector<Result>& results, const RunInfo& info,
   // cells closest to their budget. The whole matrix only when asked (and in json, md, html).
   o << "shadebook check: " << (sum.ok() ? "PASSED" : "FAILED") << ": " << header_line(results, info) << "\n";
   for (const auto& n : info.notes) o << "note: " << n << "\n";
+  if (has_hlsl60(results)) o << "note: " << kUnverifiedHlsl60 << "\n";
   o << "\n";
   for (const auto& cfg : m.configs) o << "  " << config_line(results, cfg) << "\n";
   std::size_t w = 8;
@@ -366,6 +383,7 @@ std::string report_json(const std::vector<Result>& results, const RunInfo& info)
   j["glsl"] = info.glsl_root;
   j["seconds"] = info.seconds;
   j["notes"] = info.notes;
+  if (has_hlsl60(results)) j["unverified"] = {{"hlsl6.0", kUnverifiedHlsl60}};
   if (!info.shard.empty()) j["shard"] = nlohmann::json::parse(info.shard);
   if (info.timings) {
     j["timings"] = to_json(*info.timings);
@@ -384,6 +402,7 @@ std::string report_markdown(const std::vector<Result>& results, const RunInfo& i
   o << "**shadebook check**: " << header_line(results, info) << "\n\n";
   o << "Cells are the worst error-to-budget ratio over every sample (1.00 = at the edge of what the GLSL spec "
        "allows); n/a: the configuration cannot run that target.\n";
+  if (has_hlsl60(results)) o << "\n**" << kUnverifiedHlsl60 << ".**\n";
   if (m.configs.size() > 1) {
     o << "\n#### Every configuration side by side\n\nPer function, the worst of every target and stage a "
          "configuration runs (each configuration's own table below has them one by one).\n\n| function |";
@@ -442,6 +461,7 @@ std::string report_html(const std::vector<Result>& results, const RunInfo& info)
   o << "<h1>shadebook check</h1>\n<p>" << html_escape(header_line(results, info)) << "</p>\n";
   o << "<p>Cells: the worst error-to-budget ratio over every sample (1.00 = at the edge of what the GLSL spec "
        "allows). Hover a cell for its worst input.</p>\n";
+  if (has_hlsl60(results)) o << "<p><strong>" << html_escape(kUnverifiedHlsl60) << ".</strong></p>\n";
   if (m.configs.size() > 1) {
     o << "<h2>Every configuration side by side</h2>\n<p>Per function, the worst of every target and stage a "
          "configuration runs.</p>\n<table><tr><th>function</th>";
@@ -461,7 +481,7 @@ std::string report_html(const std::vector<Result>& results, const RunInfo& info)
   }
   for (const auto& cfg : m.configs) {
     o << "<h2>" << html_escape(config_line(results, cfg)) << "</h2>\n<table><tr><th>function</th>";
-    for (const auto& c : m.columns) o << "<th>" << html_escape(c) << "</th>";
+    for (const auto& c : m.columns) o << "<th>" << html_escape(c + (c.rfind("hlsl6.0", 0) == 0 ? " (unverified)" : "")) << "</th>";
     o << "</tr>\n";
     for (const auto& row : m.rows) {
       o << "<tr><td><code>" << html_escape(row.second) << "</code></td>";

@@ -250,7 +250,19 @@ TEST(CheckCli, EveryFormatShowsHlslAsItsOwnColumns) {
     const std::string rep = slurp(tmp / (std::string("report.") + f));
     for (const char* col : {"hlsl5.0", "hlsl6.0", "gl330", "vk450"})
       EXPECT_NE(rep.find(col), std::string::npos) << f << " has no column " << col << ":\n" << rep;
+    // hlsl6.0 proves nothing of its own (the same glslang compile as hlsl5.0): every format says
+    // so, in the column's title and in a note; hlsl5.0 is not marked.
+    if (std::string(f) != "text") {  // the text report has no matrix unless --verbose
+      EXPECT_NE(rep.find("hlsl6.0 frag (unverified)"), std::string::npos) << f << ":\n" << rep;
+    }
+    EXPECT_EQ(rep.find("hlsl5.0 frag (unverified)"), std::string::npos) << f;
+    EXPECT_NE(rep.find("hlsl6.0 is unverified: its cells run the same HLSL text through the same glslang compile"), std::string::npos)
+        << f << ":\n" << rep;
   }
+  EXPECT_NE(j["unverified"]["hlsl6.0"].get<std::string>().find("prove nothing of shader model 6.0"), std::string::npos) << j.dump(1);
+  CliRun five = run(all + "--shader-model 5.0 --format json");
+  ASSERT_EQ(five.status, 0) << five.out;
+  EXPECT_EQ(five.out.find("unverified"), std::string::npos) << "no hlsl6.0 cells, no mark";
   // --lang glsl (the default) has no HLSL cell.
   CliRun glsl = run("--backend egl --driver llvmpipe --targets gl330 --samples 256 --no-validate --filter 'sb_lambert*'");
   EXPECT_EQ(glsl.status, 0) << glsl.out;

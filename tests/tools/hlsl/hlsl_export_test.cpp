@@ -422,6 +422,11 @@ TEST(HlslCli, WritesHlslWithItsBanner) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("as HLSL, translated from its GLSL library"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("//   language:  HLSL for shader model 6.0"), std::string::npos) << r.out;
+  // What glslang cannot prove of 6.0 (it compiles the one text for both models) the banner says.
+  EXPECT_NE(r.out.find("shader model 6.0 unverified: glslang compiles it as the 5.0 text (no DXC here)"), std::string::npos) << r.out;
+  Cli five = shadebook("export --lang hlsl --shader-model 5.0 sb_phong");
+  ASSERT_EQ(five.status, 0) << five.err;
+  EXPECT_EQ(five.out.find("unverified"), std::string::npos) << five.out;
   EXPECT_NE(r.out.find("#ifndef MY_LIGHTING_HLSL"), std::string::npos);
   EXPECT_NE(r.out.find("float3 R = reflect(-L, N);"), std::string::npos);
   EXPECT_EQ(r.out.find("#version"), std::string::npos);

@@ -144,6 +144,8 @@ class HlslBackend : public Backend {
         out.push_back("//   proof:     shadebook check --lang hlsl runs every public function's HLSL export (its kernel in");
         out.push_back(pad + "HLSL, glslang's HLSL front end, llvmpipe through GL_ARB_gl_spirv) against the GLSL's CPU");
         out.push_back(pad + "references and budgets; docs/hlsl.md has the figures");
+        if (model != "5.0")  // glslang, the only HLSL compiler here, compiles one text for every model
+          out.push_back(pad + "shader model " + model + " unverified: glslang compiles it as the 5.0 text (no DXC here)");
         skipping = true;
         continue;
       }
