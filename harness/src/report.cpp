@@ -53,7 +53,7 @@ Matrix build(const std::vector<Result>& results) {
 // through the same glslang compile as hlsl5.0's (glslang's HLSL front end takes no shader model,
 // and the library's text is the same for both), so they repeat hlsl5.0's results; no compiler
 // that reads shader model 6.0 as DXC does runs here. Every report marks the column so.
-const char* kUnverifiedHlsl60 =
+const char* const kUnverifiedHlsl60 =
     "hlsl6.0 is unverified: its cells run the same HLSL text through the same glslang compile as hlsl5.0's "
     "(glslang ignores the shader model; no DXC here), so they repeat hlsl5.0's results and prove nothing of "
     "shader model 6.0";
@@ -512,5 +512,7 @@ std::string report_html(const std::vector<Result>& results, const RunInfo& info)
   o << "</body></html>\n";
   return o.str();
 }
+
+std::string unverified_reason(const std::string& target) { return target == "hlsl6.0" ? kUnverifiedHlsl60 : ""; }
 
 }  // namespace shadebook::harness

@@ -14,6 +14,7 @@
 
 #include "code.hpp"  // tools/docs/src: the chunks a page shows
 #include "shadebook/docs/docs.hpp"
+#include "shadebook/harness/report.hpp"
 #include "shadebook/docs/highlight.hpp"
 #include "shadebook/docs/sources.hpp"
 #include "shadebook/docs/tex.hpp"
@@ -418,6 +419,25 @@ TEST(Site, PrecisionTablesShowWhateverBackendsAReportHas) {
   // No report at all: every table says so.
   Built none = build("");
   EXPECT_NE(none.site.files.at("interpolation/lerp.html").find("Not measured: no check report was given"), std::string::npos);
+}
+
+// The HLSL rows of a precision table: hlsl6.0 is marked unverified, with the reason in a footnote
+// (the same sentence as check's reports: harness::unverified_reason); hlsl5.0 is not.
+TEST(Site, TheHlsl60RowIsMarkedUnverified) {
+  std::string text = kReport;
+  const std::string lerp = R"j({"function": "float sb_lerp(float a, float b, float t)", "name": "sb_lerp", "key": "sb_lerp(float,float,float)",
+  "file": "shadebook/interpolation/lerp.glsl", "backend": "egl", "driver": "llvmpipe", "lang": "hlsl", "stage": "frag", "seed": 7,
+  "status": "pass", "samples": 72, "max_ulp": 1.5, "budget_ratio": 0.25, "target": )j";
+  text.insert(text.find("[\n") + 2, " " + lerp + "\"hlsl5.0\"},\n " + lerp + "\"hlsl6.0\"},\n");
+  Built b = build(text);
+  const std::string& p = b.site.files.at("interpolation/lerp.html");
+  const std::string table = p.substr(p.find("precision-sb_lerp-float-float-float"), 4000);
+  EXPECT_NE(p.find("<th scope=\"row\">hlsl6.0 (unverified)<sup>"), std::string::npos) << table;
+  EXPECT_NE(p.find("<th scope=\"row\">hlsl5.0</th>"), std::string::npos) << table;
+  // The footnote: the reason, as check's reports give it.
+  EXPECT_NE(p.find("its cells run the same HLSL text through the same glslang compile as hlsl5.0"), std::string::npos) << table;
+  EXPECT_NE(harness::unverified_reason("hlsl6.0").find("its cells run the same HLSL text"), std::string::npos);
+  EXPECT_EQ(harness::unverified_reason("hlsl5.0"), "");
 }
 
 TEST(Site, TwoReportsOfTheSameCellsAreBothShownAndSaidApart) {

@@ -13,6 +13,7 @@
 #include "shadebook/docs/docs.hpp"
 #include "shadebook/docs/highlight.hpp"
 #include "shadebook/docs/tex.hpp"
+#include "shadebook/harness/report.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
 #include "site_assets.hpp"
@@ -379,7 +380,10 @@ std::string Builder::precision(const Function& fn, const std::string& from_page)
   for (const auto& c : configs) o << "<th scope=\"col\">" << esc(c) << "</th>";
   o << "</tr></thead>\n<tbody>\n";
   for (const auto& row : rows) {
-    o << "<tr><th scope=\"row\">" << esc(row.first) << "</th><td>" << esc(row.second) << "</td>";
+    o << "<tr><th scope=\"row\">" << esc(row.first);
+    if (const std::string why = harness::unverified_reason(row.first); !why.empty())
+      o << " (unverified)<sup>" << note(why) << "</sup>";  // the footnote says why
+    o << "</th><td>" << esc(row.second) << "</td>";
     for (const auto& c : configs) {
       auto it = cell.find({row, c});
       if (it == cell.end()) {

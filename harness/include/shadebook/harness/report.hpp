@@ -55,6 +55,11 @@ Summary summarize(const std::vector<Result>& results);
 // The text report: the verdict, a line per configuration (the known deviations' worst ratio apart),
 // the problems, the known failures with their reasons, and the 10 passing cells closest to their
 // budget; with `verbose`, the whole matrix too (json, md and html always carry it).
+// Why the cells of a target prove nothing of their own, or "" where they do: hlsl6.0's run the
+// same HLSL text through the same glslang compile as hlsl5.0's (docs/hlsl.md). Every report
+// (check's, the docs site's) marks such a column with it.
+std::string unverified_reason(const std::string& target);
+
 std::string report_text(const std::vector<Result>& results, const RunInfo& info, bool verbose = false);
 std::string report_json(const std::vector<Result>& results, const RunInfo& info);
 std::string report_markdown(const std::vector<Result>& results, const RunInfo& info);
