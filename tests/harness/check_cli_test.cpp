@@ -371,12 +371,32 @@ TEST(CheckCli, NoInfWhereANumberIsMeant) {
   fs::remove_all(tmp);
 }
 
+// A worker that really hangs: a copy of the library whose sb_lambert loops a billion times per
+// sample, which softpipe runs on the CPU without end. The worker has started sb_lambert long
+// before the timeout (it only makes a context and compiles one kernel first), so the report names
+// it whatever the machine's load. (It was a whole softpipe check under --timeout 1, a slow worker
+// rather than a hung one, which under load was killed before it had begun any function.)
 TEST(CheckCli, AHungWorkerIsKilledAndReported) {
-  CliRun r = run("--no-validate --backend egl --driver softpipe --timeout 1");
+  const fs::path tmp = fs::temp_directory_path() / ("sb_check_hung_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  fs::copy(SHADEBOOK_SOURCE_DIR "/glsl", tmp / "glsl", fs::copy_options::recursive);
+  const fs::path lambert = tmp / "glsl/shadebook/lighting/lambert.glsl";
+  std::string text = slurp(lambert);
+  const std::string from = "return max(dot(N, L), 0.0);";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << "the text to make hang is gone from lambert.glsl";
+  text.replace(at, from.size(),
+               "float d = dot(N, L);\n    for (int i = 0; i < 1000000000; ++i) d = d * 0.5 + 0.5 * dot(N, L);\n"
+               "    return max(d, 0.0);");
+  std::ofstream(lambert, std::ios::binary) << text;
+  CliRun r = run("--glsl " + (tmp / "glsl").string() + " --no-validate --backend egl --driver softpipe --targets gl330 "
+                 "--stages frag --filter shadebook/lighting/lambert.glsl --timeout 20");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("egl/softpipe: error: the egl/softpipe worker ended (killed by signal 9)"), std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("timed out after 1 s; last: sb_"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("timed out after 20 s; last: sb_lambert"), std::string::npos) << r.out;
+  fs::remove_all(tmp);
 }
 
 TEST(CheckCli, AnEmptyLibraryIsAFailure) {
