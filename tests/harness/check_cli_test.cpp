@@ -28,9 +28,10 @@ struct CliRun {
   std::string out;
 };
 
-CliRun run(const std::string& args) {
+// `env` is shell text put before the program: "NAME=value ..." for this run alone.
+CliRun run(const std::string& args, const std::string& env = "") {
   CliRun r;
-  std::string cmd = std::string(SHADEBOOK_EXE) + " check " + args + " 2>&1";
+  std::string cmd = env + " " + std::string(SHADEBOOK_EXE) + " check " + args + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   char buf[4096];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
@@ -67,6 +68,20 @@ TEST(CheckCli, StagesAndTheSpirvPathAreSelectable) {
   EXPECT_EQ(not_applicable, (std::set<std::string>{"comp gl120"}));
   EXPECT_EQ(run("--stages frag,geom").status, 2);
   fs::remove(out);
+}
+
+// What the Vulkan validation layer says fails the check, with the layer's message in the report:
+// the layer made to speak by the engine's test hook (one invalid call per kernel run,
+// harness/src/vulkan_engine.cpp). The same run without the hook passes.
+TEST(CheckCli, AValidationLayerMessageFailsTheCheckAndIsInItsReport) {
+  const std::string args = "--no-validate --backend vulkan --stages frag --samples 256 --filter 'sb_lerp(float,float,float)'";
+  const std::string layer = "SHADEBOOK_VULKAN_VALIDATION=1";
+  CliRun clean = run(args, layer);
+  EXPECT_EQ(clean.status, 0) << clean.out;
+  CliRun r = run(args + " --verbose", layer + " SHADEBOOK_VULKAN_TEST_MISUSE=1");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("the validation layer reported"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("VUID-VkBufferCreateInfo-usage-requiredbitmask"), std::string::npos) << r.out;
 }
 
 TEST(CheckCli, UsageErrorsExitTwo) {
@@ -235,7 +250,19 @@ TEST(CheckCli, EveryFormatShowsHlslAsItsOwnColumns) {
     const std::string rep = slurp(tmp / (std::string("report.") + f));
     for (const char* col : {"hlsl5.0", "hlsl6.0", "gl330", "vk450"})
       EXPECT_NE(rep.find(col), std::string::npos) << f << " has no column " << col << ":\n" << rep;
+    // hlsl6.0 proves nothing of its own (the same glslang compile as hlsl5.0): every format says
+    // so, in the column's title and in a note; hlsl5.0 is not marked.
+    if (std::string(f) != "text") {  // the text report has no matrix unless --verbose
+      EXPECT_NE(rep.find("hlsl6.0 frag (unverified)"), std::string::npos) << f << ":\n" << rep;
+    }
+    EXPECT_EQ(rep.find("hlsl5.0 frag (unverified)"), std::string::npos) << f;
+    EXPECT_NE(rep.find("hlsl6.0 is unverified: its cells run the same HLSL text through the same glslang compile"), std::string::npos)
+        << f << ":\n" << rep;
   }
+  EXPECT_NE(j["unverified"]["hlsl6.0"].get<std::string>().find("prove nothing of shader model 6.0"), std::string::npos) << j.dump(1);
+  CliRun five = run(all + "--shader-model 5.0 --format json");
+  ASSERT_EQ(five.status, 0) << five.out;
+  EXPECT_EQ(five.out.find("unverified"), std::string::npos) << "no hlsl6.0 cells, no mark";
   // --lang glsl (the default) has no HLSL cell.
   CliRun glsl = run("--backend egl --driver llvmpipe --targets gl330 --samples 256 --no-validate --filter 'sb_lambert*'");
   EXPECT_EQ(glsl.status, 0) << glsl.out;
@@ -344,12 +371,32 @@ TEST(CheckCli, NoInfWhereANumberIsMeant) {
   fs::remove_all(tmp);
 }
 
+// A worker that really hangs: a copy of the library whose sb_lambert loops a billion times per
+// sample, which softpipe runs on the CPU without end. The worker has started sb_lambert long
+// before the timeout (it only makes a context and compiles one kernel first), so the report names
+// it whatever the machine's load. (It was a whole softpipe check under --timeout 1, a slow worker
+// rather than a hung one, which under load was killed before it had begun any function.)
 TEST(CheckCli, AHungWorkerIsKilledAndReported) {
-  CliRun r = run("--no-validate --backend egl --driver softpipe --timeout 1");
+  const fs::path tmp = fs::temp_directory_path() / ("sb_check_hung_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  fs::copy(SHADEBOOK_SOURCE_DIR "/glsl", tmp / "glsl", fs::copy_options::recursive);
+  const fs::path lambert = tmp / "glsl/shadebook/lighting/lambert.glsl";
+  std::string text = slurp(lambert);
+  const std::string from = "return max(dot(N, L), 0.0);";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << "the text to make hang is gone from lambert.glsl";
+  text.replace(at, from.size(),
+               "float d = dot(N, L);\n    for (int i = 0; i < 1000000000; ++i) d = d * 0.5 + 0.5 * dot(N, L);\n"
+               "    return max(d, 0.0);");
+  std::ofstream(lambert, std::ios::binary) << text;
+  CliRun r = run("--glsl " + (tmp / "glsl").string() + " --no-validate --backend egl --driver softpipe --targets gl330 "
+                 "--stages frag --filter shadebook/lighting/lambert.glsl --timeout 20");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("egl/softpipe: error: the egl/softpipe worker ended (killed by signal 9)"), std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("timed out after 1 s; last: sb_"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("timed out after 20 s; last: sb_lambert"), std::string::npos) << r.out;
+  fs::remove_all(tmp);
 }
 
 TEST(CheckCli, AnEmptyLibraryIsAFailure) {
