@@ -10,7 +10,7 @@ find_package(Vulkan REQUIRED)
 
 add_library(shadebook_harness STATIC
   src/backend.cpp src/egl_backend.cpp src/egl_api.cpp src/osmesa_backend.cpp src/osmesa_api.cpp src/gl.cpp
-  src/kernel.cpp src/generator.cpp src/executor.cpp src/oracle.cpp src/registry.cpp src/runner.cpp
+  src/kernel.cpp src/generator.cpp src/executor.cpp src/oracle.cpp src/registry.cpp src/runner.cpp src/result_json.cpp
   src/report.cpp src/engine.cpp src/gl_engine.cpp src/vulkan_engine.cpp src/webgl_engine.cpp src/flatten.cpp src/staging.cpp
   src/hlsl_kernel.cpp)
 add_library(shadebook::harness ALIAS shadebook_harness)

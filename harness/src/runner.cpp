@@ -25,6 +25,7 @@
 #include "shadebook/harness/engine.hpp"
 #include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/json_input.hpp"
 
 namespace shadebook::harness {
 
@@ -505,57 +506,6 @@ json to_json(const Result& r) {
          {"worst_abs", worst(r.worst_abs)},
          {"first_nonfinite", worst(r.first_nonfinite)}};
   return j;
-}
-
-Result result_from_json(const json& j) {
-  Result r;
-  r.function = j.value("function", "");
-  r.name = j.value("name", "");
-  r.key = j.value("key", "");
-  r.file = j.value("file", "");
-  r.backend = j.value("backend", "");
-  r.driver = j.value("driver", "");
-  r.platform = j.value("platform", "");
-  r.renderer = j.value("renderer", "");
-  r.gl_version = j.value("gl_version", "");
-  r.target = j.value("target", "");
-  r.stage = j.value("stage", "");
-  r.lang = j.value("lang", "glsl");
-  r.seed = j.value("seed", std::uint64_t{0});
-  std::string st = j.value("status", "error");
-  r.status = st == "pass" ? Status::pass : st == "fail" ? Status::fail : st == "unsupported" ? Status::unsupported : Status::error;
-  r.message = j.value("message", "");
-  if (j.contains("known") && j["known"].is_string()) r.known = j["known"].get<std::string>();
-  r.samples = j.value("samples", std::size_t{0});
-  r.in_domain = j.value("in_domain", std::size_t{0});
-  r.off_domain = j.value("off_domain", std::size_t{0});
-  r.off_domain_nonfinite = j.value("off_domain_nonfinite", std::size_t{0});
-  r.failures = j.value("failures", std::size_t{0});
-  // JSON has no Inf: a non-finite error is written as null and read back as +Inf.
-  auto num = [](const json& x, const char* k) {
-    if (!x.contains(k)) return 0.0;
-    return x[k].is_number() ? x[k].get<double>() : std::numeric_limits<double>::infinity();
-  };
-  r.max_ulp = num(j, "max_ulp");
-  r.max_abs = num(j, "max_abs");
-  r.budget_ratio = num(j, "budget_ratio");
-  auto worst = [&](const char* k, Worst& w) {
-    if (!j.contains(k) || j[k].is_null()) return;
-    const json& x = j[k];
-    w.set = true;
-    w.value = num(x, "value");
-    w.sample = x.value("sample", std::size_t{0});
-    w.output = x.value("output", "");
-    w.gpu = static_cast<float>(std::strtod(x.value("gpu", "0").c_str(), nullptr));
-    w.ref = std::strtod(x.value("reference", "0").c_str(), nullptr);
-    w.budget = std::strtod(x.value("budget", "0").c_str(), nullptr);
-    w.input = x.value("input", "");
-  };
-  worst("worst", r.worst_ratio);
-  worst("worst_ulp", r.worst_ulp);
-  worst("worst_abs", r.worst_abs);
-  worst("first_nonfinite", r.first_nonfinite);
-  return r;
 }
 
 namespace {

@@ -2,10 +2,13 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
-#include <sstream>
+#include <set>
 #include <tuple>
 
 #include "reports.hpp"
+#include "shadebook/harness/hlsl_kernel.hpp"
+#include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/json_input.hpp"
 #include "shadebook/io/text.hpp"
 
 namespace shadebook::cli::check_shard {
@@ -18,6 +21,10 @@ namespace {
 // for a library function on llvmpipe (bench check: about 40 ms to compile and draw first, about
 // 150 ns per sample through a batch).
 constexpr double kCompileS = 0.04, kSampleS = 150e-9;
+
+// The most results a report is taken to hold: every function x configuration x target x stage
+// of a check many times the library's (the default check has 5671).
+constexpr std::size_t kMaxResults = 10000000;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -76,23 +83,11 @@ std::vector<pp::Target> targets_of(const harness::Function& fn, const harness::R
 }
 
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return in ? ss.str() : std::string("(unreadable)");
+  std::string text;
+  return io::read_file(path, text, io::limits::source).empty() ? text : std::string("(unreadable)");
 }
 
 }  // namespace
-
-std::string load_costs(const std::string& file, json& table) {
-  shard::Input in;  // a JSON file with a "tool", as the reports are
-  if (std::string err = shard::read(file, in); !err.empty()) return err;
-  if (!in.report.is_object() || in.report.value("format", "") != "shadebook check costs" || !in.report.contains("drivers") ||
-      !in.report["drivers"].is_object())
-    return file + ": error: not a cost table of shadebook check (write one with shadebook bench check --costs-out FILE)";
-  table = in.report;
-  return "";
-}
 
 std::string default_costs_file(const std::string& glsl_root) {
   for (const char* rel : {"/../harness/check_costs.json", "/../check_costs.json"})
@@ -111,10 +106,17 @@ std::string plan(const shard::Spec& s, const harness::Library& lib, const harnes
     return "--shard " + std::to_string(s.index) + "/" + std::to_string(s.count) + ": only " + std::to_string(fns.size()) +
            " functions to share out among " + std::to_string(s.count) + " shards";
   std::vector<double> cost(fns.size(), 0.0);
-  json units = json::array();
+  json units = json::array(), cells = json::array();
+  auto wants = [&](const char* lang) { return std::find(o.langs.begin(), o.langs.end(), lang) != o.langs.end(); };
+  std::size_t hlsl_stages = 0;
+  for (harness::Stage st : o.stages) hlsl_stages += harness::hlsl_stage_unsupported(st).empty();
   for (std::size_t i = 0; i < fns.size(); ++i) {
     const harness::Function& f = *fns[i];
     units.push_back(unit_of(f));
+    // The rows one configuration gives this function (run_config: a row for every target and
+    // stage, n/a included; HLSL's per shader model): what a shard's report must hold of it.
+    cells.push_back((wants("glsl") ? targets_of(f, o).size() * o.stages.size() : 0) +
+                    (wants("hlsl") ? hlsl_stages * o.shader_models.size() : 0));
     for (const auto& c : configs)
       for (pp::Target t : targets_of(f, o))
         for (harness::Stage st : o.stages) {
@@ -140,7 +142,8 @@ std::string plan(const shard::Spec& s, const harness::Library& lib, const harnes
            {"filters", o.filters},
            {"known_deviations", strict ? std::string("none (--strict)") : known.empty() ? std::string("none") : io::fnv1a64(known)},
            {"library", io::fnv1a64(library)},
-           {"units", units}};
+           {"units", units},
+           {"cells", cells}};
   out.units = fns.size();
   out.only.clear();
   for (std::size_t u : shard::share(s, owner)) out.only.insert(unit_of(*fns[u]));
@@ -176,21 +179,65 @@ int merge(const std::vector<shard::Input>& inputs, const std::string& format, co
     const json& r = in.report;
     if (!r.contains("results") || !r["results"].is_array())
       return std::fprintf(stderr, "shadebook report merge: %s: error: no \"results\" in the report\n", in.file.c_str()), 2;
-    for (const auto& j : r["results"]) {
-      harness::Result x = harness::result_from_json(j);
-      const auto t = pp::parse_target(x.target);
-      Key k{index(config, x.backend + "/" + x.driver), t ? static_cast<int>(*t) : -1, index(stage, x.stage),
-            x.key.empty() ? -1 : index(unit, x.file + "|" + x.key)};
-      rows.emplace_back(k, std::move(x));
-    }
-    const std::string own = r["shard"].value("note", "");
-    static const json no_notes = json::array();
-    for (const auto& n : r.contains("notes") && r["notes"].is_array() ? r["notes"] : no_notes) {
-      const std::string s = n.is_string() ? n.get<std::string>() : n.dump();
-      if (s == own) continue;
-      if (std::find(notes.begin(), notes.end(), s) == notes.end()) notes.push_back(s);
-    }
-    info.seconds = std::max(info.seconds, r.value("seconds", 0.0));  // the matrix's jobs run side by side
+    // The units of this shard's share: each result must be one of them (or the worker's own
+    // error row, which names no function), and each of them must have its results.
+    std::set<int> share, failed_configs;
+    std::map<std::pair<int, int>, std::size_t> seen;  // (configuration, unit) -> rows
+    std::set<std::string> cells;
+    for (const auto& a : r["shard"]["assigned"]) share.insert(a.get<int>());
+    std::string err = io::json_input::checked(in.file, [&] {
+      using io::json_input::Field;
+      const Field top(r, "");
+      top.at("results").each(kMaxResults, [&](const Field& j) {
+        harness::Result x = harness::result_from_json(j.raw(), j.path());
+        const auto t = pp::parse_target(x.target);
+        Key k{index(config, x.backend + "/" + x.driver), t ? static_cast<int>(*t) : -1, index(stage, x.stage),
+              x.key.empty() ? -1 : index(unit, x.file + "|" + x.key)};
+        if (!x.key.empty() && std::get<0>(k) < 0)
+          throw io::json_input::Invalid(j.path() + ": " + x.backend + "/" + x.driver + " is not a configuration of this run");
+        if (!x.key.empty() && !cells.insert(x.backend + "/" + x.driver + "|" + x.target + "|" + x.stage + "|" + x.lang + "|" +
+                                            x.file + "|" + x.key).second)
+          throw io::json_input::Invalid(j.path() + ": " + x.file + "|" + x.key + " (" + x.backend + "/" + x.driver + " " + x.target +
+                                        " " + x.stage + ") again");
+        if (!x.key.empty() && !share.count(std::get<3>(k)))
+          throw io::json_input::Invalid(j.path() + ": " + x.file + "|" + x.key + " (" + x.backend + "/" + x.driver + " " + x.target +
+                                        " " + x.stage + ") is not in this shard's share");
+        if (x.key.empty()) failed_configs.insert(std::get<0>(k));  // a worker's own error: its rows are not there
+        else ++seen[{std::get<0>(k), std::get<3>(k)}];
+        rows.emplace_back(k, std::move(x));
+      });
+      const std::string own = top.at("shard").string("note", "");
+      if (auto ns = top.find("notes"); ns && ns->raw().is_array())
+        ns->each(kMaxResults, [&](const Field& n) {
+          const std::string s = n.raw().is_string() ? n.string() : n.raw().dump();
+          if (s == own) return;
+          if (std::find(notes.begin(), notes.end(), s) == notes.end()) notes.push_back(s);
+        });
+      info.seconds = std::max(info.seconds, top.number("seconds", 0.0, 0, 1e9));  // the matrix's jobs run side by side
+      top.string("glsl", "");
+    });
+    if (!err.empty()) return std::fprintf(stderr, "shadebook report merge: %s\n", err.c_str()), 2;
+    // Every configuration's rows of every function in the share, as many as the run makes (the
+    // run's "cells"; a report of before they were recorded: at least one).
+    const bool counted = run.contains("cells") && run["cells"].is_array() && run["cells"].size() == run["units"].size();
+    for (int u : share)
+      for (int c = 0; c < std::max<int>(1, static_cast<int>(config.size())); ++c) {
+        if (failed_configs.count(config.empty() ? -1 : c)) continue;
+        auto it = seen.find({config.empty() ? -1 : c, u});
+        const std::size_t have = it == seen.end() ? 0 : it->second;
+        const std::size_t want = counted ? run["cells"][static_cast<std::size_t>(u)].get<std::size_t>() : 1;
+        if (counted ? have != want : have == 0) {
+          std::string where;
+          for (const auto& [name, i] : config)
+            if (i == c) where = " on " + name;
+          return std::fprintf(stderr,
+                              "shadebook report merge: %s: error: %zu results for %s%s, where its share has %zu: the report is "
+                              "cut short or edited\n",
+                              in.file.c_str(), have, run["units"][static_cast<std::size_t>(u)].get<std::string>().c_str(),
+                              where.c_str(), want),
+                 2;
+        }
+      }
   }
   std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<harness::Result> results;

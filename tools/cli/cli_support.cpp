@@ -2,10 +2,13 @@
 // tree of every command, its help layout, its usage errors and the bash completion script.
 #include "cli_support.hpp"
 
+#include "shadebook/io/atomic_file.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <new>
 #include <stdexcept>
 #include <utility>
 
@@ -175,17 +178,20 @@ CLI::Option* Definition::flag(const std::string& names, bool& into, const std::s
 
 CLI::Option* Definition::text(const std::string& names, std::string& into, const std::string& metavar,
                               const std::string& help, Complete complete) {
+  if (complete == Complete::file) program_.node(path_).input_texts.push_back(&into);
   return add(names, metavar, help, true, [&into](const std::string& v) { into = v; }, complete);
 }
 
 CLI::Option* Definition::texts(const std::string& names, std::vector<std::string>& into, const std::string& metavar,
                                const std::string& help, Complete complete) {
+  if (complete == Complete::file) program_.node(path_).input_lists.push_back(&into);
   return add(names, metavar, help, true, [&into](const std::string& v) { into.push_back(v); }, complete, {}, true);
 }
 
 CLI::Option* Definition::output(std::string& into, const std::string& help, const std::string& names,
                                 const std::string& metavar) {
-  return text(names, into, metavar, help, Complete::file);
+  program_.node(path_).outputs.push_back({&into, split(names, ",").back(), metavar == "DIR"});
+  return add(names, metavar, help, true, [&into](const std::string& v) { into = v; }, Complete::file);
 }
 
 CLI::Option* Definition::choice_impl(const std::string& names, const std::vector<std::string>& values,
@@ -264,6 +270,7 @@ CLI::Option* Definition::positionals(const std::string& name, std::vector<std::s
   Program::Node& n = program_.node(path_);
   n.operands = name;
   n.operand_complete = complete;
+  if (complete == Complete::file) n.input_lists.push_back(&into);
   return app_.add_option("operands", into, name);
 }
 
@@ -405,6 +412,15 @@ int Program::run(std::vector<std::string> args) {
   }
   const Node& target = *find(path);
   if (target.arguments) target.arguments->assign(args.begin() + static_cast<std::ptrdiff_t>(first), args.end());
+  std::string words;  // the command's words as given, for run_guarded's message
+  for (std::size_t i = first; i < args.size(); ++i) words += (words.empty() ? "" : " ") + args[i];
+  // "-o=F": CLI11 (as getopt) would take "=F" as the value, and "-j=2" is refused as not a number;
+  // both are the same mistake, said once.
+  for (std::size_t i = first; i < args.size() && args[i] != "--"; ++i)
+    if (args[i].size() > 2 && args[i][0] == '-' && args[i][1] != '-' && args[i][2] == '=')
+      return usage_failure(target, "'" + args[i] + "': a one-letter option takes its value as " + args[i].substr(0, 2) +
+                                       args[i].substr(3) + " or " + args[i].substr(0, 2) + " " + args[i].substr(3) +
+                                       ", not with '='");
   for (std::size_t i = first; i < args.size() && args[i] != "--"; ++i) {
     for (const auto& [alias, name] : target.aliases) {
       if (args[i] == alias) args[i] = name;
@@ -495,7 +511,50 @@ int Program::run(std::vector<std::string> args) {
     std::fputs(help(n).c_str(), stderr);
     return 2;
   }
-  return n.runner();
+  // Every output, before any work: one that cannot be written, or that is one of the inputs, is
+  // refused with nothing written (a run that fails later leaves no part of its outputs either).
+  std::vector<std::string> inputs;
+  for (const std::string* t : n.input_texts)
+    if (!t->empty()) inputs.push_back(*t);
+  for (const auto* l : n.input_lists) inputs.insert(inputs.end(), l->begin(), l->end());
+  // An output that cannot be written exits 1, as a failed write always did; one that would
+  // replace an input, or is given twice, is a usage error (2).
+  for (std::size_t i = 0; i < n.outputs.size(); ++i) {
+    const std::string& out = *n.outputs[i].value;
+    if (out.empty()) continue;
+    if (std::string why = io::check_output(out, {}, n.outputs[i].folder); !why.empty()) {
+      std::fprintf(stderr, "shadebook %s: error: %s\n", n.path.c_str(), why.c_str());
+      return 1;
+    }
+    std::string why = io::check_output(out, inputs, n.outputs[i].folder);
+    for (std::size_t k = 0; k < i && why.empty(); ++k)
+      if (*n.outputs[k].value == out && out != "-" && io::not_regular(out).empty())
+        why = "cannot write '" + out + "': it is given to both " + n.outputs[k].name + " and " + n.outputs[i].name;
+    if (!why.empty()) {
+      std::fprintf(stderr, "shadebook %s: error: %s\n", n.path.c_str(), why.c_str());
+      return 2;
+    }
+  }
+  return run_guarded(n, words);
+}
+
+// The command itself, with the last word on what it did not catch: running out of memory (an
+// input too large for this machine) or any other exception is an error naming the command and its
+// operands, exit 2, never an abort.
+int Program::run_guarded(const Node& n, const std::string& words) const {
+  auto given = [&] {
+    return words.empty() ? std::string() : " (given: " + (words.size() > 200 ? words.substr(0, 197) + "..." : words) + ")";
+  };
+  try {
+    return n.runner();
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "shadebook %s: error: out of memory%s; nothing written\n", n.path.c_str(), given().c_str());
+  } catch (const std::length_error&) {
+    std::fprintf(stderr, "shadebook %s: error: out of memory%s; nothing written\n", n.path.c_str(), given().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shadebook %s: error: %s%s\n", n.path.c_str(), e.what(), given().c_str());
+  }
+  return 2;
 }
 
 Program& program() {

@@ -110,6 +110,9 @@ class Definition {
                     Complete complete = Complete::none);
   CLI::Option* texts(const std::string& names, std::vector<std::string>& into, const std::string& metavar,
                      const std::string& help, Complete complete = Complete::none);
+  // An output: before the command runs, each one given is checked (io::check_output against every
+  // input the command was given: operands and file options), so that nothing is written when any
+  // output cannot be; metavar "DIR" is a folder.
   CLI::Option* output(std::string& into, const std::string& help, const std::string& names = "-o",
                       const std::string& metavar = "FILE");
   // One of `values`; an unknown value: "unknown NOUN 'x' (a, b, c)" (NOUN: the option's name).
@@ -190,6 +193,16 @@ class Program {
     std::map<std::string, std::string> aliases;  // "-MD" -> "--MD"
     std::vector<std::string>* arguments = nullptr;  // Definition::arguments
     Definition::Define pending = nullptr;  // a command whose options are not defined yet (define)
+    // What the command writes (output(): the value, its option's name, whether it is a folder) and
+    // reads (file options and file operands), for the check before it runs.
+    struct Output {
+      const std::string* value;
+      std::string name;
+      bool folder;
+    };
+    std::vector<Output> outputs;
+    std::vector<const std::string*> input_texts;
+    std::vector<const std::vector<std::string>*> input_lists;
   };
 
  private:
@@ -203,6 +216,7 @@ class Program {
   void define_all();
   std::string help(const Node& n) const;
   int usage_failure(const Node& n, const std::string& message) const;
+  int run_guarded(const Node& n, const std::string& words) const;
   std::unique_ptr<CLI::App> root_;
   std::map<std::string, Node> nodes_;
 };

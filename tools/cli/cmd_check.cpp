@@ -31,6 +31,7 @@ namespace shadebook::cli {
 namespace {
 
 struct Cli {
+  const CLI::Option* shard_given = nullptr;
   std::vector<std::string> backends;  // empty: all
   std::string driver = "all", format = "text", output, glsl, known_file, shard, costs;
   std::vector<std::string> stages;
@@ -146,11 +147,8 @@ int run_check(Cli& cli) {
   std::vector<harness::KnownFailure> known;
   std::string known_text;
   if (!known_file.empty()) {
-    std::ifstream in(known_file);
-    if (!in) return usage_error("check", "cannot read --known file '" + known_file + "'");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    known_text = ss.str();
+    if (std::string why = io::read_file(known_file, known_text, io::limits::text); !why.empty())
+      return usage_error("check", "cannot read --known file '" + known_file + "': " + why);
     std::vector<std::string> bad;
     known = harness::parse_known_failures(known_text, &bad);
     if (!bad.empty()) return usage_error("check", known_file + ": " + bad.front());
@@ -160,14 +158,14 @@ int run_check(Cli& cli) {
   shard::Spec spec;
   nlohmann::json costs;
   std::string cost_source = "estimates (no cost table)";
-  if (!cli.shard.empty()) {
+  if (!cli.shard.empty() || (cli.shard_given && cli.shard_given->count() > 0)) {  // --shard '': an error, not unsharded
     std::string why;
     auto s = shard::parse(cli.shard, why);
     if (!s) return usage_error("check", "--shard " + why);
     spec = *s;
     std::string file = !cli.costs.empty() ? cli.costs : check_shard::default_costs_file(glsl);
     if (!file.empty()) {
-      if (std::string err = check_shard::load_costs(file, costs); !err.empty()) {
+      if (std::string err = shard::read_costs(file, costs); !err.empty()) {
         std::fprintf(stderr, "shadebook check: %s\n", err.c_str());
         return 2;
       }
@@ -420,7 +418,7 @@ Runner define(Definition& d) {
          "then function x target x stage per configuration; json, md and html always\n"
          "have it)");
   d.flag("-q,--quiet", cli->quiet, "no progress on the terminal, no summary line on stderr");
-  d.text("--shard", cli->shard, "K/N",
+  cli->shard_given = d.text("--shard", cli->shard, "K/N",
          "run shard K of N: a share of the functions (all their cells), dealt by\n"
          "measured cost, the same on every machine; its JSON report joins the others'\n"
          "with shadebook report merge (a CI job matrix: docs/sharding.md)");

@@ -37,19 +37,10 @@ constexpr const char* kFooter = R"(Open DIR/index.html in a browser; nothing is 
 exit status: 0 written, 1 an input that cannot be read, a GL or file error, 2 usage errors)";
 
 std::string slurp(const std::string& path, std::string& error) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    error = path + ": error: cannot read it: it is a folder";
-    return {};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": error: cannot read it: " + std::strerror(errno);
-    return {};
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string text;
+  if (std::string why = io::read_file(path, text, io::limits::text); !why.empty())
+    error = path + ": error: cannot read it: " + (why == std::strerror(EISDIR) ? std::string("it is a folder") : why);
+  return text;
 }
 
 struct Options {
@@ -152,12 +143,8 @@ int run(const Options& opts) {
   }
   const docs::Site site = docs::build_site(in);
   for (const auto& w : site.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-  if (std::string e = io::make_output_dir(out, "shadebook docs"); !e.empty()) {
-    std::fprintf(stderr, "shadebook docs: error: %s\n", e.c_str());
-    return 1;
-  }
   if (std::string e = docs::write_site(out, site); !e.empty()) {
-    std::fprintf(stderr, "shadebook docs: error: %s\n", e.c_str());
+    std::fprintf(stderr, "shadebook docs: error: %s; nothing written\n", e.c_str());
     return 1;
   }
   std::size_t pages = 0;

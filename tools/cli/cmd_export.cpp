@@ -1,6 +1,8 @@
 // shadebook export: engine-ready GLSL from the library: only what the roots reach, under the
 // engine's names, with a banner that says what was measured (tools/export does the work).
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -87,17 +89,46 @@ int run(Cli& cli) {
   if (emit != "cpp" && !symbol.empty()) return usage_error("export", "--symbol is for --emit cpp");
   if (!symbol.empty() && !io::valid_cpp_symbol(symbol)) return usage_error("export", "--symbol '" + symbol + "' is not a C++ name");
   if (depfile && output.empty() && depfile_name.empty()) return usage_error("export", "-MD needs -o FILE or -MF FILE");
+  if (depfile && output.empty() && dep_target.empty())
+    return usage_error("export", "-MF without -o needs -MT TARGET: the depfile's target is the output, and there is none");
   {
     std::string cmd = "shadebook export";
     for (const auto& a : cli.args) cmd += " " + quoted(a);
     o.command = cmd;
   }
 
+  if (!o.from.empty()) {
+    // A shader is read by name, its #includes found beside it: a pipe (/dev/stdin, a process
+    // substitution) has neither a folder nor an end that glslang can wait for.
+    if (std::string kind = io::not_regular(o.from); !kind.empty() && kind != "a folder")
+      return usage_error("export", "--from '" + o.from + "' is " + kind +
+                                       ", not a file: export reads the shader by name and finds its #includes beside it; "
+                                       "write it to a file first");
+    if (std::string why = io::check_input(o.from, io::limits::compiled_shader);
+        !why.empty() && why != std::strerror(ENOENT) && why != std::strerror(EISDIR))  // those: export's own words
+      return fail("cannot read '" + o.from + "': " + why);
+  }
   if (glsl.empty()) glsl = pp::library_glsl_dir();
   std::string err;
   auto lib = exporter::Library::open(glsl, &err);
   if (!lib) return fail(err);
 
+  // The outputs were checked against the inputs given (cli_support); the library's files and the
+  // depfile beside the output are inputs and an output too.
+  {
+    std::vector<std::string> inputs;
+    for (const auto& f : lib->files()) inputs.push_back(f->canonical);
+    if (!o.from.empty()) inputs.push_back(o.from);
+    if (!o.proof.empty() && o.proof != "-") inputs.push_back(o.proof);
+    const std::string dep = depfile && depfile_name.empty() && !output.empty() ? output + ".d" : "";
+    for (const std::string* out : {&output, &depfile_name, &write_index, &dep}) {
+      if (std::string why = io::check_output(*out, {}); !why.empty()) return fail(why);
+      if (std::string why = io::check_output(*out, inputs); !why.empty()) {
+        std::fprintf(stderr, "shadebook export: error: %s\n", why.c_str());
+        return 2;
+      }
+    }
+  }
   if (!write_index.empty()) {
     if (std::string e = exporter::write_index(*lib, write_index); !e.empty()) return fail(e);
     return 0;
@@ -105,12 +136,14 @@ int run(Cli& cli) {
   if (cli.verify_proof) {
     std::string path = !cli.roots.empty() ? cli.roots[0] : o.proof.empty() ? exporter::shipped_proof(lib->root()) : o.proof;
     if (path.empty()) return fail("no proof record beside the library (" + lib->root() + "/../harness/export_proof.json)");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return fail("cannot read the proof record '" + path + "'");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    auto record = exporter::proof_from_json(ss.str(), &err);
-    if (!record) return fail(path + ": " + err);
+    std::string text;
+    if (std::string why = io::read_file(path, text, io::limits::proof); !why.empty())
+      return fail("cannot read the proof record '" + path + "': " + why);
+    auto record = exporter::proof_from_json(text, &err);
+    if (!record) {  // a file that is not a record: malformed input, as --proof's (exit 2)
+      std::fprintf(stderr, "shadebook export: %s: error: %s\n", path.c_str(), err.c_str());
+      return 2;
+    }
     const std::vector<std::string> stale = exporter::stale_proofs(*lib, *record);
     for (const auto& s : stale) std::fprintf(stderr, "%s: error: %s\n", path.c_str(), s.c_str());
     if (!stale.empty()) {
@@ -125,6 +158,19 @@ int run(Cli& cli) {
     return 0;
   }
 
+  // A proof record the user names is read whole first: one that is not a record is an error
+  // naming the field, not a banner that says it cannot be read (the shipped one is the build's).
+  if (!o.proof.empty() && o.proof != "-") {
+    std::string text;
+    if (std::string why = io::read_file(o.proof, text, io::limits::proof); !why.empty()) {
+      std::fprintf(stderr, "shadebook export: %s: error: cannot read the proof record: %s\n", o.proof.c_str(), why.c_str());
+      return 2;
+    }
+    if (!exporter::proof_from_json(text, &err)) {
+      std::fprintf(stderr, "shadebook export: %s: error: %s\n", o.proof.c_str(), err.c_str());
+      return 2;
+    }
+  }
   exporter::Export e = exporter::run(*lib, o);
   for (const auto& d : e.diagnostics) std::fputs(pp::format(d).c_str(), stderr);
   if (e.usage_error) return usage_error("export", "the options above are wrong");
@@ -181,7 +227,7 @@ Runner define(Definition& d) {
   d.text("--symbol", cli->symbol, "NS::NAME", "the C++ name for --emit cpp (may contain '::')");
   d.output(cli->output, "write to FILE, atomically (default: standard output)");
   d.flag("-MD", cli->depfile, "write a Make/Ninja depfile (every file the text depends on, absolute)");
-  d.text("-MF", cli->depfile_name, "FILE", "the depfile's name (default: the output's plus .d)", Complete::file);
+  d.output(cli->depfile_name, "the depfile's name (default: the output's plus .d)", "-MF");
   d.text("-MT", cli->dep_target, "TARGET", "the depfile's target (default: the output)");
   d.text("--proof", o.proof, "FILE", "the proof record (default: the one shipped beside the library; - for none)",
          Complete::file);

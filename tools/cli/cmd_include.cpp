@@ -61,6 +61,8 @@ std::optional<int> check(Cli& cli) {
     return usage_error("include", "-MF names one depfile; with --out-dir use -MD (one OUT.d beside each output)");
   if (cli.depfile && cli.out_dir.empty() && cli.output.empty() && cli.depfile_name.empty())
     return usage_error("include", "-MD needs -o FILE or -MF FILE");
+  if (cli.depfile && cli.out_dir.empty() && cli.output.empty() && cli.dep_target.empty())
+    return usage_error("include", "-MF without -o needs -MT TARGET: the depfile's target is the output, and there is none");
   if (cli.emit_cpp && cli.symbol.empty()) return usage_error("include", "--emit cpp needs --symbol NAME");
   if (!cli.emit_cpp && !cli.symbol.empty()) return usage_error("include", "--symbol is for --emit cpp");
   if (!cli.out_dir.empty())
@@ -107,13 +109,22 @@ int one(pp::Preprocessor& pre, const Cli& cli, const std::string& input, const s
         const std::string& depfile_name) {
   pp::Result r;
   if (input == "-") {
-    std::string text((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
+    std::string text;
+    if (std::string why = io::read_file("/dev/stdin", text, io::limits::source_stream); !why.empty())
+      return fail("cannot read standard input: " + why);
     r = pre.run_text(text, "<stdin>", ".");
   } else {
     r = pre.run(input);
   }
   if (!r.ok) return 1;
   const std::string shown = output.empty() ? "-" : output;
+  // No output may replace a file the shader includes (the operands were checked before the run).
+  for (const std::string* out : {&shown, &cli.map_file, cli.depfile ? &depfile_name : nullptr})
+    if (out)
+      if (std::string why = io::check_output(*out, r.dependencies); !why.empty()) {
+        std::fprintf(stderr, "shadebook include: error: %s\n", why.c_str());
+        return io::check_output(*out, {}).empty() ? 2 : 1;
+      }
   const std::string data = cli.emit_cpp ? io::cpp_header(r.text, cli.symbol, "shadebook include from " + input) : r.text;
   if (auto err = io::write_output(shown, data, "shadebook include"); !err.empty()) return fail(err);
   if (!cli.map_file.empty())
@@ -175,10 +186,10 @@ Runner define(Definition& d) {
            "google: '#line N \"file\"' (GL_GOOGLE_cpp_style_line_directive, for glslang);\n"
            "none: no #line directives",
            "--lines mode", "MODE");
-  d.text("--map", cli->map_file, "FILE.json", "write the source table and the per-line map as JSON", Complete::file);
+  d.output(cli->map_file, "write the source table and the per-line map as JSON", "--map", "FILE.json");
   d.output(cli->output, "write the result to FILE (atomically; default: standard output)");
   d.flag("-MD", cli->depfile, "write a Make/Ninja depfile listing every file read");
-  d.text("-MF", cli->depfile_name, "FILE", "the depfile's name (default: the output's name plus .d)", Complete::file);
+  d.output(cli->depfile_name, "the depfile's name (default: the output's name plus .d)", "-MF");
   d.text("-MT", cli->dep_target, "TARGET", "the depfile's target (default: the output's name)");
   d.text("--out-dir", cli->out_dir, "DIR", "flatten every FILE to the same relative path under DIR, in one process",
          Complete::dir);

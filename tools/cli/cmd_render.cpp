@@ -1,17 +1,20 @@
 // shadebook render: PNG pictures of the library's functions, rendered by OpenGL (Mesa llvmpipe)
 // from the library's own GLSL, and an index.html that shows them with their formulas and the
 // latest conformance matrix.
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
+#include <map>
 #include <memory>
-#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "shadebook/harness/backend.hpp"
 #include "shadebook/harness/render.hpp"
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/file_set.hpp"
 
 namespace shadebook::cli {
 namespace {
@@ -24,8 +27,11 @@ int run(Options opts) {
   const std::string& dir = opts.dir;
   std::string& matrix = opts.matrix;
   if (matrix.empty()) matrix = dir + "/conformance.md";
-  if (std::string err = io::make_output_dir(dir, "shadebook render"); !err.empty()) {
-    std::fprintf(stderr, "shadebook render: error: -o %s: %s\n", dir.c_str(), err.c_str());
+  // The matrix first (a text file under its limit; none there is said on the page), then the GPU,
+  // then every file at once (io::write_file_set: all or nothing).
+  std::string md;
+  if (std::string why = io::read_file(matrix, md, io::limits::text); !why.empty() && why != std::strerror(ENOENT)) {
+    std::fprintf(stderr, "shadebook render: error: cannot read the conformance matrix '%s': %s\n", matrix.c_str(), why.c_str());
     return 1;
   }
   // Mesa reads GALLIUM_DRIVER when the first screen is made: the pictures are llvmpipe's.
@@ -40,32 +46,19 @@ int run(Options opts) {
     std::fprintf(stderr, "shadebook render: error: %s\n", e.what());
     return 1;
   }
-  int status = 0;
-  for (const auto& im : images) {
-    std::string err = io::atomic_write(dir + "/" + im.file, harness::render::encode_png(im));
-    if (!err.empty()) {
-      std::fprintf(stderr, "shadebook render: error: %s\n", err.c_str());
-      status = 1;
-    } else {
-      std::printf("%s/%s  %dx%d  %s\n", dir.c_str(), im.file.c_str(), im.width, im.height, im.title.c_str());
-    }
-  }
-  std::string md;
-  std::ifstream in(matrix, std::ios::binary);
-  if (in) {
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    md = ss.str();
-  }
+  std::map<std::string, std::string> files;
+  for (const auto& im : images) files[im.file] = harness::render::encode_png(im);
   const std::string missing = "No conformance matrix was found at " + matrix +
                               ": run 'shadebook check --format md -o " + matrix + "' and render again.";
-  std::string err = io::atomic_write(dir + "/index.html", harness::render::index_html(images, md, missing));
-  if (!err.empty()) {
-    std::fprintf(stderr, "shadebook render: error: %s\n", err.c_str());
+  files["index.html"] = harness::render::index_html(images, md, missing);
+  if (std::string err = io::write_file_set(dir, files, "shadebook render"); !err.empty()) {
+    std::fprintf(stderr, "shadebook render: error: %s; nothing written\n", err.c_str());
     return 1;
   }
+  for (const auto& im : images)
+    std::printf("%s/%s  %dx%d  %s\n", dir.c_str(), im.file.c_str(), im.width, im.height, im.title.c_str());
   std::printf("%s/index.html  (%s; conformance matrix: %s)\n", dir.c_str(), where.c_str(), md.empty() ? "none" : matrix.c_str());
-  return status;
+  return 0;
 }
 
 Runner define(Definition& d) {

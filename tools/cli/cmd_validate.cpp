@@ -21,6 +21,7 @@ namespace shadebook::cli {
 namespace {
 
 struct Cli {
+  const CLI::Option* shard_given = nullptr;
   validate::Options o;
   std::vector<std::string> paths, targets, defines;
   std::string format = "text", output, depfile, dep_target, shard, costs;
@@ -77,7 +78,7 @@ int run(Cli& cli) {
   }
   o.matrix = matrix;
   shard::Spec spec;
-  if (!cli.shard.empty()) {
+  if (!cli.shard.empty() || (cli.shard_given && cli.shard_given->count() > 0)) {  // --shard '': an error, not unsharded
     std::string why;
     auto s = shard::parse(cli.shard, why);
     if (!s) return usage_error("validate", "--shard " + why);
@@ -211,8 +212,7 @@ Runner define(Definition& d) {
   d.choice("--format", cli->format, {"text", "json", "junit", "sarif"},
            "text (default): file:line:col: severity: message; json; junit; sarif", "format", "F");
   d.output(cli->output, "write the report to FILE (atomically) instead of standard output");
-  d.text("-MF", cli->depfile, "FILE", "write a Make/Ninja depfile listing every file read (for build systems)",
-         Complete::file);
+  d.output(cli->depfile, "write a Make/Ninja depfile listing every file read (for build systems)", "-MF");
   d.text("-MT", cli->dep_target, "TARGET", "the depfile's target (default: the -o file, else FILE without .d)");
   d.flag("-MD", cli->md, "accepted for symmetry with shadebook include; -MF names the depfile");
   d.jobs(o.jobs, 1, 1024, "workers (default: the number of cores)", "the number of threads");
@@ -221,7 +221,7 @@ Runner define(Definition& d) {
            "given whole targets, so that glslang builds their built-in tables\n"
            "side by side; threads: N threads in one process. The same report.",
            "kind of workers", "W");
-  d.text("--shard", cli->shard, "K/N",
+  cli->shard_given = d.text("--shard", cli->shard, "K/N",
          "check shard K of N: a share of the files, dealt by cost (--costs, else\n"
          "each file's size and targets), the same on every machine; its JSON report\n"
          "joins the others' with shadebook report merge (docs/sharding.md)");

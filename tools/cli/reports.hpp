@@ -34,9 +34,6 @@ int write_validate_report(const validate::Report& r, const std::string& format, 
 
 namespace check_shard {
 
-// The cost table (`shadebook bench check --costs-out FILE`) read from `file`; "" when read, else
-// the error naming the file.
-std::string load_costs(const std::string& file, nlohmann::json& table);
 // The table shipped beside the library (harness/check_costs.json in the source tree,
 // share/shadebook/check_costs.json installed), or "" when there is none.
 std::string default_costs_file(const std::string& glsl_root);

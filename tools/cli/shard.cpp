@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <numeric>
-#include <sstream>
 
+#include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/json_input.hpp"
 #include "shadebook/io/text.hpp"
 
 namespace shadebook::cli::shard {
@@ -51,6 +51,26 @@ std::string first_difference(const json& here, const json& there) {
   return "";
 }
 
+// The shard object's fields, as describe() writes them: whatever the rest of the merge reads of
+// it is one of these, of the type and in the range checked here.
+void check_shard_object(const io::json_input::Field& s) {
+  s.at("index").whole(1, kMaxShards);
+  s.at("count").whole(1, kMaxShards);
+  const io::json_input::Field run = s.at("run");
+  const std::size_t units = run.at("units").each(kMaxUnits, [](const io::json_input::Field& u) { u.string(); });
+  run.string("partition", "");
+  if (auto c = run.find("cells")) c->each(units, [](const io::json_input::Field& x) { x.whole(0, kMaxUnits); });
+  for (const char* k : {"configs", "stages"})
+    if (auto f = run.find(k)) f->each(kMaxUnits, [](const io::json_input::Field& x) { x.string(); });
+  run.whole("seed", 0, 0, UINT64_MAX);
+  run.whole("samples", 0, 0, UINT64_MAX);
+  run.string("targets", "");
+  run.string("matrix_strip", "");
+  run.boolean("werror", false);
+  s.at("assigned").each(units, [&](const io::json_input::Field& a) { a.whole(0, units == 0 ? 0 : units - 1); });
+  s.string("note", "");
+}
+
 }  // namespace
 
 std::optional<Spec> parse(const std::string& text, std::string& error) {
@@ -60,9 +80,9 @@ std::optional<Spec> parse(const std::string& text, std::string& error) {
     return std::nullopt;
   }
   const std::string k = text.substr(0, slash), n = text.substr(slash + 1);
-  const auto count = whole(n, 1, 100000);
+  const auto count = whole(n, 1, kMaxShards);
   if (!count) {
-    error = "'" + text + "': N must be a whole number from 1 to 100000, not '" + n + "'";
+    error = "'" + text + "': N must be a whole number from 1 to " + std::to_string(kMaxShards) + ", not '" + n + "'";
     return std::nullopt;
   }
   const auto index = whole(k, 1, *count);
@@ -120,30 +140,26 @@ json describe(const Spec& s, const json& run, const std::vector<unsigned>& owner
                         {"total", total}}}};
 }
 
+namespace {
+
+std::string is_report(const Input& in) {
+  if (!in.report.is_object() || !in.report.contains("tool") || !in.report["tool"].is_string())
+    return in.file + ": error: not a shadebook JSON report (no \"tool\"): write the shards with --format json";
+  return "";
+}
+
+}  // namespace
+
 std::string read(const std::string& file, Input& into) {
   into.file = file;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return file + ": error: cannot read: " + std::strerror(errno);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  try {
-    into.report = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // e.byte: 1-based offset of the byte that did not parse.
-    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    int line = 1, column = 1;
-    for (std::size_t i = 0; i < at; ++i) {
-      if (text[i] == '\n') ++line, column = 1;
-      else ++column;
-    }
-    std::string why = e.what();
-    if (auto p = why.find("syntax error"); p != std::string::npos) why = why.substr(p);
-    return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: not a JSON report: " + why;
-  }
-  if (!into.report.is_object() || !into.report.contains("tool") || !into.report["tool"].is_string())
-    return file + ": error: not a shadebook JSON report (no \"tool\"): write the shards with --format json";
-  return "";
+  if (std::string err = io::json_input::read(file, io::limits::report, into.report, "not a JSON report"); !err.empty()) return err;
+  return is_report(into);
+}
+
+std::string parse_report(std::string_view text, const std::string& file, Input& into) {
+  into.file = file;
+  if (std::string err = io::json_input::parse(text, file, into.report, "not a JSON report"); !err.empty()) return err;
+  return is_report(into);
 }
 
 std::string check_set(const std::vector<Input>& inputs) {
@@ -153,12 +169,15 @@ std::string check_set(const std::vector<Input>& inputs) {
     if (!r.contains("shard") || !r["shard"].is_object())
       return in.file + ": error: not a shard's report (no \"shard\" object): the shards are run with --shard K/N";
     const json& s = r["shard"];
-    if (!s.contains("index") || !s["index"].is_number_unsigned() || !s.contains("count") || !s["count"].is_number_unsigned() ||
-        !s.contains("run") || !s["run"].is_object() || !s["run"].contains("units") || !s["run"]["units"].is_array() ||
-        !s.contains("assigned") || !s["assigned"].is_array())
+    if (!s.contains("index") || !s.contains("count") || !s.contains("run") || !s["run"].is_object() ||
+        !s["run"].contains("units") || !s.contains("assigned"))
       return in.file + ": error: the \"shard\" object lacks index, count, run, run.units or assigned";
+    // What the file could honestly hold: N as --shard takes it, units the run's names.
+    if (std::string err = io::json_input::checked(in.file, [&] { check_shard_object(io::json_input::Field(s, "shard")); });
+        !err.empty())
+      return err;
     const unsigned k = s["index"], n = s["count"];
-    if (n == 0 || k == 0 || k > n) return in.file + ": error: shard " + shown(s) + ": K must be from 1 to N";
+    if (k > n) return in.file + ": error: shard " + shown(s) + ": K must be from 1 to N";
   }
   const Input& first = inputs.front();
   const json& s0 = first.report["shard"];
@@ -198,6 +217,37 @@ std::string check_set(const std::vector<Input>& inputs) {
   }
   for (std::size_t u = 0; u < units; ++u)
     if (!owner[u]) return "error: " + s0["run"]["units"][u].dump() + " is in no shard's share";
+  return "";
+}
+
+std::string read_costs(const std::string& file, json& table) {
+  std::string text;
+  if (std::string err = io::read_file(file, text, io::limits::cost_table); !err.empty()) return file + ": error: cannot read: " + err;
+  return parse_costs(text, file, table);
+}
+
+std::string parse_costs(std::string_view text, const std::string& file, json& table) {
+  json t;
+  if (std::string err = io::json_input::parse(text, file, t, "not a JSON report"); !err.empty()) return err;
+  if (!t.is_object() || !t.contains("format") || t["format"] != "shadebook check costs" || !t.contains("drivers") ||
+      !t["drivers"].is_object())
+    return file + ": error: not a cost table of shadebook check (write one with shadebook bench check --costs-out FILE)";
+  // Every figure read_table takes: seconds, finite and at most a day a kernel or a sample.
+  using io::json_input::Field;
+  auto cost = [](const std::string&, const Field& c) {
+    c.number("compile_s", 0.04, 0, 86400);
+    c.number("sample_s", 150e-9, 0, 86400);
+  };
+  if (std::string err = io::json_input::checked(file, [&] {
+        const Field top(t, "");
+        if (auto d = top.find("defaults"); d && d->raw().is_object()) d->items(kMaxUnits, cost);
+        top.at("drivers").items(kMaxUnits, [&](const std::string&, const Field& fns) {
+          if (fns.raw().is_object()) fns.items(kMaxUnits, cost);
+        });
+      });
+      !err.empty())
+    return err;
+  table = std::move(t);
   return "";
 }
 

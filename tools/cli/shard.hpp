@@ -15,11 +15,16 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 namespace shadebook::cli::shard {
+
+// The most shards a run is split into (--shard K/N), and the most units a report can hold.
+inline constexpr unsigned kMaxShards = 100000;
+inline constexpr std::size_t kMaxUnits = 1000000;
 
 struct Spec {
   unsigned index = 0;  // K, 1-based
@@ -53,10 +58,17 @@ struct Input {
 // Reads FILE as a JSON report; "" or an error naming the file and where ("a.json:3:7: error: not
 // JSON: ...", "a.json: error: cannot read: No such file or directory").
 std::string read(const std::string& file, Input& into);
+// The same from the file's text.
+std::string parse_report(std::string_view text, const std::string& file, Input& into);
 
 // That `inputs` are every shard of one run, once each: the same tool, the same "run" (the first
 // difference named), the same N, each K once, the units shared out without overlap or gap. ""
 // or the error, naming the file.
 std::string check_set(const std::vector<Input>& inputs);
+
+// Reads check's cost table (--costs: what `shadebook bench check --costs-out` writes): "" or
+// "FILE: error: ..." naming the field that is not a cost (a number of seconds from 0 to 86400).
+std::string read_costs(const std::string& file, nlohmann::json& table);
+std::string parse_costs(std::string_view text, const std::string& file, nlohmann::json& table);
 
 }  // namespace shadebook::cli::shard

@@ -1,10 +1,9 @@
 // shadebook validate --shard K/N and report merge of its shards (reports.hpp, shard.hpp).
 #include <algorithm>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "reports.hpp"
+#include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
 
 namespace shadebook::cli::validate_shard {
@@ -65,11 +64,9 @@ std::string plan(const shard::Spec& s, const std::vector<pp::Diagnostic>& input_
   std::string contents;
   double m_sum = 0, e_sum = 0;
   for (std::size_t i = 0; i < files.size(); ++i) {
-    std::ifstream in(files[i], std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = in ? ss.str() : std::string();
-    contents += files[i] + "\n" + (in ? text : std::string("(unreadable)")) + "\n";
+    std::string text;
+    const bool readable = io::read_file(files[i], text, io::limits::source).empty();
+    contents += files[i] + "\n" + (readable ? text : std::string("(unreadable)")) + "\n";
     est[i] = estimate(text, o);
     if (auto m = measured.find(files[i]); m != measured.end()) {
       cost[i] = m->second;

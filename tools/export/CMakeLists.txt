@@ -12,7 +12,7 @@ add_custom_target(shadebook_build_info
   BYPRODUCTS ${build_info}
   COMMENT "shadebook version and commit")
 
-add_library(shadebook_export STATIC src/library.cpp src/oracle.cpp src/select.cpp src/proof.cpp src/glsl_backend.cpp
+add_library(shadebook_export STATIC src/library.cpp src/oracle.cpp src/select.cpp src/proof.cpp src/proof_read.cpp src/glsl_backend.cpp
   src/hlsl_backend.cpp src/hlsl_translate.cpp)
 add_library(shadebook::export ALIAS shadebook_export)
 add_dependencies(shadebook_export shadebook_build_info)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <regex>
@@ -353,6 +354,55 @@ TEST_F(CheckShards, MergingCheckAndValidateShardsIsAnError) {
   auto mismatch = run("report merge c1.json o2.json");
   EXPECT_EQ(mismatch.rc, 2);
   EXPECT_THAT(mismatch.err, HasSubstr("o2.json: error: not a shard of the same run as c1.json: \"samples\" is 32 here and 64 there"));
+}
+
+// A merged report equals the unsharded run or is refused: a shard whose results were emptied, cut
+// short, given a cell of another shard's share, a cell twice or a configuration the run does not
+// have, and every malformed field the JSON reader checks (issue 23), is exit 2 naming the file, and
+// nothing is written.
+TEST_F(CheckShards, ShardsCutShortEditedOrMalformedAreRefused) {
+  const std::string small = kSmallCheck + " --stages frag,vert --targets gl330";
+  for (int k = 1; k <= 3; ++k)
+    ASSERT_EQ(run(small + " --shard " + std::to_string(k) + "/3 --format json -o c" + std::to_string(k) + ".json").rc, 0);
+  ASSERT_EQ(run("report merge -o merged.json c1.json c2.json c3.json").rc, 0);  // the real shards merge
+  std::filesystem::remove(s.path("merged.json"));
+  const json c1 = json::parse(sbtest::slurp(s.path("c1.json"))), c2 = json::parse(sbtest::slurp(s.path("c2.json")));
+  ASSERT_GT(c1["results"].size(), 1u);
+  struct Case {
+    std::string name, says;
+    std::function<void(json&)> edit;
+  };
+  const std::vector<Case> cases{
+      {"emptied", "results for", [](json& j) { j["results"] = json::array(); }},
+      {"shortened", "the report is cut short or edited", [](json& j) { j["results"].erase(j["results"].end() - 1); }},
+      {"another share's cell", "is not in this shard's share", [&](json& j) { j["results"].push_back(c2["results"][0]); }},
+      {"a cell twice", "again", [](json& j) { j["results"].push_back(j["results"][0]); }},
+      {"an unknown configuration", "is not a configuration of this run",
+       [](json& j) { j["results"][0]["driver"] = "swiftshader"; }},
+      {"seconds 1e999", "c1.json:1:", [](json&) {}},
+      {"seconds a string", "seconds: expected a number from 0 to 1e+09, got the string \"fast\"",
+       [](json& j) { j["seconds"] = "fast"; }},
+      {"a key that is a number", "results[0].key: expected a string, got the number 7", [](json& j) { j["results"][0]["key"] = 7; }},
+      {"samples a string", "results[0].samples: expected a whole number", [](json& j) { j["results"][0]["samples"] = "many"; }},
+      {"count 4294967295", "shard.count: expected a whole number from 1 to 100000, got the number 4294967295",
+       [](json& j) { j["shard"]["count"] = 4294967295u; }},
+      {"count 1e9", "shard.count: expected a whole number from 1 to 100000, got the number 1e+09",
+       [](json& j) { j["shard"]["count"] = 1e9; }},
+      {"a unit that is a number", "shard.run.units[0]: expected a string", [](json& j) { j["shard"]["run"]["units"][0] = 3; }},
+      {"results an object", "no \"results\"", [](json& j) { j["results"] = json::object(); }},
+  };
+  for (const Case& c : cases) {
+    json j = c1;
+    c.edit(j);
+    std::string text = j.dump(1);
+    if (c.name == "seconds 1e999") text = std::regex_replace(text, std::regex("\"seconds\": [0-9.e+-]+"), "\"seconds\": 1e999");
+    s.write("c1.json", text);
+    auto r = run("report merge -o merged.json c1.json c2.json c3.json");
+    EXPECT_EQ(r.rc, 2) << c.name << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr(c.says)) << c.name;
+    EXPECT_THAT(r.err, HasSubstr("c1.json")) << c.name;
+    EXPECT_FALSE(std::filesystem::exists(s.path("merged.json"))) << c.name;
+  }
 }
 
 }  // namespace

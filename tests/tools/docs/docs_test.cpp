@@ -289,7 +289,20 @@ TEST(Reports, BadReportsAreErrorsThatSayWhere) {
   EXPECT_EQ(e, "k.json: error: result 0 has no \"key\", \"backend\", \"target\" or \"status\"");
   EXPECT_FALSE(parse_report("{\"tool\": \"shadebook check\", \"results\": [{\"key\": \"k\", \"backend\": \"egl\", \"target\": \"gl330\", "
                             "\"status\": \"pass\", \"samples\": \"many\"}]}", "t.json", r, e));
-  EXPECT_EQ(e.rfind("t.json: error: a result that is not a check result", 0), 0u) << e;
+  EXPECT_EQ(e, "t.json: error: results[0].samples: expected a whole number from 0 to 18446744073709551615, got the string \"many\"");
+  // Issue 23: a number JSON cannot hold, and fields of the wrong type, are errors naming them.
+  EXPECT_FALSE(parse_report("{\"tool\": \"shadebook check\", \"seed\": 1e999, \"results\": []}", "o.json", r, e));
+  EXPECT_EQ(e, "o.json:1:1: error: not JSON: number overflow parsing '1e999'");
+  EXPECT_FALSE(parse_report("{\"tool\": \"shadebook check\", \"seed\": \"7\", \"results\": []}", "s.json", r, e));
+  EXPECT_EQ(e, "s.json: error: seed: expected a whole number from 0 to 18446744073709551615, got the string \"7\"");
+  EXPECT_FALSE(parse_report("{\"tool\": \"shadebook check\", \"results\": [{\"key\": \"k\", \"backend\": 3, \"target\": \"gl330\", "
+                            "\"status\": \"pass\"}]}", "b.json", r, e));
+  EXPECT_EQ(e, "b.json: error: results[0].backend: expected a string, got the number 3");
+  EXPECT_FALSE(parse_report("{\"tool\": \"shadebook check\", \"results\": [{\"key\": \"k\", \"backend\": \"egl\", \"target\": \"gl330\", "
+                            "\"status\": \"pass\", \"worst\": 3}]}", "w.json", r, e));
+  EXPECT_EQ(e, "w.json: error: results[0].worst: expected an object, got the number 3");
+  EXPECT_FALSE(read_report("/dev/zero", r, e));
+  EXPECT_EQ(e, "/dev/zero: error: cannot read it: it is not a regular file (a character device)");
   EXPECT_FALSE(read_report("/nonexistent/check.json", r, e));
   EXPECT_EQ(e, "/nonexistent/check.json: error: cannot read it: No such file or directory");
   EXPECT_FALSE(read_report(kSource.string(), r, e));
@@ -476,8 +489,14 @@ TEST(Site, WrittenIntoAFolderMadeIfMissing) {
   EXPECT_EQ(slurp(dir / "lighting/phong.html"), "y");
   std::ofstream(dir / "blocker") << "a file";
   s.files["blocker/inside.html"] = "z";
+  s.files["index.html"] = "x2";
+  s.files["new.html"] = "n";
   const std::string e = write_site(dir.string(), s);
   EXPECT_NE(e.find("blocker"), std::string::npos) << e;
+  // All or nothing (issue 23): the pages the set names beside the blocker are not written either.
+  EXPECT_EQ(slurp(dir / "index.html"), "x");
+  EXPECT_FALSE(fs::exists(dir / "new.html"));
+  for (const auto& f : fs::directory_iterator(dir.parent_path())) EXPECT_EQ(f.path().filename().string().find(".site.staging"), std::string::npos);
   fs::remove_all(dir.parent_path().parent_path());
 }
 

@@ -10,11 +10,13 @@
 #include <cstdio>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/json_input.hpp"
 #include "shadebook/io/text.hpp"
 
 namespace shadebook::io {
@@ -100,17 +102,122 @@ TEST(Files, ReadFileReadsWholeFilesAndSaysWhyNot) {
     for (std::size_t i = 0; i < size; ++i) bytes[i] = static_cast<char>((i * 131 + 7) & 0xff);
     std::ofstream(tmp / "f", std::ios::binary) << bytes;
     std::string got = "what it held";
-    EXPECT_EQ(read_file((tmp / "f").string(), got), "") << size;
+    EXPECT_EQ(read_file((tmp / "f").string(), got, limits::source), "") << size;
     EXPECT_EQ(got, bytes) << size;
   }
   std::string status;
-  EXPECT_EQ(read_file("/proc/self/status", status), "");  // fstat says 0 bytes
+  EXPECT_EQ(read_file("/proc/self/status", status, limits::source), "");  // fstat says 0 bytes
   EXPECT_NE(status.find("Pid:"), std::string::npos);
   std::string none = "what it held";
-  EXPECT_EQ(read_file((tmp / "missing").string(), none), "No such file or directory");
+  EXPECT_EQ(read_file((tmp / "missing").string(), none, limits::source), "No such file or directory");
   EXPECT_EQ(none, "");
-  EXPECT_EQ(read_file(tmp.string(), none), "Is a directory");
+  EXPECT_EQ(read_file(tmp.string(), none, limits::source), "Is a directory");
   EXPECT_EQ(none, "");
+  fs::remove_all(tmp);
+}
+
+// Every read has a limit: a regular file over it is refused before it is read, a stream (where
+// the kind reads streams) when it gives more; a device or pipe where a file is meant is refused.
+TEST(Files, ReadFileKeepsToItsLimitAndRefusesWhatIsNotAFile) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_io_limit_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  std::ofstream(tmp / "big", std::ios::binary) << std::string(3 * limits::MiB + 5, 'x');
+  const Limit small{2 * limits::MiB, "a test file"};
+  std::string got = "what it held";
+  EXPECT_EQ(read_file((tmp / "big").string(), got, small), "it is 3 MiB, over the 2 MiB limit for a test file");
+  EXPECT_EQ(got, "");
+  EXPECT_EQ(read_file((tmp / "big").string(), got, Limit{3 * limits::MiB + 5, "a test file"}), "");
+  EXPECT_EQ(got.size(), 3 * limits::MiB + 5);
+  EXPECT_EQ(read_file("/dev/zero", got, small), "it is not a regular file (a character device)");
+  EXPECT_EQ(read_file("/dev/zero", got, Limit{2 * limits::MiB, "a test file", true}),
+            "it is more than 2 MiB, over the 2 MiB limit for a test file");
+  EXPECT_EQ(got, "");
+  EXPECT_EQ(read_file("/dev/null", got, Limit{2 * limits::MiB, "a test file", true}), "");
+  ASSERT_EQ(::mkfifo((tmp / "fifo").c_str(), 0600), 0);
+  EXPECT_EQ(read_file((tmp / "fifo").string(), got, small), "it is not a regular file (a pipe)");  // no writer: never blocks
+  MappedFile m;
+  EXPECT_EQ(m.open("/dev/zero", limits::index), "it is not a regular file (a character device)");
+  EXPECT_EQ(m.open((tmp / "big").string(), small), "it is 3 MiB, over the 2 MiB limit for a test file");
+  EXPECT_EQ(not_regular("/dev/zero"), "a character device");
+  EXPECT_EQ(not_regular((tmp / "big").string()), "");
+  EXPECT_EQ(not_regular((tmp / "missing").string()), "");
+  fs::remove_all(tmp);
+}
+
+// The one JSON reader: a field of the wrong type, out of range or too long is an error naming the
+// field and what was expected; so is a number JSON cannot hold (1e999); nothing throws past it.
+TEST(JsonInput, EveryViolationNamesTheFieldAndWhatWasExpected) {
+  using json_input::Field;
+  nlohmann::json j;
+  EXPECT_EQ(json_input::parse("{\"a\": 1e999}", "f.json", j), "f.json:1:1: error: not JSON: number overflow parsing '1e999'");
+  EXPECT_EQ(json_input::parse("{\"a\": [1,}", "f.json", j, "not a report").substr(0, 29), "f.json:1:10: error: not a rep");
+  ASSERT_EQ(json_input::parse(R"({"n": 4294967295, "s": "x", "f": 1.5, "neg": -1, "o": {"k": [1, "two"]}, "b": true})", "f.json", j), "");
+  auto err = [&](const std::function<void(const Field&)>& read) {
+    return json_input::checked("f.json", [&] { read(Field(j, "")); });
+  };
+  EXPECT_EQ(err([](const Field& f) { f.at("n").whole(1, 100000); }),
+            "f.json: error: n: expected a whole number from 1 to 100000, got the number 4294967295");
+  EXPECT_EQ(err([](const Field& f) { f.at("s").number(0, 1e9); }),
+            "f.json: error: s: expected a number from 0 to 1e+09, got the string \"x\"");
+  EXPECT_EQ(err([](const Field& f) { f.at("f").whole(0, 9); }), "f.json: error: f: expected a whole number from 0 to 9, got the number 1.5");
+  EXPECT_EQ(err([](const Field& f) { f.at("neg").whole(0, 9); }), "f.json: error: neg: expected a whole number from 0 to 9, got the number -1");
+  EXPECT_EQ(err([](const Field& f) { f.at("o").at("k").each(9, [](const Field& x) { x.whole(0, 9); }); }),
+            "f.json: error: o.k[1]: expected a whole number from 0 to 9, got the string \"two\"");
+  EXPECT_EQ(err([](const Field& f) { f.at("o").at("k").each(1, [](const Field&) {}); }),
+            "f.json: error: o.k: expected an array of at most 1, got an array of 2");
+  EXPECT_EQ(err([](const Field& f) { f.at("missing"); }), "f.json: error: the file: the field \"missing\" is missing");
+  EXPECT_EQ(err([](const Field& f) { f.at("b").string(); }), "f.json: error: b: expected a string, got true");
+  EXPECT_EQ(err([](const Field& f) { f.at("s").at("x"); }), "f.json: error: s: expected an object, got the string \"x\"");
+  EXPECT_EQ(err([](const Field& f) { f.at("s").string(0); }), "f.json: error: s: expected a string of at most 0 bytes, got the string \"x\"");
+  EXPECT_EQ(err([](const Field& f) { EXPECT_EQ(f.number("absent", 2.5, 0, 9), 2.5); }), "");
+  EXPECT_EQ(err([](const Field&) { throw std::bad_alloc(); }), "f.json: error: out of memory reading it");
+  EXPECT_EQ(err([&](const Field&) { (void)j.at("s").get<int>(); }), "f.json: error: not as shadebook writes it: type must be number, but is string");
+  // read(): the file under its limit.
+  const fs::path tmp = fs::temp_directory_path() / ("sb_io_json_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  std::ofstream(tmp / "big.json") << "[" << std::string(2 * limits::MiB, ' ') << "]";
+  EXPECT_EQ(json_input::read((tmp / "big.json").string(), Limit{limits::MiB, "a test report"}, j),
+            (tmp / "big.json").string() + ": error: cannot read: it is 2 MiB, over the 1 MiB limit for a test report");
+  EXPECT_EQ(json_input::read("/dev/zero", limits::report, j), "/dev/zero: error: cannot read: it is not a regular file (a character device)");
+  fs::remove_all(tmp);
+}
+
+// Every output is checked before any work: not an input (by device and inode, through links),
+// not a folder, not read-only, no file in the way; a write onto a link goes through it and a
+// file replaced keeps its mode.
+TEST(Files, OutputsAreCheckedBeforeAnyWorkAndWrittenThroughLinks) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_io_out_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp / "dir");
+  const std::string in = (tmp / "in.glsl").string(), link = (tmp / "link.glsl").string();
+  std::ofstream(in) << "input";
+  fs::create_symlink(in, link);
+  EXPECT_EQ(check_output(in, {in}), "cannot write '" + in + "': it is an input of this run; nothing written");
+  EXPECT_EQ(check_output(link, {in}), "cannot write '" + link + "': it is the input '" + in + "' (the same file); nothing written");
+  EXPECT_EQ(check_output(in, {link}), "cannot write '" + in + "': it is the input '" + link + "' (the same file); nothing written");
+  EXPECT_EQ(check_output((tmp / "dir").string(), {}), "cannot write '" + (tmp / "dir").string() + "': it is a folder");
+  EXPECT_EQ(check_output((tmp / "new/").string(), {}), "cannot write '" + (tmp / "new/").string() + "': it names a folder; give the file's name");
+  EXPECT_EQ(check_output((tmp / "in.glsl/x").string(), {}), "cannot write '" + (tmp / "in.glsl/x").string() + "': cannot create folder '" + in + "': a file is in the way");
+  EXPECT_EQ(check_output((tmp / "in.glsl/a/b/x").string(), {}),
+            "cannot write '" + (tmp / "in.glsl/a/b/x").string() + "': cannot create folder '" + in + "': a file is in the way");
+  EXPECT_EQ(check_output(in, {}, true), "cannot write '" + in + "': it is a file, not a folder");
+  EXPECT_EQ(check_output((tmp / "dir").string(), {}, true), "");
+  EXPECT_EQ(check_output((tmp / "a/b/c.txt").string(), {in}), "");
+  EXPECT_EQ(check_output("-", {"-"}), "");
+  EXPECT_EQ(check_output("/dev/null", {"/dev/null"}), "");
+  // Through the link: the link stays, the file it names gets the data.
+  EXPECT_EQ(atomic_write(link, "through"), "");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(slurp(in), "through");
+  // A file replaced keeps its mode; one without write permission is refused and kept.
+  fs::permissions(in, fs::perms(0640));
+  EXPECT_EQ(atomic_write(in, "again"), "");
+  EXPECT_EQ(fs::status(in).permissions() & fs::perms::all, fs::perms(0640));
+  fs::permissions(in, fs::perms(0444));
+  EXPECT_EQ(check_output(in, {}), "cannot write '" + in + "': it is read-only (make it writable or remove it first)");
+  EXPECT_EQ(atomic_write(in, "lost"), "cannot write '" + in + "': it is read-only (make it writable or remove it first)");
+  EXPECT_EQ(slurp(in), "again");
   fs::remove_all(tmp);
 }
 
@@ -126,16 +233,16 @@ TEST(Files, MappedFileShowsTheWholeFileAndSaysWhyNot) {
   std::ofstream(tmp / "empty", std::ios::binary);
   MappedFile m;
   EXPECT_EQ(m.text(), "");
-  EXPECT_EQ(m.open((tmp / "big").string()), "");
+  EXPECT_EQ(m.open((tmp / "big").string(), limits::index), "");
   EXPECT_EQ(m.text(), bytes);
   MappedFile moved = std::move(m);
   EXPECT_EQ(m.text(), "");
   EXPECT_EQ(moved.text(), bytes);
-  EXPECT_EQ(moved.open((tmp / "empty").string()), "");
+  EXPECT_EQ(moved.open((tmp / "empty").string(), limits::index), "");
   EXPECT_EQ(moved.text(), "");
-  EXPECT_EQ(moved.open((tmp / "missing").string()), "No such file or directory");
+  EXPECT_EQ(moved.open((tmp / "missing").string(), limits::index), "No such file or directory");
   EXPECT_EQ(moved.text(), "");
-  EXPECT_EQ(moved.open(tmp.string()), "Is a directory");
+  EXPECT_EQ(moved.open(tmp.string(), limits::index), "Is a directory");
   fs::remove_all(tmp);
 }
 

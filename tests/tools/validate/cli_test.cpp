@@ -86,7 +86,7 @@ TEST_F(Cli, OutputIsAtomicAndUnwritablePlacesAreRefused) {
   EXPECT_THAT(sbtest::slurp(s.path("deps/report.d")), HasSubstr("clean.glsl"));
   s.write("afile", "x");
   r = run("-o afile/report.json ok");
-  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.rc, 1);  // as every command refuses an output it cannot write, before any work (cli_support)
   EXPECT_THAT(r.err, HasSubstr("cannot create folder 'afile': a file is in the way"));
   std::filesystem::create_directories(s.path("ro"));
   std::filesystem::permissions(s.path("ro"), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);

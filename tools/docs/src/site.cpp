@@ -14,6 +14,7 @@
 #include "shadebook/docs/highlight.hpp"
 #include "shadebook/docs/tex.hpp"
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/file_set.hpp"
 #include "shadebook/io/text.hpp"
 #include "site_assets.hpp"
 
@@ -923,14 +924,7 @@ Site Builder::build() {
 Site build_site(const SiteInputs& in) { return Builder(in).build(); }
 
 std::string write_site(const std::string& dir, const Site& site) {
-  if (std::string e = io::make_dirs(dir); !e.empty()) return e;
-  for (const auto& [path, bytes] : site.files) {
-    const std::string full = dir + "/" + path;
-    const std::size_t slash = full.rfind('/');
-    if (std::string e = io::make_dirs(full.substr(0, slash)); !e.empty()) return e;
-    if (std::string e = io::atomic_write(full, bytes); !e.empty()) return e;
-  }
-  return "";
+  return io::write_file_set(dir, site.files, "shadebook docs");  // all or nothing
 }
 
 }  // namespace shadebook::docs

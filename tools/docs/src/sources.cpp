@@ -6,11 +6,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <regex>
 #include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
 
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/text.hpp"
@@ -268,72 +270,6 @@ Notes parse_notes(std::string_view text, const std::string& path) {
     if (std::regex_match(l, m, contents)) n.sections.emplace(m[1], trim(m[2].str()));
   }
   return n;
-}
-
-bool parse_report(std::string_view text, const std::string& path, Report& out, std::string& error) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // The byte where parsing stopped, as a line and column.
-    const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-    const std::size_t nl = text.rfind('\n', at == 0 ? 0 : at - 1);
-    const std::size_t col = nl == std::string_view::npos || at == 0 ? at + 1 : at - nl;
-    std::string what = e.what();
-    if (auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
-    error = path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: not JSON: " + what;
-    return false;
-  }
-  const std::string expected = " (expected the JSON of 'shadebook check --format json')";
-  if (!j.is_object() || !j.contains("results") || !j["results"].is_array()) {
-    error = path + ": error: not a check report: no \"results\" array" + expected;
-    return false;
-  }
-  if (!j.contains("tool") || !j["tool"].is_string() || j["tool"] != "shadebook check") {
-    error = path + ": error: not a check report: \"tool\" is not \"shadebook check\"" + expected;
-    return false;
-  }
-  out.path = path;
-  out.tool = j["tool"];
-  try {
-    out.seed = j.value("seed", std::uint64_t{0});
-    out.samples = j.value("samples", std::size_t{0});
-    std::size_t k = 0;
-    for (const auto& rec : j["results"]) {
-      if (!rec.is_object() || !rec.contains("key") || !rec["key"].is_string() || !rec.contains("target") ||
-          !rec.contains("backend") || !rec.contains("status")) {
-        error = path + ": error: result " + std::to_string(k) + " has no \"key\", \"backend\", \"target\" or \"status\"";
-        return false;
-      }
-      out.results.push_back(harness::result_from_json(rec));
-      ++k;
-    }
-  } catch (const nlohmann::json::exception& e) {
-    error = path + ": error: a result that is not a check result: " + e.what();
-    return false;
-  }
-  return true;
-}
-
-bool read_report(const std::string& path, Report& out, std::string& error) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    error = path + ": error: cannot read it: it is a folder";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": error: cannot read it: " + std::strerror(errno);
-    return false;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    error = path + ": error: cannot read it: " + std::strerror(errno);
-    return false;
-  }
-  return parse_report(ss.str(), path, out, error);
 }
 
 }  // namespace shadebook::docs

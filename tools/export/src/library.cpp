@@ -124,7 +124,7 @@ bool walk(const std::string& dir, std::vector<Found>& out, std::string& error) {
       folders.push_back(std::move(p));
     } else if (type == DT_REG && n.size() > 5 && n.substr(n.size() - 5) == ".glsl") {
       Found f{std::move(p), link, {}};
-      if (std::string why = io::read_file(std::string(n), f.text, ::dirfd(d)); !why.empty()) {
+      if (std::string why = io::read_file(std::string(n), f.text, io::limits::source, ::dirfd(d)); !why.empty()) {
         error = "cannot read '" + f.path + "': " + why;
         ok = false;
         break;
@@ -210,7 +210,7 @@ const LibraryFunction* Library::function(const LibraryFile* file, std::size_t de
 const std::string& Library::readme() const {
   if (!readme_read_) {
     readme_read_ = true;
-    io::read_file(root_ + "/README.md", readme_);  // none: no corrections
+    io::read_file(root_ + "/README.md", readme_, io::limits::text);  // none: no corrections
   }
   return readme_;
 }

@@ -96,7 +96,7 @@ std::string_view Oracle::index() {
   // install copying over it while an export runs is the one way to fault that export.
   for (const auto& c : candidates) {
     io::MappedFile m;
-    if (!m.open(c).empty()) continue;
+    if (!m.open(c, io::limits::index).empty()) continue;
     if (m.text().compare(0, header_line().size() + 1, header_line() + "\n") != 0) continue;  // another glslang
     index_ = std::move(m);
     index_path_ = c;

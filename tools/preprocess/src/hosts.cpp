@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "shadebook/io/atomic_file.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::pp {
@@ -38,23 +39,11 @@ Resolved FileSystemHost::resolve(const std::string& path) {
 }
 
 ReadResult FileSystemHost::read(const std::string& canonical) {
+  // A shader or a file it includes: a regular file under the limit (io::limits::source), never a
+  // device or a pipe (an #include of /dev/zero would never end).
   ReadResult r;
-  std::FILE* f = std::fopen(canonical.c_str(), "rb");
-  if (f == nullptr) {
-    r.error = std::strerror(errno);
-    return r;
-  }
-  char buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) r.data.append(buf, n);
-  const bool failed = std::ferror(f) != 0;
-  const int e = errno;
-  std::fclose(f);
-  if (failed) {
-    r.error = std::strerror(e);
-    return r;
-  }
-  r.ok = true;
+  r.error = io::read_file(canonical, r.data, io::limits::source);
+  r.ok = r.error.empty();
   return r;
 }
 

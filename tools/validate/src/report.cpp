@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shadebook/io/json_input.hpp"
 #include "shadebook/io/text.hpp"
 #include "shadebook/validate/validate.hpp"
 
@@ -125,6 +126,7 @@ std::string format_json(const Report& r) {
 
 Report parse_json(std::string_view text, std::string& error) {
   using nlohmann::json;
+  using io::json_input::Field;
   Report r;
   error.clear();
   const json j = json::parse(text, nullptr, false);
@@ -132,48 +134,58 @@ Report parse_json(std::string_view text, std::string& error) {
     error = "not JSON";
     return r;
   }
-  if (j.value("tool", "") != "shadebook validate" || !j.contains("files") || !j["files"].is_array()) {
+  if (!j.contains("tool") || j["tool"] != "shadebook validate" || !j.contains("files") || !j["files"].is_array()) {
     error = "not a JSON report of shadebook validate (no \"files\")";
     return r;
   }
-  auto diag = [](const json& d) {
+  // Every field through a checked Field: the report is untrusted (report merge, --costs).
+  constexpr std::uint64_t lines = 1u << 31, most = 10000000;
+  auto diag = [&](const Field& d) {
     pp::Diagnostic x;
-    const std::string sev = d.value("severity", "error");
+    const std::string sev = d.string("severity", "error");
     x.severity = sev == "warning" ? pp::Severity::warning : sev == "note" ? pp::Severity::note : pp::Severity::error;
-    x.file = d.value("file", "");
-    x.line = d.value("line", 0);
-    x.column = d.value("column", 0);
-    x.message = d.value("message", "");
-    for (const auto& site : d.value("included_from", json::array())) x.chain.push_back({site.value("file", ""), site.value("line", 0)});
-    for (const auto& n : d.value("notes", json::array())) x.notes.push_back(n.get<std::string>());
+    x.file = d.string("file", "");
+    x.line = static_cast<int>(d.whole("line", 0, 0, lines));
+    x.column = static_cast<int>(d.whole("column", 0, 0, lines));
+    x.message = d.string("message", "");
+    if (auto inc = d.find("included_from"))
+      inc->each(most, [&](const Field& site) {
+        x.chain.push_back({site.string("file", ""), static_cast<int>(site.whole("line", 0, 0, lines))});
+      });
+    if (auto ns = d.find("notes")) ns->each(most, [&](const Field& n) { x.notes.push_back(n.string()); });
     return x;
   };
-  try {
-    r.errors = j.value("errors", 0);
-    r.warnings = j.value("warnings", 0);
+  std::string why = io::json_input::checked("", [&] {
+    const Field top(j, "");
+    r.errors = static_cast<int>(top.whole("errors", 0, 0, lines));
+    r.warnings = static_cast<int>(top.whole("warnings", 0, 0, lines));
     if (j.contains("shard")) r.shard = j["shard"].dump();
-    for (const auto& f : j["files"]) {
+    top.at("files").each(most, [&](const Field& f) {
       FileReport fr;
-      fr.path = f.at("path").get<std::string>();
-      fr.stage = parse_stage(f.value("stage", "auto")).value_or(Stage::automatic);
-      fr.passed = f.value("passed", false);
-      fr.library = f.value("library", false);
-      for (const auto& d : f.value("diagnostics", json::array())) fr.diagnostics.push_back(diag(d));
-      for (const auto& c : f.value("checks", json::array())) {
-        Check k;
-        k.target = c.at("target").get<std::string>();
-        k.claimed = c.value("claimed", true);
-        k.compiled = c.value("compiled", false);
-        k.passed = c.value("passed", false);
-        k.seconds = c.value("seconds", 0.0);
-        for (const auto& d : c.value("diagnostics", json::array())) k.diagnostics.push_back(diag(d));
-        for (const auto& i : c.value("includes", json::array())) k.includes.push_back(i.get<std::string>());
-        fr.checks.push_back(std::move(k));
-      }
+      fr.path = f.at("path").string();
+      fr.stage = parse_stage(f.string("stage", "auto")).value_or(Stage::automatic);
+      fr.passed = f.boolean("passed", false);
+      fr.library = f.boolean("library", false);
+      if (auto ds = f.find("diagnostics")) ds->each(most, [&](const Field& d) { fr.diagnostics.push_back(diag(d)); });
+      if (auto cs = f.find("checks"))
+        cs->each(most, [&](const Field& c) {
+          Check k;
+          k.target = c.at("target").string();
+          k.claimed = c.boolean("claimed", true);
+          k.compiled = c.boolean("compiled", false);
+          k.passed = c.boolean("passed", false);
+          k.seconds = c.number("seconds", 0.0, 0, 1e9);
+          if (auto ds = c.find("diagnostics")) ds->each(most, [&](const Field& d) { k.diagnostics.push_back(diag(d)); });
+          if (auto is = c.find("includes")) is->each(most, [&](const Field& i) { k.includes.push_back(i.string()); });
+          fr.checks.push_back(std::move(k));
+        });
       r.files.push_back(std::move(fr));
-    }
-  } catch (const json::exception& e) {
-    error = std::string("a file or check the report does not describe as validate writes them: ") + e.what();
+    });
+  });
+  // checked() names the file first (": error: "); the callers do that.
+  if (!why.empty()) {
+    error = why.substr(why.find(": error: ") + 9);
+    r.files.clear();
   }
   return r;
 }

@@ -191,24 +191,10 @@ std::string input_problem(const std::string& data, std::size_t max) {
 }
 
 bool read_file(const std::string& path, std::string& data, std::string& err, std::size_t max) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    err = std::strerror(errno);
-    return false;
-  }
-  struct stat st {};
-  if (::fstat(fileno(f), &st) == 0 && static_cast<std::size_t>(st.st_size) > max) {
-    std::fclose(f);
-    data.clear();
-    err = "file is " + std::to_string(static_cast<std::size_t>(st.st_size) >> 20) + " MiB, over the " +
-          std::to_string(max >> 20) + " MiB limit for a shader";
-    return false;
-  }
-  char buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  std::fclose(f);
-  return true;
+  // Under the limit, and a regular file only (a device such as /dev/zero would never end).
+  err = io::read_file(path, data, io::Limit{max, "a shader"});
+  if (err.compare(0, 6, "it is ") == 0 && err.find(" limit for ") != std::string::npos) err = "file is " + err.substr(6);
+  return err.empty();
 }
 
 bool under_library(const std::string& path, const std::string& library_dir) {

@@ -126,6 +126,9 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
 std::vector<Config> default_configs(std::vector<std::string>* notes = nullptr);
 
 nlohmann::json to_json(const Result& r);
-Result result_from_json(const nlohmann::json& j);
+// A result read back from a report (report merge, docs --results): every field checked; a field of
+// the wrong type or out of range throws a std::runtime_error (io::json_input::Invalid) naming it
+// under `path` ("results[3].samples: expected a whole number ..., got the string \"x\"").
+Result result_from_json(const nlohmann::json& j, const std::string& path = "result");
 
 }  // namespace shadebook::harness

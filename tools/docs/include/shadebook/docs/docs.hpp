@@ -94,8 +94,9 @@ struct Site {
 
 Site build_site(const SiteInputs& in);
 
-// Writes every file of the site under `dir` (created with the folders above it if missing), each
-// atomically; returns "" or the first error.
+// Writes every file of the site under `dir` (created with the folders above it if missing), all or
+// nothing (io::write_file_set: every path checked first, then a staging folder renamed into
+// place); returns "" or why nothing was written.
 std::string write_site(const std::string& dir, const Site& site);
 
 }  // namespace shadebook::docs
