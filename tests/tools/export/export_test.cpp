@@ -513,7 +513,7 @@ TEST_F(ExportCli, BadInputIsAClearErrorAndNothingIsWritten) {
   const std::string lib = "--glsl '" + kData + "/lib' ";
   const std::vector<Case> cases = {
       {"sb_blinPhong", {"no function, struct or macro 'sb_blinPhong' in the library; closest: sb_blinnPhong"}},
-      {"'sb_quux*'", {"'sb_quux*' matches no public function or struct of the library"}},
+      {"'sb_quux*'", {"'sb_quux*' matches no function, struct or macro of the library"}},
       {"'sb_safeNormalize(vec3)'",
        {"no overload 'sb_safeNormalize(vec3)' in the library", "there is: sb_safeNormalize(vec2,vec2)",
         "there is: sb_safeNormalize(vec3,vec3)", "there is: sb_safeNormalize(vec4,vec4)"}},

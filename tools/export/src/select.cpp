@@ -1,6 +1,8 @@
 // The selection: roots, glslang's call graph, the closure, the order, the pieces and the renames.
 #include <fnmatch.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -94,6 +96,7 @@ class Selector {
   Export& out_;
   Oracle& oracle_;
   std::vector<DeclRef> roots_;          // root declarations (functions and others)
+  std::set<DeclRef> optional_;          // helpers a glob matched: dropped where compiled out
   std::vector<pp::Target> targets_;
   std::map<DeclRef, std::set<DeclRef>> edges_;  // function -> the functions it calls
   std::set<DeclRef> present_;           // functions glslang compiled (in some target's unit)
@@ -198,6 +201,10 @@ class Selector {
     bool ok = true;
     for (const std::string& r : o_.roots) {
       out_.selection.roots.push_back(r);
+      if (r.find_first_not_of(" \t\n") == std::string::npos) {  // '' would be "closest: sb_lerp"
+        ok = fail("an empty root: give a function, glob, signature, struct, macro or library file");
+        continue;
+      }
       if (r.find('(') != std::string::npos) {
         const std::string want = no_spaces(r);
         const std::string name = want.substr(0, want.find('('));
@@ -215,6 +222,7 @@ class Selector {
           ok = fail("no overload '" + want + "' in the library", notes);
           continue;
         }
+        optional_.erase({hit->file, hit->decl});
         add_root({hit->file, hit->decl});
       } else if (r.size() > 5 && (r.substr(r.size() - 5) == ".glsl" || r.find('/') != std::string::npos)) {
         const LibraryFile* f = lib_.file(r);
@@ -232,19 +240,38 @@ class Selector {
         add_file_root(*f, seen);
         if (roots_.size() == before) ok = fail("'" + r + "' declares nothing to export");
       } else if (r.find_first_of("*?[") != std::string::npos) {
+        // A glob selects what the names it matches select one by one (below): every function of
+        // that name, helpers too (sb_fixedFunction_lighting exports by name, so 'sb_fixedFunction_l*'
+        // has it), and the structs and macros of that name.
         std::size_t before = roots_.size();
         for (const auto& fn : lib_.functions())
-          if (fn.is_public && fnmatch(r.c_str(), fn.name.c_str(), 0) == 0) add_root({fn.file, fn.decl});
+          if (fnmatch(r.c_str(), fn.name.c_str(), 0) == 0) {
+            // A helper the glob matches is taken where it is compiled (an #if the user's -D
+            // decides may leave it out: sb_fixedFunction_lightingBlock); a name asks for it.
+            // HLSL: the public functions, as before; the helpers that export by name are the
+            // fixed-function pipeline's, GLSL's alone (a uniform block, VULKAN and GL_ES tests).
+            if (!fn.is_public && o_.language == "hlsl") continue;
+            if (!fn.is_public && std::find(roots_.begin(), roots_.end(), DeclRef{fn.file, fn.decl}) == roots_.end())
+              optional_.insert({fn.file, fn.decl});
+            add_root({fn.file, fn.decl});
+          }
         for (const auto& f : lib_.files())
           for (std::size_t d = 0; d < f->unit().decls.size(); ++d) {
             const auto& decl = f->unit().decls[d];
-            if (decl.kind == DeclKind::structure && !decl.name.empty() && fnmatch(r.c_str(), decl.name.c_str(), 0) == 0)
-              add_root({f.get(), d});
+            if (decl.guard || (decl.kind != DeclKind::structure && decl.kind != DeclKind::macro)) continue;
+            for (const auto& n : decl.names)
+              if (fnmatch(r.c_str(), n.c_str(), 0) == 0) {
+                add_root({f.get(), d});
+                break;
+              }
           }
-        if (roots_.size() == before) ok = fail("'" + r + "' matches no public function or struct of the library");
+        if (roots_.size() == before) ok = fail("'" + r + "' matches no function, struct or macro of the library");
       } else {
         std::size_t before = roots_.size();
-        for (const LibraryFunction* fn : oracle_.functions_named(r)) add_root({fn->file, fn->decl});
+        for (const LibraryFunction* fn : oracle_.functions_named(r)) {
+          optional_.erase({fn->file, fn->decl});  // named: wanted, wherever a glob had it
+          add_root({fn->file, fn->decl});
+        }
         if (roots_.size() == before)
           for (const auto& f : lib_.files())
             for (std::size_t d = 0; f->text.find(r) != std::string::npos && d < f->unit().decls.size(); ++d) {
@@ -341,9 +368,11 @@ class Selector {
       // A root function the preprocessor leaves out for this target (an #if around it).
       bool all = true;
       for (const DeclRef& r : roots_)
-        if (r.get().kind == DeclKind::function && !here.count(r)) all = false;
+        if (r.get().kind == DeclKind::function && !here.count(r) && !optional_.count(r)) all = false;
       if (all) compiled_for.push_back(t);
     }
+    roots_.erase(std::remove_if(roots_.begin(), roots_.end(), [&](const DeclRef& r) { return optional_.count(r) && !present_.count(r); }),
+                 roots_.end());
     for (const DeclRef& r : roots_) {
       if (r.get().kind != DeclKind::function || present_.count(r)) continue;
       std::string cond;
@@ -388,7 +417,12 @@ class Selector {
     po.defines = defines_;
     pp::Preprocessor pre(host, po);
     pp::Result r = pre.run(o_.from);
-    for (const auto& d : host.diagnostics) out_.diagnostics.push_back(d);
+    // Errors fail the export; a warning (an -I folder that is not there) is said as include and
+    // validate say it, and the export goes on as theirs do (Export::diagnostics holds errors).
+    for (const auto& d : host.diagnostics) {
+      if (d.severity == pp::Severity::error) out_.diagnostics.push_back(d);
+      else std::fputs(pp::format(d).c_str(), stderr);
+    }
     if (!r.ok) return fail("cannot export from '" + o_.from + "': it does not preprocess (above)");
     for (const auto& d : r.dependencies) deps_.push_back(d);
     order_unit_.ok = true;

@@ -229,7 +229,10 @@ struct Preprocessor::Impl {
       Resolved r = host.resolve(d);
       if (r.kind == EntryKind::directory) roots.push_back(r.canonical);
       else
-        host.report({Severity::warning, "", 0, 0, "include folder '" + d + "' does not exist; ignored", {}, {}});
+        host.report({Severity::warning, "", 0, 0,
+                     "include folder '" + d + "' " + (r.kind == EntryKind::file ? "is a file, not a folder" : "does not exist") +
+                         "; ignored",
+                     {}, {}});
     }
   }
 
