@@ -2,7 +2,7 @@
 // of glslang or read from the index that `shadebook export --write-index` records.
 //
 // The index is plain text, one record a line, fields separated by tabs:
-//   shadebook-export-index 2 <glslang version>
+//   shadebook-export-index 4 <glslang version>
 //   U <key> <key>...                          units with the same call graph: each key the fnv1a64 of
 //                                             a unit's flattened text (no target), ':', the target
 //   F <file> <line> <mangled> <callee>...     a function of that unit (root-relative file, 1-based line)
@@ -12,6 +12,9 @@
 //   C <file>|<signature> <hash>=<target>,...  a public function's closure hash for the targets it
 //                                             claims ("-": no export for them), as closure_hash says
 //   N <name> <file>...                        the files that define a function of that name
+//   E <bytes> <fnv1a64>                       the end: the bytes before this line and their digest
+// An index that does not end with an E line that verifies (cut short, edited) is not used: every
+// answer is then glslang's (issue 23: a cut-short index gave "no function 'sb_blinnPhongShade'").
 // An entry is used only for the unit whose text hashes to its key, and the C and N lines only for
 // the library and program whose L line they follow, so a stale index is never wrong, only unused.
 #include <glslang/build_info.h>
@@ -19,11 +22,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include "internal.hpp"
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/text.hpp"
 
 namespace shadebook::exporter {
 
@@ -34,7 +39,16 @@ std::string glslang_version() {
          std::to_string(GLSLANG_VERSION_PATCH);
 }
 
-std::string header_line() { return "shadebook-export-index 3 " + glslang_version(); }
+std::string header_line() { return "shadebook-export-index 4 " + glslang_version(); }
+
+// Whether `ix` ends with the E line that index_text writes: the bytes before it and their digest.
+bool verified(std::string_view ix) {
+  if (ix.size() < 4 || ix.back() != '\n') return false;
+  const std::size_t e = ix.rfind("\nE\t", ix.size() - 2);
+  if (e == std::string_view::npos) return false;
+  const std::string_view body = ix.substr(0, e + 1);
+  return ix.substr(e + 1) == "E\t" + std::to_string(body.size()) + "\t" + io::fnv1a64(body) + "\n";
+}
 
 std::string library_line(const Library& lib) {
   return "L\t" + lib.digest() + "\t" + std::string(version()) + "\t" + std::string(commit());
@@ -98,6 +112,11 @@ std::string_view Oracle::index() {
     io::MappedFile m;
     if (!m.open(c, io::limits::index).empty()) continue;
     if (m.text().compare(0, header_line().size() + 1, header_line() + "\n") != 0) continue;  // another glslang
+    if (!verified(m.text())) {
+      std::fprintf(stderr, "shadebook export: note: the export index '%s' is cut short or edited; glslang answers instead\n",
+                   c.c_str());
+      continue;
+    }
     index_ = std::move(m);
     index_path_ = c;
     break;
@@ -412,7 +431,7 @@ std::string Oracle::index_text() {
     for (const auto& f : files) out += "\t" + f;
     out += "\n";
   }
-  return out;
+  return out + "E\t" + std::to_string(out.size()) + "\t" + io::fnv1a64(out) + "\n";
 }
 
 std::string write_index(const Library& lib, const std::string& path) {
