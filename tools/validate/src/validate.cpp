@@ -117,7 +117,9 @@ Stage stage_of(const std::string& path, std::string_view code, Stage asked) {
 
 // The file's own #version (number, es), if it has one before any code.
 std::optional<std::pair<int, bool>> own_version(std::string_view code) {
-  std::size_t i = 0;
+  // A leading byte-order mark is not code (the preprocessor strips it): "#version 330" after one
+  // is the file's version, not a file without one (which would be GLSL 1.10).
+  std::size_t i = code.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   while (i < code.size()) {
     std::size_t nl = code.find('\n', i);
     std::string_view line = code.substr(i, nl == std::string_view::npos ? std::string_view::npos : nl - i);
