@@ -62,3 +62,11 @@ shadebook_test(shard_test SOURCES shard_test.cpp ${PROJECT_SOURCE_DIR}/tools/cli
   LIBS shadebook::io nlohmann_json::nlohmann_json LABELS gl)
 add_dependencies(shard_test shadebook)
 target_compile_definitions(shard_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>")
+
+# Hostile input (issue 23): outputs that are inputs, links, read-only files and half outputs;
+# /dev/zero, pipes and files over their limit; malformed JSON; a cut-short export index; globs;
+# the messages that misled. Through the program, as users run it; no GL.
+shadebook_test(hostile_input_test SOURCES hostile_input_test.cpp LABELS cli)
+add_dependencies(hostile_input_test shadebook)
+target_compile_definitions(hostile_input_test PRIVATE SHADEBOOK_EXE="$<TARGET_FILE:shadebook>"
+  SHADEBOOK_EXPORT_INDEX_FILE="$<TARGET_FILE_DIR:shadebook>/export_index.txt")
