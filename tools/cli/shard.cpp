@@ -53,7 +53,7 @@ std::string first_difference(const json& here, const json& there) {
 
 // The shard object's fields, as describe() writes them: whatever the rest of the merge reads of
 // it is one of these, of the type and in the range checked here.
-void check_shard_object(const io::json_input::Field& s) {
+void check_shard_object(const io::json_input::Field& s, const std::string& tool) {
   s.at("index").whole(1, kMaxShards);
   s.at("count").whole(1, kMaxShards);
   const io::json_input::Field run = s.at("run");
@@ -64,7 +64,12 @@ void check_shard_object(const io::json_input::Field& s) {
     if (auto f = run.find(k)) f->each(kMaxUnits, [](const io::json_input::Field& x) { x.string(); });
   run.whole("seed", 0, 0, UINT64_MAX);
   run.whole("samples", 0, 0, UINT64_MAX);
-  run.string("targets", "");
+  // validate's run says "auto", "all" or "list" (its target_list the list); check's lists them.
+  if (auto t = run.find("targets")) {
+    if (tool == "shadebook validate") t->string();
+    else t->each(kMaxUnits, [](const io::json_input::Field& x) { x.string(); });
+  }
+  if (auto t = run.find("target_list")) t->each(kMaxUnits, [](const io::json_input::Field& x) { x.string(); });
   run.string("matrix_strip", "");
   run.boolean("werror", false);
   s.at("assigned").each(units, [&](const io::json_input::Field& a) { a.whole(0, units == 0 ? 0 : units - 1); });
@@ -173,7 +178,7 @@ std::string check_set(const std::vector<Input>& inputs) {
         !s["run"].contains("units") || !s.contains("assigned"))
       return in.file + ": error: the \"shard\" object lacks index, count, run, run.units or assigned";
     // What the file could honestly hold: N as --shard takes it, units the run's names.
-    if (std::string err = io::json_input::checked(in.file, [&] { check_shard_object(io::json_input::Field(s, "shard")); });
+    if (std::string err = io::json_input::checked(in.file, [&] { check_shard_object(io::json_input::Field(s, "shard"), r["tool"].get<std::string>()); });
         !err.empty())
       return err;
     const unsigned k = s["index"], n = s["count"];
