@@ -165,6 +165,16 @@ TEST_F(Hostile, ReadsHaveLimitsAndDevicesArentFiles) {
     EXPECT_EQ(r.rc, 2) << args << ": " << r.err;
     EXPECT_THAT(r.err, HasSubstr("not a regular file (a character device)")) << args;
   }
+  // Out of memory (here under a 150 MB address-space limit, a 40 MB shader) is a clean error
+  // naming the command and its input, never an abort.
+  {
+    std::ofstream huge(s.path("huge.frag"));
+    huge << "#version 330 core\n";
+    for (int i = 0; i < 4000000; ++i) huge << "float x1;\n";
+  }
+  auto oom = run("help > /dev/null 2>&1; ulimit -v 150000; '" SHADEBOOK_EXE "' include huge.frag > /dev/null");
+  EXPECT_EQ(oom.rc, 2) << oom.err;
+  EXPECT_EQ(oom.err, "shadebook include: error: out of memory (given: huge.frag); nothing written\n");
   // A folder given as a shard says so, not "sh:1:1: unexpected end of input".
   fs::create_directories(s.path("shards"));
   auto folder = run("report merge shards");

@@ -173,6 +173,13 @@ TEST(JsonInput, EveryViolationNamesTheFieldAndWhatWasExpected) {
   EXPECT_EQ(err([](const Field& f) { EXPECT_EQ(f.number("absent", 2.5, 0, 9), 2.5); }), "");
   EXPECT_EQ(err([](const Field&) { throw std::bad_alloc(); }), "f.json: error: out of memory reading it");
   EXPECT_EQ(err([&](const Field&) { (void)j.at("s").get<int>(); }), "f.json: error: not as shadebook writes it: type must be number, but is string");
+  // What a file could honestly hold: millions of tiny values, or nesting without end, are refused
+  // before the document is built (it could not be unwound cleanly were memory to run out).
+  std::string many = "[";
+  for (int i = 0; i < 4000001; ++i) many += "0,";
+  many += "0]";
+  EXPECT_EQ(json_input::parse(many, "m.json", j), "m.json: error: not JSON: more than 4000000 values, more than any file of this kind holds");
+  EXPECT_EQ(json_input::parse(std::string(200, '[') + std::string(200, ']'), "d.json", j), "d.json: error: not JSON: nested more than 128 deep");
   // read(): the file under its limit.
   const fs::path tmp = fs::temp_directory_path() / ("sb_io_json_" + std::to_string(::getpid()));
   fs::create_directories(tmp);

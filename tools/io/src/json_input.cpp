@@ -30,6 +30,32 @@ std::string clip(std::string s) {
   return s;
 }
 
+// What a file could honestly hold: the default check's report has about 250 thousand values,
+// nested 5 deep. Counted by a SAX pass before the document is built, so that a file of millions
+// of tiny values ("[{},{},...]") is refused before it costs gigabytes: nlohmann's DOM cannot be
+// unwound cleanly when memory runs out (its destructor allocates), so it must not get there.
+constexpr std::size_t kMaxValues = 4000000, kMaxDepth = 128;
+
+struct Counter : nlohmann::json_sax<json> {
+  std::size_t values = 0, depth = 0;
+  bool over_values = false, over_depth = false;
+  bool add() { return !(over_values = ++values > kMaxValues); }
+  bool open() { return !(over_depth = ++depth > kMaxDepth) && add(); }
+  bool null() override { return add(); }
+  bool boolean(bool) override { return add(); }
+  bool number_integer(number_integer_t) override { return add(); }
+  bool number_unsigned(number_unsigned_t) override { return add(); }
+  bool number_float(number_float_t, const string_t&) override { return add(); }
+  bool string(string_t&) override { return add(); }
+  bool binary(binary_t&) override { return add(); }
+  bool start_object(std::size_t) override { return open(); }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return --depth, true; }
+  bool start_array(std::size_t) override { return open(); }
+  bool end_array() override { return --depth, true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+};
+
 }  // namespace
 
 std::string describe(const json& j) {
@@ -138,6 +164,13 @@ std::size_t Field::items(std::size_t max, const std::function<void(const std::st
 
 std::string parse(std::string_view text, const std::string& file, json& out, std::string_view what) {
   try {
+    Counter count;
+    json::sax_parse(text, &count);  // false on a syntax error too: the parse below words that
+    if (count.over_values)
+      return file + ": error: " + std::string(what) + ": more than " + std::to_string(kMaxValues) +
+             " values, more than any file of this kind holds";
+    if (count.over_depth)
+      return file + ": error: " + std::string(what) + ": nested more than " + std::to_string(kMaxDepth) + " deep";
     out = json::parse(text);
     return "";
   } catch (const json::exception& e) {
