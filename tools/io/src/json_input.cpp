@@ -14,7 +14,7 @@ namespace {
 
 std::string shown_number(double v) {
   char b[32];
-  if (v == static_cast<double>(static_cast<long long>(v)) && v > -1e6 && v < 1e6) return std::to_string(static_cast<long long>(v));
+  if (v > -1e6 && v < 1e6 && v == std::floor(v)) return std::to_string(static_cast<long long>(v));  // in range first: UB else
   std::snprintf(b, sizeof b, "%.17g", v);
   std::string s = b;
   // The shortest form that reads back the same (1e+09, not 1000000000.0000000).
