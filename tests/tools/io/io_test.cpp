@@ -16,6 +16,7 @@
 #include <string>
 
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/file_set.hpp"
 #include "shadebook/io/json_input.hpp"
 #include "shadebook/io/text.hpp"
 
@@ -323,6 +324,30 @@ TEST(Files, WriteAllDeliversEverythingThroughAPipeAndReportsAClosedOne) {
   EXPECT_FALSE(write_all(fds[1], "lost"));
   ::signal(SIGPIPE, old);
   ::close(fds[1]);
+}
+
+// A set of files is written all or nothing, into a folder made when missing ("out/" is "out"),
+// through a staging folder that is never left behind; files already there that the set does
+// not name are kept.
+TEST(Files, AFileSetIsWrittenAllOrNothing) {
+  const fs::path tmp = fs::temp_directory_path() / ("sb_io_set_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const std::string out = (tmp / "site").string() + "/";
+  std::string said = stderr_of(tmp / "err.txt", [&] { EXPECT_EQ(write_file_set(out, {{"a.html", "a"}, {"p/b.svg", "b"}}, "who"), ""); });
+  EXPECT_EQ(said, "who: created folder '" + out + "'\n");
+  EXPECT_EQ(slurp(tmp / "site/p/b.svg"), "b");
+  std::ofstream(tmp / "site/mine.txt") << "kept";
+  std::ofstream(tmp / "site/q") << "a file where a folder goes";
+  const std::string e = write_file_set(out, {{"a.html", "a2"}, {"new.html", "n"}, {"q/c.svg", "c"}}, "who");
+  EXPECT_NE(e.find("cannot create folder '" + out + "/q': a file is in the way"), std::string::npos) << e;
+  EXPECT_EQ(slurp(tmp / "site/a.html"), "a");
+  EXPECT_FALSE(fs::exists(tmp / "site/new.html"));
+  EXPECT_EQ(write_file_set(out, {{"a.html", "a3"}}, "who"), "");
+  EXPECT_EQ(slurp(tmp / "site/a.html"), "a3");
+  EXPECT_EQ(slurp(tmp / "site/mine.txt"), "kept");
+  for (const auto& f : fs::directory_iterator(tmp)) EXPECT_EQ(f.path().filename().string().find(".staging"), std::string::npos);
+  fs::remove_all(tmp);
 }
 
 }  // namespace

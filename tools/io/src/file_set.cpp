@@ -21,12 +21,13 @@ std::string write_file_set(const std::string& dir, const std::map<std::string, s
   if (std::string why = check_output(dir, {}, true); !why.empty()) return why;
   for (const auto& [rel, bytes] : files)
     if (std::string why = check_output(dir + "/" + rel, {}); !why.empty()) return why;
-  // 2. Everything into a staging folder beside `dir` (the same file system: renames, not copies).
-  const std::string parent = parent_folder(dir);
+  // 2. Everything into a staging folder beside `dir` (the same file system: renames, not copies);
+  // "out/" is the folder "out" (said as given).
+  std::string folder = dir;
+  while (folder.size() > 1 && folder.back() == '/') folder.pop_back();
+  const std::string parent = parent_folder(folder);
   if (std::string e = make_output_dir(parent, who); !e.empty()) return "cannot write '" + dir + "': " + e;
-  std::string base = dir;
-  while (base.size() > 1 && base.back() == '/') base.pop_back();
-  base = base.substr(base.find_last_of('/') + 1);
+  const std::string base = folder.substr(folder.find_last_of('/') + 1);
   std::string staging = parent + "/." + base + ".staging.XXXXXX";
   if (::mkdtemp(staging.data()) == nullptr) return "cannot write '" + dir + "': " + std::strerror(errno);
   std::error_code ec;
@@ -46,13 +47,13 @@ std::string write_file_set(const std::string& dir, const std::map<std::string, s
   // 3. Into place: the whole folder at once when there is none yet; else file by file (each a
   // rename, which cannot fail on what step 1 checked but for the disk itself).
   struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0) {
-    if (::rename(staging.c_str(), dir.c_str()) != 0) return fail("cannot write '" + dir + "': " + std::strerror(errno));
+  if (::stat(folder.c_str(), &st) != 0) {
+    if (::rename(staging.c_str(), folder.c_str()) != 0) return fail("cannot write '" + dir + "': " + std::strerror(errno));
     std::fprintf(stderr, "%.*s: created folder '%s'\n", static_cast<int>(who.size()), who.data(), dir.c_str());
     return "";
   }
   for (const auto& [rel, bytes] : files) {
-    const std::string to = dir + "/" + rel;
+    const std::string to = folder + "/" + rel;
     if (std::string e = make_dirs(parent_folder(to)); !e.empty()) return fail("cannot write '" + to + "': " + e);
     if (::rename((staging + "/" + rel).c_str(), to.c_str()) != 0)
       return fail("cannot write '" + to + "': " + std::strerror(errno));
