@@ -145,6 +145,13 @@ int merge(const std::vector<shard::Input>& inputs, const std::string& format, co
         return std::fprintf(stderr, "shadebook report merge: %s: error: file %zu of the report is %s, and its share says %s\n",
                             in.file.c_str(), i + 1, r.files[i].path.c_str(), run["units"][u].dump().c_str()),
                2;
+      // validate checks every file it reads for at least one target, or says why it cannot.
+      if (r.files[i].checks.empty() && r.files[i].diagnostics.empty())
+        return std::fprintf(stderr,
+                            "shadebook report merge: %s: error: file %zu of the report, %s, has neither checks nor "
+                            "diagnostics: the report is cut short or edited\n",
+                            in.file.c_str(), i + 1, r.files[i].path.c_str()),
+               2;
       files[u] = std::move(r.files[i]);
     }
   }

@@ -199,6 +199,13 @@ TEST_F(Hostile, MalformedJsonIsAnErrorNamingTheField) {
     if (at != std::string::npos) text.replace(at, from.size(), to);
     return text;
   };
+  // The first file's checks, "[...]" up to the "}]}" that ends its last check and the file.
+  auto emptied_checks = [](std::string text) {
+    const auto at = text.find("\"checks\": [");
+    const auto end = text.find("}]}", at);
+    if (at != std::string::npos && end != std::string::npos) text.replace(at, end + 2 - at, "\"checks\": []");
+    return text;
+  };
   for (const Case& c : std::vector<Case>{
            {"seconds 1e999", replaced(v1, "\"seconds\": 0.", "\"seconds\": 1e999, \"x\": 0."), "report merge bad.json v2.json",
             "bad.json:"},
@@ -208,6 +215,8 @@ TEST_F(Hostile, MalformedJsonIsAnErrorNamingTheField) {
             "bad.json: error: shard.count: expected a whole number from 1 to 100000, got the number 4294967295"},
            {"count 1e9", replaced(v1, "\"count\":2", "\"count\":1e9"), "report merge bad.json v2.json",
             "bad.json: error: shard.count: expected a whole number from 1 to 100000, got the number 1e+09"},
+           {"a file's checks emptied", emptied_checks(v1),
+            "report merge bad.json v2.json", "has neither checks nor diagnostics: the report is cut short or edited"},
            {"a path that is a number", replaced(v1, "\"path\": \"a/a.glsl\"", "\"path\": 3"), "report merge bad.json v2.json",
             "files[0].path: expected a string, got the number 3"},
            {"validate --costs with a string", replaced(v1, "\"seconds\": ", "\"seconds\": \"x\", \"was\": "),

@@ -25,15 +25,17 @@ if(SHADEBOOK_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     target_link_options(json_${kind}_fuzz PRIVATE -fsanitize=fuzzer)
     add_dependencies(sanitized_tests json_${kind}_fuzz)
     set(seeds "'${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${kind}'/*")
+    set(max_len 65536)
     if(kind STREQUAL "costs")
       set(seeds "${seeds} '${PROJECT_SOURCE_DIR}/harness/check_costs.json'")
     elseif(kind STREQUAL "proof")
       set(seeds "${seeds} '${PROJECT_SOURCE_DIR}/harness/export_proof.json'")
+      set(max_len 300000)  # the shipped record whole (a quarter of a megabyte)
     endif()
     add_test(NAME json_${kind}_fuzz_bounded
       COMMAND sh -c "rm -rf corpus-${kind} artifacts-${kind} && mkdir -p corpus-${kind} artifacts-${kind} && cp ${seeds} corpus-${kind}/ && \
         '$<TARGET_FILE:json_${kind}_fuzz>' -max_total_time=${SHADEBOOK_JSON_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 \
-        -max_len=65536 -artifact_prefix=artifacts-${kind}/ corpus-${kind}; status=$?; \
+        -max_len=${max_len} -artifact_prefix=artifacts-${kind}/ corpus-${kind}; status=$?; \
         for f in artifacts-${kind}/*; do [ -e \"$f\" ] && echo \"fuzz input to save as a regression (tests/tools/io/fuzz/regressions/${kind}/): ${CMAKE_CURRENT_BINARY_DIR}/$f\"; done; exit $status"
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(json_${kind}_fuzz_bounded PROPERTIES LABELS "sanitized;fuzz" TIMEOUT 300)
