@@ -175,6 +175,14 @@ TEST_F(Hostile, ReadsHaveLimitsAndDevicesArentFiles) {
   auto oom = run("help > /dev/null 2>&1; ulimit -v 150000; '" SHADEBOOK_EXE "' include huge.frag > /dev/null");
   EXPECT_EQ(oom.rc, 2) << oom.err;
   EXPECT_EQ(oom.err, "shadebook include: error: out of memory (given: huge.frag); nothing written\n");
+  // Two links back up a shader folder: the walk is not exponential, each file is validated once.
+  s.write("tree/a.frag", "#version 330 core\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n");
+  fs::create_symlink(".", s.path("tree/loop1"));
+  fs::create_directories(s.path("tree/sub"));
+  fs::create_symlink("..", s.path("tree/sub/up"));
+  auto loops = run("validate --format json tree");
+  EXPECT_EQ(loops.rc, 0) << loops.err;
+  EXPECT_EQ(loops.out.find("\"path\": \"tree/a.frag\""), loops.out.rfind("\"path\": \"tree/a.frag\"")) << loops.out;
   // A folder given as a shard says so, not "sh:1:1: unexpected end of input".
   fs::create_directories(s.path("shards"));
   auto folder = run("report merge shards");

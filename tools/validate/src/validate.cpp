@@ -60,9 +60,17 @@ bool is_shader_name(std::string_view name) {
   return false;
 }
 
-void walk(const std::string& dir, std::vector<std::string>& out) {
+// `ancestors`: the folders (device, inode) the walk is inside, so that a symbolic link back up
+// the tree (`ln -s . loop`, /proc/self/root) is not walked again: two such links made the walk
+// exponential in the path length.
+void walk(const std::string& dir, std::vector<std::string>& out, std::set<std::pair<dev_t, ino_t>>& ancestors) {
+  struct stat self {};
+  if (::stat(dir.c_str(), &self) != 0 || !ancestors.insert({self.st_dev, self.st_ino}).second) return;
   DIR* d = ::opendir(dir.c_str());
-  if (d == nullptr) return;
+  if (d == nullptr) {
+    ancestors.erase({self.st_dev, self.st_ino});
+    return;
+  }
   std::vector<std::string> names;
   while (dirent* e = ::readdir(d)) {
     std::string name = e->d_name;
@@ -75,9 +83,10 @@ void walk(const std::string& dir, std::vector<std::string>& out) {
     std::string p = dir == "." ? name : (ends_with(dir, "/") ? dir + name : dir + "/" + name);
     struct stat st {};
     if (::stat(p.c_str(), &st) != 0) continue;
-    if (S_ISDIR(st.st_mode)) walk(p, out);
+    if (S_ISDIR(st.st_mode)) walk(p, out, ancestors);
     else if (S_ISREG(st.st_mode) && is_shader_name(name)) out.push_back(p);
   }
+  ancestors.erase({self.st_dev, self.st_ino});
 }
 
 // Where the text has a definition of main (comments ignored).
@@ -745,7 +754,8 @@ std::vector<std::string> collect(const std::vector<std::string>& paths, std::vec
     }
     if (S_ISDIR(st.st_mode)) {
       std::size_t before = out.size();
-      walk(p, out);
+      std::set<std::pair<dev_t, ino_t>> ancestors;
+      walk(p, out, ancestors);
       if (out.size() == before)
         errors.push_back({pp::Severity::error, p, 0, 0,
                           "folder has no shader files (.glsl .vert .frag .comp .geom .tesc .tese)", {}, {}});
