@@ -579,7 +579,7 @@ TEST_F(ExportCli, BadInputIsAClearErrorAndNothingIsWritten) {
   const std::string lib = "--glsl '" + kData + "/lib' ";
   const std::vector<Case> cases = {
       {"sb_blinPhong", {"no function, struct or macro 'sb_blinPhong' in the library; closest: sb_blinnPhong"}},
-      {"'sb_quux*'", {"'sb_quux*' matches no public function or struct of the library"}},
+      {"'sb_quux*'", {"'sb_quux*' matches no function, struct or macro of the library"}},
       {"'sb_safeNormalize(vec3)'",
        {"no overload 'sb_safeNormalize(vec3)' in the library", "there is: sb_safeNormalize(vec2,vec2)",
         "there is: sb_safeNormalize(vec3,vec3)", "there is: sb_safeNormalize(vec4,vec4)"}},
@@ -751,10 +751,11 @@ TEST_F(ExportCli, TheBannerAUserKeeps) {
   ASSERT_EQ(h.rc, 0) << h.err;
   EXPECT_THAT(unwrapped(h.out), HasSubstr("functions: sb_safeNormalize(float3,float3), sb_halfway(float3,float3)"));
   // An argument with a line break is quoted so that it cannot end the comment; the text compiles.
-  auto nl = run("--target gl330 --proof \"$(printf 'no\\nsuch')\" sb_lambert -o nl.glsl");
+  // (A missing -I folder is a warning, so the export goes on with the line break in its command.)
+  auto nl = run("--from shaders/lit.frag -I \"$(printf 'no\\nsuch')\" -o nl.glsl");
   ASSERT_EQ(nl.rc, 0) << nl.err;
-  const std::string t = sbtest::slurp(s.path("nl.glsl"));
-  EXPECT_THAT(t, HasSubstr("--proof $'no\\nsuch'"));
+  const std::string t = std::string(pp::target_version_line(pp::Target::gl330)) + "\n" + sbtest::slurp(s.path("nl.glsl"));
+  EXPECT_THAT(t, HasSubstr("-I $'no\\nsuch'"));
   EXPECT_EQ(t.find("\nsuch"), std::string::npos);
   sv::Check c = sv::check_text(t, pp::Target::gl330, "nl.glsl");
   EXPECT_TRUE(c.passed) << (c.diagnostics.empty() ? "" : pp::format(c.diagnostics[0]));

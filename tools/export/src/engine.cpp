@@ -24,7 +24,7 @@ constexpr const char* kChunkFolder = "src/renderers/shaders/ShaderChunk";
 
 std::string read_text(const std::string& path, std::string* error) {
   std::string data;
-  if (std::string e = io::read_file(path, data); !e.empty()) {
+  if (std::string e = io::read_file(path, data, io::limits::source); !e.empty()) {
     if (error) *error = path + ": " + e;
     return "";
   }

@@ -60,9 +60,17 @@ bool is_shader_name(std::string_view name) {
   return false;
 }
 
-void walk(const std::string& dir, std::vector<std::string>& out) {
+// `ancestors`: the folders (device, inode) the walk is inside, so that a symbolic link back up
+// the tree (`ln -s . loop`, /proc/self/root) is not walked again: two such links made the walk
+// exponential in the path length.
+void walk(const std::string& dir, std::vector<std::string>& out, std::set<std::pair<dev_t, ino_t>>& ancestors) {
+  struct stat self {};
+  if (::stat(dir.c_str(), &self) != 0 || !ancestors.insert({self.st_dev, self.st_ino}).second) return;
   DIR* d = ::opendir(dir.c_str());
-  if (d == nullptr) return;
+  if (d == nullptr) {
+    ancestors.erase({self.st_dev, self.st_ino});
+    return;
+  }
   std::vector<std::string> names;
   while (dirent* e = ::readdir(d)) {
     std::string name = e->d_name;
@@ -75,9 +83,10 @@ void walk(const std::string& dir, std::vector<std::string>& out) {
     std::string p = dir == "." ? name : (ends_with(dir, "/") ? dir + name : dir + "/" + name);
     struct stat st {};
     if (::stat(p.c_str(), &st) != 0) continue;
-    if (S_ISDIR(st.st_mode)) walk(p, out);
+    if (S_ISDIR(st.st_mode)) walk(p, out, ancestors);
     else if (S_ISREG(st.st_mode) && is_shader_name(name)) out.push_back(p);
   }
+  ancestors.erase({self.st_dev, self.st_ino});
 }
 
 // Where the text has a definition of main (comments ignored).
@@ -117,7 +126,9 @@ Stage stage_of(const std::string& path, std::string_view code, Stage asked) {
 
 // The file's own #version (number, es), if it has one before any code.
 std::optional<std::pair<int, bool>> own_version(std::string_view code) {
-  std::size_t i = 0;
+  // A leading byte-order mark is not code (the preprocessor strips it): "#version 330" after one
+  // is the file's version, not a file without one (which would be GLSL 1.10).
+  std::size_t i = code.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   while (i < code.size()) {
     std::size_t nl = code.find('\n', i);
     std::string_view line = code.substr(i, nl == std::string_view::npos ? std::string_view::npos : nl - i);
@@ -191,24 +202,10 @@ std::string input_problem(const std::string& data, std::size_t max) {
 }
 
 bool read_file(const std::string& path, std::string& data, std::string& err, std::size_t max) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    err = std::strerror(errno);
-    return false;
-  }
-  struct stat st {};
-  if (::fstat(fileno(f), &st) == 0 && static_cast<std::size_t>(st.st_size) > max) {
-    std::fclose(f);
-    data.clear();
-    err = "file is " + std::to_string(static_cast<std::size_t>(st.st_size) >> 20) + " MiB, over the " +
-          std::to_string(max >> 20) + " MiB limit for a shader";
-    return false;
-  }
-  char buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  std::fclose(f);
-  return true;
+  // Under the limit, and a regular file only (a device such as /dev/zero would never end).
+  err = io::read_file(path, data, io::Limit{max, "a shader"});
+  if (err.compare(0, 6, "it is ") == 0 && err.find(" limit for ") != std::string::npos) err = "file is " + err.substr(6);
+  return err.empty();
 }
 
 bool under_library(const std::string& path, const std::string& library_dir) {
@@ -757,7 +754,8 @@ std::vector<std::string> collect(const std::vector<std::string>& paths, std::vec
     }
     if (S_ISDIR(st.st_mode)) {
       std::size_t before = out.size();
-      walk(p, out);
+      std::set<std::pair<dev_t, ino_t>> ancestors;
+      walk(p, out, ancestors);
       if (out.size() == before)
         errors.push_back({pp::Severity::error, p, 0, 0,
                           "folder has no shader files (.glsl .vert .frag .comp .geom .tesc .tese)", {}, {}});
