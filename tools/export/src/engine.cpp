@@ -98,12 +98,16 @@ class Three : public Engine {
     return "three.js " + release_ + " " + material_ + " " + (stage == "vert" ? "vertex" : "fragment") + " prefix";
   }
   const std::map<std::string, std::string>& names() const override { return names_; }
+  // Read once each: the preprocessor asks for a chunk when it resolves it and when it reads it.
   std::optional<std::string> chunk(std::string_view name) const override {
     if (package_.empty() || !syntax::is_identifier(name)) return std::nullopt;
-    std::string err;
-    const std::string js = read_text(package_ + "/" + kChunkFolder + "/" + std::string(name) + ".glsl.js", &err);
-    if (!err.empty()) return std::nullopt;
-    return three::chunk_from_module(js);
+    auto it = chunks_.find(name);
+    if (it == chunks_.end()) {
+      std::string err;
+      const std::string js = read_text(package_ + "/" + kChunkFolder + "/" + std::string(name) + ".glsl.js", &err);
+      it = chunks_.emplace(std::string(name), err.empty() ? three::chunk_from_module(js) : std::nullopt).first;
+    }
+    return it->second;
   }
   std::string chunk_error(std::string_view name) const override {
     if (package_.empty())
@@ -132,6 +136,7 @@ class Three : public Engine {
   pp::Target target_ = pp::Target::es300;
   std::string vert_, frag_;
   std::map<std::string, std::string> names_;
+  mutable std::map<std::string, std::optional<std::string>, std::less<>> chunks_;  // chunk(): not thread-safe, as Library
 
 };
 

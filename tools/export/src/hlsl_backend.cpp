@@ -121,24 +121,9 @@ class HlslBackend : public Backend {
   }
 
  private:
-  // A GLSL type as HLSL spells it, for the banner's signatures: vec3 float3, ivec2 int2, mat3
-  // float3x3, matCxR (C columns of R rows) floatRxC; struct names as they are.
-  static std::string hlsl_type_of(std::string_view t) {
-    auto n = [](char c) { return c >= '2' && c <= '4'; };
-    struct Base {
-      std::string_view glsl, hlsl;
-    };
-    for (const Base& b : {Base{"vec", "float"}, Base{"ivec", "int"}, Base{"uvec", "uint"}, Base{"bvec", "bool"}, Base{"dvec", "double"}})
-      if (t.size() == b.glsl.size() + 1 && t.substr(0, b.glsl.size()) == b.glsl && n(t.back()))
-        return std::string(b.hlsl) + t.back();
-    if (t.size() == 4 && t.substr(0, 3) == "mat" && n(t[3])) return std::string("float") + t[3] + "x" + t[3];
-    if (t.size() == 6 && t.substr(0, 3) == "mat" && n(t[3]) && t[4] == 'x' && n(t[5])) return std::string("float") + t[5] + "x" + t[3];
-    return std::string(t);
-  }
-
   // The shared banner, told that the text is HLSL: its language, shader model and proof.
   static std::vector<std::string> hlsl_banner(const Selection& s, const Options& o, const std::string& model) {
-    std::vector<std::string> in = banner_lines(s, o, &hlsl_type_of), out;
+    std::vector<std::string> in = banner_lines(s, o, [](std::string_view t) { return hlsl_type_name(t); }), out;
     const std::string pad = "//              ";
     bool skipping = false;
     for (auto l : in) {

@@ -1915,6 +1915,11 @@ std::string Translator::run(bool item_guards) {
 
 }  // namespace
 
+std::string hlsl_type_name(std::string_view glsl_type_name) {
+  const std::optional<Ty> t = glsl_type(glsl_type_name);
+  return t ? hlsl_name(*t) : std::string(glsl_type_name);
+}
+
 std::string hlsl_translate(const Selection& s, const std::string& shader_model, std::vector<pp::Diagnostic>& errors,
                            bool item_guards) {
   Translator t(s, shader_model, errors);

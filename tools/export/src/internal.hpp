@@ -147,6 +147,8 @@ std::string apply_renames(const std::string& text, const std::map<std::string, s
 std::unique_ptr<Backend> make_hlsl_backend();
 std::string hlsl_translate(const Selection& s, const std::string& shader_model, std::vector<pp::Diagnostic>& errors,
                            bool item_guards = true);
+// A GLSL type's HLSL spelling, the translator's own ("vec3" -> "float3"; a struct's name as it is).
+std::string hlsl_type_name(std::string_view glsl_type_name);
 // Options::item_guards, for every back end: the guard that opens around a piece ("" none), and a
 // piece's text in its language under it (its doc comment inside, right above the declaration).
 std::string item_guard(const Selection& s, const Piece& p);
