@@ -2,16 +2,11 @@
 #include "shadebook/harness/runner.hpp"
 
 #include <fnmatch.h>
-#include <poll.h>
-#include <signal.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
-#include <cerrno>
-#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -26,6 +21,7 @@
 #include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/json_input.hpp"
+#include "shadebook/io/process.hpp"
 
 namespace shadebook::harness {
 
@@ -512,8 +508,7 @@ namespace {
 
 struct Worker {
   Config config;
-  pid_t pid = -1;
-  int fd = -1;
+  io::Child child;
   std::string buffer;
   std::string last;  // the last progress line
   std::chrono::steady_clock::time_point started;
@@ -526,7 +521,8 @@ struct Worker {
 
 using io::write_all;
 
-[[noreturn]] void worker_main(int fd, const Config& c, const Library& lib, RunOptions o, const PreparedSet* pre) {
+// The worker's body in its child process; returns its exit status.
+int worker_main(int fd, const Config& c, const Library& lib, RunOptions o, const PreparedSet* pre) {
   if (c.driver == "vendor") ::unsetenv("GALLIUM_DRIVER");
   else ::setenv("GALLIUM_DRIVER", c.driver.c_str(), 1);
   // With several workers at once the workers fill the cores, and llvmpipe's (and lavapipe's) own
@@ -554,7 +550,7 @@ using io::write_all;
   }
   ::close(fd);
   std::fflush(nullptr);
-  ::_exit(status);
+  return status;
 }
 
 void consume(Worker& w, const RunOptions& o) {
@@ -609,29 +605,21 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   while (next < workers.size() || running > 0) {
     while (next < workers.size() && (busy < jobs || !workers[launch[next]].holds_core)) {
       Worker& w = workers[launch[next++]];
-      int fds[2];
-      if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-      pid_t pid = ::fork();
-      if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-      if (pid == 0) {
-        ::close(fds[0]);
-        worker_main(fds[1], w.config, lib, o, &pre);
-      }
-      ::close(fds[1]);
-      w.pid = pid;
-      w.fd = fds[0];
+      w.child = io::fork_child("the " + w.config.name() + " worker",
+                               [&](int fd) { return worker_main(fd, w.config, lib, o, &pre); });
+      if (!w.child.started()) throw std::runtime_error(w.child.error());
       w.started = std::chrono::steady_clock::now();
       ++running;
       if (w.holds_core) ++busy;
     }
-    std::vector<pollfd> pfds;
+    std::vector<io::Child*> open;
     std::vector<Worker*> which;
     for (auto& w : workers)
-      if (w.fd >= 0) {
-        pfds.push_back({w.fd, POLLIN, 0});
+      if (w.child.fd() >= 0) {
+        open.push_back(&w.child);
         which.push_back(&w);
       }
-    if (pfds.empty()) break;
+    if (open.empty()) break;
     // A hung driver must not hang the check: past o.timeout_s the worker is killed (SIGKILL, by
     // its own pid) and its configuration becomes an error row.
     const auto now = std::chrono::steady_clock::now();
@@ -639,25 +627,15 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
       if (!w->timed_out && now - w->started > std::chrono::seconds(o.timeout_s)) {
         w->timed_out = true;
         w->last = "timed out after " + std::to_string(o.timeout_s) + " s; last: " + w->last;
-        ::kill(w->pid, SIGKILL);
+        w->child.kill();
       }
-    int n = ::poll(pfds.data(), pfds.size(), 1000);
-    if (n < 0 && errno == EINTR) continue;
-    for (std::size_t i = 0; i < pfds.size(); ++i) {
-      if (!(pfds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+    for (std::size_t i : io::ready(open, 1000)) {
       Worker& w = *which[i];
-      char buf[65536];
-      ssize_t r = ::read(w.fd, buf, sizeof buf);
-      if (r > 0) {
-        w.buffer.append(buf, static_cast<std::size_t>(r));
+      if (w.child.read_some(w.buffer)) {
         consume(w, o);
         continue;
       }
-      if (r < 0 && errno == EINTR) continue;
-      ::close(w.fd);
-      w.fd = -1;
-      int status = 0;
-      ::waitpid(w.pid, &status, 0);
+      const io::Ended ended = w.child.wait();
       --running;
       if (w.holds_core) --busy;
       if (!w.got_results) {
@@ -667,9 +645,7 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
         e.function = "(worker)";
         e.status = Status::error;
         e.seed = o.seed;
-        std::string how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                                              : "exit status " + std::to_string(WEXITSTATUS(status));
-        e.message = "the " + w.config.name() + " worker ended (" + how + ") without results" +
+        e.message = w.child.report(ended) + " without results" +
                     (w.last.empty() ? "" : "; last: " + w.last);
         w.results.push_back(e);
       }
@@ -693,16 +669,14 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
 std::vector<Config> default_configs(std::vector<std::string>* notes) {
   // Probed in a child: enumerating EGL and Vulkan devices loads drivers (and their threads), and
   // workers fork from this process. Bit 0: a hardware EGL device; bit 1: no Vulkan lavapipe.
-  std::fflush(nullptr);
-  pid_t pid = ::fork();
-  if (pid == 0) {
+  io::Child probe = io::fork_child("the device probe", [](int) {
     int bits = has_vendor_device() ? 1 : 0;
     if (!engine_absent("vulkan").empty()) bits |= 2;
     std::fflush(nullptr);
-    ::_exit(bits);
-  }
-  int status = 0, bits = 2;
-  if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status)) bits = WEXITSTATUS(status);
+    return bits;
+  });
+  const io::Ended ended = probe.wait();
+  const int bits = ended.exited ? ended.code : 2;
   std::vector<Config> c;
   for (const auto& b : engine_backends()) {
     std::string why = b == "vulkan" ? ((bits & 2) ? "no Vulkan lavapipe device (Debian package mesa-vulkan-drivers)" : "")

@@ -1,11 +1,8 @@
 #include "bench_support.hpp"
 
+#include "shadebook/io/process.hpp"
 #include "shadebook/io/text.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,31 +12,17 @@
 #include <filesystem>
 #include <utility>
 
-extern char** environ;
-
 namespace shadebook::cli::bench {
 
 Timed run(const std::vector<std::string>& argv, const std::string& cwd) {
   Timed t;
-  std::vector<char*> av;
-  for (const auto& a : argv) av.push_back(const_cast<char*>(a.c_str()));
-  av.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, cwd.c_str());
   const auto t0 = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  int st = -1;
-  struct rusage ru {};
-  if (posix_spawnp(&pid, av[0], &fa, nullptr, av.data(), environ) == 0) ::wait4(pid, &st, 0, &ru);
+  io::Child c = io::spawn(argv.empty() ? "" : argv[0], argv, {cwd, false, false});
+  const io::Ended e = c.wait();
   t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  t.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-            static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
-  t.max_rss_kib = ru.ru_maxrss;
-  posix_spawn_file_actions_destroy(&fa);
-  t.status = st >= 0 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  t.cpu_s = e.cpu_s;
+  t.max_rss_kib = e.max_rss_kib;
+  t.status = e.exited ? e.code : -1;
   return t;
 }
 

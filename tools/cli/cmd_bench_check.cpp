@@ -28,7 +28,6 @@
 //                        the first (cold) run of each, then the median of warm runs
 #include <signal.h>
 #include <time.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -59,6 +58,7 @@
 #include "shadebook/harness/oracle.hpp"
 #include "shadebook/harness/runner.hpp"
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/process.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::cli {
@@ -704,12 +704,7 @@ json measure_engine(const harness::Config& c, const std::string& root, const Set
 // Runs measure_driver in a child process (GALLIUM_DRIVER is read once per process) and returns
 // what it sent back, or an object with "fatal".
 json in_child(const harness::Config& c, const std::string& root, const Settings& st) {
-  int fds[2];
-  if (::pipe(fds) != 0) return json{{"backend", c.backend}, {"driver", c.driver}, {"fatal", "pipe failed"}};
-  std::fflush(nullptr);
-  pid_t pid = ::fork();
-  if (pid == 0) {
-    ::close(fds[0]);
+  io::Child child = io::fork_child("the measuring process", [&](int fd) {
     ::alarm(600);  // a hung driver ends as a lost child, never a hung benchmark
     const bool engine = c.backend == "vulkan" || c.backend == "webgl";
     if (!engine) ::setenv("GALLIUM_DRIVER", c.driver.c_str(), 1);
@@ -720,27 +715,15 @@ json in_child(const harness::Config& c, const std::string& root, const Settings&
     } catch (const std::exception& e) {
       text = json{{"backend", c.backend}, {"driver", c.driver}, {"fatal", e.what()}}.dump();
     }
-    io::write_all(fds[1], text);
-    ::close(fds[1]);
-    ::_exit(0);
-  }
-  ::close(fds[1]);
-  std::string text;
-  char buf[65536];
-  ssize_t r;
-  while ((r = ::read(fds[0], buf, sizeof buf)) != 0) {
-    if (r < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    text.append(buf, static_cast<std::size_t>(r));
-  }
-  ::close(fds[0]);
-  int status = 0;
-  if (pid > 0) ::waitpid(pid, &status, 0);
+    io::write_all(fd, text);
+    return 0;
+  });
+  if (!child.started()) return json{{"backend", c.backend}, {"driver", c.driver}, {"fatal", child.error()}};
+  const std::string text = child.read_all();
+  const io::Ended ended = child.wait();
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
-    std::string how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) : "no result";
+    std::string how = ended.exited ? "no result" : ended.how();
     return json{{"backend", c.backend}, {"driver", c.driver}, {"fatal", "the measuring process ended: " + how}};
   }
   return j;

@@ -1,6 +1,7 @@
 # shadebook::io: output files written atomically (temporary beside, then rename).
 find_package(nlohmann_json CONFIG REQUIRED)
-add_library(shadebook_io STATIC src/atomic_file.cpp src/file_set.cpp src/json_input.cpp src/known_deviations.cpp src/text.cpp)
+add_library(shadebook_io STATIC src/atomic_file.cpp src/file_set.cpp src/json_input.cpp src/known_deviations.cpp src/process.cpp
+  src/text.cpp)
 add_library(shadebook::io ALIAS shadebook_io)
 shadebook_warnings(shadebook_io)
 target_include_directories(shadebook_io PUBLIC

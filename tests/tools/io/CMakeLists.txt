@@ -1,5 +1,7 @@
 # tests of tools/io: the small formats and the output writes every tool shares.
 shadebook_test(io_test SOURCES io_test.cpp LIBS shadebook::io LABELS io SANITIZED)
+# Child processes: crashes, hangs, floods and early exits, descriptors and zombies.
+shadebook_test(process_test SOURCES process_test.cpp LIBS shadebook::io LABELS io SANITIZED)
 
 # The readers of untrusted JSON (io::json_input): report merge's shards and check's --costs
 # (tools/cli/shard.cpp), a check result (harness/src/result_json.cpp), export's --proof

@@ -2,7 +2,6 @@
 // compiler message back to the user's files.
 #include <dirent.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +20,7 @@
 
 #include "internal.hpp"
 #include "shadebook/io/atomic_file.hpp"
+#include "shadebook/io/process.hpp"
 #include "shadebook/validate/validate.hpp"
 
 namespace shadebook::validate {
@@ -657,57 +657,34 @@ void execute_in_processes(Report& rep, const std::vector<Planned>& plan, const s
     for (std::size_t k : g) mine.push_back(jobs[k]);
     return mine;
   };
-  struct Child {
-    pid_t pid = -1;
-    int fd = -1;
-  };
-  std::vector<Child> children(groups.size());
-  std::fflush(nullptr);  // nothing buffered is written twice
+  std::vector<io::Child> children(groups.size());
   for (std::size_t g = 1; g < groups.size(); ++g) {
-    int fds[2];
-    if (::pipe(fds) != 0) continue;  // that group runs here, after the first
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-      ::close(fds[0]);
-      ::close(fds[1]);
-      continue;
+    std::string targets;
+    for (std::size_t k : groups[g]) {
+      const std::string& t = rep.files[jobs[k].file].checks[jobs[k].check].target;
+      if (targets.find(t) == std::string::npos) targets += (targets.empty() ? "" : " ") + t;
     }
-    if (pid == 0) {
-      ::close(fds[0]);
-      int status = 0;
-      try {
-        execute(rep, plan, subset(groups[g]), o, threads);
-        Wire w;
-        for (std::size_t k : groups[g]) wire_check(w, k, rep.files[jobs[k].file].checks[jobs[k].check]);
-        if (!io::write_all(fds[1], w.data())) status = 1;
-      } catch (...) {
-        status = 1;
-      }
-      ::_exit(status);  // no destructors or atexit handlers of the parent's
-    }
-    ::close(fds[1]);
-    children[g] = {pid, fds[0]};
+    children[g] = io::fork_child("the validator's worker process for " + targets, [&](int fd) {
+      execute(rep, plan, subset(groups[g]), o, threads);
+      Wire w;
+      for (std::size_t k : groups[g]) wire_check(w, k, rep.files[jobs[k].file].checks[jobs[k].check]);
+      return io::write_all(fd, w.data()) ? 0 : 1;
+    });
   }
   execute(rep, plan, subset(groups[0]), o, threads);
+  std::vector<io::Child*> all;  // those not started have no pipe: nothing is read from them
+  for (auto& c : children) all.push_back(&c);
+  const std::vector<std::string> sent = io::read_all(all);
   for (std::size_t g = 1; g < groups.size(); ++g) {
-    if (children[g].pid < 0) {  // could not fork: run it here
+    if (!children[g].started()) {  // could not fork: run it here
       execute(rep, plan, subset(groups[g]), o, threads);
       continue;
     }
-    std::string data;
-    char buf[1 << 16];
-    for (;;) {
-      const ssize_t r = ::read(children[g].fd, buf, sizeof buf);
-      if (r > 0) data.append(buf, static_cast<std::size_t>(r));
-      else if (r == 0 || errno != EINTR) break;
-    }
-    ::close(children[g].fd);
-    int status = 0;
-    while (::waitpid(children[g].pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    const io::Ended ended = children[g].wait();
+    const std::string& data = sent[g];
     Unwire u(data);
     std::size_t got = 0;
-    bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    bool ok = ended.ok();
     for (; ok && got < groups[g].size(); ++got) {
       std::size_t k = 0;
       Check c;
@@ -724,19 +701,13 @@ void execute_in_processes(Report& rep, const std::vector<Planned>& plan, const s
     }
     if (ok && u.done()) continue;
     // The child ended without its report (glslang crashed on some input): its checks fail, saying so.
-    std::string targets, how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                                                   : "exit status " + std::to_string(WEXITSTATUS(status));
-    for (std::size_t k : groups[g]) {
-      Check& c = rep.files[jobs[k].file].checks[jobs[k].check];
-      if (targets.find(c.target) == std::string::npos) targets += (targets.empty() ? "" : " ") + c.target;
-    }
     for (std::size_t k : groups[g]) {
       Check& c = rep.files[jobs[k].file].checks[jobs[k].check];
       c.compiled = false;
       c.reused_bodies = 0;
       c.diagnostics = {{pp::Severity::error, rep.files[jobs[k].file].path, 0, 0,
-                        "the validator's worker process for " + targets + " ended (" + how +
-                            ") before it reported; --workers threads -j 1 runs every check in one process",
+                        children[g].report(ended) +
+                            " before it reported; --workers threads -j 1 runs every check in one process",
                         {}, {}}};
     }
   }
