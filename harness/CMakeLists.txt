@@ -20,7 +20,7 @@ target_include_directories(shadebook_harness PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(shadebook_harness
   PUBLIC shadebook::preprocess shadebook::reference shadebook::io nlohmann_json::nlohmann_json
-  PRIVATE shadebook::validate shadebook::export shadebook::browser shadebook::syntax ${CMAKE_DL_LIBS})
+  PRIVATE shadebook::compile shadebook::export shadebook::browser shadebook::syntax ${CMAKE_DL_LIBS})
 # The webgl engine's page script, embedded as a string (webgl_page.hpp, generated from webgl_page.js).
 file(READ src/webgl_page.js SHADEBOOK_WEBGL_PAGE_JS)
 configure_file(src/webgl_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/webgl_page.hpp @ONLY)

@@ -13,7 +13,7 @@
 #include <utility>
 
 #include "shadebook/harness/hlsl_kernel.hpp"
-#include "shadebook/validate/validate.hpp"
+#include "shadebook/compile/compile.hpp"
 #include "staging.hpp"
 
 namespace shadebook::harness {
@@ -56,10 +56,10 @@ std::pair<int, int> gl_version(const std::string& v) {
   return {major, minor};
 }
 
-validate::Stage validator_stage(GLenum type) {
-  return type == GL_COMPUTE_SHADER ? validate::Stage::comp
-         : type == GL_VERTEX_SHADER ? validate::Stage::vert
-                                    : validate::Stage::frag;
+compile::Stage validator_stage(GLenum type) {
+  return type == GL_COMPUTE_SHADER ? compile::Stage::comp
+         : type == GL_VERTEX_SHADER ? compile::Stage::vert
+                                    : compile::Stage::frag;
 }
 
 // A batch's sizes in what the executor moves: per member its floats and chunks, and where its
@@ -261,7 +261,7 @@ GLuint Executor::shader(const KernelText& k, GLenum type, const std::string& tex
   const Gl& gl = ctx_.gl();
   if (!k.spirv) return compile_shader(gl, type, text, map, what);
   const pp::SourceMap none;
-  validate::Spirv spv = validate::spirv_for_opengl(text, map ? *map : none, validator_stage(type), what);
+  compile::Spirv spv = compile::spirv_for_opengl(text, map ? *map : none, validator_stage(type), what);
   if (!spv.ok()) {
     std::string log;
     for (const auto& d : spv.diagnostics) log += pp::format(d);
@@ -298,8 +298,8 @@ Executor::Program& Executor::program(const Batch& b, const StructTable& structs,
     const GLenum type = stage == Stage::comp ? GL_COMPUTE_SHADER : GL_FRAGMENT_SHADER;
     std::vector<GLuint> shaders;
     try {
-      validate::Spirv spv = validate::spirv_for_opengl_from_hlsl(p->text.wrapper, stage == Stage::comp ? validate::Stage::comp
-                                                                                                       : validate::Stage::frag,
+      compile::Spirv spv = compile::spirv_for_opengl_from_hlsl(p->text.wrapper, stage == Stage::comp ? compile::Stage::comp
+                                                                                                     : compile::Stage::frag,
                                                                 "<" + what + ">");
       if (!spv.ok()) {
         std::string log;

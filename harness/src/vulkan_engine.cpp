@@ -2,7 +2,7 @@
 //
 // A headless instance (no surface, no window system), the lavapipe device, and per session one
 // target (vk450) in one stage: the generator's vk450 kernels, flattened by the preprocessor and
-// compiled by glslang for the Vulkan client (validate::spirv_for_vulkan), run
+// compiled by glslang for the Vulkan client (compile::spirv_for_vulkan), run
 //   comp   storage buffers in, storage buffers out, local_size_x = 64, one invocation per sample
 //   frag   the inputs in an RGBA32F sampled image, one triangle over the viewport, the results in
 //          RGBA32F colour attachments copied to a host buffer
@@ -36,7 +36,7 @@
 #include "shadebook/harness/flatten.hpp"
 #include "shadebook/harness/gl.hpp"
 #include "shadebook/harness/hlsl_kernel.hpp"
-#include "shadebook/validate/validate.hpp"
+#include "shadebook/compile/compile.hpp"
 #include "staging.hpp"
 
 namespace shadebook::harness {
@@ -134,10 +134,10 @@ VkShaderStageFlagBits vk_stage(Stage s) {
   return s == Stage::comp ? VK_SHADER_STAGE_COMPUTE_BIT : s == Stage::vert ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
 }
 
-validate::Stage validator_stage(VkShaderStageFlagBits s) {
-  return s == VK_SHADER_STAGE_COMPUTE_BIT ? validate::Stage::comp
-         : s == VK_SHADER_STAGE_VERTEX_BIT ? validate::Stage::vert
-                                           : validate::Stage::frag;
+compile::Stage validator_stage(VkShaderStageFlagBits s) {
+  return s == VK_SHADER_STAGE_COMPUTE_BIT ? compile::Stage::comp
+         : s == VK_SHADER_STAGE_VERTEX_BIT ? compile::Stage::vert
+                                           : compile::Stage::frag;
 }
 
 // Destroys what a scope made, last first, however it ends (unless the device was abandoned).
@@ -473,7 +473,7 @@ class VulkanSession : public Session {
   Program& program(const Function& fn, const StructTable& structs, int pass);
   VkShaderModule module(const std::string& text, const pp::SourceMap& map, VkShaderStageFlagBits stage,
                         const std::string& what, Cleanup& c);
-  VkShaderModule module(const validate::Spirv& spv, const std::string& what, Cleanup& c);
+  VkShaderModule module(const compile::Spirv& spv, const std::string& what, Cleanup& c);
   // The layout a pipeline binds: an HLSL fragment kernel reads its inputs from a storage buffer
   // (binding 0) where the GLSL one samples an image.
   VkPipelineLayout layout_for_kernel() const { return hlsl_ && stage_ == Stage::frag ? hlsl_layout_ : layout_; }
@@ -601,7 +601,7 @@ VulkanSession::~VulkanSession() {
 
 VkShaderModule VulkanSession::module(const std::string& text, const pp::SourceMap& map, VkShaderStageFlagBits stage,
                                      const std::string& what, Cleanup& c) {
-  validate::Spirv spv = validate::spirv_for_vulkan(text, map, validator_stage(stage), what);
+  compile::Spirv spv = compile::spirv_for_vulkan(text, map, validator_stage(stage), what);
   if (!spv.ok()) {
     std::string log;
     for (const auto& d : spv.diagnostics) log += pp::format(d);
@@ -610,7 +610,7 @@ VkShaderModule VulkanSession::module(const std::string& text, const pp::SourceMa
   return module(spv, what, c);
 }
 
-VkShaderModule VulkanSession::module(const validate::Spirv& spv, const std::string& what, Cleanup& c) {
+VkShaderModule VulkanSession::module(const compile::Spirv& spv, const std::string& what, Cleanup& c) {
   VkShaderModuleCreateInfo mci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   mci.codeSize = spv.words.size() * sizeof(std::uint32_t);
   mci.pCode = spv.words.data();
@@ -646,7 +646,7 @@ VulkanSession::Program& VulkanSession::program(const Function& fn, const StructT
   VkShaderModule kernel = VK_NULL_HANDLE;
   if (hlsl_) {
     // glslang's HLSL front end, for Vulkan (its own client for HLSL), the SPIR-V validator after it.
-    validate::Spirv spv = validate::spirv_from_hlsl(p->text.wrapper, validator_stage(kernel_stage), "<" + what + ">");
+    compile::Spirv spv = compile::spirv_from_hlsl(p->text.wrapper, validator_stage(kernel_stage), "<" + what + ">");
     if (!spv.ok()) {
       std::string log;
       for (const auto& dg : spv.diagnostics) log += pp::format(dg);

@@ -1,17 +1,15 @@
-# shadebook::validate: GLSL files checked for every target with glslang linked in-process
-# (SPIR-V and the SPIRV-Tools validator for vk450; ANGLE in a headless browser for webgl1 and
-# webgl2), lint, and the CI report formats.
+# shadebook::validate: GLSL files checked for every target they claim, through shadebook::compile
+# (glslang in-process; SPIR-V and the SPIRV-Tools validator for vk450) and ANGLE in a headless
+# browser for webgl1 and webgl2: the planning of the checks, lint, and the CI report formats.
 find_package(Threads REQUIRED)
-find_package(glslang CONFIG REQUIRED)
-find_package(SPIRV-Tools CONFIG REQUIRED)
-add_library(shadebook_validate STATIC src/validate.cpp src/glslang_unit.cpp src/lint.cpp src/reuse.cpp src/report.cpp src/synthetic.cpp src/webgl.cpp src/hlsl_unit.cpp)
+add_library(shadebook_validate STATIC src/validate.cpp src/unit.cpp src/lint.cpp src/reuse.cpp src/report.cpp src/synthetic.cpp src/webgl.cpp)
 add_library(shadebook::validate ALIAS shadebook_validate)
 shadebook_warnings(shadebook_validate)
 target_include_directories(shadebook_validate PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(shadebook_validate PUBLIC shadebook::preprocess
-  PRIVATE shadebook::io shadebook::browser shadebook::syntax glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static)
+target_link_libraries(shadebook_validate PUBLIC shadebook::preprocess shadebook::compile
+  PRIVATE shadebook::io shadebook::browser shadebook::syntax)
 set_target_properties(shadebook_validate PROPERTIES EXPORT_NAME validate POSITION_INDEPENDENT_CODE ON)
 if(SHADEBOOK_INSTALL)
   install(TARGETS shadebook_validate EXPORT shadebookTargets)

@@ -15,6 +15,7 @@
 #include "../validate/support.hpp"
 #include "shadebook/export/export.hpp"
 #include "shadebook/harness/kernel.hpp"
+#include "shadebook/compile/compile.hpp"
 #include "shadebook/validate/validate.hpp"
 
 namespace ex = shadebook::exporter;
@@ -498,7 +499,7 @@ TEST(Export, TwoOverlappingExportsComposeForEveryTarget) {
   };
   const std::string ha = hlsl({"sb_halfway", "sb_phongShade"}), hb = hlsl({"sb_blinnPhong", "sb_blinnPhongShade"});
   EXPECT_THAT(ha, HasSubstr("#ifndef SHADEBOOK_sb_safeNormalize_vec3_vec3\n#define SHADEBOOK_sb_safeNormalize_vec3_vec3\n"));
-  sv::Spirv hs = sv::spirv_from_hlsl(ha + hb + "float4 main() : SV_Target { return float4(0, 0, 0, 0); }\n", sv::Stage::frag,
+  shadebook::compile::Spirv hs = shadebook::compile::spirv_from_hlsl(ha + hb + "float4 main() : SV_Target { return float4(0, 0, 0, 0); }\n", sv::Stage::frag,
                                      "two HLSL exports", true);
   EXPECT_TRUE(hs.diagnostics.empty()) << (hs.diagnostics.empty() ? "" : pp::format(hs.diagnostics[0]));
   EXPECT_FALSE(hs.words.empty());
@@ -812,7 +813,7 @@ std::vector<std::uint32_t> spirv_of(const std::string& path, const std::vector<s
   pp::Result r = pre.run(path);
   EXPECT_TRUE(r.ok) << path;
   *flat = r.text;
-  sv::Spirv s = sv::spirv_for_opengl(r.text, r.map, sv::Stage::frag, path);
+  shadebook::compile::Spirv s = shadebook::compile::spirv_for_opengl(r.text, r.map, sv::Stage::frag, path);
   for (const auto& d : s.diagnostics) ADD_FAILURE() << pp::format(d);
   return s.words;
 }

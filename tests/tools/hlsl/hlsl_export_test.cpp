@@ -13,7 +13,7 @@
 
 #include "shadebook/export/export.hpp"
 #include "shadebook/export/hlsl.hpp"
-#include "shadebook/validate/validate.hpp"
+#include "shadebook/compile/compile.hpp"
 
 namespace shadebook::exporter {
 namespace {
@@ -58,12 +58,12 @@ std::vector<std::string> every_public_function() {
 }
 
 // glslang's HLSL front end and the SPIR-V validator over a library's text: every function kept.
-validate::Spirv compile(const std::string& text) {
-  return validate::spirv_from_hlsl(text + "\n[numthreads(1, 1, 1)]\nvoid main() {}\n", validate::Stage::comp,
+compile::Spirv compile(const std::string& text) {
+  return compile::spirv_from_hlsl(text + "\n[numthreads(1, 1, 1)]\nvoid main() {}\n", compile::Stage::comp,
                                    "<hlsl export>", true);
 }
 
-std::string messages(const validate::Spirv& s) {
+std::string messages(const compile::Spirv& s) {
   std::string m;
   for (const auto& d : s.diagnostics) m += pp::format(d);
   return m;
@@ -75,7 +75,7 @@ TEST(HlslLibrary, CompilesAndValidatesForEveryShaderModel) {
   for (const auto& model : hlsl::shader_models()) {
     Export e = hlsl(library(), roots, model, std::nullopt, true);
     ASSERT_TRUE(e.ok) << model << ":\n" << diagnostics(e);
-    validate::Spirv s = compile(e.text);
+    compile::Spirv s = compile(e.text);
     EXPECT_TRUE(s.ok()) << "shader model " << model << ":\n" << messages(s) << "\n" << e.text;
     EXPECT_NE(e.text.find("shader model " + model), std::string::npos);
   }
@@ -216,7 +216,7 @@ TEST(HlslConstructs, EachHasItsHlslForm) {
            "float sb_precision(float x) { float y = x; return y; }",  // precision qualifiers
        })
     EXPECT_NE(t.find(want), std::string::npos) << "missing: " << want << "\n" << t;
-  validate::Spirv s = compile(t);
+  compile::Spirv s = compile(t);
   EXPECT_TRUE(s.ok()) << messages(s) << "\n" << t;
 }
 

@@ -13,7 +13,7 @@
 #include "shadebook/export/export.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
-#include "shadebook/validate/validate.hpp"
+#include "shadebook/compile/compile.hpp"
 #include "shadebook_build_info.hpp"
 
 namespace shadebook::exporter {
@@ -90,8 +90,8 @@ class Oracle {
   Flat flatten_for(const LibraryFile& file, pp::Target t, const Defines& defines);
   // The call graph of that unit for `t`.
   const UnitGraph& file_graph(const LibraryFile& file, pp::Target t, const Defines& defines);
-  // The call graph of any flattened unit (a user's shader); `stage` as validate names it.
-  UnitGraph graph_of(const Flat& flat, pp::Target t, validate::Stage stage, const std::string& name) const;
+  // The call graph of any flattened unit (a user's shader); `stage` as the compiler names it.
+  UnitGraph graph_of(const Flat& flat, pp::Target t, compile::Stage stage, const std::string& name) const;
   const std::vector<std::string>& builtins(pp::Target t);
   // Where the index was read from ("" when none was used).
   const std::string& index_path() const { return index_path_; }
@@ -134,7 +134,7 @@ class Oracle {
   pp::Preprocessor& preprocessor(std::optional<pp::Target> t, const Defines& defines);
   static std::string key_of(const Flat& flat, pp::Target t);
   // Maps glslang's functions to declarations through the unit's SourceMap.
-  void attach(const Flat& flat, const validate::CallGraph& cg, UnitGraph& g) const;
+  void attach(const Flat& flat, const compile::CallGraph& cg, UnitGraph& g) const;
 };
 
 using io::fnv1a64;  // the digests of units and exports (shadebook::io: 16 hex digits)

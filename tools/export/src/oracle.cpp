@@ -240,7 +240,7 @@ Flat Oracle::flatten_text(const std::string& text) {
   return to_flat(std::move(r), host_.diagnostics);
 }
 
-void Oracle::attach(const Flat& flat, const validate::CallGraph& cg, UnitGraph& g) const {
+void Oracle::attach(const Flat& flat, const compile::CallGraph& cg, UnitGraph& g) const {
   g.compiled = cg.compiled;
   g.diagnostics = cg.diagnostics;
   g.global_calls = cg.global_calls;
@@ -268,9 +268,9 @@ void Oracle::attach(const Flat& flat, const validate::CallGraph& cg, UnitGraph& 
   }
 }
 
-UnitGraph Oracle::graph_of(const Flat& flat, pp::Target t, validate::Stage stage, const std::string& name) const {
+UnitGraph Oracle::graph_of(const Flat& flat, pp::Target t, compile::Stage stage, const std::string& name) const {
   UnitGraph g;
-  validate::CallGraph cg = validate::call_graph(flat.text, flat.map, t, stage, name);
+  compile::CallGraph cg = compile::call_graph(flat.text, flat.map, t, stage, name);
   attach(flat, cg, g);
   return g;
 }
@@ -288,7 +288,7 @@ const UnitGraph& Oracle::file_graph(const LibraryFile& file, pp::Target t, const
   } else {
     const Flat full = flatten_for(file, t, defines);
     if (!full.ok) g.diagnostics = full.diagnostics;
-    else g = graph_of(full, t, validate::Stage::lib, file.name);
+    else g = graph_of(full, t, compile::Stage::lib, file.name);
   }
   store_.push_back(std::move(g));
   return *graphs_.emplace(key, &store_.back()).first->second;
@@ -306,7 +306,7 @@ const std::vector<std::string>& Oracle::builtins(pp::Target t) {
     auto f = fields(std::string_view(ix).substr(at + 1, nl == std::string::npos ? std::string::npos : nl - at - 1));
     for (std::size_t k = 2; k < f.size(); ++k) names.emplace_back(f[k]);
   } else {
-    names = validate::builtin_functions(t);
+    names = compile::builtin_functions(t);
   }
   return builtins_.emplace(t, std::move(names)).first->second;
 }
@@ -379,7 +379,7 @@ std::string Oracle::index_text() {
     for (pp::Target t : ts) {
       const Flat full = flatten_for(*f, t, {});
       if (!full.ok) continue;
-      UnitGraph g = graph_of(full, t, validate::Stage::lib, f->name);
+      UnitGraph g = graph_of(full, t, compile::Stage::lib, f->name);
       store_.push_back(g);  // for the closures below
       graphs_.emplace(key_of(plain, t), &store_.back());
       if (!g.compiled) continue;

@@ -483,8 +483,8 @@ class Selector {
       std::size_t dot = o_.from.find_last_of('.');
       ext = dot == std::string::npos ? "" : o_.from.substr(dot + 1);
     }
-    validate::Stage stage = validate::Stage::frag;
-    if (auto st = validate::parse_stage(ext); st && *st != validate::Stage::automatic) stage = *st;
+    compile::Stage stage = compile::Stage::frag;
+    if (auto st = compile::parse_stage(ext); st && *st != compile::Stage::automatic) stage = *st;
     EngineHost host(engine);
     pp::Options po;
     if (engine) po.include_dirs.push_back(host.chunk_root());
@@ -501,7 +501,7 @@ class Selector {
       // As the engine compiles it: its prefix, then the shader, whose #include <chunk> lines are
       // the engine's chunks (an angle include that is not one is an error, as in the engine).
       if (!engine_includes(*engine)) return false;
-      const std::string sv = stage == validate::Stage::vert ? "vert" : "frag";
+      const std::string sv = stage == compile::Stage::vert ? "vert" : "frag";
       const std::filesystem::path from(o_.from);
       r = pre.run_text(engine->prefix(sv) + "#include \"" + from.filename().string() + "\"\n", engine->prefix_name(sv),
                        from.has_parent_path() ? from.parent_path().string() : ".");

@@ -6,28 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "shadebook/compile/unit.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 #include "shadebook/validate/validate.hpp"
 
 namespace shadebook::validate {
-
-// The lines of the user's files, read on demand, to find a column for a compiler message.
-class SourceCache {
- public:
-  const std::string* line(const std::string& file, int line);
-
- private:
-  std::map<std::string, std::vector<std::string>> files_;
-};
-
-struct UnitInput {
-  std::string path;
-  Stage stage = Stage::frag;
-  bool vulkan = false;
-  bool opengl_spirv = false;  // SPIR-V for OpenGL (GL_ARB_gl_spirv) instead of a driver's GLSL check
-  bool append_main = false;  // a library file: the generated translation unit gets an empty main
-  bool spirv_all_functions = false;
-};
 
 // A flattened translation unit, before glslang sees it.
 struct Prepared {
@@ -38,35 +21,21 @@ struct Prepared {
 
 // Preprocess `in.path` with `pre` (whose host is `host`): the preprocessor's diagnostics go to
 // c.diagnostics, the canonical path of every file read to `deps`.
-void prepare_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, const UnitInput& in, Check& c,
+void prepare_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, const compile::Unit& in, Check& c,
                   std::vector<std::string>& deps, Prepared& out);
-// A compiler's info log (glslang's, ANGLE's: "ERROR: S:L: message") into c.diagnostics, mapped
-// through `map` to the user's files, with a column where the message's quoted token is found.
-void take_log(const char* log, const pp::SourceMap& map, const UnitInput& in, SourceCache& sources, Check& c);
 
 // A prepared unit compiled by ANGLE (webgl.cpp): one of a run's WebGL checks.
 struct WebUnit {
   const std::string* text = nullptr;
   const pp::SourceMap* map = nullptr;
-  UnitInput in;
+  compile::Unit in;
   WebTarget target = WebTarget::webgl1;
   Check* check = nullptr;
 };
 // Compiles every unit in one headless browser (WebGL 1 and 2 contexts with every extension it
 // offers enabled), filling each check; a browser that cannot start, crashes or hangs is an error
 // on each check it leaves undone.
-void compile_webgl(std::vector<WebUnit>& units, SourceCache& sources, int timeout_s);
-
-// Compile a prepared unit (glslang; SPIR-V and its validator for Vulkan). Fills c.compiled and
-// appends to c.diagnostics, mapped through `map`.
-// With `spirv_out`, the module (vulkan or opengl_spirv) is kept there.
-void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const UnitInput& in,
-                  Check& c, std::vector<std::uint32_t>* spirv_out = nullptr);
-
-// Parse an empty unit for each target, in this order, so that glslang builds its built-in
-// symbol tables for them now (it builds a target's tables, for every stage, the first time any
-// thread parses a unit for it, under one process-wide lock that every parse takes first).
-void build_builtin_tables(const std::vector<pp::Target>& targets);
+void compile_webgl(std::vector<WebUnit>& units, compile::SourceCache& sources, int timeout_s);
 
 struct ReduceStats {
   int reduced = 0;         // bodies replaced by prototypes
@@ -93,11 +62,5 @@ std::string reduce_included_bodies(const std::string& text, const pp::SourceMap&
 // The sources (numbers) that first appear after the first line of code of the file `own`
 // (canonical): their declarations are not visible to that file's bodies in its own unit.
 std::vector<int> sources_after_own_code(const std::string& text, const pp::SourceMap& map, const std::string& own);
-
-// Preprocess `in.path` with `pre` (whose host is `host`), compile it with glslang, and for
-// Vulkan generate SPIR-V and validate it. Fills c.compiled and c.diagnostics; `deps` gets the
-// canonical path of every file the unit read.
-void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& sources, const UnitInput& in,
-                  Check& c, std::vector<std::string>& deps);
 
 }  // namespace shadebook::validate

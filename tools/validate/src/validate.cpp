@@ -25,27 +25,6 @@
 
 namespace shadebook::validate {
 
-std::string_view stage_name(Stage s) {
-  switch (s) {
-    case Stage::automatic: return "auto";
-    case Stage::vert: return "vert";
-    case Stage::frag: return "frag";
-    case Stage::comp: return "comp";
-    case Stage::geom: return "geom";
-    case Stage::tesc: return "tesc";
-    case Stage::tese: return "tese";
-    case Stage::lib: return "lib";
-  }
-  return "?";
-}
-
-std::optional<Stage> parse_stage(std::string_view s) {
-  for (Stage st : {Stage::automatic, Stage::vert, Stage::frag, Stage::comp, Stage::geom, Stage::tesc, Stage::tese,
-                   Stage::lib})
-    if (stage_name(st) == s) return st;
-  return std::nullopt;
-}
-
 namespace {
 
 constexpr std::string_view kExtensions[] = {".glsl", ".vert", ".frag", ".comp", ".geom", ".tesc", ".tese"};
@@ -239,7 +218,7 @@ struct Worker {
   const Options& options;
   pp::FileSystemHost host;
   std::map<int, std::unique_ptr<pp::Preprocessor>> pre;  // key: target index, -1 for none
-  SourceCache sources;
+  compile::SourceCache sources;
 
   pp::Preprocessor& preprocessor(std::optional<pp::Target> t) {
     int key = t ? static_cast<int>(*t) : -1;
@@ -290,7 +269,7 @@ void execute(Report& rep, const std::vector<Planned>& plan, const std::vector<Jo
     };
     std::stable_sort(needed.begin(), needed.end(), [&](pp::Target a, pp::Target b) { return cost(a) > cost(b); });
     if (!needed.empty())
-      tables = std::async(std::launch::async, [needed = std::move(needed)] { build_builtin_tables(needed); }).share();
+      tables = std::async(std::launch::async, [needed = std::move(needed)] { compile::build_builtin_tables(needed); }).share();
   }
   auto parallel = [&](const std::vector<std::size_t>& list, auto&& fn) {
     std::atomic<std::size_t> next{0};
@@ -312,7 +291,7 @@ void execute(Report& rep, const std::vector<Planned>& plan, const std::vector<Jo
   };
   auto unit_input = [&](const Job& j) {
     const FileReport& fr = rep.files[j.file];
-    UnitInput in;
+    compile::Unit in;
     in.path = fr.path;
     in.stage = fr.stage;
     in.vulkan = j.target == pp::Target::vk450;
@@ -332,7 +311,7 @@ void execute(Report& rep, const std::vector<Planned>& plan, const std::vector<Jo
   parallel(all, [&](Worker& w, std::size_t k) {
     const Job& j = jobs[k];
     auto t0 = std::chrono::steady_clock::now();
-    const UnitInput in = unit_input(j);
+    const compile::Unit in = unit_input(j);
     prepare_unit(w.host, w.preprocessor(j.target), in, rep.files[j.file].checks[j.check], deps[k], prepared[k]);
     if (o.reuse_included_bodies && in.append_main && prepared[k].ok)
       for (int si : sources_after_own_code(prepared[k].text, prepared[k].map, plan[j.file].canonical))
@@ -354,7 +333,7 @@ void execute(Report& rep, const std::vector<Planned>& plan, const std::vector<Jo
   std::vector<char> eligible(jobs.size(), 0);
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const Job& j = jobs[k];
-    const UnitInput in = unit_input(j);
+    const compile::Unit in = unit_input(j);
     if (!o.reuse_included_bodies || !in.append_main || !j.target || j.web || !prepared[k].ok) continue;
     if (in.vulkan && o.spirv_all_functions) continue;  // every function goes into the SPIR-V: keep them whole
     eligible[k] = 1;
@@ -411,7 +390,7 @@ void execute(Report& rep, const std::vector<Planned>& plan, const std::vector<Jo
       Check& c = rep.files[j.file].checks[j.check];
       Prepared& p = prepared[k];
       auto t0 = std::chrono::steady_clock::now();
-      const UnitInput in = unit_input(j);
+      const compile::Unit in = unit_input(j);
       if (!p.ok) {
         c.compiled = false;
       } else {
@@ -453,7 +432,7 @@ void execute(Report& rep, const std::vector<Planned>& plan, const std::vector<Jo
             c.reused_bodies = st.reduced;
           }
         }
-        compile_text(use_reduced ? reduced : p.text, p.map, w.sources, in, c);
+        c.compiled = compile::compile_text(use_reduced ? reduced : p.text, p.map, w.sources, in, c.diagnostics);
       }
       p = Prepared{};  // free the text
       c.seconds = seconds[k] + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -478,7 +457,7 @@ void execute(Report& rep, const std::vector<Planned>& plan, const std::vector<Jo
       units.push_back({&prepared[k].text, &prepared[k].map, unit_input(j), *j.web, &c});
     }
     if (!units.empty()) {
-      SourceCache sources;
+      compile::SourceCache sources;
       compile_webgl(units, sources, o.webgl_timeout_s);
     }
     for (std::size_t k = 0; k < jobs.size(); ++k)
@@ -738,7 +717,7 @@ std::vector<std::string> collect(const std::vector<std::string>& paths, std::vec
 }
 
 Report run(const std::vector<std::string>& files, const Options& o) {
-  initialize();
+  compile::initialize();
   Report rep;
   rep.files.resize(files.size());
   std::vector<Planned> plan(files.size());

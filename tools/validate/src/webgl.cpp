@@ -61,7 +61,7 @@ void fail(Check& c, const std::string& path, const std::string& message) {
 
 }  // namespace
 
-void compile_webgl(std::vector<WebUnit>& units, SourceCache& sources, int timeout_s) {
+void compile_webgl(std::vector<WebUnit>& units, compile::SourceCache& sources, int timeout_s) {
   std::vector<WebUnit*> todo;
   for (auto& u : units) {
     const Stage s = u.in.stage;
@@ -116,7 +116,7 @@ void compile_webgl(std::vector<WebUnit>& units, SourceCache& sources, int timeou
       }
       const json& r = results[i - next];
       const std::string log = r.value("log", "");
-      take_log(log.c_str(), *u.map, u.in, sources, *u.check);
+      compile::take_log(log.c_str(), *u.map, u.in, sources, u.check->diagnostics);
       u.check->compiled = r.value("ok", false);
       if (!u.check->compiled && u.check->diagnostics.empty())
         fail(*u.check, u.in.path, "ANGLE rejected it for " + std::string(web_target_name(u.target)) + " (no log)");

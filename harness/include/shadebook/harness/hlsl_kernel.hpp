@@ -5,7 +5,7 @@
 // sample's input chunks from a structured buffer, builds the arguments, calls the function and
 // writes the output chunks (SV_Target0..3 in the fragment stage, a structured buffer in the
 // compute stage). glslang's HLSL front end compiles it to SPIR-V (for Vulkan, its only client for
-// HLSL); validate::spirv_for_opengl_from_hlsl makes that module what GL_ARB_gl_spirv accepts, and
+// HLSL); compile::spirv_for_opengl_from_hlsl makes that module what GL_ARB_gl_spirv accepts, and
 // the executor runs it on llvmpipe in a GL 4.5 context beside a GLSL vertex shader (SPIR-V too: a
 // program is SPIR-V throughout or not at all).
 //

@@ -13,10 +13,31 @@
 #include <mutex>
 #include <spirv-tools/libspirv.hpp>
 
-#include "internal.hpp"
+#include "shadebook/compile/unit.hpp"
 #include "shadebook/syntax/syntax.hpp"
 
-namespace shadebook::validate {
+namespace shadebook::compile {
+
+std::string_view stage_name(Stage s) {
+  switch (s) {
+    case Stage::automatic: return "auto";
+    case Stage::vert: return "vert";
+    case Stage::frag: return "frag";
+    case Stage::comp: return "comp";
+    case Stage::geom: return "geom";
+    case Stage::tesc: return "tesc";
+    case Stage::tese: return "tese";
+    case Stage::lib: return "lib";
+  }
+  return "?";
+}
+
+std::optional<Stage> parse_stage(std::string_view s) {
+  for (Stage st : {Stage::automatic, Stage::vert, Stage::frag, Stage::comp, Stage::geom, Stage::tesc, Stage::tese,
+                   Stage::lib})
+    if (stage_name(st) == s) return st;
+  return std::nullopt;
+}
 
 void initialize() {
   static std::once_flag once;
@@ -47,18 +68,16 @@ const std::string* SourceCache::line(const std::string& file, int line) {
   return &it->second[static_cast<std::size_t>(line - 1)];
 }
 
-namespace {
-
-constexpr const char* kWrapper = "<shadebook validate>";  // the generated translation unit's name
-
 // The wrapper is not a file the user wrote: drop it from include chains.
 void unwrap(pp::Diagnostic& d, const std::string& path) {
-  if (d.file == kWrapper || d.file == "<output>" || d.file.empty()) {
+  if (d.file == wrapper_name || d.file == "<output>" || d.file.empty()) {
     d.file = path;
     d.line = 0;
   }
-  while (!d.chain.empty() && d.chain.back().file == kWrapper) d.chain.pop_back();
+  while (!d.chain.empty() && d.chain.back().file == wrapper_name) d.chain.pop_back();
 }
+
+namespace {
 
 EShLanguage language(Stage s) {
   switch (s) {
@@ -93,7 +112,8 @@ int column_of(const std::string& message, const std::string* line) {
 
 }  // namespace
 
-void take_log(const char* log, const pp::SourceMap& map, const UnitInput& in, SourceCache& sources, Check& c) {
+void take_log(const char* log, const pp::SourceMap& map, const Unit& in, SourceCache& sources,
+              std::vector<pp::Diagnostic>& out) {
   std::string_view s = log != nullptr ? log : "";
   std::size_t i = 0;
   while (i < s.size()) {
@@ -105,9 +125,9 @@ void take_log(const char* log, const pp::SourceMap& map, const UnitInput& in, So
       unwrap(*d, in.path);  // a line the validator or preprocessor generated: the file as a whole
       // glslang stops at the first error; what it says about the rest is noise
       if (d->message.find("compilation terminated") != std::string::npos) continue;
-      if (d->message.find("missing #endif") != std::string::npos && !c.diagnostics.empty()) continue;
+      if (d->message.find("missing #endif") != std::string::npos && !out.empty()) continue;
       if (d->column == 0) d->column = column_of(d->message, sources.line(d->file, d->line));
-      c.diagnostics.push_back(std::move(*d));
+      out.push_back(std::move(*d));
       continue;
     }
     // Messages without a location ("ERROR: Linking fragment stage: Missing entry point ...").
@@ -118,53 +138,17 @@ void take_log(const char* log, const pp::SourceMap& map, const UnitInput& in, So
       if (msg.find("compilation errors") != std::string::npos || msg.find("compilation terminated") != std::string::npos)
         break;
       while (!msg.empty() && (msg.back() == '\r' || msg.back() == ' ')) msg.pop_back();
-      c.diagnostics.push_back({sev, in.path, 0, 0, msg, {}, {}});
+      out.push_back({sev, in.path, 0, 0, msg, {}, {}});
       break;
     }
   }
-}
-
-void prepare_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, const UnitInput& in, Check& c,
-                  std::vector<std::string>& deps, Prepared& out) {
-  host.diagnostics.clear();
-  pp::Result r;
-  if (in.append_main) {
-    // A library file: a generated translation unit includes it, so the preprocessor's --target
-    // handling decides the #version and precision, as it does for users.
-    std::size_t slash = in.path.find_last_of('/');
-    std::string dir = slash == std::string::npos ? "." : in.path.substr(0, slash + 1);
-    std::string base = slash == std::string::npos ? in.path : in.path.substr(slash + 1);
-    r = pre.run_text("#include \"" + base + "\"\nvoid main() {}\n", kWrapper, dir);
-  } else {
-    r = pre.run(in.path);
-  }
-  for (auto& d : host.diagnostics) {
-    unwrap(d, in.path);
-    c.diagnostics.push_back(std::move(d));
-  }
-  host.diagnostics.clear();
-  for (std::size_t s = 1; s < r.map.sources.size(); ++s) deps.push_back(r.map.sources[s].canonical);
-  out.ok = r.ok;
-  out.text = std::move(r.text);
-  out.map = std::move(r.map);
-}
-
-void compile_unit(pp::FileSystemHost& host, pp::Preprocessor& pre, SourceCache& sources, const UnitInput& in,
-                  Check& c, std::vector<std::string>& deps) {
-  Prepared p;
-  prepare_unit(host, pre, in, c, deps, p);
-  if (!p.ok) {
-    c.compiled = false;
-    return;
-  }
-  compile_text(p.text, p.map, sources, in, c);
 }
 
 namespace {
 
 // The messages and environment of a unit's parse; build_builtin_tables parses with the same, so glslang
 // keys its built-in tables identically (version, profile, SPIR-V/Vulkan version, source).
-EShMessages set_up(glslang::TShader& shader, const UnitInput& in) {
+EShMessages set_up(glslang::TShader& shader, const Unit& in) {
   const EShLanguage lang = language(in.stage);
   EShMessages messages = EShMsgDefault;
   if (in.vulkan) messages = static_cast<EShMessages>(messages | EShMsgSpvRules | EShMsgVulkanRules);
@@ -197,9 +181,9 @@ void build_builtin_tables(const std::vector<pp::Target>& targets) {
     po.lines = pp::LineMode::numeric;
     po.source_table = false;
     pp::Preprocessor pre(host, po);
-    const pp::Result r = pre.run_text("void main() {}\n", kWrapper, ".");
+    const pp::Result r = pre.run_text("void main() {}\n", std::string(wrapper_name), ".");
     if (!r.ok) continue;  // the real units report whatever is wrong
-    UnitInput in;
+    Unit in;
     in.stage = Stage::lib;
     in.vulkan = t == pp::Target::vk450;
     glslang::TShader shader(language(in.stage));
@@ -210,8 +194,8 @@ void build_builtin_tables(const std::vector<pp::Target>& targets) {
   }
 }
 
-void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const UnitInput& in,
-                  Check& c, std::vector<std::uint32_t>* spirv_out) {
+bool compile_text(const std::string& text, const pp::SourceMap& map, SourceCache& sources, const Unit& in,
+                  std::vector<pp::Diagnostic>& diagnostics, std::vector<std::uint32_t>* spirv_out) {
   const EShLanguage lang = language(in.stage);
   const bool to_spirv = in.vulkan || in.opengl_spirv;
   glslang::TShader shader(lang);
@@ -219,19 +203,13 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
   shader.setStrings(strings, 1);
   const EShMessages messages = set_up(shader, in);
   bool ok = shader.parse(GetDefaultResources(), 110, false, messages);
-  take_log(shader.getInfoLog(), map, in, sources, c);
-  if (!ok) {
-    c.compiled = false;
-    return;
-  }
+  take_log(shader.getInfoLog(), map, in, sources, diagnostics);
+  if (!ok) return false;
   glslang::TProgram program;
   program.addShader(&shader);
   ok = program.link(messages);
-  take_log(program.getInfoLog(), map, in, sources, c);
-  if (!ok) {
-    c.compiled = false;
-    return;
-  }
+  take_log(program.getInfoLog(), map, in, sources, diagnostics);
+  if (!ok) return false;
   if (to_spirv) {
     std::vector<unsigned int> spirv;
     spv::SpvBuildLogger logger;
@@ -240,7 +218,7 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
     opts.validate = false;
     glslang::GlslangToSpv(*program.getIntermediate(lang), spirv, &logger, &opts);
     if (std::string m = logger.getAllMessages(); !m.empty())
-      c.diagnostics.push_back({pp::Severity::warning, in.path, 0, 0, "SPIR-V generation: " + m, {}, {}});
+      diagnostics.push_back({pp::Severity::warning, in.path, 0, 0, "SPIR-V generation: " + m, {}, {}});
     spvtools::SpirvTools tools(in.vulkan ? SPV_ENV_VULKAN_1_0 : SPV_ENV_OPENGL_4_5);
     std::vector<std::string> problems;
     tools.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* msg) {
@@ -248,32 +226,28 @@ void compile_text(const std::string& text, const pp::SourceMap& map, SourceCache
     });
     if (!tools.Validate(spirv.data(), spirv.size())) {
       for (auto& p : problems)
-        c.diagnostics.push_back({pp::Severity::error, in.path, 0, 0, "SPIR-V validator: " + p, {}, {}});
+        diagnostics.push_back({pp::Severity::error, in.path, 0, 0, "SPIR-V validator: " + p, {}, {}});
       if (problems.empty())
-        c.diagnostics.push_back({pp::Severity::error, in.path, 0, 0, "SPIR-V validator rejected the module", {}, {}});
-      c.compiled = false;
-      return;
+        diagnostics.push_back({pp::Severity::error, in.path, 0, 0, "SPIR-V validator rejected the module", {}, {}});
+      return false;
     }
     if (spirv_out) spirv_out->assign(spirv.begin(), spirv.end());
   }
-  c.compiled = true;
+  return true;
 }
 
 namespace {
 
 Spirv spirv_for(const std::string& text, const pp::SourceMap& map, Stage stage, const std::string& name, bool vulkan) {
   initialize();
-  UnitInput in;
+  Unit in;
   in.path = name;
   in.stage = stage;
   in.vulkan = vulkan;
   in.opengl_spirv = !vulkan;
   SourceCache sources;
-  Check c;
   Spirv out;
-  compile_text(text, map, sources, in, c, &out.words);
-  if (!c.compiled) out.words.clear();
-  out.diagnostics = std::move(c.diagnostics);
+  if (!compile_text(text, map, sources, in, out.diagnostics, &out.words)) out.words.clear();
   return out;
 }
 
@@ -329,7 +303,7 @@ CallGraph call_graph(const std::string& text, const pp::SourceMap& map, pp::Targ
                      const std::string& name) {
   initialize();
   CallGraph g;
-  UnitInput in;
+  Unit in;
   in.path = name;
   in.stage = stage;
   in.vulkan = target == pp::Target::vk450;
@@ -339,9 +313,7 @@ CallGraph call_graph(const std::string& text, const pp::SourceMap& map, pp::Targ
   const EShMessages messages = set_up(shader, in);
   const bool ok = shader.parse(GetDefaultResources(), 110, false, messages);
   SourceCache sources;
-  Check c;
-  take_log(shader.getInfoLog(), map, in, sources, c);
-  g.diagnostics = std::move(c.diagnostics);
+  take_log(shader.getInfoLog(), map, in, sources, g.diagnostics);
   g.compiled = ok;
   if (!ok || shader.getIntermediate() == nullptr || shader.getIntermediate()->getTreeRoot() == nullptr) return g;
   CallReader reader(g);
@@ -397,28 +369,4 @@ std::vector<std::string> builtin_functions(pp::Target target) {
   return out;
 }
 
-Check check_text(const std::string& text, pp::Target target, const std::string& name) {
-  initialize();
-  pp::MemoryHost host;  // the text includes nothing
-  pp::Options po;
-  po.target = target;
-  po.lines = pp::LineMode::none;
-  pp::Preprocessor pre(host, po);
-  Check c;
-  c.target = std::string(pp::target_name(target));
-  const pp::Result r = pre.run_text(text + "\nvoid main() {}\n", name, "/");
-  for (const auto& d : host.diagnostics) c.diagnostics.push_back(d);
-  if (!r.ok) return c;
-  UnitInput in;
-  in.path = name;
-  in.stage = Stage::lib;
-  in.vulkan = target == pp::Target::vk450;
-  SourceCache sources;
-  compile_text(r.text, r.map, sources, in, c);
-  c.passed = c.compiled;
-  for (const auto& d : c.diagnostics)
-    if (d.severity == pp::Severity::error) c.passed = false;
-  return c;
-}
-
-}  // namespace shadebook::validate
+}  // namespace shadebook::compile

@@ -1,15 +1,15 @@
 // HLSL through glslang's HLSL front end (shadebook export --lang hlsl and the check's HLSL cells):
 // SPIR-V as glslang writes it for Vulkan, checked by the SPIR-V validator, and the same module
-// made acceptable to OpenGL's GL_ARB_gl_spirv. The call order is the validator's (ShaderLang.h).
+// made acceptable to OpenGL's GL_ARB_gl_spirv. The call order is glslang_unit.cpp's (ShaderLang.h).
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
 #include <spirv-tools/libspirv.hpp>
 
-#include "internal.hpp"
+#include "shadebook/compile/compile.hpp"
 
-namespace shadebook::validate {
+namespace shadebook::compile {
 namespace {
 
 EShLanguage hlsl_language(Stage s) {
@@ -141,4 +141,4 @@ Spirv spirv_for_opengl_from_hlsl(const std::string& text, Stage stage, const std
   return s;
 }
 
-}  // namespace shadebook::validate
+}  // namespace shadebook::compile
