@@ -8,12 +8,12 @@ add_executable(shadebook main.cpp cli_support.cpp
   cmd_docs.cpp
   cmd_completion.cpp
   cmd_report.cpp shard.cpp check_shard.cpp validate_shard.cpp
-  cmd_bench.cpp cmd_bench_export.cpp cmd_bench_include.cpp cmd_bench_validate.cpp cmd_bench_check.cpp bench_support.cpp)
+  cmd_bench.cpp cmd_bench_export.cpp cmd_bench_include.cpp cmd_bench_validate.cpp cmd_bench_check.cpp)
 shadebook_warnings(shadebook)
 # Every command's arguments are parsed by CLI11 (header-only) through cli_support.hpp.
 find_package(CLI11 CONFIG REQUIRED)
 target_link_libraries(shadebook PRIVATE CLI11::CLI11 shadebook::validate shadebook::harness shadebook::render shadebook::docs shadebook::preprocess
-  shadebook::export shadebook::io)
+  shadebook::export shadebook::bench shadebook::io)
 # Start-up (shadebook bench include): a build system runs `shadebook include` once per file, so
 # the program is linked as a position-dependent executable where the toolchain can (-no-pie): a
 # position-independent one of this size has about 25,000 relative relocations, and the pages they
@@ -28,7 +28,7 @@ set_target_properties(shadebook PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 if(NOT SHADEBOOK_SANITIZE)
   target_link_options(shadebook PRIVATE -static-libstdc++ -static-libgcc)
 endif()
-# The floor the benchmarks measure that start-up against (bench_support.cpp finds it beside the
+# The floor the benchmarks measure that start-up against (shadebook::bench's support.cpp finds it beside the
 # program): a minimal C++ program with the same compiler, linked as a default C++ program is (the
 # shared C++ runtime), as issue 15 defines it. Not installed.
 add_executable(shadebook-startup-floor startup_floor.cpp)

@@ -1,11 +1,11 @@
-// tools/cli/bench_support.hpp: what the benchmarks share: running a program timed (wall, CPU and
+// shadebook/bench/support.hpp: what the benchmarks share: running a program timed (wall, CPU and
 // peak memory), medians, number formatting, and the machine's load.
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace shadebook::cli::bench {
+namespace shadebook::bench {
 
 struct Timed {
   double wall_s = 0;
@@ -54,4 +54,4 @@ std::string startup_json(const Startup& s);
 // The minimal C++ program (shadebook-startup-floor beside this program), or "" when absent.
 std::string cxx_floor();
 
-}  // namespace shadebook::cli::bench
+}  // namespace shadebook::bench

@@ -1,4 +1,4 @@
-#include "bench_support.hpp"
+#include "shadebook/bench/support.hpp"
 
 #include "shadebook/io/process.hpp"
 #include "shadebook/io/text.hpp"
@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <utility>
 
-namespace shadebook::cli::bench {
+namespace shadebook::bench {
 
 Timed run(const std::vector<std::string>& argv, const std::string& cwd) {
   Timed t;
@@ -127,4 +127,4 @@ std::string startup_json(const Startup& s) {
   return out + "]}";
 }
 
-}  // namespace shadebook::cli::bench
+}  // namespace shadebook::bench
