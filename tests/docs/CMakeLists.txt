@@ -9,6 +9,10 @@ add_test(NAME docs.portability_matrix
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.portability_matrix PROPERTIES LABELS docs)
 
+# docs/architecture.md's table of libraries is the CMake graph: every library target, its links.
+add_test(NAME docs.architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.architecture PROPERTIES LABELS docs)
+
 # README.md's "Copying into an engine" examples, run as written (issue 12).
 shadebook_test(readme_export_test SOURCES readme_export_test.cpp LIBS shadebook::validate shadebook::syntax LABELS docs)
 add_dependencies(readme_export_test shadebook shadebook_export_index)

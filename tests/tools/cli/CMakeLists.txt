@@ -55,6 +55,13 @@ target_compile_definitions(cli_conventions_test PRIVATE SHADEBOOK_EXE="$<TARGET_
 add_test(NAME cli.bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:shadebook>)
 set_tests_properties(cli.bash_completion PROPERTIES LABELS cli)
 
+# The byte-identical proof of a refactoring (tools/dev/compare-outputs, docs/contributing.md): the
+# script catches a changed output; with SHADEBOOK_COMPARE_OLD naming an earlier build's program,
+# every output of this one is compared with its (minutes: check, docs and render run twice).
+add_test(NAME cli.compare_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_outputs_test.sh
+  $<TARGET_FILE:shadebook> ${PROJECT_SOURCE_DIR}/tools/dev/compare-outputs)
+set_tests_properties(cli.compare_outputs PROPERTIES LABELS cli TIMEOUT 1800)
+
 # Sharding (tools/cli/shard.cpp, check_shard.cpp, validate_shard.cpp) and report merge: the shares
 # (unit tests of shard.cpp), three shards merged against the unsharded run for validate (every
 # format) and a small check, and every bad input. The check's cases make GL contexts: label gl.
