@@ -347,32 +347,23 @@ Weights weights_of(const Contract& c, std::vector<std::string>& notes) {
   Weights w;
   for (const auto& op : c.ops) {
     const double k = op.count;
-    const std::string& n = op.name;
-    auto lin = [&](double x) { w.fixed += k * x; w.lin += k * x; };
-    if (n == "add" || n == "sub" || n == "mul") lin(1);
-    else if (n == "div") lin(5);
-    else if (n == "inversesqrt") lin(4);
-    else if (n == "sqrt") lin(9);
-    else if (n == "dot") lin(5);
-    else if (n == "cross") lin(3);
-    else if (n == "length") lin(14);
-    else if (n == "normalize") lin(10);
-    else if (n == "reflect") lin(8);
-    else if (n == "mix") lin(3);
-    else if (n == "smoothstep") lin(11);
-    else if (n == "clamp" || n == "max" || n == "min" || n == "abs" || n == "sign" || n == "floor" ||
-             n == "fract" || n == "step") {
-    } else if (n == "sin" || n == "cos" || n == "tan") {
-      w.trig += op.count;
-      if (n == "tan") w.fixed += k * 5;
-    } else if (n == "asin" || n == "acos" || n == "atan") w.fixed += k * 8192;
-    else if (n == "log" || n == "log2") {
-      w.fixed += k * 6;
-      w.logs += op.count;
-    } else if (n == "exp" || n == "exp2" || n == "pow") {
-      w.var.push_back({n, op.arg, op.count});
-      if (n == "pow" && !op.arg.empty()) w.exponent_leaves.push_back(op.arg);
-    } else notes.push_back("unknown op '" + n + "': counted as one rounding");
+    const std::optional<library::OpCost> cost = library::op_cost(op.name);
+    if (!cost) {
+      notes.push_back("unknown op '" + op.name + "': counted as one rounding");
+      continue;
+    }
+    const double x = cost->roundings;
+    switch (cost->kind) {
+      case library::OpCost::Kind::rounded: w.fixed += k * x; w.lin += k * x; break;
+      case library::OpCost::Kind::exact: break;
+      case library::OpCost::Kind::trig: w.trig += op.count; w.fixed += k * x; break;
+      case library::OpCost::Kind::fixed: w.fixed += k * x; break;
+      case library::OpCost::Kind::log: w.fixed += k * x; w.logs += op.count; break;
+      case library::OpCost::Kind::exponent:
+        w.var.push_back({op.name, op.arg, op.count});
+        if (op.name == "pow" && !op.arg.empty()) w.exponent_leaves.push_back(op.arg);
+        break;
+    }
   }
   if (c.ops.empty()) {
     notes.push_back("no ops line: budget of 4 roundings");

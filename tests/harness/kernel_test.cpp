@@ -17,6 +17,8 @@ const char* const kFile = R"(/* shadebook/x/y.glsl: test.
  * edges:    sb_attenuation: d = 0; kl = kc; kq = -kl
  * ops:      sb_attenuation: add 2, mul 2, div 1, max 1
  * ops:      sb_shade: dot 1, pow(8) 1, pow(light.power) 2
+ * ops:      sb_lerp: mix 1
+ * ops:      sb_split:
  * offdomain: sb_attenuation: all-zero coefficients give 1/SB_EPSILON
  * summary:  sb_attenuation: distance attenuation (3.1.1)
  * targets:  sb_shade: gl330 */
@@ -42,7 +44,7 @@ TEST(Kernel, ReadsSignaturesOverloadsAndStructs) {
   EXPECT_TRUE(f.errors.empty()) << f.errors.front();
   ASSERT_EQ(f.functions.size(), 5u);  // the private sb_x_helper is not public
   EXPECT_EQ(f.functions[0].sig.key(), "sb_attenuation(float,float,float,float)");
-  EXPECT_EQ(f.functions[0].sig.line, 14);
+  EXPECT_EQ(f.functions[0].sig.line, 16);
   EXPECT_EQ(f.functions[1].sig.key(), "sb_lerp(vec3,vec3,float)");
   EXPECT_EQ(f.functions[2].sig.key(), "sb_lerp(vec2,vec2,float)");
   EXPECT_EQ(f.functions[3].sig.display(), "void sb_split(mat3 m, out vec3 x, inout float y)");
@@ -89,11 +91,13 @@ TEST(Kernel, BadContractLinesAreErrorsWithTheirLine) {
       "/* targets: gl330 gl999\n * domain: sb_f: x [3, 1]\n * edges: sb_f: x 0\n * ops: sb_g: add 1 */\n"
       "float sb_f(float x) { return x; }\n",
       "a.glsl");
-  ASSERT_EQ(f.errors.size(), 4u);
-  EXPECT_EQ(f.errors[0], "a.glsl:1: error: unknown target 'gl999'");
+  ASSERT_EQ(f.errors.size(), 5u);
+  EXPECT_EQ(f.errors[0], "a.glsl:1: error: unknown target 'gl999'; the targets are gl110 gl120 gl330 gl450 es100 es300 vk450");
   EXPECT_NE(f.errors[1].find("a.glsl:2: error: domain entry 'x [3, 1]'"), std::string::npos) << f.errors[1];
   EXPECT_NE(f.errors[2].find("a.glsl:3: error: edge 'x 0'"), std::string::npos) << f.errors[2];
-  EXPECT_NE(f.errors[3].find("'sb_g', which the file does not define"), std::string::npos) << f.errors[3];
+  EXPECT_NE(f.errors[3].find("a.glsl:5: error: sb_f has no ops line"), std::string::npos) << f.errors[3];
+  EXPECT_NE(f.errors[4].find("a.glsl:4: error: contract for 'sb_g', which the file does not define"), std::string::npos)
+      << f.errors[4];
 }
 
 TEST(Kernel, SpecsParse) {

@@ -1,6 +1,7 @@
 # tests of tools/
 add_subdirectory(syntax)
 add_subdirectory(preprocess)
+add_subdirectory(library)
 add_subdirectory(cli)
 add_subdirectory(entry)
 add_subdirectory(validate)

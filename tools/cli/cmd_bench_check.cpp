@@ -117,6 +117,17 @@ constexpr const char* kNotes = R"(/* shadebook_bench/notes.glsl: the notes' ligh
  * domain:   sb_benchNotesHalfway: L unit; V unit
  * domain:   sb_benchNotesBlinnPhong: N unit; L unit; V unit; shininess [0, 128]
  * domain:   sb_benchNotesBlinnPhongGivenH: N unit; L unit; H unit; shininess [0, 128]
+ * ops:      sb_benchNotesAttenuation: add 2, mul 3, div 1
+ * ops:      sb_benchNotesSpotFactor: dot 1, max 1, pow(exponent) 1
+ * ops:      sb_benchNotesLambert: dot 1, max 1
+ * ops:      sb_benchNotesLightVector: sub 6, length 1, div 3
+ * ops:      sb_benchNotesLightDistance: sub 3, length 1
+ * ops:      sb_benchNotesViewVector: length 1, div 3
+ * ops:      sb_benchNotesReflectedLight: dot 1, mul 6, sub 3
+ * ops:      sb_benchNotesPhong: dot 3, mul 6, sub 3, max 1, pow(shininess) 1
+ * ops:      sb_benchNotesHalfway: add 6, length 1, div 3
+ * ops:      sb_benchNotesBlinnPhong: add 6, length 1, div 3, dot 2, max 1, pow(shininess) 1
+ * ops:      sb_benchNotesBlinnPhongGivenH: dot 2, max 1, pow(shininess) 1
  */
 #ifndef SB_BENCH_NOTES_GLSL
 #define SB_BENCH_NOTES_GLSL

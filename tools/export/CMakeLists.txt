@@ -22,7 +22,7 @@ target_include_directories(shadebook_export PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(shadebook_export PUBLIC shadebook::preprocess shadebook::syntax
-  PRIVATE shadebook::validate shadebook::io nlohmann_json::nlohmann_json glslang::glslang)
+  PRIVATE shadebook::library shadebook::validate shadebook::io nlohmann_json::nlohmann_json glslang::glslang)
 set_target_properties(shadebook_export PROPERTIES EXPORT_NAME export POSITION_INDEPENDENT_CODE ON)
 # Not installed as a library (the program and shadebook_export() in CMake are the installed
 # interface); its users in the tree are the program, the tests and shadebook docs.

@@ -385,7 +385,11 @@ TEST_F(CheckShards, TheCostTableDecidesTheShares) {
 
 TEST_F(CheckShards, MergingCheckAndValidateShardsIsAnError) {
   s.write("glsl/shadebook/x.glsl", std::string(sbtest::kCleanLib));
-  s.write("glsl/shadebook/y.glsl", std::string(sbtest::kCleanLib));
+  // The same functions under other names: an overload lives in one file of a library.
+  std::string tidy = sbtest::kCleanLib;
+  for (std::size_t p; (p = tidy.find("sb_clean")) != std::string::npos;) tidy.replace(p, 8, "sb_tidy");
+  for (std::size_t p; (p = tidy.find("CLEAN")) != std::string::npos;) tidy.replace(p, 5, "TIDY");
+  s.write("glsl/shadebook/y.glsl", tidy);
   ASSERT_EQ(run("validate --format json --shard 1/2 -o v1.json glsl").rc, 0);
   ASSERT_EQ(run(kSmallCheck + " --stages frag --targets gl330 --shard 2/2 --format json -o c2.json").rc, 0);
   auto r = run("report merge v1.json c2.json");

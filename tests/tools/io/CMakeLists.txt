@@ -11,7 +11,7 @@ add_library(sb_json_readers STATIC
   ${PROJECT_SOURCE_DIR}/tools/export/src/proof_read.cpp ${PROJECT_SOURCE_DIR}/tools/docs/src/results.cpp)
 target_include_directories(sb_json_readers PUBLIC ${PROJECT_SOURCE_DIR}/tools/cli ${PROJECT_SOURCE_DIR}/harness/include
   ${PROJECT_SOURCE_DIR}/tools/export/include ${PROJECT_SOURCE_DIR}/tools/docs/include)
-target_link_libraries(sb_json_readers PUBLIC shadebook::io shadebook::preprocess shadebook::syntax shadebook::reference)
+target_link_libraries(sb_json_readers PUBLIC shadebook::io shadebook::library shadebook::preprocess shadebook::syntax shadebook::reference)
 shadebook_test(json_fuzz_replay_test SOURCES fuzz/replay_test.cpp LIBS sb_json_readers LABELS io SANITIZED)
 
 # libFuzzer (clang, the asan preset): a bounded run of each reader in CI, on a scratch corpus of

@@ -74,7 +74,9 @@ inline Run shadebook(const std::string& args, const std::string& cwd) {
 // A library-style file that compiles for every target.
 inline const char* kCleanLib =
     "/* clean.glsl: a test library file.\n"
-    " * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450 */\n"
+    " * targets:  gl110 gl120 gl330 gl450 es100 es300 vk450\n"
+    " * ops:      sb_clean: mul 1, add 1\n"
+    " * ops:      sb_cleanMix: clamp 1, mix 1 */\n"
     "#ifndef SB_TEST_CLEAN_GLSL\n"
     "#define SB_TEST_CLEAN_GLSL\n"
     "float sb_clean(float x) { return x * 0.5 + 0.25; }\n"

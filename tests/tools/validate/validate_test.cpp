@@ -205,14 +205,28 @@ TEST(Lint, ReservedPrefixesAndDoubleUnderscore) {
 
 TEST(Lint, LibraryPublicNamesNeedThePrefix) {
   const char* src =
+      "/* f.glsl: t.\n * ops: sb_ok: */\n"
       "#define SB_OK 1\n#define PI 3.14159\nstruct Light { float k; };\nstruct sb_Light { float k; };\n"
       "float saturate(float x) { float local = x; return clamp(local, 0.0, 1.0); }\nfloat sb_ok(float y) { return y; }\n";
   auto m = lint_messages(src, true);
   ASSERT_EQ(m.size(), 3u) << ::testing::PrintToString(m);
   EXPECT_THAT(m[0], HasSubstr("public macro 'PI' lacks the SB_ prefix"));
-  EXPECT_THAT(m[1], HasSubstr("3:8 public name 'Light' lacks the sb_ prefix"));
-  EXPECT_THAT(m[2], HasSubstr("5:7 public name 'saturate'"));
+  EXPECT_THAT(m[1], HasSubstr("5:8 public name 'Light' lacks the sb_ prefix"));
+  EXPECT_THAT(m[2], HasSubstr("7:7 public name 'saturate'"));
   EXPECT_TRUE(lint_messages(src, false).empty());
+}
+
+// A library file's header contract, read by the library model that check and docs use.
+TEST(Lint, LibraryContractErrorsAreErrors) {
+  const char* src = "/* f.glsl: t.\n * domian: sb_ok: y [0, 1]\n * ops: sb_ok: fma 1 */\nfloat sb_ok(float y) { return y; }\n";
+  const auto d = sv::lint(src, "f.glsl", true);
+  ASSERT_EQ(d.size(), 2u) << ::testing::PrintToString(lint_messages(src, true));
+  EXPECT_EQ(d[0].severity, pp::Severity::error);
+  EXPECT_EQ(d[0].line, 2);
+  EXPECT_THAT(d[0].message, HasSubstr("unknown header key 'domian'; did you mean 'domain'?"));
+  EXPECT_EQ(d[1].line, 3);
+  EXPECT_THAT(d[1].message, HasSubstr("op 'fma' is not in the budget model"));
+  EXPECT_TRUE(sv::lint(src, "f.glsl", false).empty());  // not a library file: no contract
 }
 
 TEST(Lint, CommentsAreNotCode) {

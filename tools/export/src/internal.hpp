@@ -13,15 +13,16 @@
 #include "shadebook/export/export.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
+#include "shadebook/library/library.hpp"
 #include "shadebook/validate/validate.hpp"
 #include "shadebook_build_info.hpp"
 
 namespace shadebook::exporter {
 
-bool public_name(std::string_view n);                         // sb_lowerCamel
-std::vector<pp::Target> parse_targets(std::string_view value);  // the targets named in a header value
+using io::edit_distance;
+using library::parse_targets;  // the targets named in a header value
+using library::public_name;    // sb_lowerCamel
 std::string display_of(const syntax::Declaration& d);         // "vec3 sb_f(vec3 a, out float b)"
-std::size_t edit_distance(std::string_view a, std::string_view b);  // Levenshtein, letters without case
 
 using Defines = std::vector<std::pair<std::string, std::string>>;
 

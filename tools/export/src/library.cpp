@@ -17,25 +17,6 @@ namespace shadebook::exporter {
 
 namespace fs = std::filesystem;
 
-bool public_name(std::string_view n) {
-  if (n.size() < 4 || n.substr(0, 3) != "sb_" || !(n[3] >= 'a' && n[3] <= 'z')) return false;
-  return std::all_of(n.begin() + 4, n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; });
-}
-
-std::vector<pp::Target> parse_targets(std::string_view value) {
-  std::vector<pp::Target> out;
-  std::size_t p = 0;
-  while (p < value.size()) {
-    while (p < value.size() && !std::isalnum(static_cast<unsigned char>(value[p]))) ++p;
-    std::size_t q = p;
-    while (q < value.size() && std::isalnum(static_cast<unsigned char>(value[q]))) ++q;
-    if (q > p)
-      if (auto t = pp::parse_target(value.substr(p, q - p))) out.push_back(*t);
-    p = q;
-  }
-  return out;
-}
-
 std::string display_of(const syntax::Declaration& d) {
   std::string s = d.return_type + " " + d.name + "(";
   for (std::size_t i = 0; i < d.params.size(); ++i) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "shadebook/library/library.hpp"
 #include "shadebook/syntax/syntax.hpp"
 #include "shadebook/validate/validate.hpp"
 
@@ -40,18 +41,7 @@ std::optional<std::vector<pp::Target>> claimed_targets(std::string_view text) {
   const syntax::Header h = syntax::header(text);
   const syntax::HeaderEntry* e = h.targets();
   if (e == nullptr) return std::nullopt;
-  std::vector<pp::Target> out;
-  std::string_view rest = e->value;
-  std::size_t p = 0;
-  while (p < rest.size()) {
-    while (p < rest.size() && !std::isalnum(static_cast<unsigned char>(rest[p]))) ++p;
-    std::size_t q = p;
-    while (q < rest.size() && std::isalnum(static_cast<unsigned char>(rest[q]))) ++q;
-    if (q > p)
-      if (auto t = pp::parse_target(rest.substr(p, q - p))) out.push_back(*t);
-    p = q;
-  }
-  return out;
+  return library::parse_targets(e->value);
 }
 
 std::vector<pp::Diagnostic> lint(std::string_view text, const std::string& file, bool library) {
@@ -104,6 +94,9 @@ std::vector<pp::Diagnostic> lint(std::string_view text, const std::string& file,
     }
   };
   for (const auto& m : macros) check_name(m.name, m.line, m.column, true, true);
+  // A library file's header contract, as every tool reads it (the library model).
+  if (library)
+    for (auto& d : shadebook::library::parse_library_file(text, file).diagnostics) out.push_back(std::move(d));
 
   // Declarations: an identifier after a type-like identifier and before ; ( , = [ ) or {.
   int braces = 0, parens = 0;

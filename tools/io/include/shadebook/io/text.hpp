@@ -31,6 +31,10 @@ bool valid_cpp_symbol(std::string_view s);
 std::string base64_encode(std::string_view bytes);
 bool base64_decode(std::string_view text, std::string& bytes);
 
+// Levenshtein distance, letters compared without case: how near a mistyped name is to a known one
+// (the "did you mean" and "closest:" of messages).
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
 // FNV-1a, 64 bits, as 16 lowercase hex digits: a digest of a text that stays the same on every
 // machine and build (a run's inputs in a shard's report; not for security).
 std::string fnv1a64(std::string_view text);

@@ -1,7 +1,8 @@
-// harness/src/kernel.cpp: reading signatures, structs and contracts out of a library file (the
-// declarations and the header as shadebook::syntax reads them).
-#include "shadebook/harness/kernel.hpp"
+// tools/library/src/library.cpp: reading signatures, structs and contracts out of a library file
+// (the declarations and the header as shadebook::syntax reads them).
+#include "shadebook/library/library.hpp"
 
+#include "shadebook/io/text.hpp"
 #include "shadebook/syntax/syntax.hpp"
 
 #include <algorithm>
@@ -11,7 +12,7 @@
 #include <regex>
 #include <sstream>
 
-namespace shadebook::harness {
+namespace shadebook::library {
 namespace {
 
 std::string trim(std::string_view s) {
@@ -44,10 +45,27 @@ std::optional<double> parse_number(std::string_view s) {
   return v;
 }
 
-// sb_lowerCamel: a public function ("sb_<family>_<helper>" is a private helper).
-bool is_public_name(const std::string& n) {
-  if (n.size() < 4 || n.compare(0, 3, "sb_") != 0 || !(n[3] >= 'a' && n[3] <= 'z')) return false;
-  return std::all_of(n.begin() + 4, n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; });
+std::string joined(const std::vector<std::string_view>& words) {
+  std::string s;
+  for (std::size_t i = 0; i < words.size(); ++i) s += (i ? (i + 1 == words.size() ? " or " : ", ") : "") + std::string(words[i]);
+  return s;
+}
+
+// The known key within two edits of `key` ("domian" -> "domain"), or "".
+std::string_view nearest_key(std::string_view key) {
+  std::string_view best;
+  std::size_t best_d = 3;
+  for (std::string_view k : header_keys())
+    if (std::size_t d = io::edit_distance(key, k); d < best_d) best_d = d, best = k;
+  return best;
+}
+
+// An error of `lf` at `line`: its diagnostic, and the same formatted ("file:line: error: ...").
+void add_error(LibraryFile& lf, int line, std::string message) {
+  lf.diagnostics.push_back({pp::Severity::error, lf.file, line, 0, std::move(message), {}, {}});
+  std::string shown = pp::format(lf.diagnostics.back());
+  if (!shown.empty() && shown.back() == '\n') shown.pop_back();
+  lf.errors.push_back(std::move(shown));
 }
 
 Type type_or_struct(const std::string& name) {
@@ -59,6 +77,36 @@ Type type_or_struct(const std::string& name) {
 }
 
 }  // namespace
+
+bool public_name(std::string_view n, std::string_view prefix) {
+  const std::size_t k = prefix.size();
+  if (n.size() < k + 1 || n.substr(0, k) != prefix || !(n[k] >= 'a' && n[k] <= 'z')) return false;
+  return std::all_of(n.begin() + static_cast<std::ptrdiff_t>(k) + 1, n.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; });
+}
+
+const std::vector<std::string_view>& header_keys() {
+  static const std::vector<std::string_view> keys = {"use",   "requires", "ref",     "mirror", "targets",
+                                                     "domain", "edges",   "offdomain", "ops",  "summary",
+                                                     "options", "macros",  "corrects"};
+  return keys;
+}
+
+std::vector<pp::Target> parse_targets(std::string_view value, std::vector<std::string>* unknown) {
+  std::vector<pp::Target> out;
+  std::size_t p = 0;
+  while (p < value.size()) {
+    while (p < value.size() && !std::isalnum(static_cast<unsigned char>(value[p]))) ++p;
+    std::size_t q = p;
+    while (q < value.size() && std::isalnum(static_cast<unsigned char>(value[q]))) ++q;
+    if (q > p) {
+      if (auto t = pp::parse_target(value.substr(p, q - p))) out.push_back(*t);
+      else if (unknown) unknown->emplace_back(value.substr(p, q - p));
+    }
+    p = q;
+  }
+  return out;
+}
 
 std::optional<Type> parse_type(std::string_view name) {
   Type t;
@@ -162,12 +210,10 @@ std::optional<Spec> parse_spec(std::string_view text) {
   return std::nullopt;
 }
 
-LibraryFile parse_library_file(std::string_view text, const std::string& file) {
+LibraryFile parse_library_file(std::string_view text, const std::string& file, const Options& options) {
   LibraryFile lf;
   lf.file = file;
-  auto error = [&](int line, const std::string& msg) {
-    lf.errors.push_back(file + ":" + std::to_string(line) + ": error: " + msg);
-  };
+  auto error = [&](int line, const std::string& msg) { add_error(lf, line, msg); };
 
   // Structs and functions from the code, as shadebook::syntax reads its top-level declarations.
   const syntax::Unit unit = syntax::parse(text);
@@ -182,7 +228,7 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
   }
 
   for (const auto& d : unit.decls) {
-    if (d.kind != syntax::DeclKind::function || !is_public_name(d.name)) continue;
+    if (d.kind != syntax::DeclKind::function || !public_name(d.name, options.prefix)) continue;
     Function f;
     f.file = file;
     f.sig.name = d.name;
@@ -211,44 +257,68 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
   }
 
   // The contract, from the header's lines (shadebook::syntax reads the header).
-  static const std::regex fn_prefix(R"(^(sb_\w+)\s*:\s*(.*)$)");
   std::map<std::string, std::vector<pp::Target>> fn_targets;
   std::map<std::string, Contract> contracts;
+  std::map<std::string, int> contract_line;  // each name's first contract line
+  std::map<std::string, bool> has_ops;
   const syntax::Header header = syntax::header(text, unit.tokens);
+  const std::string& prefix = options.prefix;
   for (const auto& line : header.entries) {
     const std::string& key = line.key;
+    const int lineno = line.line;
+    if (std::find(header_keys().begin(), header_keys().end(), key) == header_keys().end()) {
+      std::string msg = "unknown header key '" + key + "'";
+      if (auto near = nearest_key(key); !near.empty()) msg += "; did you mean '" + std::string(near) + "'? The";
+      else msg += "; the";
+      msg += " keys are " + joined(header_keys()) + " (docs/contract.md)";
+      error(lineno, msg);
+      continue;
+    }
     if (key != "targets" && key != "summary" && key != "domain" && key != "edges" && key != "ops" && key != "offdomain")
       continue;
-    const int lineno = line.line;
     const std::string& value = line.value;
-    std::smatch fm;
-    bool per_fn = std::regex_match(value, fm, fn_prefix);
-    auto parse_targets = [&](const std::string& v) {
-      std::vector<pp::Target> ts;
-      std::istringstream ws(v);
-      for (std::string w; ws >> w;) {
-        if (auto t = pp::parse_target(w)) ts.push_back(*t);
-        else error(lineno, "unknown target '" + w + "'");
+    // "NAME: body" when NAME is a function of this library (the prefix).
+    std::string fn_name, fn_body;
+    bool per_fn = false;
+    {
+      std::size_t e = 0;
+      while (e < value.size() && syntax::ident_char(value[e])) ++e;
+      std::size_t c = e;
+      while (c < value.size() && (value[c] == ' ' || value[c] == '\t')) ++c;
+      if (e > prefix.size() && value.compare(0, prefix.size(), prefix) == 0 && c < value.size() && value[c] == ':') {
+        per_fn = true;
+        fn_name = value.substr(0, e);
+        fn_body = trim(std::string_view(value).substr(c + 1));
       }
+    }
+    auto targets_of = [&](std::string_view v) {
+      std::vector<std::string> unknown;
+      std::vector<pp::Target> ts = parse_targets(v, &unknown);
+      for (const auto& w : unknown)
+        error(lineno, "unknown target '" + w + "'; the targets are gl110 gl120 gl330 gl450 es100 es300 vk450");
       return ts;
     };
     if (key == "targets") {
-      if (per_fn) fn_targets[fm[1]] = parse_targets(fm[2]);
-      else lf.targets = parse_targets(value);
+      if (per_fn) fn_targets[fn_name] = targets_of(fn_body);
+      else lf.targets = targets_of(value);
       continue;
     }
     if (!per_fn) {
-      // "ops:" without a function name is the STYLE header's prose use ("use:"-like lines); only
-      // the per-function form is part of the grammar.
-      if (key != "offdomain") error(lineno, key + ": expected 'sb_name: ...'");
+      // "offdomain:" without a function name is prose about the whole file; every other contract
+      // key names its function.
+      if (key != "offdomain") error(lineno, key + ": expected '" + prefix + "name: ...'");
       continue;
     }
-    Contract& c = contracts[fm[1]];
-    const std::string body = fm[2];
+    contract_line.emplace(fn_name, lineno);
+    Contract& c = contracts[fn_name];
+    const std::string& body = fn_body;
     if (key == "domain") {
       for (const auto& entry : split(body, ';')) {
         std::size_t sp = entry.find_first_of(" \t");
-        if (sp == std::string::npos) { error(lineno, "domain entry '" + entry + "' has no spec"); continue; }
+        if (sp == std::string::npos) {
+          error(lineno, "domain entry '" + entry + "' has no spec; write 'PARAM [lo, hi]' (or unit, unitquat, rotation, rigid, any)");
+          continue;
+        }
         auto spec = parse_spec(entry.substr(sp + 1));
         if (!spec) { error(lineno, "domain entry '" + entry + "': expected [lo, hi], unit, unitquat, rotation, rigid or any"); continue; }
         c.domain[entry.substr(0, sp)] = *spec;
@@ -274,6 +344,7 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
         c.edges.push_back(e);
       }
     } else if (key == "ops") {
+      has_ops[fn_name] = true;
       static const std::regex op_re(R"(^(\w+)\s*(?:\(\s*([^)]*?)\s*\))?\s*(\d+)?$)");
       for (const auto& entry : split(body, ',')) {
         std::smatch om;
@@ -282,6 +353,11 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
         op.name = om[1];
         op.arg = om[2];
         op.count = om[3].matched ? std::stoi(om[3]) : 1;
+        if (!op_cost(op.name)) {
+          error(lineno, "op '" + op.name + "' is not in the budget model; write one of " + joined(op_names()) +
+                            " (docs/contract.md)");
+          continue;
+        }
         c.ops.push_back(op);
       }
     } else if (key == "offdomain") {
@@ -297,11 +373,19 @@ LibraryFile parse_library_file(std::string_view text, const std::string& file) {
     auto ft = fn_targets.find(f.sig.name);
     f.contract.targets = ft != fn_targets.end() ? ft->second : lf.targets;
   }
+  std::vector<std::string> told;  // each name once, at its first overload
+  for (const auto& f : lf.functions) {
+    if (has_ops.count(f.sig.name) || std::find(told.begin(), told.end(), f.sig.name) != told.end()) continue;
+    told.push_back(f.sig.name);
+    error(f.sig.line, f.sig.name + " has no ops line; write ' * ops: " + f.sig.name +
+                          ": NAME COUNT, ...' with the operations its result is rounded by, e.g. 'mul 2, add 1'"
+                          " (docs/contract.md)");
+  }
   for (const auto& entry : contracts) {  // not a structured binding: clang 15 cannot capture one
     const std::string& name = entry.first;
     bool found = std::any_of(lf.functions.begin(), lf.functions.end(),
                              [&](const Function& f) { return f.sig.name == name; });
-    if (!found) error(0, "contract for '" + name + "', which the file does not define");
+    if (!found) error(contract_line[name], "contract for '" + name + "', which the file does not define");
   }
   return lf;
 }
@@ -319,7 +403,7 @@ std::vector<std::string> Library::errors() const {
   return out;
 }
 
-Library scan_library(const std::string& root) {
+Library scan_library(const std::string& root, const Options& options) {
   namespace fs = std::filesystem;
   Library lib;
   lib.root = root;
@@ -332,11 +416,23 @@ Library scan_library(const std::string& root) {
     std::ifstream in(p, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
-    lib.files.push_back(parse_library_file(ss.str(), fs::relative(p, root).generic_string()));
+    lib.files.push_back(parse_library_file(ss.str(), fs::relative(p, root).generic_string(), options));
   }
   for (const auto& f : lib.files)
     for (const auto& s : f.structs) lib.structs[s.name] = s;
+  // An overload lives in one file: a second definition would make every caller that includes both
+  // fail to compile, and leave the check unsure which one it ran.
+  std::map<std::string, std::pair<const LibraryFile*, int>> first;
+  for (auto& f : lib.files)
+    for (const auto& fn : f.functions) {
+      auto [it, fresh] = first.emplace(fn.sig.key(), std::make_pair(&f, fn.sig.line));
+      if (fresh || it->second.first == &f) continue;
+      const std::string where = it->second.first->file + ":" + std::to_string(it->second.second);
+      add_error(f, fn.sig.line,
+                fn.sig.key() + " is defined in " + where + " too; keep one definition (rename this overload, or "
+                                                           "#include \"" + it->second.first->file + "\" instead)");
+    }
   return lib;
 }
 
-}  // namespace shadebook::harness
+}  // namespace shadebook::library
