@@ -47,7 +47,12 @@ if(SHADEBOOK_INSTALL)
           DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook)
   # What `export --engine` knows of each engine (three.js's prefixes and names), beside glsl/.
   install(DIRECTORY tools/export/engines/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook/engines)
-  install(TARGETS shadebook_glsl EXPORT shadebookTargets)
+  # The CPU references the library's headers name as their mirrors (`shadebook docs` shows each
+  # beside its GLSL), in the same place under the prefix as in the tree; shadebook::reference's
+  # include folder for a project's own references.
+  install(DIRECTORY harness/reference/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebook/harness/reference
+          FILES_MATCHING PATTERN "*.hpp")
+  install(TARGETS shadebook_glsl shadebook_reference EXPORT shadebookTargets)
   install(EXPORT shadebookTargets NAMESPACE shadebook:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shadebook)
   configure_package_config_file(cmake/shadebookConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/shadebookConfig.cmake

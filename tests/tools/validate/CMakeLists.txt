@@ -30,6 +30,11 @@ add_test(NAME install.consumer_project
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${PROJECT_BINARY_DIR}/test-scratch/install-consumer
           -P ${PROJECT_SOURCE_DIR}/tests/install/consumer_test.cmake)
 set_tests_properties(install.consumer_project PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS install)
+# The installed package on its own: check, export, docs and render from a fresh prefix, no warning.
+add_test(NAME install.package_complete
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK=${PROJECT_BINARY_DIR}/test-scratch/install-package -P ${PROJECT_SOURCE_DIR}/tests/install/package_test.cmake)
+set_tests_properties(install.package_complete PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS install)
 
 # The library itself: every file, every target it claims, lint as errors, every function through
 # the SPIR-V validator.
