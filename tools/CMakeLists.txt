@@ -1,5 +1,6 @@
 # tools/: the libraries behind the shadebook program, and the program itself.
 add_subdirectory(io)
+add_subdirectory(cache)
 add_subdirectory(syntax)
 add_subdirectory(browser)
 add_subdirectory(preprocess)
