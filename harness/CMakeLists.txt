@@ -12,14 +12,14 @@ add_library(shadebook_harness STATIC
   src/backend.cpp src/egl_backend.cpp src/egl_api.cpp src/osmesa_backend.cpp src/osmesa_api.cpp src/gl.cpp
   src/kernel.cpp src/generator.cpp src/executor.cpp src/oracle.cpp src/registry.cpp src/runner.cpp src/result_json.cpp
   src/report.cpp src/engine.cpp src/gl_engine.cpp src/vulkan_engine.cpp src/webgl_engine.cpp src/flatten.cpp src/staging.cpp
-  src/hlsl_kernel.cpp)
+  src/hlsl_kernel.cpp src/result_cache.cpp)
 add_library(shadebook::harness ALIAS shadebook_harness)
 shadebook_warnings(shadebook_harness)
 target_include_directories(shadebook_harness PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(shadebook_harness
-  PUBLIC shadebook::preprocess shadebook::reference shadebook::io nlohmann_json::nlohmann_json
+  PUBLIC shadebook::preprocess shadebook::reference shadebook::io shadebook::cache nlohmann_json::nlohmann_json
   PRIVATE shadebook::validate shadebook::export shadebook::browser shadebook::syntax ${CMAKE_DL_LIBS})
 # The webgl engine's page script, embedded as a string (webgl_page.hpp, generated from webgl_page.js).
 file(READ src/webgl_page.js SHADEBOOK_WEBGL_PAGE_JS)

@@ -21,7 +21,8 @@ function(shadebook_test name)
     set(label sanitized)
     add_dependencies(sanitized_tests ${name})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+  # No results cache unless a test names one (--cache DIR): each run of the program is a run.
+  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" ENVIRONMENT SHADEBOOK_NO_CACHE=1 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(tools)

@@ -43,11 +43,13 @@ Result result_from_json(const json& raw, const std::string& path) {
   r.off_domain = j.whole("off_domain", 0, 0, most);
   r.off_domain_nonfinite = j.whole("off_domain_nonfinite", 0, 0, most);
   r.failures = j.whole("failures", 0, 0, most);
-  // JSON has no Inf: a non-finite error is written as null and read back as +Inf.
+  // JSON has no Inf: a non-finite error is written as null and read back as +Inf (CBOR, the
+  // results cache's form, keeps +Inf as it is).
   auto num = [](const Field& x, const char* k) {
     auto f = x.find(k);
     if (!f) return 0.0;
-    if (f->is_null()) return std::numeric_limits<double>::infinity();
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    if (f->is_null() || (f->raw().is_number_float() && f->raw().get<double>() == inf)) return inf;
     return f->number(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
   };
   r.max_ulp = num(j, "max_ulp");

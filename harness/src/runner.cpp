@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cerrno>
@@ -18,12 +19,15 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <random>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "shadebook/export/export.hpp"
 #include "shadebook/harness/engine.hpp"
 #include "shadebook/harness/hlsl_kernel.hpp"
+#include "shadebook/harness/result_cache.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/json_input.hpp"
 
@@ -56,7 +60,8 @@ bool matches(const std::vector<std::string>& filters, const Function& fn) {
 }
 
 bool selected(const RunOptions& o, const Function& fn) {
-  return matches(o.filters, fn) && (o.only_units.empty() || o.only_units.count(fn.file + "|" + fn.sig.key()) != 0);
+  const std::string unit = fn.file + "|" + fn.sig.key();
+  return matches(o.filters, fn) && (o.only_units.empty() || o.only_units.count(unit) != 0) && o.skip_units.count(unit) == 0;
 }
 
 namespace {
@@ -462,7 +467,11 @@ ConfigTimings timings_from_json(const json& j) {
 json to_json(const RunStats& s) {
   json configs = json::array();
   for (const auto& c : s.configs) configs.push_back(timings_json(c));
-  return json{{"prepare_s", s.prepare}, {"wall_s", s.wall}, {"configs", configs}};
+  json j{{"prepare_s", s.prepare}, {"wall_s", s.wall}, {"configs", configs}};
+  if (s.cached_functions + s.run_functions > 0)  // a run with the results cache
+    j["cache"] = json{{"seconds", s.cache}, {"cached_functions", s.cached_functions}, {"run_functions", s.run_functions},
+                      {"cached_cells", s.cached_cells}};
+  return j;
 }
 
 json to_json(const Result& r) {
@@ -512,6 +521,7 @@ namespace {
 
 struct Worker {
   Config config;
+  const RunOptions* options = nullptr;  // the run's, less what came from the cache
   pid_t pid = -1;
   int fd = -1;
   std::string buffer;
@@ -584,10 +594,84 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   const auto started = Clock::now();
   std::vector<Worker> workers(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) workers[i].config = configs[i];
+  // The results cache: a function whose cells in a configuration are stored is left out of that
+  // configuration's worker, a worker with nothing left to run is not started, and a function
+  // stored for every configuration is not prepared.
+  std::vector<RunOptions> per_config(configs.size(), o);
+  std::vector<std::vector<Result>> cached(configs.size());
+  std::vector<std::map<std::string, cache::Key>> to_store(configs.size());  // unit -> its key
+  std::size_t cached_functions = 0, run_functions = 0, cached_cells = 0;
+  std::vector<std::map<std::string, std::vector<Result>>> verify(configs.size());  // unit -> stored cells
+  const bool use_cache = o.cache && o.cache->on() &&
+                         (!o.registry || o.registry == &Registry::library() || !o.reference_identity.empty());
+  RunOptions prepare_options = o;
+  if (use_cache) {
+    CellKeys keys(lib, o);
+    // Every function in every configuration: its key, and its cells when stored (read and decoded
+    // on every core: decoding is most of a run that is all hits).
+    struct Lookup {
+      std::size_t config;
+      const Function* fn;
+      std::optional<cache::Key> key;
+      std::optional<std::vector<Result>> cells;
+    };
+    std::vector<Lookup> lookups;
+    std::vector<std::string> engines;
+    for (std::size_t i = 0; i < configs.size(); ++i) {
+      engines.push_back(cache::digest(engine_identity(configs[i])));
+      for (const Function* f : lib.functions())
+        if (selected(o, *f)) lookups.push_back({i, f, std::nullopt, std::nullopt});
+    }
+    std::atomic<std::size_t> next_lookup{0};
+    auto look = [&] {
+      for (std::size_t j; (j = next_lookup.fetch_add(1)) < lookups.size();) {
+        Lookup& l = lookups[j];
+        l.key = keys.key(engines[l.config], configs[l.config], *l.fn);
+        if (auto payload = o.cache->get(*l.key)) l.cells = cells_from_payload(*payload);
+      }
+    };
+    const unsigned threads = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), 8));
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(look);
+    look();
+    for (auto& t : pool) t.join();
+    std::map<std::string, std::size_t> hits;  // unit -> configurations it came from the cache for
+    // cache verify: a seeded choice among the hits, run anyway and compared with what is stored.
+    if (o.cache_verify > 0) {
+      std::vector<std::size_t> found;
+      for (std::size_t j = 0; j < lookups.size(); ++j)
+        if (lookups[j].cells) found.push_back(j);
+      std::mt19937_64 rng(o.seed);
+      std::shuffle(found.begin(), found.end(), rng);
+      found.resize(std::min(found.size(), o.cache_verify));
+      for (std::size_t j : found) {
+        Lookup& l = lookups[j];
+        verify[l.config].emplace(l.fn->file + "|" + l.fn->sig.key(), std::move(*l.cells));
+        l.cells.reset();
+      }
+    }
+    for (Lookup& l : lookups) {
+      const std::string unit = l.fn->file + "|" + l.fn->sig.key();
+      if (l.cells) {
+        cached_cells += l.cells->size();
+        ++cached_functions;
+        ++hits[unit];
+        for (auto& r : *l.cells) cached[l.config].push_back(std::move(r));
+        per_config[l.config].skip_units.insert(unit);
+      } else {
+        ++run_functions;
+        to_store[l.config].emplace(unit, std::move(*l.key));
+      }
+    }
+    for (const auto& [unit, n] : hits)
+      if (n == configs.size()) prepare_options.skip_units.insert(unit);
+  }
+  const double cache_seconds = since(started);
   // Inputs and expectations once, in the parent: every worker inherits them.
   if (o.progress) o.progress({"reference", "inputs and double-precision references", 0, 0});
-  const PreparedSet pre = prepare_all(lib, o);
-  const double prepared = since(started);
+  const PreparedSet pre = prepare_all(lib, prepare_options);
+  const double prepared = since(started) - cache_seconds;
+  for (std::size_t i = 0; i < configs.size(); ++i) workers[i].options = &per_config[i];
   std::size_t next = 0, running = 0, busy = 0;  // workers running; those of them that hold a core
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, o.jobs));
   // A browser's worker spends most of its time waiting on the page (each function's inputs and
@@ -598,16 +682,17 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   for (auto& w : workers) w.holds_core = !(jobs > 1 && w.config.backend == "webgl");
   // The longest workers start first, so that the others run beside them rather than after: a
   // browser's WebGL, then Vulkan, then GL in the given order. Results stay in config order.
-  std::vector<std::size_t> launch(workers.size());
-  for (std::size_t i = 0; i < launch.size(); ++i) launch[i] = i;
+  std::vector<std::size_t> launch;
+  for (std::size_t i = 0; i < workers.size(); ++i)
+    if (!use_cache || !to_store[i].empty()) launch.push_back(i);
   auto weight = [&](std::size_t i) {
     const std::string& b = workers[i].config.backend;
     return b == "webgl" ? 0 : b == "vulkan" ? 1 : 2;
   };
   std::stable_sort(launch.begin(), launch.end(), [&](std::size_t a, std::size_t b) { return weight(a) < weight(b); });
   std::fflush(nullptr);
-  while (next < workers.size() || running > 0) {
-    while (next < workers.size() && (busy < jobs || !workers[launch[next]].holds_core)) {
+  while (next < launch.size() || running > 0) {
+    while (next < launch.size() && (busy < jobs || !workers[launch[next]].holds_core)) {
       Worker& w = workers[launch[next++]];
       int fds[2];
       if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
@@ -615,7 +700,7 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
       if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
       if (pid == 0) {
         ::close(fds[0]);
-        worker_main(fds[1], w.config, lib, o, &pre);
+        worker_main(fds[1], w.config, lib, *w.options, &pre);
       }
       ::close(fds[1]);
       w.pid = pid;
@@ -675,11 +760,56 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
       }
     }
   }
+  std::size_t verified = 0;
+  std::vector<std::string> differences;
+  std::map<std::string, std::size_t> order;  // for the cells from the cache: run_config's order
+  for (const Function* f : lib.functions()) order.emplace(f->file + "|" + f->sig.key(), order.size());
   std::vector<Result> all;
-  for (auto& w : workers)
-    for (auto& r : w.results) all.push_back(std::move(r));
+  for (std::size_t i = 0; i < workers.size(); ++i) {
+    Worker& w = workers[i];
+    // A function's cells are stored when they all came from the worker and none is an error (a
+    // crash, a timeout, a lost browser: not a function of the inputs alone).
+    if (!to_store[i].empty()) {
+      std::map<std::string, std::vector<Result>> by_unit;
+      bool whole = true;
+      for (const auto& r : w.results) {
+        if (r.function == "(worker)") whole = false;
+        by_unit[r.file + "|" + r.key].push_back(r);
+      }
+      for (auto& [unit, key] : to_store[i]) {
+        auto it = by_unit.find(unit);
+        if (auto v = verify[i].find(unit); v != verify[i].end()) {
+          ++verified;
+          const std::vector<Result> none;
+          const std::vector<Result>& ran = it == by_unit.end() ? none : it->second;
+          if (cells_payload(ran) != cells_payload(v->second))
+            differences.push_back(unit + " " + configs[i].name() + ": the stored cells differ from a run now (" +
+                                  std::to_string(v->second.size()) + " stored, " + std::to_string(ran.size()) +
+                                  " run); the key misses an input");
+          continue;  // what is stored stays: the difference is the report
+        }
+        if (!whole || it == by_unit.end()) continue;
+        if (std::any_of(it->second.begin(), it->second.end(), [](const Result& r) { return r.status == Status::error; }))
+          continue;
+        o.cache->put(key, cells_payload(it->second));
+      }
+    }
+    std::vector<Result> cells = std::move(w.results);
+    if (!cached[i].empty()) {
+      for (auto& r : cached[i]) cells.push_back(std::move(r));
+      std::stable_sort(cells.begin(), cells.end(),
+                       [&](const Result& a, const Result& b) { return cell_before(a, b, order, o.stages); });
+    }
+    for (auto& r : cells) all.push_back(std::move(r));
+  }
   if (stats) {
     stats->prepare = prepared;
+    stats->cache = cache_seconds;
+    stats->cached_functions = cached_functions;
+    stats->run_functions = run_functions;
+    stats->cached_cells = cached_cells;
+    stats->verified = verified;
+    stats->cache_differences = differences;
     stats->wall = since(started);
     stats->configs.clear();
     for (auto& w : workers) {

@@ -25,7 +25,8 @@ function(harness_suite name)
   # The Vulkan engine runs under VK_LAYER_KHRONOS_validation here: any message it sends fails the run.
   # The timeout only ends a hang: the library suite takes minutes on two idle cores and several
   # times that on a loaded machine.
-  set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 1800 ENVIRONMENT SHADEBOOK_VULKAN_VALIDATION=1)
+  # No results cache unless a test names one (--cache DIR): each run is a run.
+  set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 1800 ENVIRONMENT "SHADEBOOK_VULKAN_VALIDATION=1;SHADEBOOK_NO_CACHE=1")
 endfunction()
 harness_suite(harness_toy_test toy_test.cpp)
 harness_suite(harness_library_test library_test.cpp)
@@ -33,6 +34,9 @@ harness_suite(harness_planted_test planted_test.cpp)
 add_dependencies(harness_planted_test shadebook)
 harness_suite(harness_check_cli_test check_cli_test.cpp)
 add_dependencies(harness_check_cli_test shadebook)
+# The results cache of check and validate, through the program (docs/cache.md).
+harness_suite(harness_cache_check_test cache_check_test.cpp)
+add_dependencies(harness_cache_check_test shadebook)
 # check --export against the plain check, cell for cell, on a subset (issue 12).
 harness_suite(harness_export_check_test export_check_test.cpp)
 add_dependencies(harness_export_check_test shadebook shadebook_export_index)

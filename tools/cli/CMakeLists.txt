@@ -7,7 +7,7 @@ add_executable(shadebook main.cpp cli_support.cpp
   cmd_render.cpp
   cmd_docs.cpp
   cmd_completion.cpp
-  cmd_report.cpp shard.cpp check_shard.cpp validate_shard.cpp
+  cmd_report.cpp shard.cpp check_shard.cpp validate_shard.cpp cmd_cache.cpp
   cmd_bench.cpp cmd_bench_export.cpp cmd_bench_include.cpp cmd_bench_validate.cpp cmd_bench_check.cpp bench_support.cpp)
 shadebook_warnings(shadebook)
 # Every command's arguments are parsed by CLI11 (header-only) through cli_support.hpp.

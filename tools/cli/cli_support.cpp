@@ -692,4 +692,36 @@ complete -o filenames -F _shadebook shadebook
 )SH";
 }
 
+void CacheChoice::define(Definition& d) {
+  d.text("--cache", dir, "DIR",
+         "the results cache: what was made from the same inputs before is read from DIR\n"
+         "instead of made again (default $XDG_CACHE_HOME/shadebook, else\n"
+         "~/.cache/shadebook; docs/cache.md)",
+         Complete::dir);
+  d.flag("--no-cache", off, "neither read nor write the results cache");
+}
+
+std::unique_ptr<cache::Store> CacheChoice::open(std::string_view command, std::string& usage) const {
+  if (off && !dir.empty()) {
+    usage = "--cache and --no-cache together: give one";
+    return nullptr;
+  }
+  // SHADEBOOK_NO_CACHE=1 (as CCACHE_DISABLE): no cache unless --cache names one.
+  const char* env_off = std::getenv("SHADEBOOK_NO_CACHE");
+  if (off || (dir.empty() && env_off && *env_off && std::string_view(env_off) != "0")) return nullptr;
+  auto store = std::make_unique<cache::Store>(cache::Options{dir.empty() ? cache::default_dir() : dir});
+  if (!store->on())
+    std::fprintf(stderr, "shadebook %.*s: warning: %s; it runs without the cache\n", static_cast<int>(command.size()),
+                 command.data(), store->problem().c_str());
+  return store;
+}
+
+void finish_cache(cache::Store* store, std::string_view command) {
+  if (!store) return;
+  // A folder that could not be used at all was said when the store was made.
+  std::string why = store->finish();
+  if (!why.empty() && store->opened())
+    std::fprintf(stderr, "shadebook %.*s: warning: %s\n", static_cast<int>(command.size()), command.data(), why.c_str());
+}
+
 }  // namespace shadebook::cli

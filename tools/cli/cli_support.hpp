@@ -76,6 +76,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "shadebook/cache/cache.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
 
 namespace shadebook::cli {
@@ -223,5 +224,19 @@ class Program {
 
 // The program's definitions (built once, on first use).
 Program& program();
+
+// --cache DIR and --no-cache, for the commands whose results the results cache keeps (check,
+// validate; docs/cache.md).
+struct CacheChoice {
+  std::string dir;  // "": the default folder, cache::default_dir()
+  bool off = false;
+  void define(Definition& d);
+  // The store the command uses: null with --no-cache. Both options given: null, and `usage` says
+  // so. A folder that cannot be used is said once on stderr, and the command runs without it.
+  std::unique_ptr<cache::Store> open(std::string_view command, std::string& usage) const;
+};
+// The end of a run with the cache: its counts added to the folder's, the folder trimmed; a
+// failure said once on stderr.
+void finish_cache(cache::Store* store, std::string_view command);
 
 }  // namespace shadebook::cli

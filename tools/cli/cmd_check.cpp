@@ -39,6 +39,7 @@ struct Cli {
   bool as_export = false;              // --export: every function as its shadebook export
   std::string export_prefix = "xp_", proof_out;
   std::string lang = "glsl", shader_model = "all";  // the languages of the cells; HLSL's shader models
+  CacheChoice cache;                   // --cache DIR, --no-cache
   harness::RunOptions o;
 };
 
@@ -100,12 +101,13 @@ class ProgressLine {
 // The validator first (tools/validate): every library file compiled by glslang for every target
 // it claims, and linted. A library that does not validate is not run on GL: its findings are
 // printed (mapped to the user's files) and check exits 1.
-int validate_first(const std::string& glsl_root) {
+int validate_first(const std::string& glsl_root, cache::Store* store) {
   std::vector<pp::Diagnostic> problems;
   std::vector<std::string> files = validate::collect({glsl_root}, problems);
   validate::Options vo;
   vo.targets = validate::TargetMode::automatic;
   vo.library_dir = glsl_root;
+  vo.cache = store;
   validate::Report r = validate::run(files, vo);
   for (const auto& d : problems) std::fputs(pp::format(d).c_str(), stderr);
   if (!r.passed() || !problems.empty()) {
@@ -126,6 +128,10 @@ int run_check(Cli& cli) {
   const bool as_export = cli.as_export;
   const std::string &export_prefix = cli.export_prefix, &proof_out = cli.proof_out;
   if (!proof_out.empty() && !as_export) return usage_error("check", "--proof-out is for --export");
+  std::string cache_usage;
+  std::unique_ptr<cache::Store> store = cli.cache.open("check", cache_usage);
+  if (!cache_usage.empty()) return usage_error("check", cache_usage);
+  if (o.cache_verify > 0 && !store) return usage_error("check", "--cache-verify checks the results cache: not with --no-cache");
   // Progress only for a person watching: stderr a terminal, and not --quiet.
   ProgressLine progress(!cli.quiet && ::isatty(2) != 0);
   o.langs = cli.lang == "all" ? std::vector<std::string>{"glsl", "hlsl"} : std::vector<std::string>{cli.lang};
@@ -179,9 +185,12 @@ int run_check(Cli& cli) {
   if (validate) {
     const auto t0 = std::chrono::steady_clock::now();
     progress.phase("validating the library (glslang, every target each file claims)");
-    int v = validate_first(glsl);
+    int v = validate_first(glsl, store.get());
     progress.clear();
-    if (v != 0) return v;
+    if (v != 0) {
+      finish_cache(store.get(), "check");
+      return v;
+    }
     validate_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
@@ -282,16 +291,29 @@ int run_check(Cli& cli) {
     info.notes.push_back("every function ran as its shadebook export: alone, tree-shaken, renamed sb_ to " + export_prefix);
   }
 
+  o.cache = store.get();
   o.progress = [&progress](const harness::Progress& p) { progress.update(p); };
   harness::RunStats stats;  // where the time went: the JSON report's "timings" (shadebook bench check)
   std::vector<harness::Result> results = harness::run_isolated(configs, lib, o, &stats);
   progress.clear();
+  if (store) {
+    finish_cache(store.get(), "check");
+    if (!cli.quiet && stats.cached_functions > 0)
+      std::fprintf(stderr, "shadebook check: %zu cells from the results cache (%zu of %zu functions x configurations), %s\n",
+                   stats.cached_cells, stats.cached_functions, stats.cached_functions + stats.run_functions,
+                   store->dir().c_str());
+    for (const auto& d : stats.cache_differences) std::fprintf(stderr, "shadebook check: error: results cache: %s\n", d.c_str());
+    if (o.cache_verify > 0 && !cli.quiet)
+      std::fprintf(stderr, "shadebook check: results cache verified: %zu stored functions x configurations run again, %zu differ\n",
+                   stats.verified, stats.cache_differences.size());
+  }
   harness::mark_known(known, results);
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.timings = &stats;
   info.validate_seconds = validate_seconds;
 
-  const int rc = write_check_report(results, info, format, output, cli.verbose, cli.quiet);
+  int rc = write_check_report(results, info, format, output, cli.verbose, cli.quiet);
+  if (!stats.cache_differences.empty()) rc = 1;
   if (!proof_out.empty()) {
     // The proof record: per function, the hash of its export per target and every cell it ran in.
     exporter::ProofRecord rec;
@@ -404,6 +426,11 @@ Runner define(Definition& d) {
          Complete::file);
   d.flag("--strict", cli->strict, "known deviations fail the check too");
   d.flag("--no-validate", cli->no_validate, "skip the validator (glslang for every claimed target, and the lint)");
+  cli->cache.define(d);
+  d.number("--cache-verify", o.cache_verify, 0, 1000000, "N",
+           "run N of the functions x configurations found in the results cache again (a\n"
+           "choice made from --seed) and fail if any differs from what is stored (shadebook\n"
+           "cache verify)");
   d.flag("--export", cli->as_export,
          "run every function as its `shadebook export` instead: alone, tree-shaken and\n"
          "renamed (sb_ to --export-prefix), in a kernel that holds that text in place of\n"

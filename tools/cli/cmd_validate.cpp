@@ -26,6 +26,7 @@ struct Cli {
   std::vector<std::string> paths, targets, defines;
   std::string format = "text", output, depfile, dep_target, shard, costs;
   bool matrix = false, md = false, full_closures = false, no_lint = false;
+  CacheChoice cache;  // --cache DIR, --no-cache
 };
 
 bool valid_identifier(std::string_view s) {
@@ -104,7 +105,12 @@ int run(Cli& cli) {
     files = share.mine;
     if (!share.errors_mine) input_errors.clear();
   }
+  std::string cache_usage;
+  std::unique_ptr<cache::Store> store = cli.cache.open("validate", cache_usage);
+  if (!cache_usage.empty()) return usage_error("validate", cache_usage);
+  o.cache = store.get();
   validate::Report r = validate::run(files, o);
+  finish_cache(store.get(), "validate");
   r.shard = share.shard;
   // Paths that were not there, or folders without shaders, are failures of the run too.
   for (auto it = input_errors.rbegin(); it != input_errors.rend(); ++it) {
@@ -208,6 +214,7 @@ Runner define(Definition& d) {
          "(default: the bodies of included files that pass their own checks in\n"
          "the same run are reused, as prototypes; the verdicts are the same)");
   d.flag("--werror", o.werror, "lint warnings are errors");
+  cli->cache.define(d);
   d.flag("--no-lint", cli->no_lint, "no lint warnings");
   d.choice("--format", cli->format, {"text", "json", "junit", "sarif"},
            "text (default): file:line:col: severity: message; json; junit; sarif", "format", "F");

@@ -11,7 +11,7 @@ target_include_directories(shadebook_validate PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(shadebook_validate PUBLIC shadebook::preprocess
-  PRIVATE shadebook::io shadebook::browser shadebook::syntax glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static)
+  PRIVATE shadebook::io shadebook::cache shadebook::browser shadebook::syntax glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static)
 set_target_properties(shadebook_validate PROPERTIES EXPORT_NAME validate POSITION_INDEPENDENT_CODE ON)
 if(SHADEBOOK_INSTALL)
   install(TARGETS shadebook_validate EXPORT shadebookTargets)

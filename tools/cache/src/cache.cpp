@@ -134,19 +134,48 @@ std::string locked(const std::string& root, F&& fn) {
 
 std::string digest(std::string_view data) { return hex128(XXH3_128bits(data.data(), data.size())); }
 
+const std::string& program_identity() {
+  static const std::string id = [] {
+    io::MappedFile exe;
+    const io::Limit limit{std::size_t{4} << 30, "the running program"};
+    if (std::string why = exe.open("/proc/self/exe", limit); !why.empty()) {
+      // No way to know what this program is: a key no other process shares (never a wrong hit).
+      return digest("unknown program " + std::to_string(::getpid()) + " " + why);
+    }
+    return digest(exe.text());
+  }();
+  return id;
+}
+
+std::string file_identity(const std::string& path) {
+  struct stat st {};
+  if (path.empty() || ::stat(path.c_str(), &st) != 0) return path + " missing";
+  char* real = ::realpath(path.c_str(), nullptr);
+  std::string s = path + " -> " + (real ? real : path) + " " + std::to_string(st.st_size) + " " +
+                  std::to_string(st.st_mtim.tv_sec) + "." + std::to_string(st.st_mtim.tv_nsec) + " " +
+                  std::to_string(st.st_ino);
+  std::free(real);
+  return s;
+}
+
 Key::Key(std::string_view kind) : kind_(kind) {}
 
-Key& Key::add(std::string_view name, std::string_view value) {
-  text_ += std::to_string(name.size()) + ":" + std::string(name) + "=" + std::to_string(value.size()) + ":";
-  text_.append(value);
-  text_ += '\n';
-  parts_.emplace_back(std::string(name), cache::digest(value));
+Key& Key::add(std::string_view name, std::string_view value) { return add_digest(name, cache::digest(value)); }
+
+Key& Key::add_digest(std::string_view name, std::string digest) {
+  parts_.emplace_back(std::string(name), std::move(digest));
   return *this;
 }
 
 Key& Key::add(std::string_view name, std::uint64_t value) { return add(name, std::to_string(value)); }
 
-std::string Key::digest() const { return cache::digest(kind_ + "\n" + text_); }
+std::string Key::digest() const {
+  // Names are the program's own words and digests are 32 hex digits: "name digest" lines cannot run
+  // into each other.
+  std::string t = kind_ + "\n";
+  for (const auto& [n, d] : parts_) t += n + " " + d + "\n";
+  return cache::digest(t);
+}
 
 std::string Key::describe() const {
   std::string s;
@@ -193,7 +222,7 @@ Store::Store(Options o) : options_(std::move(o)) {
     problem_ = "cannot use the results cache '" + options_.dir + "': " + why;
     return;
   }
-  on_ = true;
+  on_ = opened_ = true;
 }
 
 bool Store::on() const {

@@ -20,6 +20,8 @@
 #include <future>
 
 #include "internal.hpp"
+#include "shadebook/browser/browser.hpp"
+#include "shadebook/cache/cache.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/validate/validate.hpp"
 
@@ -766,6 +768,59 @@ std::vector<std::string> collect(const std::vector<std::string>& paths, std::vec
   return out;
 }
 
+namespace {
+
+// The key of each job's check (nullopt: not cached), from its unit as prepare_unit makes it.
+std::vector<std::optional<cache::Key>> cache_keys(const Report& rep, const std::vector<Planned>& plan,
+                                                  const std::vector<Job>& jobs, const Options& o) {
+  std::string opts = "include dirs";
+  for (const auto& d : o.include_dirs) opts += " " + d;
+  opts += "\nlibrary " + o.library_dir + "\ndefines";
+  for (const auto& [k, v] : o.defines) opts += " " + k + "=" + v;
+  opts += "\nspirv all functions " + std::to_string(o.spirv_all_functions) + "\nreuse " +
+          std::to_string(o.reuse_included_bodies) + "\n";
+  const std::string options = cache::digest(opts);
+  const std::string& program = cache::program_identity();
+  std::string browser;  // what compiles webgl1 and webgl2
+  std::vector<std::optional<cache::Key>> keys(jobs.size());
+  Worker w(o);
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& j = jobs[k];
+    const FileReport& fr = rep.files[j.file];
+    UnitInput in;
+    in.path = fr.path;
+    in.stage = fr.stage;
+    in.vulkan = j.target == pp::Target::vk450;
+    in.append_main = fr.stage == Stage::lib && !plan[j.file].main;
+    in.spirv_all_functions = o.spirv_all_functions;
+    Check scratch;
+    std::vector<std::string> deps;
+    Prepared p;
+    prepare_unit(w.host, w.preprocessor(j.target), in, scratch, deps, p);
+    cache::Key key("validate");
+    key.add_digest("program", program).add_digest("options", options);
+    key.add("path", fr.path).add("stage", stage_name(fr.stage)).add("library", fr.library ? "1" : "0");
+    key.add("target", j.target ? pp::target_name(*j.target) : "own #version");
+    key.add("unit", std::to_string(in.vulkan) + std::to_string(in.append_main));
+    if (j.web) {
+      if (browser.empty()) browser = cache::file_identity(browser::find_executable());
+      key.add("web", web_target_name(*j.web)).add("browser", browser);
+    }
+    key.add("text", p.ok ? p.text : "does not preprocess");
+    key.add("map", p.map.to_json());
+    std::string d;
+    for (const auto& x : deps) d += x + "\n";
+    key.add("dependencies", d);
+    Wire pre;
+    wire_check(pre, 0, scratch);  // the preprocessor's own diagnostics
+    key.add("preprocessor", pre.data());
+    keys[k] = std::move(key);
+  }
+  return keys;
+}
+
+}  // namespace
+
 Report run(const std::vector<std::string>& files, const Options& o) {
   initialize();
   Report rep;
@@ -895,6 +950,30 @@ Report run(const std::vector<std::string>& files, const Options& o) {
     }
   }
 
+  // The results cache: each check's unit is flattened here to make its key; a stored check is
+  // read back and its job dropped, and the jobs that run are stored after.
+  std::vector<std::pair<std::size_t, cache::Key>> to_store;  // job index in `jobs` (after the drop), key
+  if (o.cache && o.cache->on()) {
+    std::vector<std::optional<cache::Key>> keys = cache_keys(rep, plan, jobs, o);
+    std::vector<Job> left;
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      Check& c = rep.files[jobs[k].file].checks[jobs[k].check];
+      if (keys[k]) {
+        if (auto payload = o.cache->get(*keys[k])) {
+          Unwire u(*payload);
+          std::size_t ignored = 0;
+          Check got = c;
+          if (unwire_check(u, ignored, got) && u.done()) {
+            c = std::move(got);
+            continue;
+          }
+        }
+        to_store.emplace_back(left.size(), std::move(*keys[k]));
+      }
+      left.push_back(jobs[k]);
+    }
+    jobs = std::move(left);
+  }
   unsigned n = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   if (o.workers == Workers::processes && n > 1) {
     const auto groups = target_groups(jobs, n);
@@ -902,6 +981,15 @@ Report run(const std::vector<std::string>& files, const Options& o) {
     else execute(rep, plan, jobs, o, n);
   } else {
     execute(rep, plan, jobs, o, n);
+  }
+  for (const auto& [k, key] : to_store) {
+    const Check& c = rep.files[jobs[k].file].checks[jobs[k].check];
+    // A WebGL check that did not compile may be the browser's failure (a timeout, a crash), not
+    // the text's: never stored.
+    if (jobs[k].web && !c.compiled) continue;
+    Wire w;
+    wire_check(w, 0, c);
+    o.cache->put(key, w.data());
   }
   // Which other input files each check read (Check::includes), by their canonical paths.
   std::map<std::string, std::string> inputs;  // canonical -> as given

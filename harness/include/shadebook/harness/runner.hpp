@@ -25,6 +25,10 @@
 #include "shadebook/harness/oracle.hpp"
 #include "shadebook/harness/registry.hpp"
 
+namespace shadebook::cache {
+class Store;  // shadebook/cache/cache.hpp
+}
+
 namespace shadebook::harness {
 
 // What a run is doing, for a progress display: `config` ("egl/llvmpipe", or "reference" while the
@@ -50,6 +54,20 @@ struct RunOptions {
   // A shard's share (check --shard K/N): only these of the functions the filters select, each as
   // "file|signature key"; empty: all of them.
   std::set<std::string> only_units;
+  // The results cache (result_cache.hpp): a function whose cells in a configuration are stored is
+  // not run there, and the cells that ran are stored. Null: no cache.
+  cache::Store* cache = nullptr;
+  // What the CPU references are, for the cache's key: "" for the references compiled into this
+  // program (Registry::library(): the program's identity covers them). A run with a registry of
+  // its own (`registry` below) uses the cache only when this names it (the digest of the library
+  // its references were built into).
+  std::string reference_identity;
+  // `shadebook cache verify`: this many of the functions x configurations found in the cache (a
+  // deterministic choice from `seed`) are run anyway and their cells compared with the stored ones;
+  // every difference is a RunStats::cache_differences line (and a bug: the key misses an input).
+  std::size_t cache_verify = 0;
+  // Functions ("file|signature key") a worker leaves out: their cells came from the cache.
+  std::set<std::string> skip_units;
   const Registry* registry = nullptr;    // null: Registry::library()
   // Each function's kernel takes its library code from its export (shadebook check --export).
   const KernelSources* sources = nullptr;
@@ -103,6 +121,12 @@ struct ConfigTimings {
 };
 struct RunStats {
   double prepare = 0;    // prepare_all, in the parent before any worker starts
+  double cache = 0;      // making the keys and reading the results cache
+  // Functions x configurations whose cells came from the results cache, and those that ran.
+  std::size_t cached_functions = 0, run_functions = 0;
+  std::size_t cached_cells = 0;  // the cells they held
+  std::size_t verified = 0;      // of them, run again (RunOptions::cache_verify)
+  std::vector<std::string> cache_differences;  // "file|key config: the stored cells differ (...)"
   double wall = 0;       // run_isolated, start to end (prepare included)
   std::vector<ConfigTimings> configs;  // in config order; a worker that sent none has zeros
 };

@@ -23,13 +23,17 @@
 
 namespace shadebook::cache {
 
-// A key: named parts, in order. Each part is length-prefixed before it is digested, so that no two
-// different lists of parts give the same text. The name says what a part is, for `describe`.
+// A key: named parts, in order. Each part is digested as it is added (a key stays small however
+// large its parts: a kernel's text, a reference's expected values), and the key's digest is that of
+// the list of names and part digests. The name says what a part is, for `describe`.
 class Key {
  public:
   explicit Key(std::string_view kind);  // "check", "validate": a folder of its own in the cache
   Key& add(std::string_view name, std::string_view value);
   Key& add(std::string_view name, std::uint64_t value);
+  // A part given as its digest already (what digest() returns), for a part shared by many keys
+  // (the program, an engine) that is digested once.
+  Key& add_digest(std::string_view name, std::string digest);
   const std::string& kind() const { return kind_; }
   // 32 hex digits: XXH3's 128-bit digest of the parts.
   std::string digest() const;
@@ -38,12 +42,19 @@ class Key {
   std::string describe() const;
 
  private:
-  std::string kind_, text_;
+  std::string kind_;
   std::vector<std::pair<std::string, std::string>> parts_;  // name, digest of its value
 };
 
 // XXH3-128 of `data`, as 32 hex digits.
 std::string digest(std::string_view data);
+
+// The digest of the running program's own bytes (/proc/self/exe), made once per process: what a
+// key says of the code that made a result (its compiled-in references, glslang, the budget model).
+const std::string& program_identity();
+// What identifies a file without reading it, as ccache identifies a compiler: "PATH -> REALPATH
+// SIZE MTIME INODE" ("PATH missing" when it is not there).
+std::string file_identity(const std::string& path);
 
 // The default cache folder: $XDG_CACHE_HOME/shadebook, else $HOME/.cache/shadebook; "" when
 // neither is set (the cache is then off unless a folder is given).
@@ -76,6 +87,8 @@ class Store {
   Store& operator=(const Store&) = delete;
 
   bool on() const;
+  // Whether the folder could be used when the store was made (on() may have gone false since).
+  bool opened() const { return opened_; }
   const std::string& dir() const { return options_.dir; }
   // Why the store is off, or went off during the run ("" while it works).
   std::string problem() const;
@@ -106,7 +119,7 @@ class Store {
   void turn_off(std::string why);
 
   Options options_;
-  bool on_ = false;
+  bool on_ = false, opened_ = false;
   mutable std::mutex mutex_;
   std::string problem_;
   Counts counts_;

@@ -21,6 +21,10 @@
 
 #include "shadebook/preprocess/preprocess.hpp"
 
+namespace shadebook::cache {
+class Store;  // shadebook/cache/cache.hpp
+}
+
 namespace shadebook::validate {
 
 enum class Stage { automatic, vert, frag, comp, geom, tesc, tese, lib };
@@ -73,6 +77,10 @@ struct Options {
   // The other input files of the whole run when this one is a shard of it (validate --shard):
   // what Check::includes names besides the files given to run().
   std::vector<std::string> peers;
+  // The results cache (docs/cache.md): a check whose unit (the flattened text, its source map and
+  // dependencies, the stage and target, the options, this program: glslang and SPIRV-Tools are
+  // linked in; the browser for webgl1/webgl2) is stored is not compiled again. Null: no cache.
+  cache::Store* cache = nullptr;
 };
 
 // One file checked for one target (a JUnit test case; a cell of the portability matrix).
