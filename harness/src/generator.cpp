@@ -63,10 +63,16 @@ bool core_glsl(pp::Target t) { return pp::target_version(t) >= 300; }
 }  // namespace
 
 void flatten_value(const Type& t, const std::string& e, const StructTable& structs, std::vector<std::string>& out,
-                   std::string_view float_suffix) {
+                   std::string_view language) {
   auto conv = [&](Scalar s, const std::string& x) {
+    if (language == "wgsl") {
+      if (s == Scalar::int_) return "f32(" + x + ")";
+      if (s == Scalar::bool_) return "select(0.0, 1.0, " + x + ")";
+      return x;
+    }
+    const std::string f = language == "hlsl" ? "f" : "";
     if (s == Scalar::int_) return "float(" + x + ")";
-    if (s == Scalar::bool_) return "(" + x + " ? 1.0" + std::string(float_suffix) + " : 0.0" + std::string(float_suffix) + ")";
+    if (s == Scalar::bool_) return "(" + x + " ? 1.0" + f + " : 0.0" + f + ")";
     return x;
   };
   switch (t.kind) {
@@ -83,7 +89,37 @@ void flatten_value(const Type& t, const std::string& e, const StructTable& struc
     case Type::Kind::structure: {
       auto it = structs.find(t.name);
       if (it == structs.end()) throw std::runtime_error("unknown struct " + t.name);
-      for (const auto& f : it->second.fields) flatten_value(f.type, e + "." + f.name, structs, out, float_suffix);
+      for (const auto& f : it->second.fields) flatten_value(f.type, e + "." + f.name, structs, out, language);
+      return;
+    }
+  }
+}
+
+void build_value(const Type& t, const std::string& var, int& k, const StructTable& structs, std::string_view language,
+                 std::string (*type_name)(const Type&), std::string& out) {
+  auto in = [&](Scalar sc) {
+    const std::string e = "c" + std::to_string(k / 4) + "." + kSwz[k % 4];
+    ++k;
+    if (sc == Scalar::int_) return (language == "wgsl" ? "i32(" : "int(") + e + ")";
+    if (sc == Scalar::bool_) return "(" + e + (language == "wgsl" ? " != 0.0)" : " != 0.0f)");
+    return e;
+  };
+  switch (t.kind) {
+    case Type::Kind::scalar: out += "    " + var + " = " + in(t.scalar) + ";\n"; return;
+    case Type::Kind::vec:
+    case Type::Kind::mat: {
+      // A matrix's floats are GLSL's columns in order: HLSL's rows in order, and what WGSL's
+      // matCxR constructor takes.
+      const int n = t.kind == Type::Kind::vec ? t.n : t.n * t.n;
+      std::string e = type_name(t) + "(";
+      for (int i = 0; i < n; ++i) e += (i ? ", " : "") + in(t.scalar);
+      out += "    " + var + " = " + e + ");\n";
+      return;
+    }
+    case Type::Kind::structure: {
+      auto it = structs.find(t.name);
+      if (it == structs.end()) throw std::runtime_error("unknown struct " + t.name);
+      for (const auto& f : it->second.fields) build_value(f.type, var + "." + f.name, k, structs, language, type_name, out);
       return;
     }
   }

@@ -27,9 +27,11 @@ class GlSession : public Session {
   std::vector<Outcome> run_all(const std::vector<Job>& jobs, const StructTable& structs, const Starting& starting) override {
     return ex_.run_all(jobs, structs, target_, stage_, starting);
   }
-  std::vector<float> run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src,
-                              const std::vector<float>& inputs, std::size_t count) override {
-    return ex_.run_hlsl(fn, structs, src, stage_, inputs, count);
+  using Session::run;
+  std::vector<float> run(const Function& fn, const StructTable& structs, const Kernel& k, const std::vector<float>& inputs,
+                         std::size_t count) override {
+    if (k.language != "hlsl") return Session::run(fn, structs, k, inputs, count);
+    return ex_.run_hlsl(fn, structs, HlslSource{k.text, k.function, k.variant}, stage_, inputs, count);
   }
   const Timings& timings() const override { return ex_.timings(); }
   void reset_timings() override { ex_.reset_timings(); }
@@ -56,7 +58,13 @@ class GlEngine : public Engine {
     return std::make_unique<GlSession>(std::move(ctx), options_, t, s);
   }
   // HLSL through GL_ARB_gl_spirv in vk450's GL 4.5 context (the executor's run_hlsl).
-  std::string hlsl_unsupported(Stage s) const override { return hlsl_stage_unsupported(s); }
+  using Engine::open;
+  std::unique_ptr<Session> open(const std::string& language, Stage s, std::string& why) override {
+    if (language != "hlsl") return Engine::open(language, s, why);
+    why = hlsl_stage_unsupported(s);
+    if (why.empty()) why = unsupported_reason(config_, pp::Target::vk450, s);
+    return why.empty() ? open(pp::Target::vk450, s, why) : nullptr;
+  }
 
  private:
   EngineOptions options_;

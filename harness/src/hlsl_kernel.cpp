@@ -6,37 +6,8 @@
 namespace shadebook::harness {
 namespace {
 
-const char* const kSwz = "xyzw";
-
-std::string scalar_in(int k) { return "c" + std::to_string(k / 4) + "." + kSwz[k % 4]; }
-
-std::string conv_in(Scalar s, int k) {
-  std::string e = scalar_in(k);
-  if (s == Scalar::int_) return "int(" + e + ")";
-  if (s == Scalar::bool_) return "(" + e + " != 0.0f)";
-  return e;
-}
-
-// Statements that give `var` (declared already) the value of type t from input floats at k.
 void build(const Type& t, const std::string& var, int& k, const StructTable& structs, std::string& out) {
-  switch (t.kind) {
-    case Type::Kind::scalar: out += "    " + var + " = " + conv_in(t.scalar, k++) + ";\n"; return;
-    case Type::Kind::vec:
-    case Type::Kind::mat: {
-      // A matrix's floats are GLSL's columns in order: HLSL's rows in order.
-      const int n = t.kind == Type::Kind::vec ? t.n : t.n * t.n;
-      std::string e = hlsl_type(t) + "(";
-      for (int i = 0; i < n; ++i) e += (i ? ", " : "") + conv_in(t.scalar, k++);
-      out += "    " + var + " = " + e + ");\n";
-      return;
-    }
-    case Type::Kind::structure: {
-      auto it = structs.find(t.name);
-      if (it == structs.end()) throw std::runtime_error("unknown struct " + t.name);
-      for (const auto& f : it->second.fields) build(f.type, var + "." + f.name, k, structs, out);
-      return;
-    }
-  }
+  build_value(t, var, k, structs, "hlsl", hlsl_type, out);
 }
 
 // `a` and `b` (of type t) differ anywhere: a bool expression.
@@ -89,10 +60,10 @@ std::string call_block(const Function& fn, const std::string& function, const St
     b += "    " + call + ";\n";
   } else {
     b += "    " + hlsl_type(fn.sig.ret) + " sb_harness_ret = " + call + ";\n";
-    flatten_value(fn.sig.ret, "sb_harness_ret", structs, outs, "f");
+    flatten_value(fn.sig.ret, "sb_harness_ret", structs, outs, "hlsl");
   }
   for (std::size_t i = 0; i < fn.sig.params.size(); ++i)
-    if (fn.sig.params[i].dir != Dir::in) flatten_value(fn.sig.params[i].type, args[i], structs, outs, "f");
+    if (fn.sig.params[i].dir != Dir::in) flatten_value(fn.sig.params[i].type, args[i], structs, outs, "hlsl");
   while (outs.size() % 4 != 0) outs.push_back("0.0f");
   // A NaN the compiler cannot fold: asfloat of a quiet NaN's bits.
   std::string changed;

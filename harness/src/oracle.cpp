@@ -334,6 +334,7 @@ namespace {
 
 struct Weights {
   double fixed = 0, lin = 0;
+  double absolute = 0;  // an absolute error a language's rules add (WGSL's inherited acos and asin)
   int trig = 0, logs = 0;
   struct Var {
     std::string name, arg;
@@ -343,7 +344,7 @@ struct Weights {
   std::vector<std::string> exponent_leaves;
 };
 
-Weights weights_of(const Contract& c, std::vector<std::string>& notes) {
+Weights weights_of(const Contract& c, std::string_view rules, std::vector<std::string>& notes) {
   Weights w;
   for (const auto& op : c.ops) {
     const double k = op.count;
@@ -365,7 +366,13 @@ Weights weights_of(const Contract& c, std::vector<std::string>& notes) {
     } else if (n == "sin" || n == "cos" || n == "tan") {
       w.trig += op.count;
       if (n == "tan") w.fixed += k * 5;
-    } else if (n == "asin" || n == "acos" || n == "atan") w.fixed += k * 8192;
+    } else if (n == "asin" || n == "acos" || n == "atan") {
+      w.fixed += k * 8192;
+      // WGSL gives acos and asin no bound of their own: they inherit from atan2(sqrt(1 - x*x), x)
+      // and atan2(x, sqrt(1 - x*x)). x*x rounds by up to 2^-24, which sqrt turns into up to 2^-12
+      // where 1 - x*x is near 0 (|x| near 1), and atan2 passes on with a slope of at most 1.
+      if (rules == "wgsl" && n != "atan") w.absolute += k * 0x1p-12;
+    }
     else if (n == "log" || n == "log2") {
       w.fixed += k * 6;
       w.logs += op.count;
@@ -383,8 +390,13 @@ Weights weights_of(const Contract& c, std::vector<std::string>& notes) {
 
 }  // namespace
 
+bool rules_differ(const Contract& c, std::string_view rules) {
+  if (rules != "wgsl") return false;
+  return std::any_of(c.ops.begin(), c.ops.end(), [](const Op& op) { return op.name == "acos" || op.name == "asin"; });
+}
+
 Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Reference& ref,
-                const Reference* ref_float) {
+                const Reference* ref_float, std::string_view rules) {
   Expected e;
   const auto ni = static_cast<std::size_t>(l.in_floats), no = static_cast<std::size_t>(l.out_floats);
   e.ref.resize(in.count * no);
@@ -392,7 +404,7 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
   e.ref_ftz.assign(in.count * no, std::numeric_limits<double>::quiet_NaN());
   e.ref_finite.resize(in.count, true);
   std::vector<std::string> notes;
-  const Weights w = weights_of(fn.contract, notes);
+  const Weights w = weights_of(fn.contract, rules, notes);
   std::vector<bool> perturb(ni, false), in_m(ni, false);
   for (const auto& leaf : l.inputs) {
     bool exponent = std::find(w.exponent_leaves.begin(), w.exponent_leaves.end(), leaf.path) != w.exponent_leaves.end();
@@ -491,7 +503,7 @@ Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Ref
       if (discrete[c]) b = 0.5 + (H + V) * kappa[c];
       else
         b = H * std::max(kappa[c], ulp32(scale) / 2) + V * ulp32(r[c]) / 2 + w.lin * 0x1p-24 * m * std::min(1.0, std::fabs(r[c])) +
-            (w.trig * 0x1p-11 + w.logs * 0x1p-21) * std::max(1.0, m) + (H + V) * 0x1p-126;
+            (w.trig * 0x1p-11 + w.logs * 0x1p-21) * std::max(1.0, m) + w.absolute + (H + V) * 0x1p-126;
       if (!discrete[c]) b = std::max(b, 4 * noise[c]);
       e.ref[s * no + c] = r[c];
       e.budget[s * no + c] = b;

@@ -30,7 +30,7 @@ Matrix build(const std::vector<Result>& results) {
   Matrix m;
   std::set<std::string> seen_rows;
   // GLSL's targets, then HLSL's shader models (their own columns).
-  static const char* order[] = {"gl110", "gl120", "gl330", "gl450", "es100", "es300", "vk450", "hlsl5.0", "hlsl6.0"};
+  static const char* order[] = {"gl110", "gl120", "gl330", "gl450", "es100", "es300", "vk450", "hlsl5.0", "hlsl6.0", "wgsl"};
   std::set<std::string> cols;
   for (const auto& r : results) {
     if (r.target.empty()) continue;  // a worker that died: reported in the failures list

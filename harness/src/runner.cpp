@@ -23,7 +23,7 @@
 
 #include "shadebook/export/export.hpp"
 #include "shadebook/harness/engine.hpp"
-#include "shadebook/harness/hlsl_kernel.hpp"
+#include "shadebook/harness/kernel_language.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/json_input.hpp"
 
@@ -135,12 +135,16 @@ std::vector<pp::Target> targets_of(const Function& fn, const RunOptions& o) {
 
 }  // namespace
 
-std::string hlsl_target(const std::string& model) { return "hlsl" + model; }
+std::string hlsl_target(const std::string& model) { return kernel_language("hlsl")->column(model); }
 std::string hlsl_model_of(const std::string& target) { return target.rfind("hlsl", 0) == 0 ? target.substr(4) : ""; }
+
+std::vector<std::string> language_variants(const KernelLanguage& l, const RunOptions& o) {
+  return l.shader_models ? o.shader_models : std::vector<std::string>{""};
+}
 
 namespace {
 
-bool wants(const RunOptions& o, const char* lang) {
+bool wants(const RunOptions& o, std::string_view lang) {
   return std::find(o.langs.begin(), o.langs.end(), lang) != o.langs.end();
 }
 
@@ -160,29 +164,36 @@ const exporter::Library* export_library(const std::string& root, std::string& er
   return it->second.get();
 }
 
-void prepare_hlsl(const Function& fn, const RunOptions& o, Prepared& p) {
+// fn's export in language `l`, once per column (HLSL: per shader model), into p.kernels.
+void prepare_export(const Function& fn, const KernelLanguage& l, const RunOptions& o, Prepared& p) {
   // prepare_all runs on several threads, and an exporter::Library reads its files when first asked
   // (File::unit(), the functions' signatures): one export at a time.
   static std::mutex one_at_a_time;
   std::lock_guard<std::mutex> lock(one_at_a_time);
+  const std::string lang(l.name);
   std::string err;
   const exporter::Library* elib = export_library(o.glsl_root, err);
   const exporter::LibraryFunction* ef = nullptr;
   if (elib)
     for (const auto& x : elib->functions())
       if (x.file->name == fn.file && x.signature == fn.sig.key()) ef = &x;
-  // One selection (the function and what it reaches), rendered once per shader model.
+  const exporter::Backend* writer = exporter::backend(lang);
+  // One selection (the function and what it reaches), rendered once per variant.
   exporter::Export sel;
-  if (elib && ef) {
+  if (elib && ef && writer) {
     exporter::Options so;
     so.roots = {ef->signature};
-    so.language = "hlsl";
+    so.language = lang;
     so.banner = false;
     so.proof = "-";
     sel = exporter::select(*elib, so);
   }
-  for (const auto& model : o.shader_models) {
-    Prepared::Hlsl& h = p.hlsl[model];
+  for (const auto& variant : language_variants(l, o)) {
+    Prepared::Export& h = p.kernels[l.column(variant)];
+    if (!writer) {
+      h.error = "this build's shadebook export has no " + lang + " writer (export --lang " + lang + ")";
+      continue;
+    }
     if (!elib) {
       h.error = "shadebook export cannot read the library: " + err;
       continue;
@@ -194,14 +205,14 @@ void prepare_hlsl(const Function& fn, const RunOptions& o, Prepared& p) {
     std::vector<pp::Diagnostic> problems = sel.diagnostics;
     if (sel.ok) {
       exporter::Options ro;
-      ro.language = "hlsl";
-      ro.shader_model = model;
+      ro.language = lang;
+      if (l.shader_models) ro.shader_model = variant;
       ro.banner = false;
-      h.text = exporter::backend("hlsl")->render(sel.selection, ro, problems);
+      h.text = writer->render(sel.selection, ro, problems);
     }
     if (!sel.ok || !problems.empty()) {
       h.text.clear();
-      h.error = "shadebook export --lang hlsl --shader-model " + model + " fails:\n";
+      h.error = "shadebook export --lang " + lang + (l.shader_models ? " --shader-model " + variant : "") + " fails:\n";
       for (const auto& d : problems) h.error += pp::format(d);
       continue;
     }
@@ -225,7 +236,13 @@ Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o) {
     p.inputs = make_inputs(fn, p.layout, o.samples, o.seed);
     Reference rf = e->make_float ? e->make_float(fn.sig) : Reference{};
     p.expected = expect(fn, p.layout, p.inputs, e->make(fn.sig), e->make_float ? &rf : nullptr);
-    if (wants(o, "hlsl")) prepare_hlsl(fn, o, p);
+    for (const KernelLanguage& l : kernel_languages())
+      if (wants(o, l.name)) {
+        prepare_export(fn, l, o, p);
+        if (rules_differ(fn.contract, l.name))
+          p.expected_by_language[std::string(l.name)] =
+              expect(fn, p.layout, p.inputs, e->make(fn.sig), e->make_float ? &rf : nullptr, l.name);
+      }
   } catch (const std::exception& ex) {
     p.error = ex.what();
   }
@@ -298,9 +315,10 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
         auto ts = targets_of(*f, o);
         if (std::find(ts.begin(), ts.end(), t) != ts.end()) progress.total += o.stages.size();
       }
-  if (wants(o, "hlsl"))  // every function in each stage HLSL has, once per shader model
-    for (Stage s : o.stages)
-      if (hlsl_stage_unsupported(s).empty()) progress.total += fns.size() * o.shader_models.size();
+  for (const KernelLanguage& l : kernel_languages())  // every function in each stage it has, per column
+    if (wants(o, l.name))
+      for (Stage s : o.stages)
+        if (l.stage_unsupported(s).empty()) progress.total += fns.size() * language_variants(l, o).size();
 
   for (pp::Target t : pp::all_targets) {
     if (!wants(o, "glsl")) break;
@@ -374,54 +392,62 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
       if (session) add(tm.executor, session->timings());
     }
   }
-  // HLSL: each function's HLSL export per shader model, in the session the engine opens for vk450
-  // (egl and osmesa: GL 4.5 core with GL_ARB_gl_spirv), fragment and compute stages. One session
-  // per stage for every shader model: a text the models share is compiled once.
-  for (Stage s : wants(o, "hlsl") ? o.stages : std::vector<Stage>{}) {
-    if (!hlsl_stage_unsupported(s).empty()) continue;
-    const pp::Target t = pp::Target::vk450;
-    std::string why = unsupported_reason(c, t, s);
-    if (why.empty() && engine) why = engine->hlsl_unsupported(s);
-    std::string session_error = engine_error;
-    t0 = Clock::now();
-    std::unique_ptr<Session> session = open_session(engine.get(), t, s, why, session_error);
-    tm.context += since(t0);
-    for (const std::string& model : o.shader_models) {
-      for (const Function* f : fns) {
-        Result r = blank(*f, c, t, s, o);
-        r.lang = "hlsl";
-        r.target = hlsl_target(model);
-        if (ready(r, session.get(), why, session_error)) {
-          if (o.progress) {
-            progress.what = f->sig.name + " " + r.target + " " + r.stage;
-            o.progress(progress);
-          }
-          const Prepared& p = prepared(*f);
-          auto h = p.hlsl.find(model);
-          if (!p.error.empty()) {
-            r.status = Status::error;
-            r.message = p.error;
-          } else if (h == p.hlsl.end() || !h->second.error.empty()) {
-            r.status = Status::error;
-            r.message = h == p.hlsl.end() ? "no HLSL export prepared" : h->second.error;
-          } else {
-            try {
-              const HlslSource src{h->second.text, h->second.function, model};
-              auto gpu = session->run_hlsl(*f, lib.structs, src, p.inputs.values, p.inputs.count);
-              t0 = Clock::now();
-              compare(p.layout, p.inputs, p.expected, gpu, r);
-              tm.compare += since(t0);
-            } catch (const std::exception& e) {
+  // The other languages (kernel_language.hpp): each function's export per column, in the session
+  // the engine opens for the language (egl, osmesa, vulkan: HLSL in vk450's context; webgpu:
+  // WGSL), in each stage the language's kernels have. One session per stage for every column: a
+  // text the columns share is compiled once.
+  for (const KernelLanguage& l : kernel_languages()) {
+    if (!wants(o, l.name)) continue;
+    for (Stage s : o.stages) {
+      if (!l.stage_unsupported(s).empty()) continue;
+      std::string why = language_unsupported(c.backend, std::string(l.name)), session_error = engine_error;
+      std::unique_ptr<Session> session;
+      t0 = Clock::now();
+      if (engine && why.empty()) {
+        try {
+          session = engine->open(std::string(l.name), s, why);
+        } catch (const std::exception& e) {
+          session_error = e.what();
+        }
+      }
+      tm.context += since(t0);
+      for (const std::string& variant : language_variants(l, o)) {
+        for (const Function* f : fns) {
+          Result r = blank(*f, c, pp::Target::vk450, s, o);
+          r.lang = std::string(l.name);
+          r.target = l.column(variant);
+          if (ready(r, session.get(), why, session_error)) {
+            if (o.progress) {
+              progress.what = f->sig.name + " " + r.target + " " + r.stage;
+              o.progress(progress);
+            }
+            const Prepared& p = prepared(*f);
+            auto h = p.kernels.find(r.target);
+            if (!p.error.empty()) {
               r.status = Status::error;
-              r.message = e.what();
+              r.message = p.error;
+            } else if (h == p.kernels.end() || !h->second.error.empty()) {
+              r.status = Status::error;
+              r.message = h == p.kernels.end() ? "no " + r.lang + " export prepared" : h->second.error;
+            } else {
+              try {
+                const Kernel k{r.lang, h->second.text, h->second.function, variant};
+                auto gpu = session->run(*f, lib.structs, k, p.inputs.values, p.inputs.count);
+                t0 = Clock::now();
+                compare(p.layout, p.inputs, p.expected_for(r.lang), gpu, r);
+                tm.compare += since(t0);
+              } catch (const std::exception& e) {
+                r.status = Status::error;
+                r.message = e.what();
+              }
             }
           }
+          results.push_back(std::move(r));
+          ++progress.done;
         }
-        results.push_back(std::move(r));
-        ++progress.done;
       }
+      if (session) add(tm.executor, session->timings());
     }
-    if (session) add(tm.executor, session->timings());
   }
   tm.wall = since(started);
   if (timings) *timings = tm;
@@ -690,7 +716,7 @@ std::vector<Result> run_isolated(const std::vector<Config>& configs, const Libra
   return all;
 }
 
-std::vector<Config> default_configs(std::vector<std::string>* notes) {
+std::vector<Config> default_configs(std::vector<std::string>* notes, const std::vector<std::string>& langs) {
   // Probed in a child: enumerating EGL and Vulkan devices loads drivers (and their threads), and
   // workers fork from this process. Bit 0: a hardware EGL device; bit 1: no Vulkan lavapipe.
   std::fflush(nullptr);
@@ -705,8 +731,16 @@ std::vector<Config> default_configs(std::vector<std::string>* notes) {
   if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status)) bits = WEXITSTATUS(status);
   std::vector<Config> c;
   for (const auto& b : engine_backends()) {
-    std::string why = b == "vulkan" ? ((bits & 2) ? "no Vulkan lavapipe device (Debian package mesa-vulkan-drivers)" : "")
-                                    : engine_absent(b);
+    const auto runs = engine_languages(b);
+    if (std::none_of(runs.begin(), runs.end(), [&](const std::string& l) {
+          return std::find(langs.begin(), langs.end(), l) != langs.end();
+        }))
+      continue;  // none of the languages asked for (webgpu: only with wgsl)
+    // Asked for by its language, the webgpu engine always runs: without a browser (or WebGPU) its
+    // cells are error rows that say what to install, beside the other engines' results.
+    std::string why = b == "vulkan"   ? ((bits & 2) ? "no Vulkan lavapipe device (Debian package mesa-vulkan-drivers)" : "")
+                      : b == "webgpu" ? ""
+                                      : engine_absent(b);
     if (!why.empty()) {
       if (notes) notes->push_back(why + ": the " + b + " backend is not run");
       continue;

@@ -186,7 +186,12 @@ class VulkanEngine : public Engine {
   std::unique_ptr<Session> open(pp::Target t, Stage s, std::string& why) override;
   // HLSL: glslang's HLSL front end writes Vulkan SPIR-V as it is, so the fragment and compute
   // kernels run here unchanged (no rewrite for GL_ARB_gl_spirv).
-  std::string hlsl_unsupported(Stage s) const override { return hlsl_stage_unsupported(s); }
+  using Engine::open;
+  std::unique_ptr<Session> open(const std::string& language, Stage s, std::string& why) override {
+    if (language != "hlsl") return Engine::open(language, s, why);
+    why = hlsl_stage_unsupported(s);
+    return why.empty() ? open(pp::Target::vk450, s, why) : nullptr;
+  }
 
   Vk vk;
   VkDevice device = VK_NULL_HANDLE;
@@ -458,8 +463,9 @@ class VulkanSession : public Session {
   void compile(const Function& fn, const StructTable& structs) override;
   std::vector<float> run(const Function& fn, const StructTable& structs, const std::vector<float>& inputs,
                          std::size_t count) override;
-  std::vector<float> run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src,
-                              const std::vector<float>& inputs, std::size_t count) override;
+  using Session::run;
+  std::vector<float> run(const Function& fn, const StructTable& structs, const Kernel& k, const std::vector<float>& inputs,
+                         std::size_t count) override;
   const Timings& timings() const override { return timings_; }
   void reset_timings() override { timings_ = {}; }
 
@@ -797,9 +803,11 @@ std::vector<float> VulkanSession::run(const Function& fn, const StructTable& str
   return out;
 }
 
-std::vector<float> VulkanSession::run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src,
-                                           const std::vector<float>& inputs, std::size_t count) {
+std::vector<float> VulkanSession::run(const Function& fn, const StructTable& structs, const Kernel& k,
+                                      const std::vector<float>& inputs, std::size_t count) {
+  if (k.language != "hlsl") return Session::run(fn, structs, k, inputs, count);
   if (std::string why = hlsl_stage_unsupported(stage_); !why.empty()) throw EngineError(why);
+  const HlslSource src{k.text, k.function, k.variant};
   struct Reset {
     const HlslSource*& p;
     ~Reset() { p = nullptr; }

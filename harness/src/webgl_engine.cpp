@@ -10,9 +10,10 @@
 // (staging.hpp) and sent as base64 of their float32 bytes, and the results come back the same
 // way, bit for bit.
 //
-// One browser per engine (a worker process), one page, one WebGL context per session. A browser
-// that crashes or does not answer within the kernel timeout is killed and reaped, the function it
-// was running becomes an error naming it, and the next kernel starts a fresh browser.
+// One browser per engine (a worker process: page_host.hpp, shared with the webgpu engine), one
+// page, one WebGL context per session. A browser that crashes or does not answer within the kernel
+// timeout is killed and reaped, the function it was running becomes an error naming it, and the
+// next kernel starts a fresh browser.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +29,7 @@
 #include "shadebook/harness/flatten.hpp"
 #include "shadebook/harness/gl.hpp"
 #include "shadebook/io/text.hpp"
+#include "page_host.hpp"
 #include "staging.hpp"
 #include "webgl_page.hpp"  // generated: kWebglPage, the text of webgl_page.js
 
@@ -37,101 +39,30 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-std::string floats_base64(const float* data, std::size_t n) {
-  return io::base64_encode(std::string_view(reinterpret_cast<const char*>(data), n * sizeof(float)));
-}
-
 class WebglEngine : public Engine {
  public:
-  WebglEngine(const Config& c, const EngineOptions& o) : options_(o) {
-    config_ = c;
-    if (c.driver != "swiftshader") throw EngineError("webgl: unknown driver '" + c.driver + "' (swiftshader)");
-    start();  // a browser that cannot start fails the whole configuration, with its reason
-  }
+  WebglEngine(const Config& c, const EngineOptions& o) : options_(o), host_(make_host(c, o)) { config_ = c; }
   std::unique_ptr<Session> open(pp::Target t, Stage s, std::string& why) override;
+  using Engine::open;
 
-  // Evaluates `expression` in the page within the kernel timeout. A script that throws is an
-  // EngineError with its message (the page goes on); a browser that crashes or hangs is killed,
-  // and the error names `what` it was doing.
-  json evaluate(const std::string& expression, const std::string& what) {
-    json r;
-    with_page(what, [&](browser::Page& p) { r = p.evaluate(expression, std::chrono::seconds(options_.kernel_timeout_s)); });
-    return r;
-  }
-  // Hands the page a function's input texels as the file `<key>.bin` on its file input.
+  // The page's calls (page_host.hpp): a script that throws is an EngineError; a browser that
+  // crashes or hangs is killed, and the next call starts another.
+  json evaluate(const std::string& expression, const std::string& what) { return host_.evaluate(expression, what); }
   void send_inputs(const std::string& key, const std::vector<float>& texels, const std::string& what) {
-    for (const auto& old : sent_files_) std::filesystem::remove(old);
-    sent_files_.clear();
-    const std::string path = scratch_ + "/" + key + ".bin";
-    {
-      std::ofstream f(path, std::ios::binary);
-      f.write(reinterpret_cast<const char*>(texels.data()), static_cast<std::streamsize>(texels.size() * sizeof(float)));
-      if (!f) throw EngineError("webgl: cannot write the inputs to " + path);
-    }
-    sent_files_.push_back(path);
-    with_page(what, [&](browser::Page& p) {
-      p.set_input_files("#sb-inputs", {path}, std::chrono::seconds(options_.kernel_timeout_s));
-    });
+    host_.send_inputs(key, texels, what);
   }
-  ~WebglEngine() override {
-    page_.reset();
-    browser_.reset();
-    std::error_code ec;
-    if (!scratch_.empty()) std::filesystem::remove_all(scratch_, ec);
-  }
-  // Starts a browser when the last one was killed; the generation of the one running now.
-  int ready() {
-    if (!browser_) start();
-    return generation_;
-  }
-  const std::string& product() const { return product_; }
+  int ready() { return host_.ready(); }
+  const std::string& product() const { return host_.product(); }
   const EngineOptions& options() const { return options_; }
-  pid_t browser_pid() const { return browser_ ? browser_->pid() : -1; }
+  pid_t browser_pid() const { return host_.browser_pid(); }
 
  private:
-  template <typename F>
-  void with_page(const std::string& what, F&& f) {
-    if (!browser_) start();
-    try {
-      f(*page_);
-    } catch (const browser::PageError& e) {
-      throw EngineError("webgl: " + what + ": " + e.what());
-    } catch (const browser::Error& e) {
-      const bool hung = dynamic_cast<const browser::Timeout*>(&e) != nullptr;
-      page_.reset();
-      browser_->kill();
-      browser_.reset();
-      throw EngineError(std::string("webgl: the browser ") + (hung ? "did not answer" : "crashed") + " while " + what +
-                        " (" + e.what() + "); it was killed, and the next kernel starts another");
-    }
-  }
-  void start() {
-    if (scratch_.empty()) {
-      std::string t = (std::filesystem::temp_directory_path() / "shadebook-webgl-XXXXXX").string();
-      if (!::mkdtemp(t.data())) throw EngineError("webgl: cannot create a folder for the inputs under " + t);
-      scratch_ = t;
-    }
-    browser::Options bo;
-    bo.timeout = std::chrono::seconds(options_.kernel_timeout_s);
-    try {
-      browser_ = std::make_unique<browser::Browser>(bo);
-      product_ = browser_->version();
-      page_.emplace(browser_->new_page());
-      page_->evaluate(std::string(kWebglPage) + "\n'ready'");
-    } catch (const browser::Error& e) {
-      page_.reset();
-      browser_.reset();
-      throw EngineError(std::string("webgl: cannot start the browser: ") + e.what());
-    }
-    ++generation_;
+  static PageHost make_host(const Config& c, const EngineOptions& o) {
+    if (c.driver != "swiftshader") throw EngineError("webgl: unknown driver '" + c.driver + "' (swiftshader)");
+    return PageHost("webgl", kWebglPage, browser::Options{}, o.kernel_timeout_s);
   }
   EngineOptions options_;
-  std::unique_ptr<browser::Browser> browser_;
-  std::optional<browser::Page> page_;
-  std::string product_;
-  int generation_ = 0;
-  std::string scratch_;                 // the input files handed to the page
-  std::vector<std::string> sent_files_;
+  PageHost host_;
 };
 
 class WebglSession : public Session {
@@ -250,15 +181,7 @@ std::vector<float> WebglSession::run(const Function& fn, const StructTable& stru
   }
   // The page keeps each function's texels (every session runs the same inputs): they are named
   // by their contents, and sent only when the page asks for them.
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the texels' bytes and the function's key
-  auto mix = [&](const void* p, std::size_t n) {
-    for (const unsigned char* b = static_cast<const unsigned char*>(p); n--; ++b) h = (h ^ *b) * 1099511628211ull;
-  };
-  const std::string fkey = fn.file + "|" + fn.sig.key();
-  mix(fkey.data(), fkey.size());
-  mix(send.data(), send.size() * sizeof(float));
-  char hex[24];
-  std::snprintf(hex, sizeof hex, "sb-%016llx", static_cast<unsigned long long>(h));
+  const std::string hex = inputs_key(fn, send);
   const json spec{{"inputs", hex},
                   {"programs", programs},
                   {"passes", pass_list},

@@ -1,57 +1,15 @@
 // harness/src/webgl_page.js: the page side of shadebook's webgl engine (harness/src/webgl_engine.cpp).
 //
-// The engine evaluates this once per page, then drives it with sbHarness.open / program / run.
-// The page only compiles, uploads, draws and reads back: every kernel text, the input texels (in
-// the harness's layout, staging.hpp), the triangle and the points come from C++. The texels come
-// as a file the engine sets on the page's file input (read as a Blob: megabytes through the
-// DevTools protocol's JSON cost seconds) and are kept per function, since the same inputs run in
-// every session; the results go back as the bytes of the floats read (base64), compacted to each
-// sample's output floats, so every float keeps its bits.
+// The engine evaluates this once per page (after page_io.js), then drives it with sbHarness.open /
+// program / run. The page only compiles, uploads, draws and reads back: every kernel text, the
+// input texels (in the harness's layout, staging.hpp), the triangle and the points come from C++.
+// The texels come as a file (page_io.js); the results go back as the bytes of the floats read
+// (base64), compacted to each sample's output floats, so every float keeps its bits.
 'use strict';
 (() => {
-  const fromBase64 = (text) => {
-    if (Uint8Array.fromBase64) return Uint8Array.fromBase64(text);
-    const bin = atob(text);
-    const out = new Uint8Array(bin.length);
-    for (let i = 0; i < bin.length; ++i) out[i] = bin.charCodeAt(i);
-    return out;
-  };
-  const toBase64 = (bytes) => {
-    if (bytes.toBase64) return bytes.toBase64();
-    let bin = '';
-    for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
-    return btoa(bin);
-  };
-  const floats = (text) => {
-    const b = fromBase64(text);
-    return new Float32Array(b.buffer, b.byteOffset, b.byteLength / 4);
-  };
+  const {toBase64, floats, texelsOf, has, stopwatch} = globalThis.sbPageIo;  // page_io.js
 
   let h = null;  // the open context and what it holds
-
-  // The input texels of the functions run so far, by the engine's key, across contexts.
-  const inputs = new Map();
-  let inputBytes = 0;
-  const kInputCache = 512 * 1024 * 1024;
-  const file = document.createElement('input');
-  file.type = 'file';
-  file.id = 'sb-inputs';
-  document.documentElement.appendChild(file);
-  // The texels of `key`: kept, or the file the engine set for it, or null (then it sets it).
-  const texelsOf = async (key) => {
-    let t = inputs.get(key);
-    if (t) return t;
-    if (!file.files.length || file.files[0].name !== key + '.bin') return null;
-    t = new Float32Array(await file.files[0].arrayBuffer());
-    if (inputBytes + t.byteLength > kInputCache) {
-      inputs.clear();
-      inputBytes = 0;
-    }
-    inputs.set(key, t);
-    inputBytes += t.byteLength;
-    return t;
-  };
-  const has = (key) => inputs.has(key);
 
   const check = (step) => {
     const gl = h.gl;
@@ -175,15 +133,7 @@
   // Every batch of one function: the input texels, each pass's draw and its chunks read back.
   const run = async (spec) => {
     const gl = h.gl, W = h.width, H = h.height, v2 = h.version === 2;
-    // Where the page's time goes (ms), for the engine's Timings: decoding the inputs, uploading
-    // them, drawing, reading back (which waits for the draws), encoding the results.
-    const ms = {decode: 0, upload: 0, draw: 0, read: 0, encode: 0};
-    let t0 = performance.now();
-    const lap = (k) => {
-      const t = performance.now();
-      ms[k] += t - t0;
-      t0 = t;
-    };
+    const {ms, lap} = stopwatch();
     const texels = await texelsOf(spec.inputs);
     if (!texels) return {need_inputs: true};
     lap('decode');

@@ -8,8 +8,9 @@ link_libraries(shadebook::io)
 # that cannot be made is a failure that says why.
 shadebook_test(harness_backend_test SOURCES backend_test.cpp LIBS shadebook::harness LABELS gl)
 shadebook_test(harness_kernel_test SOURCES kernel_test.cpp oracle_test.cpp report_test.cpp LIBS shadebook::harness)
-# The Vulkan and WebGL engines: bit-exact transfer in every stage, the validation layer, a missing
-# driver, a browser that crashes or hangs.
+# The Vulkan, WebGL and WebGPU engines: bit-exact transfer in every stage, the validation layer, a
+# missing driver, a browser that crashes or hangs; WGSL written by hand: Tint's messages, an endless
+# kernel, a browser that is missing, too old or without WebGPU.
 shadebook_test(harness_engines_test SOURCES engines_test.cpp LIBS shadebook::harness LABELS gl)
 
 # Conformance suites: one gtest per function x backend x driver x target x stage, but each

@@ -91,7 +91,7 @@ TEST(CheckCli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("--samples many").status, 2);
   CliRun b = run("--backend egl,metal");
   EXPECT_EQ(b.status, 2);
-  EXPECT_NE(b.out.find("unknown backend 'metal' (egl osmesa vulkan webgl all)"), std::string::npos) << b.out;
+  EXPECT_NE(b.out.find("unknown backend 'metal' (egl osmesa vulkan webgl webgpu all)"), std::string::npos) << b.out;
   CliRun k = run("--kernel-timeout 0");
   EXPECT_EQ(k.status, 2);
   EXPECT_NE(k.out.find("--kernel-timeout takes a number (1 to 86400), not '0'"), std::string::npos) << k.out;
@@ -236,13 +236,21 @@ TEST(CheckCli, EveryFormatShowsHlslAsItsOwnColumns) {
     ASSERT_EQ(r.status, 0) << f << ":\n" << r.out;
   }
   nlohmann::json j = nlohmann::json::parse(slurp(tmp / "report.json"));
-  std::set<std::string> hlsl_cells, glsl_cells;
+  std::set<std::string> hlsl_cells, glsl_cells, wgsl_cells;
   for (const auto& rec : j["results"]) {
     ASSERT_TRUE(rec.contains("lang")) << rec.dump();
     const std::string cell = rec["target"].get<std::string>() + " " + rec["stage"].get<std::string>();
+    if (rec["lang"] == "wgsl") {
+      // --lang all has WGSL too, which GL's engine does not run: n/a, saying so.
+      wgsl_cells.insert(cell);
+      EXPECT_EQ(rec["status"], "unsupported") << rec.dump(2);
+      EXPECT_NE(rec["message"].get<std::string>().find("runs no wgsl kernels"), std::string::npos) << rec.dump(2);
+      continue;
+    }
     (rec["lang"] == "hlsl" ? hlsl_cells : glsl_cells).insert(cell);
     EXPECT_EQ(rec["status"], cell == "gl330 comp" ? "unsupported" : "pass") << rec.dump(2);
   }
+  EXPECT_EQ(wgsl_cells, (std::set<std::string>{"wgsl frag", "wgsl comp"}));
   EXPECT_EQ(hlsl_cells, (std::set<std::string>{"hlsl5.0 frag", "hlsl5.0 comp", "hlsl6.0 frag", "hlsl6.0 comp"}));
   EXPECT_EQ(glsl_cells, (std::set<std::string>{"gl330 frag", "gl330 vert", "gl330 comp", "vk450 frag", "vk450 vert",
                                                "vk450 comp"}));
@@ -268,6 +276,35 @@ TEST(CheckCli, EveryFormatShowsHlslAsItsOwnColumns) {
   EXPECT_EQ(glsl.status, 0) << glsl.out;
   EXPECT_EQ(glsl.out.find("hlsl"), std::string::npos) << glsl.out;
   fs::remove_all(tmp);
+}
+
+// --lang wgsl on a machine whose browser is missing: the webgpu configuration's cells are error
+// rows saying what to install, and the other configurations run and pass.
+TEST(CheckCli, WithoutABrowserTheWgslCellsSayWhatToInstallAndTheOtherEnginesRun) {
+  const fs::path out = fs::temp_directory_path() / ("sb_check_nobrowser_" + std::to_string(::getpid()) + ".json");
+  CliRun r = run("--lang all --backend egl,webgpu --driver all --targets gl330 --samples 256 --no-validate "
+                 "--filter 'sb_lambert(vec3,vec3)' --format json -o " + out.string(),
+                 "SHADEBOOK_CHROMIUM=/nonexistent/chromium-headless-shell");
+  EXPECT_EQ(r.status, 1) << r.out;
+  nlohmann::json j = nlohmann::json::parse(slurp(out));
+  std::size_t webgpu = 0, passed = 0;
+  for (const auto& rec : j["results"]) {
+    if (rec["backend"] == "webgpu") {
+      if (rec["lang"] != "wgsl") {
+        EXPECT_EQ(rec["status"], "unsupported") << rec.dump(2);  // WebGPU runs WGSL only
+        continue;
+      }
+      ++webgpu;
+      EXPECT_EQ(rec["status"], "error") << rec.dump(2);
+      EXPECT_NE(rec["message"].get<std::string>().find("install Debian's chromium-headless-shell"), std::string::npos)
+          << rec.dump(2);
+    } else if (rec["status"] == "pass") {
+      ++passed;
+    }
+  }
+  EXPECT_EQ(webgpu, 2u);  // compute and fragment
+  EXPECT_GE(passed, 4u) << j.dump(1);  // egl on both drivers, gl330 frag and vert at least
+  fs::remove(out);
 }
 
 TEST(CheckCli, AFailedWriteLeavesTheOldFileAndExitsOne) {

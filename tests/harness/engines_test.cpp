@@ -1,5 +1,5 @@
-// tests/harness/engines_test.cpp: the engines beyond Mesa's GL (engine.hpp): Vulkan on lavapipe
-// and WebGL in a headless Chromium. Values cross each engine bit for bit in every stage it runs;
+// tests/harness/engines_test.cpp: the engines beyond Mesa's GL (engine.hpp): Vulkan on lavapipe,
+// and WebGL and WebGPU in a headless Chromium. Values cross each engine bit for bit in every stage it runs;
 // the Vulkan engine runs under the validation layer and names the VkResult of what fails; a
 // browser that crashes or hangs becomes an error naming the kernel it was running, is reaped, and
 // the next kernel runs in a fresh one.
@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "shadebook/harness/engine.hpp"
+#include "shadebook/harness/gl.hpp"
 #include "shadebook/harness/kernel.hpp"
 #include "worker.hpp"
 
@@ -266,6 +267,171 @@ TEST(WebGL, AHungBrowserTimesOutIntoAnErrorAndIsReaped) {
   }
   EXPECT_TRUE(browser_children().empty()) << "the hung browser was not killed and reaped";
   EXPECT_EQ(first_difference(in, session->run(p.fn(), p.lib.structs, in, 100)), "");
+}
+
+// The webgpu engine, with WGSL written here (the conformance cells run the library's exports):
+// values cross the compute and fragment stages bit for bit, out parameters come back through
+// ptr<function, T>; Tint's messages name the export's line; a kernel that never ends is an error
+// naming the function, its browser is killed and reaped, and the next kernel runs in a fresh one;
+// a browser that is missing, too old, or started without WebGPU fails the engine with what to
+// install or which flag.
+const char* const kPass = "// a vec4 unchanged\nfn sb_testPass(x: vec4f) -> vec4f {\n    return x;\n}\n";
+const char* const kPass3 =
+    "fn sb_testPass3(a: vec4f, b: vec4f, c: vec4f, x: ptr<function, vec4f>, y: ptr<function, vec4f>,\n"
+    "                z: ptr<function, vec4f>) {\n    *x = a;\n    *y = b;\n    *z = c;\n}\n";
+
+TEST(WebGPU, EveryValueCrossesTheComputeAndFragmentStagesBitForBit) {
+  PassLibrary p;
+  EngineOptions eo;
+  eo.glsl_root = p.root.string();
+  eo.grid = Grid{128, 128};
+  auto engine = open_engine({"webgpu", "swiftshader"}, eo);
+  for (Stage s : {Stage::comp, Stage::frag}) {
+    std::string why;
+    auto session = engine->open("wgsl", s, why);
+    ASSERT_TRUE(session) << why;
+    EXPECT_NE(session->info().renderer.find("google"), std::string::npos) << session->info().renderer;
+    EXPECT_NE(session->info().renderer.find("swiftshader"), std::string::npos) << session->info().renderer;
+    // More samples than one grid of the fragment stage's rows holds, and a short last row.
+    const std::size_t n = 128 * 130 + 7;
+    std::vector<float> in = awkward_values(n);
+    // Denormals too: WebGPU flushes them in arithmetic, but a copy keeps them.
+    in[12] = 1e-40f;
+    in[13] = -1e-45f;
+    EXPECT_EQ(first_difference(in, session->run(p.fn(0), p.lib.structs, Kernel{"wgsl", kPass, "sb_testPass", ""}, in, n)), "")
+        << stage_name(s);
+    // Three chunks in, three out through ptr<function, vec4f>.
+    const std::vector<float> in3 = awkward_values(900);
+    EXPECT_EQ(first_difference(in3, session->run(p.fn(1), p.lib.structs, Kernel{"wgsl", kPass3, "sb_testPass3", ""}, in3, 300)), "")
+        << stage_name(s);
+    const Timings& t = session->timings();
+    EXPECT_EQ(t.programs, 2);
+    std::printf("%s: %d pipelines, %.3f s compiling (module and pipeline), %.3f s executing, %zu samples\n",
+                std::string(stage_name(s)).c_str(), t.programs, t.compile, t.execute, t.samples);
+  }
+}
+
+TEST(WebGPU, WhatTheEngineCannotRunIsNotApplicableWithItsReason) {
+  PassLibrary p;
+  EngineOptions eo;
+  eo.glsl_root = p.root.string();
+  auto engine = open_engine({"webgpu", "swiftshader"}, eo);
+  std::string why;
+  EXPECT_FALSE(engine->open("wgsl", Stage::vert, why));
+  EXPECT_NE(why.find("vertex shader may not write storage"), std::string::npos) << why;
+  why.clear();
+  EXPECT_FALSE(engine->open(pp::Target::vk450, Stage::comp, why));
+  EXPECT_NE(why.find("WGSL only"), std::string::npos) << why;
+  why.clear();
+  EXPECT_FALSE(engine->open("hlsl", Stage::comp, why));
+  EXPECT_NE(why.find("WGSL only"), std::string::npos) << why;
+}
+
+TEST(WebGPU, TintsMessagesNameTheExportsLine) {
+  PassLibrary p;
+  EngineOptions eo;
+  eo.glsl_root = p.root.string();
+  auto engine = open_engine({"webgpu", "swiftshader"}, eo);
+  std::string why;
+  auto session = engine->open("wgsl", Stage::comp, why);
+  ASSERT_TRUE(session) << why;
+  // Line 3 of the export: HLSL's float4 is no WGSL type.
+  const std::string bad = "// a vec4 unchanged\nfn sb_testPass(x: vec4f) -> vec4f {\n    return float4(x);\n}\n";
+  const std::vector<float> in = awkward_values(4);
+  try {
+    session->run(p.fn(0), p.lib.structs, Kernel{"wgsl", bad, "sb_testPass", ""}, in, 4);
+    FAIL() << "Tint compiled a wrong kernel";
+  } catch (const CompileError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("<shadebook export --lang wgsl of sb_testPass>:3:"), std::string::npos) << m;
+    EXPECT_NE(m.find("error: "), std::string::npos) << m;
+    EXPECT_NE(m.find("return float4(x);"), std::string::npos) << m;
+    EXPECT_NE(m.find("comp WGSL kernel of vec4 sb_testPass(vec4 x)"), std::string::npos) << m;
+  }
+  // The session goes on: the next kernel compiles and runs.
+  EXPECT_EQ(first_difference(in, session->run(p.fn(0), p.lib.structs, Kernel{"wgsl", kPass, "sb_testPass", ""}, in, 4)), "");
+}
+
+TEST(WebGPU, AKernelThatNeverEndsIsAnErrorAndTheBrowserIsKilledAndReplaced) {
+  PassLibrary p;
+  EngineOptions eo;
+  eo.glsl_root = p.root.string();
+  eo.kernel_timeout_s = 5;
+  auto engine = open_engine({"webgpu", "swiftshader"}, eo);
+  std::string why;
+  auto session = engine->open("wgsl", Stage::comp, why);
+  ASSERT_TRUE(session) << why;
+  // An input-dependent loop (no compiler proves it endless) that no input here ends.
+  const std::string endless =
+      "fn sb_testPass(x: vec4f) -> vec4f {\n    var y = x;\n    loop {\n        if (y.x == 12345.0) {\n            break;\n"
+      "        }\n        y = y * 1.0;\n    }\n    return y;\n}\n";
+  std::vector<float> in(64 * 4, 1.0f);
+  const auto before = browser_children();
+  ASSERT_EQ(before.size(), 1u);
+  try {
+    session->run(p.fn(0), p.lib.structs, Kernel{"wgsl", endless, "sb_testPass", ""}, in, 64);
+    FAIL() << "an endless kernel finished";
+  } catch (const EngineError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("did not answer"), std::string::npos) << m;
+    EXPECT_NE(m.find("comp WGSL kernel of vec4 sb_testPass(vec4 x)"), std::string::npos) << m;
+  }
+  EXPECT_TRUE(browser_children().empty()) << "the hung browser was not killed and reaped";
+  in = awkward_values(64);
+  EXPECT_EQ(first_difference(in, session->run(p.fn(0), p.lib.structs, Kernel{"wgsl", kPass, "sb_testPass", ""}, in, 64)), "");
+  EXPECT_EQ(browser_children().size(), 1u);
+}
+
+// SHADEBOOK_CHROMIUM set for one test's scope.
+struct Chromium {
+  explicit Chromium(const std::string& program) { ::setenv("SHADEBOOK_CHROMIUM", program.c_str(), 1); }
+  ~Chromium() { ::unsetenv("SHADEBOOK_CHROMIUM"); }
+};
+
+std::string open_error() {
+  try {
+    open_engine({"webgpu", "swiftshader"}, EngineOptions{});
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(WebGPU, NoBrowserSaysWhatToInstall) {
+  Chromium c("/nonexistent/chromium-headless-shell");
+  const std::string m = open_error();
+  EXPECT_NE(m.find("install Debian's chromium-headless-shell"), std::string::npos) << m;
+}
+
+TEST(WebGPU, ABrowserStartedWithoutWebGpuSaysWhichFlag) {
+  // The real browser, with the flags that turn WebGPU on taken out of its command line.
+  const fs::path dir = fs::temp_directory_path() / ("sb_webgpu_noflag_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path wrapper = dir / "chromium";
+  {
+    std::ofstream w(wrapper);
+    w << "#!/bin/sh\nfor a; do shift; case \"$a\" in --enable-unsafe-webgpu|--enable-features=Vulkan) ;; *) set -- \"$@\" \"$a\";; esac; done\n"
+      << "exec /usr/lib/chromium/chromium-headless-shell \"$@\"\n";
+  }
+  fs::permissions(wrapper, fs::perms::owner_all);
+  {
+    Chromium c(wrapper.string());
+    const std::string m = open_error();
+    EXPECT_NE(m.find("without WebGPU"), std::string::npos) << m;
+    EXPECT_NE(m.find("--enable-unsafe-webgpu"), std::string::npos) << m;
+  }
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  EXPECT_TRUE(browser_children().empty());
+}
+
+TEST(WebGPU, ATooOldBrowserSaysWhatToInstall) {
+  EXPECT_EQ(webgpu_browser_unsupported("HeadlessChrome/156.0.8078.159"), "");
+  EXPECT_EQ(webgpu_browser_unsupported("HeadlessChrome/127.0.1.2"), "");
+  const std::string m = webgpu_browser_unsupported("HeadlessChrome/120.0.6099.71");
+  EXPECT_NE(m.find("HeadlessChrome/120.0.6099.71 is older than Chromium 127"), std::string::npos) << m;
+  EXPECT_NE(m.find("install a newer chromium-headless-shell"), std::string::npos) << m;
+  EXPECT_NE(webgpu_browser_unsupported("garbage"), "");
 }
 
 }  // namespace

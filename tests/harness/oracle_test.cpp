@@ -63,6 +63,30 @@ TEST(Budget, GrowsWithPowsExponentAndIsExactForDiscreteOutputs) {
   EXPECT_GT(e.budget[1] / ulp128, 10 * e.budget[0] / ulp2);  // in ULPs, a far wider budget at s = 128
 }
 
+TEST(Budget, WgslsAcosInheritsAtan2sErrorThroughSqrtAndNothingElseChanges) {
+  Function f = parse_one(
+      "/* targets: gl330\n * domain: sb_a: x [-1, 1]\n * ops: sb_a: acos 1 */\nfloat sb_a(float x) { return acos(x); }\n");
+  Function g = parse_one(
+      "/* targets: gl330\n * domain: sb_g: x [-1, 1]\n * ops: sb_g: atan 1, sin 1, div 1 */\nfloat sb_g(float x) { return x; }\n");
+  EXPECT_TRUE(rules_differ(f.contract, "wgsl"));
+  EXPECT_FALSE(rules_differ(f.contract, "glsl"));
+  EXPECT_FALSE(rules_differ(f.contract, "hlsl"));
+  EXPECT_FALSE(rules_differ(g.contract, "wgsl"));  // atan, sin/cos, division: WGSL's bounds are GLSL's
+  Layout l = layout_of(f.sig, {});
+  Inputs in;
+  in.count = 1;
+  in.values = {0.5f};
+  in.origin = {Origin::random};
+  in.in_domain = {true};
+  Reference ref = [](const double* x, double* o) { o[0] = std::acos(x[0]); };
+  const Expected glsl = expect(f, l, in, ref), wgsl = expect(f, l, in, ref, nullptr, "wgsl");
+  EXPECT_NEAR(wgsl.budget[0] - glsl.budget[0], 0x1p-12, 1e-12);
+  Layout lg = layout_of(g.sig, {});
+  Reference id = [](const double* x, double* o) { o[0] = x[0]; };
+  in.values = {0.5f};
+  EXPECT_EQ(expect(g, lg, in, id).budget, expect(g, lg, in, id, nullptr, "wgsl").budget);
+}
+
 TEST(Compare, ReportsTheWorstInputExactlyAndFailsOverBudget) {
   Function f = parse_one(kAtt);
   Layout l = layout_of(f.sig, {});

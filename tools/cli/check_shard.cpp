@@ -6,7 +6,7 @@
 #include <tuple>
 
 #include "reports.hpp"
-#include "shadebook/harness/hlsl_kernel.hpp"
+#include "shadebook/harness/kernel_language.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/json_input.hpp"
 #include "shadebook/io/text.hpp"
@@ -108,15 +108,19 @@ std::string plan(const shard::Spec& s, const harness::Library& lib, const harnes
   std::vector<double> cost(fns.size(), 0.0);
   json units = json::array(), cells = json::array();
   auto wants = [&](const char* lang) { return std::find(o.langs.begin(), o.langs.end(), lang) != o.langs.end(); };
-  std::size_t hlsl_stages = 0;
-  for (harness::Stage st : o.stages) hlsl_stages += harness::hlsl_stage_unsupported(st).empty();
+  // The other languages' rows per function: each stage its kernels have, once per column.
+  std::size_t language_rows = 0;
+  for (const harness::KernelLanguage& l : harness::kernel_languages())
+    if (wants(std::string(l.name).c_str()))
+      for (harness::Stage st : o.stages)
+        language_rows += l.stage_unsupported(st).empty() ? harness::language_variants(l, o).size() : 0;
   for (std::size_t i = 0; i < fns.size(); ++i) {
     const harness::Function& f = *fns[i];
     units.push_back(unit_of(f));
     // The rows one configuration gives this function (run_config: a row for every target and
     // stage, n/a included; HLSL's per shader model): what a shard's report must hold of it.
     cells.push_back((wants("glsl") ? targets_of(f, o).size() * o.stages.size() : 0) +
-                    (wants("hlsl") ? hlsl_stages * o.shader_models.size() : 0));
+                    language_rows);
     for (const auto& c : configs)
       for (pp::Target t : targets_of(f, o))
         for (harness::Stage st : o.stages) {

@@ -24,7 +24,7 @@
 //                        wall and CPU time of each, and how it splits between the harness's own work
 //                        and the driver's (the report's "timings": RunStats from
 //                        harness/src/runner.cpp, with each worker's CPU seconds and first draws)
-//   languages            `shadebook check --lang glsl` against `--lang all` (HLSL too, issue 13):
+//   languages            `shadebook check --lang glsl` against `--lang all` (HLSL and WGSL too):
 //                        the first (cold) run of each, then the median of warm runs
 #include <signal.h>
 #include <time.h>
@@ -815,7 +815,8 @@ json measure_check(const std::string& scratch, bool quick, const std::string& ca
 
 // --- the check with HLSL beside GLSL --------------------------------------------------------------
 
-// `check --lang glsl` against `check --lang all` (every function's HLSL export too: issue 13), each
+// `check --lang glsl` against `check --lang all` (every function's HLSL export too, and its WGSL
+// export on the webgpu engine, a browser of its own beside the others), each
 // with a Mesa shader cache of its own that starts empty: its first run is the cold one (every kernel
 // compiled by the driver, as on a fresh machine), the next `warm_runs` (interleaved, glsl then all)
 // find the driver's code in that cache; medians of those. glslang (the SPIR-V of vk450 and of the
@@ -1076,7 +1077,7 @@ std::string text_report(const json& j) {
   const json& c = j["check"];
   if (c.contains("languages")) {
     const json& l = c["languages"];
-    o << "\ncheck with HLSL (" << l.value("command", "") << "; each language a Mesa shader cache of its own, empty at first)\n";
+    o << "\ncheck with HLSL and WGSL (" << l.value("command", "") << "; each language a Mesa shader cache of its own, empty at first)\n";
     if (l.contains("cells"))
       o << "  cells: --lang glsl " << l["cells"].value("glsl", 0) << ", --lang all " << l["cells"].value("all", 0) << "\n";
     for (const char* mode : {"cold", "warm"}) {

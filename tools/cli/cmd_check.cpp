@@ -128,7 +128,7 @@ int run_check(Cli& cli) {
   if (!proof_out.empty() && !as_export) return usage_error("check", "--proof-out is for --export");
   // Progress only for a person watching: stderr a terminal, and not --quiet.
   ProgressLine progress(!cli.quiet && ::isatty(2) != 0);
-  o.langs = cli.lang == "all" ? std::vector<std::string>{"glsl", "hlsl"} : std::vector<std::string>{cli.lang};
+  o.langs = cli.lang == "all" ? std::vector<std::string>{"glsl", "hlsl", "wgsl"} : std::vector<std::string>{cli.lang};
   o.shader_models = cli.shader_model == "all" ? std::vector<std::string>{"5.0", "6.0"} : std::vector<std::string>{cli.shader_model};
   if (!cli.stages.empty()) {
     o.stages.clear();
@@ -212,7 +212,7 @@ int run_check(Cli& cli) {
   };
   std::vector<harness::Config> configs;
   std::vector<std::string> absent;
-  for (const auto& c : harness::default_configs(&absent)) {
+  for (const auto& c : harness::default_configs(&absent, o.langs)) {
     if (!wanted(c.backend)) continue;
     if (driver != "all" && c.driver != driver) continue;
     configs.push_back(c);
@@ -363,22 +363,25 @@ Runner define(Definition& d) {
   std::vector<std::string> backend_names = harness::engine_backends();  // the engines open_engine knows
   backend_names.push_back("all");
   d.list("--backend", cli->backends, backend_names, "B,...",
-         "egl, osmesa, vulkan, webgl or all (default all: every backend present on this\n"
-         "machine; one asked for by name that is not present is an error row saying why)",
+         "egl, osmesa, vulkan, webgl, webgpu or all (default all: every backend present on\n"
+         "this machine that runs a language of --lang, webgpu with wgsl; one asked for by name\n"
+         "that is not present is an error row saying why)",
          "backend");
   d.choice("--driver", cli->driver, {"llvmpipe", "softpipe", "vendor", "lavapipe", "swiftshader", "all"},
            "llvmpipe|softpipe|vendor|lavapipe|swiftshader|all (default all: llvmpipe and\n"
            "softpipe for egl and osmesa, and vendor where an EGL device with a hardware driver\n"
-           "exists; lavapipe for vulkan; swiftshader for webgl)",
+           "exists; lavapipe for vulkan; swiftshader for webgl and webgpu)",
            "driver", "D");
   d.targets("--targets,--target", o.targets, "T,...",
             "among gl110 gl120 gl330 gl450 es100 es300 vk450 (default: each function's own)");
   d.list("--stages,--stage", cli->stages, {"frag", "vert", "comp"}, "S,...",
          "frag, vert, comp (default: all three, where target and context have them)", "stage");
-  d.choice("--lang", cli->lang, {"glsl", "hlsl", "all"},
-           "glsl|hlsl|all (default glsl): hlsl runs every function's `shadebook export --lang\n"
+  d.choice("--lang", cli->lang, {"glsl", "hlsl", "wgsl", "all"},
+           "glsl|hlsl|wgsl|all (default glsl): hlsl runs every function's `shadebook export --lang\n"
            "hlsl` in an HLSL kernel (glslang's HLSL front end, GL_ARB_gl_spirv), fragment and\n"
-           "compute stages, as its own columns (hlsl5.0, hlsl6.0; docs/hlsl.md)",
+           "compute stages, as its own columns (hlsl5.0, hlsl6.0; docs/hlsl.md); wgsl its\n"
+           "export --lang wgsl in a WGSL kernel on the webgpu engine (Chromium's WebGPU: Dawn and\n"
+           "Tint on SwiftShader), compute and fragment stages, as the wgsl column (docs/wgsl.md)",
            "language", "L");
   d.choice("--shader-model", cli->shader_model, {"5.0", "6.0", "all"}, "5.0|6.0|all (default all): the shader models of the HLSL cells",
            "shader model", "M");

@@ -333,9 +333,9 @@ TEST(HlslCli, UnknownLanguageListsTheSupportedOnes) {
   Cli r = shadebook("export --lang msl sb_lambert");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown language 'msl' (glsl, hlsl)"), std::string::npos) << r.err;
-  Cli c = shadebook("check --lang wgsl");
+  Cli c = shadebook("check --lang msl");
   EXPECT_EQ(c.status, 2);
-  EXPECT_NE(c.err.find("unknown language 'wgsl' (glsl, hlsl, all)"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("unknown language 'msl' (glsl, hlsl, wgsl, all)"), std::string::npos) << c.err;
 }
 
 TEST(HlslCli, UnsupportedShaderModelIsAUsageError) {

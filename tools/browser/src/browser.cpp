@@ -431,6 +431,10 @@ struct Browser::Impl {
       args.emplace_back("--use-angle=swiftshader");
       args.emplace_back("--enable-unsafe-swiftshader");
     }
+    if (options.webgpu) {
+      args.emplace_back("--enable-unsafe-webgpu");
+      args.emplace_back("--enable-features=Vulkan");
+    }
     for (const auto& a : options.extra_args) args.push_back(a);
     args.emplace_back("about:blank");
     std::vector<char*> argv;

@@ -12,11 +12,18 @@
 //                 the Vulkan client, in the compute, fragment and vertex stages
 //   webgl         Chromium's WebGL (ANGLE on SwiftShader) in a headless browser: es100 through
 //                 WebGL 1 and es300 through WebGL 2, fragment and vertex stages
+//   webgpu        Chromium's WebGPU (Dawn and Tint on SwiftShader's Vulkan) in the same headless
+//                 browser: WGSL kernels only (check --lang wgsl), compute and fragment stages
+//
+// A language other than the library's GLSL is data passed through the same seam: the function's
+// export in that language as a Kernel, in a Session opened for that language (open(language, s)).
 //
 //   auto engine = open_engine({"vulkan", "lavapipe"}, {glsl_root});
 //   std::string why;
 //   auto session = engine->open(pp::Target::vk450, Stage::comp, why);   // null: n/a, `why` says why
 //   std::vector<float> out = session->run(fn, lib.structs, inputs, count);
+//   auto wgsl = engine->open("wgsl", Stage::comp, why);                 // a language's session
+//   out = wgsl->run(fn, lib.structs, Kernel{"wgsl", text, "sb_lerp3", ""}, inputs, count);
 #pragma once
 
 #include <cstddef>
@@ -27,14 +34,13 @@
 #include <vector>
 
 #include "shadebook/harness/generator.hpp"
-#include "shadebook/harness/hlsl_kernel.hpp"
 #include "shadebook/harness/kernel.hpp"
 
 namespace shadebook::harness {
 
 struct Config {
-  std::string backend;  // "egl", "osmesa", "vulkan", "webgl"
-  std::string driver;   // "llvmpipe", "softpipe", "vendor" (GL); "lavapipe" (Vulkan); "swiftshader" (WebGL)
+  std::string backend;  // "egl", "osmesa", "vulkan", "webgl", "webgpu"
+  std::string driver;   // "llvmpipe", "softpipe", "vendor" (GL); "lavapipe" (Vulkan); "swiftshader" (WebGL, WebGPU)
   std::string name() const { return backend + "/" + driver; }
 };
 
@@ -64,6 +70,16 @@ class EngineError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A function's kernel in a language of its own (check --lang hlsl, wgsl): its export in that
+// language, which the language's kernel wrapper (kernel_language.hpp) reads the inputs for, calls
+// and writes the outputs of, over the same inputs as the GLSL kernels.
+struct Kernel {
+  std::string language;  // "hlsl", "wgsl"
+  std::string text;      // the function's export alone (tree-shaken, banner-less)
+  std::string function;  // its name there
+  std::string variant;   // HLSL's shader model ("5.0"); "" where a language has none
+};
+
 // Kernels of one target in one stage. Throws CompileError (gl.hpp) when a kernel does not compile,
 // with the log mapped to the library's file and line, and EngineError or GlError when running fails.
 class Session {
@@ -76,11 +92,11 @@ class Session {
   // out_floats floats, bit for bit what the kernel wrote.
   virtual std::vector<float> run(const Function& fn, const StructTable& structs, const std::vector<float>& inputs,
                                  std::size_t count) = 0;
-  // HLSL (check --lang hlsl): fn run as `src`, its HLSL export, in the HLSL kernel wrapper
-  // (hlsl_kernel.hpp) of this session's stage, over the same inputs as run(). Opened for vk450
-  // where Engine::hlsl_unsupported says the stage runs HLSL; other sessions throw.
-  virtual std::vector<float> run_hlsl(const Function& fn, const StructTable& structs, const HlslSource& src,
-                                      const std::vector<float>& inputs, std::size_t count);
+  // A kernel in another language (a session Engine::open(language, stage) made): fn run as
+  // `k`, in that language's kernel wrapper of this session's stage, over the same inputs as
+  // run(). Other sessions throw EngineError.
+  virtual std::vector<float> run(const Function& fn, const StructTable& structs, const Kernel& k,
+                                 const std::vector<float>& inputs, std::size_t count);
   virtual const Timings& timings() const = 0;
   virtual void reset_timings() = 0;
 
@@ -126,9 +142,10 @@ class Engine {
   // context). Null, with `why` set, when what was made cannot run them (a context without compute
   // shaders or GL_ARB_gl_spirv): not applicable, not an error. Throws when it cannot be made.
   virtual std::unique_ptr<Session> open(pp::Target t, Stage s, std::string& why) = 0;
-  // Why this engine runs no HLSL kernels in stage `s` ("" when it does: open(vk450, s) is their
-  // session). By default none: an engine says what it runs.
-  virtual std::string hlsl_unsupported(Stage s) const;
+  // What kernels in `language` ("hlsl", "wgsl") run in, in stage `s`. Null, with `why` set, when
+  // this engine or stage runs none (not applicable, not an error). By default none: an engine says
+  // what it runs. Throws when what it needs cannot be made.
+  virtual std::unique_ptr<Session> open(const std::string& language, Stage s, std::string& why);
 
  protected:
   Config config_;
@@ -141,6 +158,11 @@ std::unique_ptr<Engine> open_engine(const Config& c, const EngineOptions& o);
 
 // Every backend open_engine knows, in the order the default check runs them.
 const std::vector<std::string>& engine_backends();
+// The languages a backend runs kernels in ("glsl", "hlsl"; "wgsl" for webgpu only): a default
+// check opens a backend only when it runs one of the languages asked for.
+std::vector<std::string> engine_languages(const std::string& backend);
+// Why a backend runs no kernels in `language` ("" when it does).
+std::string language_unsupported(const std::string& backend, const std::string& language);
 // The drivers a backend runs by default ("llvmpipe", "softpipe" for egl and osmesa).
 std::vector<std::string> default_drivers(const std::string& backend);
 
@@ -148,6 +170,10 @@ std::vector<std::string> default_drivers(const std::string& backend);
 // the default check runs every backend present. Opens the engine to see (vulkan: an instance and
 // its device), so call it in a child process when workers will fork from this one.
 std::string engine_absent(const std::string& backend);
+
+// Why the browser `product` (Browser.getVersion's: "HeadlessChrome/156.0.8078.159") cannot run the
+// webgpu engine ("" when it can): what to install.
+std::string webgpu_browser_unsupported(const std::string& product);
 
 // Why configuration `c` cannot run target `t` in stage `s` by design ("softpipe offers OpenGL 3.3
 // at most", "WebGL has no compute stage"), or "".

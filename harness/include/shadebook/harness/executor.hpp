@@ -20,6 +20,7 @@
 #include "shadebook/harness/engine.hpp"
 #include "shadebook/harness/flatten.hpp"
 #include "shadebook/harness/generator.hpp"
+#include "shadebook/harness/hlsl_kernel.hpp"
 
 namespace shadebook::harness {
 

@@ -53,10 +53,17 @@ struct Layout {
 Layout layout_of(const Signature& sig, const StructTable& structs);
 
 // The float expressions, one per float of layout_of's order, that flatten a value `e` of type t
-// (ints converted, bools 1 or 0), appended to `out`: GLSL's, or HLSL's with float_suffix "f".
-// Throws like layout_of.
+// (ints converted, bools 1 or 0), appended to `out`, in a kernel language's spelling: "glsl",
+// "hlsl" (float literals with an f), "wgsl" (f32(), select()). Throws like layout_of.
 void flatten_value(const Type& t, const std::string& e, const StructTable& structs, std::vector<std::string>& out,
-                   std::string_view float_suffix = "");
+                   std::string_view language = "glsl");
+
+// The other way, for the kernels of another language (hlsl_kernel.hpp, wgsl_kernel.hpp), whose
+// inputs are float4 / vec4f chunks c0, c1, ...: statements that give `var` (declared already) the
+// value of type t from input floats k.. (ints and bools converted; structs field by field), in
+// `language`'s spelling ("hlsl", "wgsl"); `type_name` spells t's vectors and matrices.
+void build_value(const Type& t, const std::string& var, int& k, const StructTable& structs, std::string_view language,
+                 std::string (*type_name)(const Type&), std::string& out);
 
 enum class Dialect { gl, webgl };
 std::string_view dialect_name(Dialect d);  // "gl", "webgl"

@@ -91,8 +91,13 @@ struct Expected {
   std::vector<bool> ref_finite;
 };
 // `ref_float`, when given, is the reference evaluated in float: the noise term of the budget.
+// `rules`: whose accuracy rules the budgets follow: "glsl" (GLSL's and Vulkan's, above; HLSL's
+// cells too) or "wgsl" (the WGSL specification's, which are GLSL's but for acos and asin: no bound
+// of their own, inherited from atan2(sqrt(1 - x*x), x), up to 2^-12 absolute near |x| = 1).
 Expected expect(const Function& fn, const Layout& l, const Inputs& in, const Reference& ref,
-                const Reference* ref_float = nullptr);
+                const Reference* ref_float = nullptr, std::string_view rules = "glsl");
+// Whether `rules` give fn's contract other budgets than GLSL's (then expect() is run for them).
+bool rules_differ(const Contract& c, std::string_view rules);
 
 struct Worst {
   double value = 0;       // the error (ULP, absolute or ratio)

@@ -39,9 +39,10 @@ struct RunOptions {
   std::string glsl_root;                 // the library (or a copy of it)
   std::vector<pp::Target> targets;       // empty: every target a function claims
   std::vector<Stage> stages{Stage::frag, Stage::vert, Stage::comp};  // each where the target and context have it
-  // The languages the functions run in: "glsl" (the library's text, every target), "hlsl" (each
-  // function's shadebook export --lang hlsl in an HLSL kernel: hlsl_kernel.hpp), for each of
-  // `shader_models`, in the fragment and compute stages of the vk450 context.
+  // The languages the functions run in: "glsl" (the library's text, every target), and the rows of
+  // kernel_language.hpp: "hlsl" (each function's shadebook export --lang hlsl in an HLSL kernel,
+  // for each of `shader_models`, in the fragment and compute stages of the vk450 context), "wgsl"
+  // (its export --lang wgsl in a WGSL kernel, on the webgpu engine, compute and fragment stages).
   std::vector<std::string> langs{"glsl"};
   std::vector<std::string> shader_models{"5.0", "6.0"};
   std::size_t samples = 16384;           // random samples per function, on top of specials and edges
@@ -75,17 +76,27 @@ struct Prepared {
   Inputs inputs;
   Expected expected;
   std::string error;  // no reference, a type the harness cannot flatten
-  // With "hlsl" among the languages: the function's HLSL export per shader model.
-  struct Hlsl {
+  // For each language of the run beside GLSL: the function's export, by column ("hlsl5.0", "wgsl").
+  struct Export {
     std::string text;      // without banner
     std::string function;  // its name there
-    std::string error;     // why there is none (export's diagnostics)
+    std::string error;     // why there is none (export's diagnostics, or no writer)
   };
-  std::map<std::string, Hlsl> hlsl;
+  std::map<std::string, Export> kernels;
+  // The expectations under a language's own accuracy rules, where they differ from `expected`'s
+  // for this function (rules_differ: WGSL's acos and asin), by language.
+  std::map<std::string, Expected> expected_by_language;
+  const Expected& expected_for(const std::string& language) const {
+    auto it = expected_by_language.find(language);
+    return it == expected_by_language.end() ? expected : it->second;
+  }
 };
 // The target name of an HLSL cell ("hlsl5.0") and the shader model of one ("" for a GLSL target).
 std::string hlsl_target(const std::string& model);
 std::string hlsl_model_of(const std::string& target);
+struct KernelLanguage;
+// A language's variants in a run: HLSL's shader models, or one, "" (its columns: column(variant)).
+std::vector<std::string> language_variants(const KernelLanguage& l, const RunOptions& o);
 using PreparedSet = std::map<std::string, Prepared>;
 Prepared prepare(const Function& fn, const Library& lib, const RunOptions& o);
 PreparedSet prepare_all(const Library& lib, const RunOptions& o);  // the functions o.filters selects
@@ -120,10 +131,13 @@ std::vector<Result> run_config(const Config& c, const Library& lib, const RunOpt
 std::vector<Result> run_isolated(const std::vector<Config>& configs, const Library& lib, const RunOptions& o,
                                  RunStats* stats = nullptr);
 
-// The default configurations: every backend present (engine_absent) with its default drivers
-// (egl and osmesa x {llvmpipe, softpipe}, vulkan/lavapipe, webgl/swiftshader), plus egl/vendor
-// where a hardware EGL device exists. `notes`, when given, receives what is not run and why.
-std::vector<Config> default_configs(std::vector<std::string>* notes = nullptr);
+// The default configurations for a run in `langs`: every backend that runs one of them
+// (engine_languages) and is present (engine_absent) with its default drivers (egl and osmesa x
+// {llvmpipe, softpipe}, vulkan/lavapipe, webgl/swiftshader; webgpu/swiftshader with "wgsl", even
+// without a browser: its rows then say why), plus egl/vendor where a hardware EGL device exists.
+// `notes`, when given, receives what is not run and why.
+std::vector<Config> default_configs(std::vector<std::string>* notes = nullptr,
+                                    const std::vector<std::string>& langs = {"glsl"});
 
 nlohmann::json to_json(const Result& r);
 // A result read back from a report (report merge, docs --results): every field checked; a field of

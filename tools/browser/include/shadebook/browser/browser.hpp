@@ -4,7 +4,8 @@
 // speaks the Chrome DevTools Protocol (CDP) to it over `--remote-debugging-pipe`: the browser
 // reads NUL-terminated JSON messages on its fd 3 and writes them on its fd 4; no port, no
 // network. WebGL 1 and 2 run through ANGLE on SwiftShader (`--use-angle=swiftshader
-// --enable-unsafe-swiftshader`), so pages that draw work on a machine without a GPU or display.
+// --enable-unsafe-swiftshader`), so pages that draw work on a machine without a GPU or display;
+// with Options::webgpu, WebGPU runs too, through Dawn and Tint on SwiftShader's Vulkan.
 // Background networking, component updates, sync and QUIC are off: the browser talks to no one.
 //
 // Every wait has a deadline (no fixed sleeps): a call that gets no answer in time throws Timeout,
@@ -76,6 +77,9 @@ struct Options {
   // (the binary itself, not the /usr/bin shell wrapper), else chromium-headless-shell on PATH.
   std::string executable;
   bool swiftshader_webgl = true;          // --use-angle=swiftshader --enable-unsafe-swiftshader
+  // WebGPU through Dawn on SwiftShader's Vulkan (--enable-unsafe-webgpu --enable-features=Vulkan):
+  // navigator.gpu.requestAdapter({forceFallbackAdapter: true}) then gives SwiftShader's adapter.
+  bool webgpu = false;
   std::vector<std::string> extra_args;    // appended to the command line
   Duration start_timeout{30000};          // until the browser answers its first message
   Duration timeout{30000};                // the default deadline of every call and wait
