@@ -76,4 +76,32 @@ TEST(ExportGolden, EveryFamilyFileInEveryLanguageIsItsReference) {
     }
 }
 
+// The translator's front end keeps every byte: its GLSL writer, which changes nothing, gives back
+// exactly the text the GLSL export is made of, for every family file.
+TEST(ExportGolden, TheTranslatorsGlslWriterIsTheIdentity) {
+  std::string err;
+  auto lib = ex::Library::open(kGlsl, &err);
+  ASSERT_TRUE(lib) << err;
+  std::size_t compared = 0;
+  for (const auto& f : lib->files()) {
+    ex::Options o;
+    o.roots = {f->name};
+    o.banner = false;
+    ex::Export e = ex::select(*lib, o);
+    ASSERT_TRUE(e.ok) << f->name;
+    std::vector<shadebook::pp::Diagnostic> errors;
+    const std::string text = ex::glsl_round_trip(e.selection, errors);
+    std::string messages;
+    for (const auto& d : errors) messages += shadebook::pp::format(d);
+    EXPECT_TRUE(errors.empty()) << f->name << ": " << messages;
+    const std::string want = e.selection.closure_text();
+    std::size_t at = 0;
+    while (at < text.size() && at < want.size() && text[at] == want[at]) ++at;
+    EXPECT_TRUE(text == want) << f->name << ": the GLSL writer's text differs from byte " << at << ": '"
+                              << text.substr(at, 80) << "' instead of '" << want.substr(at, 80) << "'";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 31u);
+}
+
 }  // namespace

@@ -1,4 +1,4 @@
-// The HLSL back end: the selection's pieces translated (hlsl_translate.cpp), renamed, under a
+// The HLSL back end: the selection's pieces translated (hlsl_writer.cpp), renamed, under a
 // banner that says it is HLSL and for which shader model.
 #include <algorithm>
 #include <set>

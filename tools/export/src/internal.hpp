@@ -142,7 +142,7 @@ using io::fnv1a64;  // the digests of units and exports (shadebook::io: 16 hex d
 // Renames every identifier of `text` that `renames` has, in code and in comments.
 std::string apply_renames(const std::string& text, const std::map<std::string, std::string>& renames);
 
-// HLSL (hlsl_backend.cpp, hlsl_translate.cpp): the back end, and the selection's pieces as HLSL
+// HLSL (hlsl_backend.cpp, hlsl_writer.cpp over translate.hpp): the back end, and the selection's pieces as HLSL
 // before renaming (problems, each naming the function and the construct, into `errors`).
 std::unique_ptr<Backend> make_hlsl_backend();
 std::string hlsl_translate(const Selection& s, const std::string& shader_model, std::vector<pp::Diagnostic>& errors,

@@ -231,6 +231,11 @@ Export export_function(const Library& lib, const LibraryFunction& fn, std::strin
                        const std::string& shader_model = "", const std::optional<std::string>& prefix = std::nullopt,
                        bool banner = false);
 
+// The selection's pieces read by the translator's front end into its typed tree and written back
+// by its GLSL writer, which changes nothing: Selection::closure_text() byte for byte when the tree
+// keeps every byte of the library (what the HLSL and WGSL writers start from).
+std::string glsl_round_trip(const Selection& s, std::vector<pp::Diagnostic>& errors);
+
 // The hash the proof record keeps for a function and target: of exactly the text of its export
 // alone, before renaming, without banner, #version or guard ("fnv1a64:0123456789abcdef").
 std::string closure_hash(const Library& lib, const LibraryFunction& fn, pp::Target target);
