@@ -17,7 +17,7 @@
 #     ROOTS sb_blinnPhong "sb_safeNormalize(vec3,vec3)" shadebook/lighting/phong.glsl
 #     FROM shaders/lit.frag          # instead of ROOTS: what that shader uses
 #     PREFIX eng_                    # sb_ -> eng_, SB_ -> ENG_ (PREFIX "" drops it; default: keep sb_)
-#     LANG glsl                      # the language (default glsl; hlsl: docs/hlsl.md)
+#     LANG glsl                      # the language (default glsl; hlsl: docs/hlsl.md; wgsl: docs/wgsl.md)
 #     SHADER_MODEL 6.0               # LANG hlsl: the shader model (default 5.0)
 #     GLSL_TARGET es300              # #version and precision for that GLSL (default: a block without #version)
 #     GUARD ENG_LIGHTING_GLSL        # wrap it in an include guard

@@ -75,10 +75,16 @@ if(NOT lighting_hlsl MATCHES "float eng_blinnPhong\\(float3 N" OR NOT lighting_h
    OR NOT lighting_hlsl MATCHES "#ifndef ENG_LIGHTING_HLSL" OR lighting_hlsl MATCHES "vec3 N")
   message(FATAL_ERROR "consumer_test: export/eng_lighting.hlsl is not the HLSL export:\n${lighting_hlsl}")
 endif()
+# And as WGSL (LANG wgsl): fn, the overload's own name, the engine's prefix.
+file(READ "${WORK}/build/export/eng_lighting.wgsl" lighting_wgsl)
+if(NOT lighting_wgsl MATCHES "fn eng_blinnPhong\\(N: vec3f" OR NOT lighting_wgsl MATCHES "fn eng_safeNormalize3\\("
+   OR lighting_wgsl MATCHES "fn sb_" OR lighting_wgsl MATCHES "vec3 N")
+  message(FATAL_ERROR "consumer_test: export/eng_lighting.wgsl is not the WGSL export:\n${lighting_wgsl}")
+endif()
 # Touching a library file the export uses replans it (its depfile).
 file(TOUCH "${WORK}/prefix/share/shadebook/glsl/shadebook/lighting/blinn_phong.glsl")
 run("ninja -n" ninja -C "${WORK}/build" -n)
-if(NOT out MATCHES "eng_lighting\\.glsl" OR NOT out MATCHES "eng_lighting\\.hlsl")
+if(NOT out MATCHES "eng_lighting\\.glsl" OR NOT out MATCHES "eng_lighting\\.hlsl" OR NOT out MATCHES "eng_lighting\\.wgsl")
   message(FATAL_ERROR "consumer_test: touching blinn_phong.glsl should regenerate export/eng_lighting.glsl and .hlsl:\n${out}")
 endif()
 run("rebuild after the library changed" "${CMAKE_COMMAND}" --build "${WORK}/build")

@@ -19,6 +19,7 @@
 #include "shadebook/export/engine.hpp"
 #include "shadebook/export/export.hpp"
 #include "shadebook/export/hlsl.hpp"
+#include "shadebook/export/wgsl.hpp"
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/text.hpp"
 #include "shadebook/preprocess/preprocess.hpp"
@@ -30,7 +31,7 @@ constexpr const char* kDescription = R"(Writes one self-contained GLSL text with
 resolved to its overload by glslang), the structs, macros and globals they use, each function's
 doc comment and its file's header lines, under a banner that says where it came from and what
 `shadebook check --export` measured for exactly this text. --lang hlsl writes the same selection as
-HLSL, translated from the GLSL (docs/hlsl.md).
+HLSL, translated from the GLSL (docs/hlsl.md); --lang wgsl as WGSL (docs/wgsl.md).
 
 ROOT: a function (sb_blinnPhong; every overload), a glob ('sb_quat*'), a signature
 ('sb_safeNormalize(vec3,vec3)'), a struct or macro (sb_Light, SB_PI), or a library file
@@ -269,6 +270,13 @@ int run(Cli& cli) {
   if (!o.shader_model.empty() && o.language != "hlsl") return usage_error("export", "--shader-model is for --lang hlsl");
   if (o.language == "hlsl" && o.target)
     return usage_error("export", "--target names a GLSL version; HLSL takes --shader-model 5.0|6.0");
+  if (o.language == "wgsl" && o.target) return usage_error("export", "--target names a GLSL version; WGSL has no versions");
+  if (o.language == "wgsl" && !o.guard.empty())
+    return usage_error("export", "--guard is GLSL's and HLSL's #ifndef; WGSL has no preprocessor (a module declares each name once)");
+  if (o.language == "wgsl" && o.prefix && exporter::wgsl::reserved(*o.prefix))
+    return usage_error("export", "--prefix '" + *o.prefix + "' is a WGSL keyword or reserved word: the names made with it (" +
+                                     *o.prefix + "lambert) would read as one followed by a name; choose another, such as '" +
+                                     *o.prefix + "_'");
   for (const auto& d : cli.defines) {
     auto eq = d.find('=');
     o.defines.emplace_back(d.substr(0, eq), eq == std::string::npos ? "1" : d.substr(eq + 1));
@@ -408,7 +416,7 @@ Runner define(Definition& d) {
          "that writes its own; for three.js, --engine three)");
   cli->prefix_given = d.text("--prefix", cli->prefix, "P", "rename sb_ to P and SB_ to P's upper case ('' drops it)");
   d.text("--guard", o.guard, "NAME", "wrap the whole text in #ifndef NAME / #define NAME / #endif as well");
-  d.choice("--lang", o.language, exporter::languages(), "the language (default glsl; hlsl: docs/hlsl.md)", "language", "L");
+  d.choice("--lang", o.language, exporter::languages(), "the language (default glsl; hlsl: docs/hlsl.md; wgsl: docs/wgsl.md)", "language", "L");
   d.choice("--shader-model", o.shader_model, exporter::hlsl::shader_models(), "hlsl: the shader model, 5.0 (default) or 6.0",
            "shader model", "M");
   d.choice("--emit", cli->emit, {"glsl", "cpp"}, "glsl (default) or cpp: a C++ header holding the text", "--emit kind",

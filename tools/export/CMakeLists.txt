@@ -13,7 +13,8 @@ add_custom_target(shadebook_build_info
   COMMENT "shadebook version and commit")
 
 add_library(shadebook_export STATIC src/library.cpp src/oracle.cpp src/select.cpp src/proof.cpp src/proof_read.cpp src/glsl_backend.cpp src/engine.cpp
-  src/hlsl_backend.cpp src/translate.cpp src/hlsl_writer.cpp)
+  src/hlsl_backend.cpp src/translate.cpp src/hlsl_writer.cpp
+  src/wgsl_backend.cpp src/wgsl_writer.cpp)
 add_library(shadebook::export ALIAS shadebook_export)
 add_dependencies(shadebook_export shadebook_build_info)
 shadebook_warnings(shadebook_export)

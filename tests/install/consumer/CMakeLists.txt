@@ -20,9 +20,11 @@ shadebook_export(TARGET consumer_sky FROM shaders/sky.frag INCLUDE_DIRS shaders 
   EMIT cpp SYMBOL consumer::sky_library OUTPUT export/sky_library.hpp)
 shadebook_export(TARGET consumer_lighting_hlsl ROOTS sb_blinnPhong PREFIX eng_ LANG hlsl SHADER_MODEL 6.0
   GUARD ENG_LIGHTING_HLSL OUTPUT export/eng_lighting.hlsl)
+shadebook_export(TARGET consumer_lighting_wgsl ROOTS sb_blinnPhong "sb_safeNormalize(vec3,vec3)" PREFIX eng_ LANG wgsl
+  OUTPUT export/eng_lighting.wgsl)
 
 add_executable(consumer main.cpp)
-add_dependencies(consumer consumer_lighting consumer_sky consumer_lighting_hlsl)
+add_dependencies(consumer consumer_lighting consumer_sky consumer_lighting_hlsl consumer_lighting_wgsl)
 target_include_directories(consumer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/export)
 target_link_libraries(consumer PRIVATE consumer_shaders shadebook::preprocess shadebook::glsl)
 # The installed library's folder, as the package gives it, and a shader that includes from it.

@@ -24,7 +24,7 @@ struct Language {
   const char* name;
   const char* extension;
 };
-constexpr Language kLanguages[] = {{"glsl", ".glsl"}, {"hlsl", ".hlsl"}};
+constexpr Language kLanguages[] = {{"glsl", ".glsl"}, {"hlsl", ".hlsl"}, {"wgsl", ".wgsl"}};
 
 TEST(ExportGolden, EveryFamilyFileInEveryLanguageIsItsReference) {
   std::string err;
@@ -44,7 +44,8 @@ TEST(ExportGolden, EveryFamilyFileInEveryLanguageIsItsReference) {
       o.language = l.name;
       o.banner = false;
       ex::Export e = ex::run(*lib, o);
-      // A file the language cannot take (fixed_function.glsl's #ifdef VULKAN in HLSL): its
+      // A file the language cannot take (fixed_function.glsl's #ifdef VULKAN in HLSL, its uniform
+      // block in HLSL and WGSL): its
       // reference is the error, NAME.EXT.error.
       std::string text = e.text, suffix;
       if (!e.ok) {
@@ -63,7 +64,7 @@ TEST(ExportGolden, EveryFamilyFileInEveryLanguageIsItsReference) {
       ++compared;
     }
   }
-  EXPECT_EQ(compared, 2u * 25u);  // the 25 family files of glsl/shadebook/
+  EXPECT_EQ(compared, 3u * 25u);  // the 25 family files of glsl/shadebook/
   // No reference without its library file (a file removed or renamed leaves none behind).
   for (const Language& l : kLanguages)
     for (const auto& r : fs::recursive_directory_iterator(fs::path(kReference) / l.name)) {

@@ -332,7 +332,7 @@ Cli shadebook(const std::string& args) {
 TEST(HlslCli, UnknownLanguageListsTheSupportedOnes) {
   Cli r = shadebook("export --lang msl sb_lambert");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("unknown language 'msl' (glsl, hlsl)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown language 'msl' (glsl, hlsl, wgsl)"), std::string::npos) << r.err;
   Cli c = shadebook("check --lang wgsl");
   EXPECT_EQ(c.status, 2);
   EXPECT_NE(c.err.find("unknown language 'wgsl' (glsl, hlsl, all)"), std::string::npos) << c.err;

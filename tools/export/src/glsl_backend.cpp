@@ -201,6 +201,7 @@ std::vector<std::unique_ptr<Backend>>& registry() {
     std::vector<std::unique_ptr<Backend>> v;
     v.push_back(std::make_unique<GlslBackend>());
     v.push_back(make_hlsl_backend());
+    v.push_back(make_wgsl_backend());
     return v;
   }();
   return r;
@@ -228,7 +229,8 @@ std::vector<std::string> languages() {
   return out;
 }
 
-std::vector<std::string> banner_lines(const Selection& s, const Options& o, std::string (*type_name)(std::string_view)) {
+std::vector<std::string> banner_lines(const Selection& s, const Options& o, std::string (*type_name)(std::string_view),
+                                      const std::map<std::string, std::string>* names) {
   std::string text;
   const std::string key = "//   ";
   // What a banner line says is never code: a line break or other control character in what the
@@ -258,7 +260,8 @@ std::vector<std::string> banner_lines(const Selection& s, const Options& o, std:
   // "sb_f(vec3,float)" under its new name, its types in the back end's language.
   auto signature = [&](const std::string& sig) {
     const std::size_t open = sig.find('(');
-    std::string out = renamed(sig.substr(0, open)) + "(";
+    auto named = names ? names->find(sig) : std::map<std::string, std::string>::const_iterator{};
+    std::string out = (names && named != names->end() ? named->second : renamed(sig.substr(0, open))) + "(";
     std::size_t i = open + 1;
     bool first = true;
     while (i < sig.size() && sig[i] != ')') {

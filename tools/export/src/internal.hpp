@@ -149,6 +149,14 @@ std::string hlsl_translate(const Selection& s, const std::string& shader_model, 
                            bool item_guards = true);
 // A GLSL type's HLSL spelling, the translator's own ("vec3" -> "float3"; a struct's name as it is).
 std::string hlsl_type_name(std::string_view glsl_type_name);
+// WGSL (wgsl_backend.cpp, wgsl_writer.cpp): the back end, the selection's pieces as WGSL before
+// renaming (the conditionals decided with `defines`), a GLSL type's WGSL spelling ("vec3" ->
+// "vec3f"), and the WGSL name of one overload of a library function, prefix applied
+// (shadebook/export/wgsl.hpp: overload_name).
+std::unique_ptr<Backend> make_wgsl_backend();
+std::string wgsl_translate(const Selection& s, const Defines& defines, std::vector<pp::Diagnostic>& errors);
+std::string wgsl_type_name(std::string_view glsl_type_name);
+std::string wgsl_function_name(const Selection& s, const std::string& name, const std::string& return_type, std::size_t params);
 // Options::item_guards, for every back end: the guard that opens around a piece ("" none), and a
 // piece's text in its language under it (its doc comment inside, right above the declaration).
 std::string item_guard(const Selection& s, const Piece& p);

@@ -706,6 +706,7 @@ class Selector {
           if (std::find(roots_.begin(), roots_.end(), d) != roots_.end()) out_.selection.root_functions.push_back(fn);
         }
     out_.selection.targets = targets_;
+    out_.selection.library = &lib_;
   }
 
   // -- pieces

@@ -889,6 +889,8 @@ int Parser::call(const Lex& name, bool is_ctor, const Ty& cty, std::vector<std::
     return n;
   }
   if (tr_.g.functions.count(name.text)) return user_call(name.text, name_b, e, std::move(args));
+  if (tr_.g.function_macros.count(name.text))
+    return fail("the function-like macro " + name.text + " has no " + lang() + " translation here", name_b), -1;
   return builtin(name.text, name_b, e, name_e, std::move(args));
 }
 
@@ -1624,7 +1626,7 @@ std::optional<Ast> Translator::read(const Piece& p, const syntax::Unit& u, const
     }
     pp.scopes.emplace_back();
     int e = pp.expression();
-    if ((e < 0 || pp.peek().kind != Lex::end) && w_.glsl_identity()) {  // GLSL keeps what it cannot read
+    if ((e < 0 || pp.peek().kind != Lex::end) && (w_.glsl_identity() || !w_.macro_needs_value())) {
       Ast kept;
       kept.src = p.text;
       add_root(kept, NodeKind::macro, p.text.size(), {});

@@ -248,6 +248,9 @@ class Writer {
   // Whether what has no tree (a storage-qualified global, a function-like macro, a directive)
   // passes as written: GLSL's own writer.
   virtual bool glsl_identity() const { return true; }
+  // Whether a macro whose replacement is not an expression is an error where it is defined (HLSL
+  // keeps macros); else it is left out, and a use of it is the error (WGSL has no preprocessor).
+  virtual bool macro_needs_value() const { return true; }
   // Whether the declarations at this point are in a branch of a conditional the writer resolved
   // away (a language without a preprocessor).
   virtual bool skipping() const { return false; }
@@ -326,9 +329,11 @@ class Translator {
 std::optional<FnSig> signature_of(const syntax::Declaration& d, const Globals& g);
 // The line (1-based) and column of byte `at` of a piece, in its library file.
 std::pair<int, int> where(const Piece& p, std::size_t at);
-// The writer of one language ("glsl": the identity, "hlsl" for a shader model).
+// The writer of one language ("glsl": the identity, "hlsl" for a shader model, "wgsl" with the
+// -D definitions its conditionals are decided with).
 std::unique_ptr<Writer> make_glsl_writer();
 std::unique_ptr<Writer> make_hlsl_writer(const std::string& shader_model);
+std::unique_ptr<Writer> make_wgsl_writer(const Defines& defines);
 
 
 }  // namespace shadebook::exporter::translate

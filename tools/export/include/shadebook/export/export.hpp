@@ -201,6 +201,7 @@ struct Selection {
   std::shared_ptr<const Engine> engine;             // Options::engine, opened
   std::string proof_record;                         // the record as the banner names it, "" when none
   std::string proof_record_file;                    // its path
+  const Library* library = nullptr;                 // what it was selected from
   std::string closure_text() const;                 // the pieces' text, before renaming
 };
 
@@ -259,8 +260,11 @@ std::vector<std::string> languages();                 // those there are, sorted
 // The banner's lines (each "// ..."), for back ends: version and commit, the command, the roots,
 // every exported function (renamed), the target, the licence, the proof. `type_name` spells a
 // GLSL type in the back end's language (HLSL's float3 for vec3); none: as GLSL spells it.
+// `names` gives a function's exported name by its signature where the language names overloads
+// apart (WGSL: "sb_lerp(vec3,vec3,float)" -> "sb_lerp3"); none: the renamed name.
 std::vector<std::string> banner_lines(const Selection& s, const Options& o,
-                                      std::string (*type_name)(std::string_view glsl_type) = nullptr);
+                                      std::string (*type_name)(std::string_view glsl_type) = nullptr,
+                                      const std::map<std::string, std::string>* names = nullptr);
 
 // The guard macro of one exported declaration (Options::item_guards), stable across versions:
 // "SHADEBOOK_" + its name as exported + for a function its parameter types, each "_" + type with
