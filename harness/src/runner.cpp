@@ -27,6 +27,12 @@
 #include "shadebook/io/atomic_file.hpp"
 #include "shadebook/io/json_input.hpp"
 
+namespace shadebook::exporter {
+// The name an overload has in a WGSL export (tools/export/src/wgsl_backend.cpp; declared in the
+// export's internal.hpp, not yet in export.hpp).
+std::string wgsl_function_name(const Selection& s, const std::string& name, const std::string& return_type, std::size_t params);
+}  // namespace shadebook::exporter
+
 namespace shadebook::harness {
 
 using nlohmann::json;
@@ -218,6 +224,10 @@ void prepare_export(const Function& fn, const KernelLanguage& l, const RunOption
     }
     auto r = sel.selection.renames.find(fn.sig.name);
     h.function = r == sel.selection.renames.end() ? fn.sig.name : r->second;
+    // WGSL has no overloading: each overload has a name of its own (the export's scheme).
+    if (lang == "wgsl")
+      h.function = exporter::wgsl_function_name(sel.selection, fn.sig.name, ef->declaration().return_type,
+                                                ef->declaration().params.size());
   }
 }
 
