@@ -91,9 +91,9 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
   std::ofstream(target, std::ios::binary) << text;
 
   const std::string json_out = (tmp / "report.json").string(), text_out = (tmp / "report.txt").string();
-  // EGL's drivers and every engine beyond Mesa's GL: lavapipe's Vulkan and Chromium's WebGL.
+  // EGL's drivers and every engine beyond Mesa's GL: lavapipe's Vulkan, Chromium's WebGL and WebGPU.
   const std::string common = std::string(SHADEBOOK_EXE) + " check --glsl " + (tmp / "glsl").string() +
-                             " --backend egl,vulkan,webgl --lang all --samples 4096 --filter '" + p.filter + "'" +
+                             " --backend egl,vulkan,webgl,webgpu --lang all --samples 4096 --filter '" + p.filter + "'" +
                              (p.as_export ? " --export" : "");
   int status = std::system((common + " --format json -o " + json_out + " 2>/dev/null").c_str());
   ASSERT_TRUE(WIFEXITED(status));
@@ -129,14 +129,16 @@ TEST_P(Planted, FailsExactlyThatFunctionWithAUsefulReport) {
   // vk450 (GL 3.3 at most); compute: llvmpipe gl450 es300 vk450, softpipe es300 (GLES 3.1).
   // Vulkan: vk450 in all three stages. WebGL: es100 and es300, fragment and vertex. HLSL (the
   // mistake planted in the GLSL, caught in its HLSL export): egl/llvmpipe and vulkan/lavapipe, two
-  // shader models, fragment and compute.
-  EXPECT_EQ(victim_cells, 2 * (7u + 5u) + 3u + 1u + 3u + 4u + 4u + 4u)
+  // shader models, fragment and compute. WGSL (caught in its WGSL export): webgpu, compute and
+  // fragment.
+  EXPECT_EQ(victim_cells, 2 * (7u + 5u) + 3u + 1u + 3u + 4u + 4u + 4u + 2u)
       << "the planted function must run on every engine and driver, every target and stage";
   for (const char* where : {"egl frag vk450", "egl vert vk450", "egl comp vk450", "egl vert gl110", "egl vert es100",
                             "egl comp es300", "egl comp gl450", "vulkan comp vk450", "vulkan frag vk450", "vulkan vert vk450",
                             "webgl frag es100", "webgl vert es100", "webgl frag es300", "webgl vert es300",
                             "egl frag hlsl5.0", "egl comp hlsl5.0", "egl frag hlsl6.0", "egl comp hlsl6.0",
-                            "vulkan frag hlsl5.0", "vulkan comp hlsl5.0", "vulkan frag hlsl6.0", "vulkan comp hlsl6.0"})
+                            "vulkan frag hlsl5.0", "vulkan comp hlsl5.0", "vulkan frag hlsl6.0", "vulkan comp hlsl6.0",
+                            "webgpu frag wgsl", "webgpu comp wgsl"})
     EXPECT_TRUE(victim_where.count(where)) << "the planted mistake was not run in " << where;
   const std::string report = slurp(text_out);
   EXPECT_NE(report.find(p.victim.substr(0, p.victim.find('('))), std::string::npos);
