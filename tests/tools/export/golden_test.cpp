@@ -24,7 +24,7 @@ struct Language {
   const char* name;
   const char* extension;
 };
-constexpr Language kLanguages[] = {{"glsl", ".glsl"}, {"hlsl", ".hlsl"}};
+constexpr Language kLanguages[] = {{"glsl", ".glsl"}, {"hlsl", ".hlsl"}, {"wgsl", ".wgsl"}};
 
 TEST(ExportGolden, EveryFamilyFileInEveryLanguageIsItsReference) {
   std::string err;
@@ -44,7 +44,8 @@ TEST(ExportGolden, EveryFamilyFileInEveryLanguageIsItsReference) {
       o.language = l.name;
       o.banner = false;
       ex::Export e = ex::run(*lib, o);
-      // A file the language cannot take (fixed_function.glsl's #ifdef VULKAN in HLSL): its
+      // A file the language cannot take (fixed_function.glsl's #ifdef VULKAN in HLSL, its uniform
+      // block in HLSL and WGSL): its
       // reference is the error, NAME.EXT.error.
       std::string text = e.text, suffix;
       if (!e.ok) {
@@ -63,7 +64,7 @@ TEST(ExportGolden, EveryFamilyFileInEveryLanguageIsItsReference) {
       ++compared;
     }
   }
-  EXPECT_EQ(compared, 2u * 25u);  // the 25 family files of glsl/shadebook/
+  EXPECT_EQ(compared, 3u * 25u);  // the 25 family files of glsl/shadebook/
   // No reference without its library file (a file removed or renamed leaves none behind).
   for (const Language& l : kLanguages)
     for (const auto& r : fs::recursive_directory_iterator(fs::path(kReference) / l.name)) {
@@ -74,6 +75,34 @@ TEST(ExportGolden, EveryFamilyFileInEveryLanguageIsItsReference) {
       const std::string glsl = stem.substr(0, stem.size() - std::string(l.extension).size()) + ".glsl";
       EXPECT_TRUE(lib->file(glsl)) << r.path() << " has no library file " << glsl;
     }
+}
+
+// The translator's front end keeps every byte: its GLSL writer, which changes nothing, gives back
+// exactly the text the GLSL export is made of, for every family file.
+TEST(ExportGolden, TheTranslatorsGlslWriterIsTheIdentity) {
+  std::string err;
+  auto lib = ex::Library::open(kGlsl, &err);
+  ASSERT_TRUE(lib) << err;
+  std::size_t compared = 0;
+  for (const auto& f : lib->files()) {
+    ex::Options o;
+    o.roots = {f->name};
+    o.banner = false;
+    ex::Export e = ex::select(*lib, o);
+    ASSERT_TRUE(e.ok) << f->name;
+    std::vector<shadebook::pp::Diagnostic> errors;
+    const std::string text = ex::glsl_round_trip(e.selection, errors);
+    std::string messages;
+    for (const auto& d : errors) messages += shadebook::pp::format(d);
+    EXPECT_TRUE(errors.empty()) << f->name << ": " << messages;
+    const std::string want = e.selection.closure_text();
+    std::size_t at = 0;
+    while (at < text.size() && at < want.size() && text[at] == want[at]) ++at;
+    EXPECT_TRUE(text == want) << f->name << ": the GLSL writer's text differs from byte " << at << ": '"
+                              << text.substr(at, 80) << "' instead of '" << want.substr(at, 80) << "'";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 31u);
 }
 
 }  // namespace
