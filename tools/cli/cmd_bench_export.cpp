@@ -12,7 +12,8 @@
 // one function's export under 2x the include of its file; --from on the whole library under 3x.
 // HLSL (issue 13): `export --lang hlsl SIGNATURE` of every function beside its GLSL export, and the
 // whole library (every public function and struct, 'sb_*') in both; target: one function's HLSL
-// export under 3x its GLSL export.
+// export under 3x its GLSL export. WGSL: `export --lang wgsl SIGNATURE` of every function beside
+// its GLSL export in the same run; target: under 1.5x.
 #include <algorithm>
 #include <memory>
 #include <cstdio>
@@ -109,8 +110,8 @@ int bench_export(const BenchExport& opt) {
   const std::string load_start = bench::load_average();
 
   // Per function, interleaved: export (index), include of its file, export (cold).
-  Side fn_export, fn_include, fn_cold, fn_hlsl, fn_hlsl_cold;
-  std::vector<double> ratios, hlsl_ratios;
+  Side fn_export, fn_include, fn_cold, fn_hlsl, fn_hlsl_cold, fn_wgsl;
+  std::vector<double> ratios, hlsl_ratios, wgsl_ratios;
   for (const auto* f : picks) {
     bench::Timed e = timed({exe, "export", f->signature}, scratch, false);
     bench::Timed i = timed({exe, "include", f->file->path}, scratch, false);
@@ -123,6 +124,9 @@ int bench_export(const BenchExport& opt) {
     fn_hlsl_cold.add(timed({exe, "export", "--lang", "hlsl", f->signature}, scratch, true));
     if (i.cpu_s > 0) ratios.push_back(e.wall_s / i.wall_s);
     if (e.wall_s > 0) hlsl_ratios.push_back(h.wall_s / e.wall_s);
+    bench::Timed w = timed({exe, "export", "--lang", "wgsl", f->signature}, scratch, false);
+    fn_wgsl.add(w);
+    if (e.wall_s > 0) wgsl_ratios.push_back(w.wall_s / e.wall_s);
   }
   // The whole library in each language: every public function and struct.
   Side lib_glsl, lib_hlsl;
@@ -152,6 +156,9 @@ int bench_export(const BenchExport& opt) {
   const double hlsl_ratio_cpu = fn_hlsl.cpu_ms() / std::max(1e-3, fn_export.cpu_ms());
   const double lib_ratio = lib_hlsl.wall_ms() / std::max(1e-3, lib_glsl.wall_ms());
   const bool hlsl_met = hlsl_ratio < 3;
+  const double wgsl_ratio = fn_wgsl.wall_ms() / fn_export.wall_ms();
+  const double wgsl_ratio_cpu = fn_wgsl.cpu_ms() / std::max(1e-3, fn_export.cpu_ms());
+  const bool wgsl_met = wgsl_ratio < 1.5;
   std::string out;
   if (json) {
     auto side = [](const Side& s) {
@@ -176,9 +183,13 @@ int bench_export(const BenchExport& opt) {
           ", \"ratio_cold_wall\": " + bench::fixed(fn_hlsl_cold.wall_ms() / std::max(1e-3, fn_cold.wall_ms()), 3) +
           "}, \"whole_library\": {\"hlsl\": " + side(lib_hlsl) + ", \"glsl\": " + side(lib_glsl) +
           ", \"ratio_wall\": " + bench::fixed(lib_ratio, 3) + "}}" +
+          ",\n  \"wgsl\": {\"per_function\": {\"wgsl\": " + side(fn_wgsl) + ", \"glsl\": " + side(fn_export) +
+          ", \"ratio_wall\": " + bench::fixed(wgsl_ratio, 3) + ", \"ratio_cpu\": " + bench::fixed(wgsl_ratio_cpu, 3) +
+          ", \"median_per_function_ratio\": " + bench::fixed(bench::median(wgsl_ratios), 3) + "}}" +
           ",\n  \"targets\": {\"function_under_2x_include\": " + (fn_met ? "true" : "false") +
           ", \"from_under_3x_include\": " + (from_met ? "true" : "false") +
-          ", \"hlsl_function_under_3x_glsl\": " + (hlsl_met ? "true" : "false") + "}\n}\n";
+          ", \"hlsl_function_under_3x_glsl\": " + (hlsl_met ? "true" : "false") +
+          ", \"wgsl_function_under_1_5x_glsl\": " + (wgsl_met ? "true" : "false") + "}\n}\n";
   } else {
     auto row = [](const std::string& what, const Side& s) {
       std::string r = "  " + what;
@@ -215,10 +226,14 @@ int bench_export(const BenchExport& opt) {
     out += row("shadebook export --lang hlsl 'sb_*' (the library)", lib_hlsl);
     out += row("shadebook export 'sb_*' (GLSL)", lib_glsl);
     out += "  ratio " + bench::fixed(lib_ratio, 2) + "x wall\n";
+    out += row("shadebook export --lang wgsl SIGNATURE", fn_wgsl);
+    out += "  ratio " + bench::fixed(wgsl_ratio, 2) + "x wall (" + bench::fixed(wgsl_ratio_cpu, 2) +
+           "x CPU; median of the per-function ratios " + bench::fixed(bench::median(wgsl_ratios), 2) +
+           "x) against the GLSL export above  target < 1.5x: " + (wgsl_met ? "met" : "NOT met") + "\n";
   }
   std::fputs(out.c_str(), stdout);
   return fn_export.failures || fn_include.failures || from_export.failures || from_include.failures || fn_hlsl.failures || fn_hlsl_cold.failures ||
-                 lib_hlsl.failures
+                 lib_hlsl.failures || fn_wgsl.failures
              ? 1
              : 0;
 }
@@ -234,7 +249,8 @@ Runner define_bench_export(Definition& d) {
       "whole library against `include` of that shader (R runs, default 3), each in its own process,\n"
       "with the build's index of glslang's answers and without it (cold), and glslang's floor (a shader\n"
       "that is only main()); `export --lang hlsl SIGNATURE` of each beside its GLSL export (with the\n"
-      "index and without), and the whole library ('sb_*', R runs) in both languages; medians of wall\n"
+      "index and without), and the whole library ('sb_*', R runs) in both languages; `export --lang\n"
+      "wgsl SIGNATURE` of each beside its GLSL export; medians of wall\n"
       "and CPU time, and each series' first run (the one that may find the program and the library\n"
       "outside the page cache).");
   d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");

@@ -886,12 +886,21 @@ TEST_F(ExportCli, BenchReportsEveryFigureSideBySide) {
   }
   EXPECT_GT(j["hlsl"]["per_function"]["ratio_cold_wall"].get<double>(), 0);
   EXPECT_TRUE(j["targets"]["hlsl_function_under_3x_glsl"].is_boolean());
+  // WGSL: each function's WGSL export beside its GLSL export, in the same run.
+  for (const auto& side : {"wgsl", "glsl"}) {
+    const auto& x = j["wgsl"]["per_function"][side];
+    EXPECT_GT(x["median_wall_ms"].get<double>(), 0) << "wgsl " << side;
+    EXPECT_EQ(x["failures"], 0) << "wgsl " << side;
+  }
+  EXPECT_GT(j["wgsl"]["per_function"]["ratio_wall"].get<double>(), 0);
+  EXPECT_TRUE(j["targets"]["wgsl_function_under_1_5x_glsl"].is_boolean());
   auto text = sbtest::shadebook("bench export --sample 1 --repeat 1", s.dir.string());
   ASSERT_EQ(text.rc, 0) << text.err;
   EXPECT_THAT(text.out, HasSubstr("load average"));
   EXPECT_THAT(text.out, HasSubstr("floor: glslang on a shader that is only main()"));
   EXPECT_THAT(text.out, HasSubstr("first run"));
   EXPECT_THAT(text.out, HasSubstr("shadebook export --lang hlsl SIGNATURE"));
+  EXPECT_THAT(text.out, HasSubstr("shadebook export --lang wgsl SIGNATURE"));
 }
 
 }  // namespace

@@ -390,7 +390,7 @@ TEST(WgslCli, WritesAFileADepfileACppHeaderAndItsBanner) {
   EXPECT_NE(t.find("as WGSL, translated from its GLSL library"), std::string::npos) << t;
   EXPECT_NE(t.find("//   functions: sb_safeNormalize2(vec2f,vec2f), sb_safeNormalize3(vec3f,vec3f),\n"
                     "//              sb_safeNormalize4(vec4f,vec4f)"), std::string::npos) << t;
-  EXPECT_NE(t.find("//   overloads: WGSL has none"), std::string::npos) << t;
+  EXPECT_NE(t.find("//   names:     WGSL has no overloading: an overloaded function's name takes its"), std::string::npos) << t;
   EXPECT_NE(t.find("//   language:  WGSL"), std::string::npos) << t;
   EXPECT_TRUE(fs::exists(tmp / "lit.wgsl.d"));
   Cli cpp = shadebook("export --lang wgsl --emit cpp --symbol kLit sb_lambert");

@@ -188,13 +188,21 @@ class WgslBackend : public Backend {
   static std::vector<std::string> wgsl_banner(const Selection& s, const Options& o, const std::map<std::string, std::string>& names) {
     std::vector<std::string> in = banner_lines(s, o, [](std::string_view t) { return wgsl_type_name(t); }, &names), out;
     const std::string pad = "//              ";
-    bool skipping = false, named = false;
-    auto names_line = [&] {
-      out.push_back("//   overloads: WGSL has none: an overloaded function's name takes its return type's size (nothing");
-      out.push_back(pad + "for f32, 2 3 4 for vec2f vec3f vec4f, 3x3 for mat3x3f: lygia's saturate, saturate3), or");
-      out.push_back(pad + "'_' and its parameter count where the sizes are the same (docs/wgsl.md)");
+    bool skipping = false, named = false, in_names = false;
+    // The names: line says how overloads are named (after the prefix's words, when it has them).
+    auto names_line = [&](bool first) {
+      out.push_back((first ? "//   names:     " : pad) + "WGSL has no overloading: an overloaded function's name takes its");
+      out.push_back(pad + "return type's size (nothing for f32, 2 3 4 for vec2f vec3f vec4f, 3x3 for mat3x3f, as");
+      out.push_back(pad + "lygia's saturate, saturate3), or '_' and its parameter count where the sizes are the");
+      out.push_back(pad + "same, or both (docs/wgsl.md)");
     };
     for (auto l : in) {
+      if (in_names && l.compare(0, pad.size(), pad) == 0) {
+        out.push_back(l);
+        continue;
+      }
+      if (in_names) names_line(false);
+      in_names = false;
       if (skipping && l.compare(0, pad.size(), pad) == 0) continue;
       skipping = false;
       if (l.rfind("// Exported by shadebook", 0) == 0) {
@@ -203,12 +211,11 @@ class WgslBackend : public Backend {
       }
       if (l.rfind("//   names:", 0) == 0) {
         out.push_back(l);
-        names_line();
-        named = true;
+        in_names = named = true;
         continue;
       }
       if (l.rfind("//   target:", 0) == 0) {
-        if (!named) names_line();
+        if (!named) names_line(true);
         out.push_back("//   language:  WGSL, module-scope declarations without an entry point (no enable is needed)");
         skipping = true;
         continue;

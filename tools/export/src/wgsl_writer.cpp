@@ -578,8 +578,13 @@ class WgslWriter : public Writer {
     convert(a, n.kids[2], t);
     // select(f, t, cond) evaluates both: only where both are safe. An unsafe one is written as an
     // if by its statement (return, a declaration's initializer, an assignment), or is an error.
-    if (select_ok(a, static_cast<int>(&n - a.nodes.data())))
+    if (select_ok(a, static_cast<int>(&n - a.nodes.data()))) {
+      // An argument needs no parentheses of its own: "c ? (d ? x : y) : z" -> select(z, select(y, x, d), c).
+      for (int i : {0, 1, 2})
+        if (a.at(n.kids[static_cast<std::size_t>(i)]).kind == NodeKind::paren && !a.at(n.kids[static_cast<std::size_t>(i)]).replace)
+          templ(a.at(n.kids[static_cast<std::size_t>(i)]), kid(0));
       return templ(n, "select(" + kid(2) + ", " + kid(1) + ", " + kid(0) + ")");
+    }
     n.op = "?unsafe";
     return true;
   }

@@ -58,7 +58,7 @@ fn sb_safeNormalize4(v: vec4f, fallback: vec4f) -> vec4f {
 // runs Chrome's WebGL where there is no GPU, returns pi for atan(-0.0, 1.0): a rotation taken
 // apart by sb_eulerXYZFromMat3 came back turned by pi about x).
 fn sb_safeAtan(y: f32, x: f32) -> f32 {
-    return select(0.0, (select((select(0.0, SB_PI, x < 0.0)), atan2(y, x), y != 0.0)), abs(x) + abs(y) > SB_TINY);
+    return select(0.0, select(select(0.0, SB_PI, x < 0.0), atan2(y, x), y != 0.0), abs(x) + abs(y) > SB_TINY);
 }
 
 // max(x, 0)^y with 0^y = 0 for y > 0 and 0^0 = 1: GLSL's pow is undefined for x < 0 and for

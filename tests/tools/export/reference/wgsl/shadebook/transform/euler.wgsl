@@ -25,7 +25,7 @@ const SB_TINY: f32 = 1.0e-18;
 // runs Chrome's WebGL where there is no GPU, returns pi for atan(-0.0, 1.0): a rotation taken
 // apart by sb_eulerXYZFromMat3 came back turned by pi about x).
 fn sb_safeAtan(y: f32, x: f32) -> f32 {
-    return select(0.0, (select((select(0.0, SB_PI, x < 0.0)), atan2(y, x), y != 0.0)), abs(x) + abs(y) > SB_TINY);
+    return select(0.0, select(select(0.0, SB_PI, x < 0.0), atan2(y, x), y != 0.0), abs(x) + abs(y) > SB_TINY);
 }
 
 /* shadebook/transform/euler.glsl: Euler angles to rotation matrices and back (XYZ and ZYX).
