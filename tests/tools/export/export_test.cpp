@@ -555,14 +555,14 @@ TEST_F(ExportCli, WritesAtomicallyWithADepfileGuardAndCppHeader) {
 TEST_F(ExportCli, UsageErrorsExitTwo) {
   for (const char* args : {"", "--target gl999 sb_lambert", "--emit cpp sb_lambert", "--bogus sb_lambert",
                            "--prefix 9x sb_lambert", "--prefix a-b sb_lambert", "--prefix gl_ sb_lambert", "--prefix GL_x sb_lambert",
-                           "--guard 'not one' sb_lambert", "--lang wgsl sb_lambert", "--from x.frag sb_lambert"}) {
+                           "--guard 'not one' sb_lambert", "--lang msl sb_lambert", "--from x.frag sb_lambert"}) {
     auto r = run(args);
     EXPECT_EQ(r.rc, 2) << args << "\n" << r.err;
     EXPECT_THAT(r.err, HasSubstr("error")) << args;
   }
   EXPECT_THAT(run("--prefix 9x sb_lambert").err, HasSubstr("--prefix '9x' is not the start of an identifier"));
   EXPECT_THAT(run("--prefix gl_ sb_lambert").err, HasSubstr("starts with gl_"));
-  EXPECT_THAT(run("--lang wgsl sb_lambert").err, HasSubstr("unknown language 'wgsl' (glsl"));
+  EXPECT_THAT(run("--lang msl sb_lambert").err, HasSubstr("unknown language 'msl' (glsl, hlsl, wgsl)"));
 }
 
 // Every bad input the issue names: a clear error, exit 1, and nothing written (the output that
