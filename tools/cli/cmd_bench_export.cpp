@@ -15,7 +15,8 @@ Runner define_bench_export(Definition& d) {
       "whole library against `include` of that shader (R runs, default 3), each in its own process,\n"
       "with the build's index of glslang's answers and without it (cold), and glslang's floor (a shader\n"
       "that is only main()); `export --lang hlsl SIGNATURE` of each beside its GLSL export (with the\n"
-      "index and without), and the whole library ('sb_*', R runs) in both languages; medians of wall\n"
+      "index and without), and the whole library ('sb_*', R runs) in both languages; `export --lang\n"
+      "wgsl SIGNATURE` of each beside its GLSL export; medians of wall\n"
       "and CPU time, and each series' first run (the one that may find the program and the library\n"
       "outside the page cache).");
   d.choice("--format", o->format, {"text", "json"}, "text|json (default text)", "format", "F");

@@ -556,14 +556,14 @@ TEST_F(ExportCli, WritesAtomicallyWithADepfileGuardAndCppHeader) {
 TEST_F(ExportCli, UsageErrorsExitTwo) {
   for (const char* args : {"", "--target gl999 sb_lambert", "--emit cpp sb_lambert", "--bogus sb_lambert",
                            "--prefix 9x sb_lambert", "--prefix a-b sb_lambert", "--prefix gl_ sb_lambert", "--prefix GL_x sb_lambert",
-                           "--guard 'not one' sb_lambert", "--lang wgsl sb_lambert", "--from x.frag sb_lambert"}) {
+                           "--guard 'not one' sb_lambert", "--lang msl sb_lambert", "--from x.frag sb_lambert"}) {
     auto r = run(args);
     EXPECT_EQ(r.rc, 2) << args << "\n" << r.err;
     EXPECT_THAT(r.err, HasSubstr("error")) << args;
   }
   EXPECT_THAT(run("--prefix 9x sb_lambert").err, HasSubstr("--prefix '9x' is not the start of an identifier"));
   EXPECT_THAT(run("--prefix gl_ sb_lambert").err, HasSubstr("starts with gl_"));
-  EXPECT_THAT(run("--lang wgsl sb_lambert").err, HasSubstr("unknown language 'wgsl' (glsl"));
+  EXPECT_THAT(run("--lang msl sb_lambert").err, HasSubstr("unknown language 'msl' (glsl, hlsl, wgsl)"));
 }
 
 // Every bad input the issue names: a clear error, exit 1, and nothing written (the output that
@@ -887,12 +887,21 @@ TEST_F(ExportCli, BenchReportsEveryFigureSideBySide) {
   }
   EXPECT_GT(j["hlsl"]["per_function"]["ratio_cold_wall"].get<double>(), 0);
   EXPECT_TRUE(j["targets"]["hlsl_function_under_3x_glsl"].is_boolean());
+  // WGSL: each function's WGSL export beside its GLSL export, in the same run.
+  for (const auto& side : {"wgsl", "glsl"}) {
+    const auto& x = j["wgsl"]["per_function"][side];
+    EXPECT_GT(x["median_wall_ms"].get<double>(), 0) << "wgsl " << side;
+    EXPECT_EQ(x["failures"], 0) << "wgsl " << side;
+  }
+  EXPECT_GT(j["wgsl"]["per_function"]["ratio_wall"].get<double>(), 0);
+  EXPECT_TRUE(j["targets"]["wgsl_function_under_1_5x_glsl"].is_boolean());
   auto text = sbtest::shadebook("bench export --sample 1 --repeat 1", s.dir.string());
   ASSERT_EQ(text.rc, 0) << text.err;
   EXPECT_THAT(text.out, HasSubstr("load average"));
   EXPECT_THAT(text.out, HasSubstr("floor: glslang on a shader that is only main()"));
   EXPECT_THAT(text.out, HasSubstr("first run"));
   EXPECT_THAT(text.out, HasSubstr("shadebook export --lang hlsl SIGNATURE"));
+  EXPECT_THAT(text.out, HasSubstr("shadebook export --lang wgsl SIGNATURE"));
 }
 
 }  // namespace
