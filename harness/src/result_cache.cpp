@@ -114,6 +114,7 @@ struct CellKeys::Impl {
   std::map<std::string, std::string> functions;  // file|key -> digest of its part of the key
   std::map<std::string, std::string> function_parts;
   std::string options;                      // digest of the run's options
+  std::string canonical_root;               // the library's folder, real path, with a '/'
   std::mutex mutex;                         // over the maps; the preprocessors run under it
 
   std::string function_part(const Function& fn);
@@ -130,6 +131,9 @@ struct CellKeys::Impl {
     t += "\ngrid " + std::to_string(o.grid.width) + "x" + std::to_string(o.grid.height);
     t += "\nsamples " + std::to_string(o.samples) + "\nseed " + std::to_string(o.seed) + "\n";
     options = cache::digest(t);
+    char* real = ::realpath(lib.root.c_str(), nullptr);
+    canonical_root = (real ? std::string(real) : lib.root) + "/";
+    std::free(real);
   }
 
   std::string flattened(const std::string& file, pp::Target t) {
@@ -149,7 +153,10 @@ struct CellKeys::Impl {
     // A file that does not preprocess: its errors are the text (its cells are errors, and a fix
     // is a new key).
     std::string text = r.ok ? r.text : "does not preprocess: " + std::to_string(r.errors) + " errors";
-    for (const auto& d : r.dependencies) text += "\ndependency " + d;
+    // The files read, by their names under the library's folder where they are there: a checkout
+    // moved elsewhere (another CI workspace) keeps its keys.
+    for (const auto& d : r.dependencies)
+      text += "\ndependency " + (d.rfind(canonical_root, 0) == 0 ? d.substr(canonical_root.size()) : d);
     return flat[k] = cache::digest(text);
   }
 

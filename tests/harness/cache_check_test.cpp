@@ -164,6 +164,11 @@ TEST(ResultsCache, EveryPartOfTheKeyReruns) {
   EXPECT_EQ(program.report["results"], first.report["results"]);
   // And the first key still finds its entries.
   EXPECT_EQ(check(s, with_cache(s)).cached, all);
+  // The same library at another path (another checkout, another CI workspace) is the same key.
+  Scratch moved;
+  Check elsewhere = check(moved, with_cache(s));
+  EXPECT_EQ(elsewhere.cached, all);
+  EXPECT_EQ(elsewhere.report["results"], first.report["results"]);
 }
 
 // Entries damaged on disk (a disk's fault: a job killed mid-write leaves none, since entries are
