@@ -37,6 +37,7 @@ bool no_children() {
 TEST(Process, ACrashIsReportedNamingWhatRan) {
   Child c = fork_child("the crashing worker", [](int fd) {
     write_all(fd, "partial");
+    std::signal(SIGSEGV, SIG_DFL);  // a sanitizer's handler would turn the signal into an exit
     ::kill(::getpid(), SIGSEGV);
     return 0;
   });
@@ -76,10 +77,10 @@ TEST(Process, AHungChildIsKilledAtItsDeadline) {
 TEST(Process, ChildrenThatFloodTheirPipesAreReadWhole) {
   // Each writes many times what a pipe holds: read one after another, the second would wait on
   // the parent, which waits on the first; read together, both finish.
-  const std::size_t size = 8u << 20;
+  constexpr std::size_t size = 8u << 20;
   std::vector<Child> cs;
   for (char ch : {'a', 'b', 'c'})
-    cs.push_back(fork_child(std::string("flood ") + ch, [size, ch](int fd) { return write_all(fd, std::string(size, ch)) ? 0 : 1; }));
+    cs.push_back(fork_child(std::string("flood ") + ch, [ch](int fd) { return write_all(fd, std::string(size, ch)) ? 0 : 1; }));
   std::vector<Child*> ps;
   for (auto& c : cs) ps.push_back(&c);
   const auto out = read_all(ps);
