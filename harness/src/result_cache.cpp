@@ -35,8 +35,8 @@ bool driver_variable(std::string_view name) {
   return std::any_of(std::begin(prefixes), std::end(prefixes), [&](std::string_view p) { return name.rfind(p, 0) == 0; });
 }
 
-// The folder the system's libraries are in (/usr/lib/x86_64-linux-gnu on Debian), from where the
-// C library this program runs on was loaded.
+// The folder the system's libraries are in: Debian's multiarch folder (/usr/lib/x86_64-linux-gnu),
+// else the first of the usual ones that exists.
 std::string system_libdir() {
   for (const char* d : {"/usr/lib/x86_64-linux-gnu", "/usr/lib/aarch64-linux-gnu", "/usr/lib64", "/usr/lib"}) {
     struct stat st {};
@@ -112,7 +112,6 @@ struct CellKeys::Impl {
   std::map<std::string, std::string> flat;  // file + "|" + target -> digest of its flattened text
   std::map<std::string, std::string> raw;   // file -> digest of its bytes
   std::map<std::string, std::string> functions;  // file|key -> digest of its part of the key
-  std::map<std::string, std::string> function_parts;
   std::string options;                      // digest of the run's options
   std::string canonical_root;               // the library's folder, real path, with a '/'
   std::mutex mutex;                         // over the maps; the preprocessors run under it
@@ -217,11 +216,8 @@ std::string CellKeys::Impl::function_part(const Function& fn) {
   k.add("references", o.reference_identity);
   std::string d = k.digest();
   std::lock_guard<std::mutex> l(mutex);
-  function_parts[unit] = k.describe();
   return functions[unit] = d;
 }
-
-std::string CellKeys::describe(const Function& fn) { return impl_->function_parts[fn.file + "|" + fn.sig.key()]; }
 
 cache::Key CellKeys::key(const std::string& engine, const Config& c, const Function& fn) {
   cache::Key k("check");

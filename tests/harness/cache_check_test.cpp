@@ -187,6 +187,10 @@ TEST(ResultsCache, DamagedEntriesAreRunAgain) {
   EXPECT_EQ(after.report["results"], first.report["results"]);
   Outcome stats = shell("'" + std::string(SHADEBOOK_EXE) + "' cache stats " + with_cache(s));
   EXPECT_NE(stats.out.find("damaged  " + std::to_string(n / 2)), std::string::npos) << stats.out;
+  // cache clear empties it: the next run runs everything.
+  EXPECT_EQ(shell("'" + std::string(SHADEBOOK_EXE) + "' cache clear " + with_cache(s)).status, 0);
+  EXPECT_EQ(shadebook::cache::Store(shadebook::cache::Options{s.cache().string()}).stats().entries, 0u);
+  EXPECT_EQ(check(s, with_cache(s)).ran, n);
 }
 
 // A cache that cannot be used is said once, and the check runs without it: a file where the
@@ -226,6 +230,7 @@ TEST(ResultsCache, ACacheThatCannotBeUsedIsSaidOnceAndTheCheckRuns) {
     fs::permissions(s.cache(), fs::perms::owner_all);
   }
   EXPECT_EQ(shell("'" + std::string(SHADEBOOK_EXE) + "' check --cache x --no-cache").status, 2);
+  EXPECT_EQ(shell("'" + std::string(SHADEBOOK_EXE) + "' check --no-cache --cache-verify 3").status, 2);
 }
 
 // Two checks at once on one cache: both run whole, and what they stored is whole.

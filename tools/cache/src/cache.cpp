@@ -87,6 +87,7 @@ struct FileInfo {
   std::string path;
   std::uint64_t bytes = 0;
   std::int64_t used_ns = 0;
+  bool temporary = false;  // a writer's ".NAME.tmp.XXXXXX", not yet renamed into place
 };
 
 // Every entry file under `root` (root/<kind>/<xx>/<rest>), in-progress temporaries included only
@@ -111,7 +112,7 @@ void list_entries(const std::string& root, std::vector<FileInfo>& out, bool temp
         struct stat st {};
         if (::lstat(file.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;
         out.push_back({file, static_cast<std::uint64_t>(st.st_size),
-                       static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec});
+                       static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec, tmp});
       });
     });
   });
@@ -313,9 +314,7 @@ std::string Store::finish() {
     const auto now = static_cast<std::int64_t>(::time(nullptr)) * 1000000000;
     for (auto it = files.begin(); it != files.end();) {
       // A temporary an hour old is one whose writer died between mkstemp and rename.
-      const bool tmp = io::parent_folder(it->path).size() + 2 <= it->path.size() &&
-                       it->path[io::parent_folder(it->path).size() + 1] == '.';
-      if (tmp) {
+      if (it->temporary) {
         if (now - it->used_ns > 3600LL * 1000000000) ::unlink(it->path.c_str());
         it = files.erase(it);
         continue;

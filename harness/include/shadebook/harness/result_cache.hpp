@@ -49,7 +49,6 @@ class CellKeys {
   CellKeys& operator=(const CellKeys&) = delete;
   // The key of `fn`'s cells in configuration `c`, whose engine identity digest is `engine`.
   cache::Key key(const std::string& engine, const Config& c, const Function& fn);
-  std::string describe(const Function& fn);
 
  private:
   struct Impl;
